@@ -1,0 +1,1 @@
+# components/: see the folder's subdirectories.

@@ -1,0 +1,1 @@
+# core/: see the folder's subdirectories.

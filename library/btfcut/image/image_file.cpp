@@ -1,0 +1,120 @@
+// OpenImageIO behind btf::image: the only place that talks to it, so errors get one wording.
+#include "btfcut/image/image_file.h"
+
+#include "btfcut/errors.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+namespace btf::image {
+namespace {
+
+OIIO::TypeDesc ToOiio(PixelType type) {
+  switch (type) {
+    case PixelType::kU8: return OIIO::TypeDesc::UINT8;
+    case PixelType::kU16: return OIIO::TypeDesc::UINT16;
+    case PixelType::kF16: return OIIO::TypeDesc::HALF;
+    case PixelType::kF32: return OIIO::TypeDesc::FLOAT;
+  }
+  return OIIO::TypeDesc::UNKNOWN;
+}
+
+PixelType FromOiio(const OIIO::TypeDesc& type) {
+  if (type == OIIO::TypeDesc::UINT8) return PixelType::kU8;
+  if (type == OIIO::TypeDesc::UINT16) return PixelType::kU16;
+  if (type == OIIO::TypeDesc::HALF) return PixelType::kF16;
+  return PixelType::kF32;
+}
+
+std::unique_ptr<OIIO::ImageInput> Open(const std::string& path) {
+  auto input = OIIO::ImageInput::open(path);
+  if (!input) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw IoError(path, "no such image file");
+    throw DataError(path, "", "cannot read image: " + OIIO::geterror());
+  }
+  return input;
+}
+
+ImageSpec SpecOf(const OIIO::ImageInput& input) {
+  const OIIO::ImageSpec& s = input.spec();
+  return ImageSpec{s.width, s.height, s.nchannels, FromOiio(s.format), input.format_name()};
+}
+
+}  // namespace
+
+std::size_t BytesPerValue(PixelType type) {
+  switch (type) {
+    case PixelType::kU8: return 1;
+    case PixelType::kU16: return 2;
+    case PixelType::kF16: return 2;
+    case PixelType::kF32: return 4;
+  }
+  return 0;
+}
+
+ImageSpec ReadSpec(const std::string& path) {
+  auto input = Open(path);
+  ImageSpec spec = SpecOf(*input);
+  input->close();
+  return spec;
+}
+
+void ReadPixels(const std::string& path, const ImageSpec& expected, PixelType type,
+                std::span<std::byte> out) {
+  auto input = Open(path);
+  const ImageSpec spec = SpecOf(*input);
+  if (spec.width != expected.width || spec.height != expected.height) {
+    throw DataError(path, "size",
+                    fmt::format("image is {}x{}, expected {}x{} like the other images", spec.width,
+                                spec.height, expected.width, expected.height));
+  }
+  if (spec.channels != expected.channels) {
+    throw DataError(path, "channels",
+                    fmt::format("image has {} channels, expected {}", spec.channels, expected.channels));
+  }
+  const std::size_t needed = static_cast<std::size_t>(spec.width) * spec.height * spec.channels *
+                             BytesPerValue(type);
+  if (out.size() != needed) throw InternalError("ReadPixels: output span has the wrong size");
+  if (!input->read_image(0, 0, 0, spec.channels, ToOiio(type), out.data())) {
+    throw DataError(path, "", "cannot decode image: " + input->geterror());
+  }
+  input->close();
+}
+
+FloatImage ReadFloat(const std::string& path) {
+  FloatImage image;
+  image.spec = ReadSpec(path);
+  image.pixels.resize(static_cast<std::size_t>(image.spec.width) * image.spec.height *
+                      image.spec.channels);
+  ReadPixels(path, image.spec, PixelType::kF32, std::as_writable_bytes(std::span(image.pixels)));
+  return image;
+}
+
+void Write(const std::string& path, int width, int height, int channels, PixelType type,
+           std::span<const std::byte> pixels, const WriteOptions& options) {
+  const std::size_t needed = static_cast<std::size_t>(width) * height * channels * BytesPerValue(type);
+  if (pixels.size() != needed) throw InternalError("image::Write: pixel span has the wrong size");
+  // The temporary keeps the real extension last, because OpenImageIO picks the format from it.
+  const std::filesystem::path target(path);
+  const std::filesystem::path temp =
+      target.parent_path() / fmt::format(".{}.tmp{}{}", target.stem().string(), getpid(),
+                                         target.extension().string());
+  auto output = OIIO::ImageOutput::create(target.extension().string());
+  if (!output) throw IoError(path, "no image writer for this extension: " + OIIO::geterror());
+  OIIO::ImageSpec spec(width, height, channels, ToOiio(type));
+  spec.attribute("CompressionQuality", options.jpegQuality);
+  if (!output->open(temp.string(), spec)) throw IoError(path, "cannot write image: " + output->geterror());
+  if (!output->write_image(ToOiio(type), pixels.data()) || !output->close()) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw IoError(path, "cannot write image: " + output->geterror());
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, target, ec);
+  if (ec) throw IoError(path, "cannot rename the finished image into place: " + ec.message());
+}
+
+}  // namespace btf::image

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs every Debian package that btfcut's build, tests, benchmarks and tools need.
+# Idempotent; run as root on Debian 12. Skips apt-get entirely when everything is present.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git
+  # OpenCL: PoCL's CPU device, the ICD loader, C and C++ headers, clinfo for diagnosis
+  pocl-opencl-icd ocl-icd-opencl-dev ocl-icd-libopencl1 opencl-c-headers opencl-clhpp-headers clinfo
+  # libraries of the product
+  libflann-dev liblz4-dev libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
+  libpugixml-dev libglm-dev libglfw3-dev zlib1g-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # scripts (benchmark and study drivers)
+  python3
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages (${missing[*]}); run this script as root" >&2
+  exit 1
+fi
+
+echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+apt-get install -y -q --no-install-recommends "${missing[@]}"
+echo "install-deps: done"

@@ -1,0 +1,1 @@
+# tests/core: one suite per core tool.

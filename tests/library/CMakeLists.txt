@@ -1,0 +1,1 @@
+# tests/library: one suite per library area.

@@ -1,0 +1,1 @@
+# tests/utils: one suite per utility.

@@ -1,0 +1,1 @@
+# utils/: see the folder's subdirectories.
