@@ -22,6 +22,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BtfcutWarnings)
 include(BtfcutSanitize)
 include(BtfcutEmbed)
+include(BtfcutSubdirs)
 
 find_package(OpenCL REQUIRED)
 find_package(pugixml REQUIRED)

@@ -1,1 +1,2 @@
-# components/: see the folder's subdirectories.
+# components/: every subfolder with a CMakeLists.txt is one component.
+btfcut_add_subdirectories()

@@ -1,1 +1,2 @@
-# core/: see the folder's subdirectories.
+# core/: every subfolder with a CMakeLists.txt is one component.
+btfcut_add_subdirectories()

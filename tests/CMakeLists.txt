@@ -21,6 +21,4 @@ function(btfcut_add_gtest name)
                        PROPERTIES ENVIRONMENT "${BTFCUT_TEST_ENV}" TIMEOUT 600)
 endfunction()
 
-add_subdirectory(library)
-add_subdirectory(core)
-add_subdirectory(utils)
+btfcut_add_subdirectories()

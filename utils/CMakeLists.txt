@@ -1,1 +1,2 @@
-# utils/: see the folder's subdirectories.
+# utils/: every subfolder with a CMakeLists.txt is one component.
+btfcut_add_subdirectories()

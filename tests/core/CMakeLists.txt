@@ -1,1 +1,2 @@
-# tests/core: one suite per core tool.
+# tests/core/: every subfolder with a CMakeLists.txt is one component.
+btfcut_add_subdirectories()

@@ -1,1 +1,2 @@
-# tests/library: one suite per library area.
+# tests/library/: every subfolder with a CMakeLists.txt is one component.
+btfcut_add_subdirectories()

@@ -1,1 +1,2 @@
-# tests/utils: one suite per utility.
+# tests/utils/: every subfolder with a CMakeLists.txt is one component.
+btfcut_add_subdirectories()
