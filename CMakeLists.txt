@@ -30,6 +30,7 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(Imath REQUIRED)
 # Debian 12's OpenImageIOConfig.cmake lists /usr/include/opencv4 (absent without OpenCV) among its
 # include directories, which makes CMake reject the target; its pkg-config file is correct.
 find_package(PkgConfig REQUIRED)

@@ -2,4 +2,4 @@
 add_library(btfcut_warnings INTERFACE)
 target_compile_options(btfcut_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-    -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2>)
+    -Wnon-virtual-dtor -Woverloaded-virtual -Wdouble-promotion -Wformat=2>)

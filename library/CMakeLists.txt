@@ -3,6 +3,7 @@
 #   btfcut::imageio - reading and writing images through OpenImageIO
 file(GLOB_RECURSE common_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/btfcut/*.cpp)
 list(FILTER common_sources EXCLUDE REGEX "/btfcut/image/")
+find_package(glm REQUIRED)  # header-only (libglm-dev): dvec3 for directions
 add_library(btfcut_common STATIC ${common_sources})
 add_library(btfcut::common ALIAS btfcut_common)
 target_include_directories(btfcut_common PUBLIC
@@ -14,8 +15,8 @@ target_compile_definitions(btfcut_common PUBLIC
   PRIVATE BTFCUT_SOURCE_DATA_DIR="${BTFCUT_DATA_DIR}" BTFCUT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(btfcut_common
   PUBLIC fmt::fmt OpenCL::OpenCL pugixml::pugixml nlohmann_json::nlohmann_json CLI11::CLI11
-         ZLIB::ZLIB Threads::Threads
-  PRIVATE btfcut_warnings)
+         ZLIB::ZLIB Threads::Threads glm::glm
+  PRIVATE Imath::Imath btfcut_warnings)
 btfcut_embed_directory(TARGET btfcut_common NAME OpenclSources DIR ${BTFCUT_DATA_DIR}/OpenCL
                        GLOB *.cl *.h)
 

@@ -1,0 +1,126 @@
+// onionBTF header layout and the reader/writer on top of the shared texel container.
+#include "btfcut/formats/onion_btf.h"
+
+#include "btfcut/formats/material_codec.h"
+#include "btfcut/formats/sample_codec.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace btf::format {
+namespace {
+
+constexpr std::uint32_t kMaxSteps = 4096;
+constexpr std::uint64_t kMaxTexelValues = 1ull << 28;
+
+TexelLayout LayoutOf(const OnionBtfHeader& header) {
+  return TexelLayout{header.material.TexelCount(), header.TexelBytes(), header.texelsPerBlock};
+}
+
+void ValidateAngles(const std::string& path, const char* field, const std::vector<double>& values, double lo, double hi) {
+  if (values.empty() || values.size() > kMaxSteps) {
+    throw DataError(path, field, fmt::format("{} steps, expected 1..{}", values.size(), kMaxSteps));
+  }
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!(values[i] >= lo && values[i] <= hi)) {
+      throw DataError(path, field, fmt::format("step {} = {} rad is outside [{}, {}]", i, values[i], lo, hi));
+    }
+    if (i > 0 && !(values[i] > values[i - 1])) {
+      throw DataError(path, field, fmt::format("steps must increase, but step {} = {} follows {}", i, values[i], values[i - 1]));
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::byte> EncodeOnionBtfHeader(const OnionBtfHeader& header) {
+  io::ByteWriter out;
+  PutMaterial(out, header.material);
+  PutEncoding(out, header.encoding);
+  PutDoubles(out, header.discretization.viewAzimuths);
+  PutDoubles(out, header.discretization.viewElevations);
+  PutDoubles(out, header.discretization.alphas);
+  PutDoubles(out, header.discretization.betas);
+  out.PutString(header.resampler);
+  out.Put(header.texelsPerBlock);
+  return out.Bytes();
+}
+
+OnionBtfHeader DecodeOnionBtfHeader(const std::string& path, std::span<const std::byte> payload) {
+  io::ByteReader in(payload, path);
+  OnionBtfHeader header;
+  header.material = GetMaterial(in);
+  header.encoding = GetEncoding(in);
+  header.discretization.viewAzimuths = GetDoubles(in, "view azimuths", kMaxSteps);
+  header.discretization.viewElevations = GetDoubles(in, "view elevations", kMaxSteps);
+  header.discretization.alphas = GetDoubles(in, "alphas", kMaxSteps);
+  header.discretization.betas = GetDoubles(in, "betas", kMaxSteps);
+  header.resampler = in.GetString("resampler", 1u << 16);
+  header.texelsPerBlock = in.GetU32InRange("texels per block", 1, 1u << 30);
+  in.ExpectEnd();
+  ValidateOnionBtfHeader(path, header);
+  return header;
+}
+
+void ValidateOnionBtfHeader(const std::string& path, const OnionBtfHeader& header) {
+  constexpr double kPi = std::numbers::pi;
+  ValidateMaterial(path, header.material);
+  ValidateEncoding(path, header.encoding);
+  if (header.encoding.type == SampleType::kU8) {
+    throw DataError(path, "sample type", "onionBTF stores f16 or f32 values, not 8-bit codes");
+  }
+  const OnionDiscretization& d = header.discretization;
+  ValidateAngles(path, "view azimuths", d.viewAzimuths, 0.0, 2.0 * kPi);
+  ValidateAngles(path, "view elevations", d.viewElevations, 0.0, kPi / 2);
+  ValidateAngles(path, "alphas", d.alphas, -kPi / 2, kPi / 2);
+  ValidateAngles(path, "betas", d.betas, -kPi / 2, kPi / 2);
+  if (header.ValuesPerTexel() > kMaxTexelValues) {
+    throw DataError(path, "values per texel", fmt::format("{} exceed the limit of {}", header.ValuesPerTexel(), kMaxTexelValues));
+  }
+  if (header.texelsPerBlock == 0) throw DataError(path, "texels per block", "must be positive");
+}
+
+OnionBtfWriter::OnionBtfWriter(const std::string& path, OnionBtfHeader header) : header_(std::move(header)) {
+  if (header_.texelsPerBlock == 0) {
+    header_.texelsPerBlock = DefaultTexelsPerBlock(header_.TexelBytes(), header_.material.TexelCount());
+  }
+  ValidateOnionBtfHeader(path, header_);
+  writer_ = std::make_unique<TexelFileWriter>(path, Kind::kOnionBtf, kOnionBtfVersion, EncodeOnionBtfHeader(header_),
+                                              LayoutOf(header_));
+}
+
+void OnionBtfWriter::AppendLinear(std::span<const float> values) {
+  if (values.size() % header_.ValuesPerTexel() != 0) throw InternalError("OnionBtfWriter: partial texel");
+  if (header_.encoding.type == SampleType::kF32) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (!std::isfinite(values[i])) throw Error(fmt::format("onionBTF value {} is not a finite number", i));
+    }
+    writer_->Append(std::as_bytes(values));
+    return;
+  }
+  scratch_.resize(values.size() * BytesPerSample(header_.encoding.type));
+  EncodeFromLinear(header_.encoding, values, scratch_);
+  writer_->Append(scratch_);
+}
+
+void OnionBtfWriter::Commit() { writer_->Commit(); }
+
+OnionBtfReader::OnionBtfReader(const std::string& path) {
+  reader_ = std::make_unique<TexelFileReader>(path, Kind::kOnionBtf, kOnionBtfVersion,
+                                              [&](std::span<const std::byte> payload) {
+                                                header_ = DecodeOnionBtfHeader(path, payload);
+                                                return LayoutOf(header_);
+                                              });
+}
+
+void OnionBtfReader::ReadLinear(std::uint64_t firstTexel, std::uint64_t count, std::span<float> out) {
+  if (header_.encoding.type == SampleType::kF32) {
+    reader_->Read(firstTexel, count, std::as_writable_bytes(out));
+    return;
+  }
+  scratch_.resize(count * header_.TexelBytes());
+  reader_->Read(firstTexel, count, scratch_);
+  DecodeToLinear(header_.encoding, scratch_, out);
+}
+
+}  // namespace btf::format

@@ -1,0 +1,2 @@
+btfcut_add_gtest(test_formats SOURCES texel_file_test.cpp temp_btf_test.cpp onion_btf_test.cpp sample_codec_test.cpp
+                 LIBS btfcut::common)

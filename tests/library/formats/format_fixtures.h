@@ -1,0 +1,67 @@
+// Small valid headers and files shared by the format tests, with fixed-seed sample values.
+#pragma once
+
+#include "btfcut/errors.h"
+#include "btfcut/formats/onion_btf.h"
+#include "btfcut/formats/temp_btf.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace btf::test {
+
+inline format::TempBtfHeader SmallTempHeader(SampleType type, Transfer transfer = Transfer::kLinear) {
+  format::TempBtfHeader h;
+  h.material.name = "fixture";
+  h.material.source = "format test";
+  h.material.width = 5;
+  h.material.height = 3;
+  h.material.channelNames = {"R", "G", "B"};
+  h.material.dynamicRange = type == SampleType::kU8 ? DynamicRange::kLdr : DynamicRange::kHdr;
+  h.encoding = SampleEncoding{type, transfer, 2.2f};
+  h.views = {{0.0, 0.0}, {0.5, 1.0}};
+  h.lights = {{0.0, 0.0}, {0.3, 2.0}, {1.2, 6.0}};
+  h.texelsPerBlock = 4;  // several blocks, the last one shorter (15 texels = 4+4+4+3)
+  return h;
+}
+
+inline format::OnionBtfHeader SmallOnionHeader(SampleType type) {
+  format::OnionBtfHeader h;
+  h.material.name = "fixture";
+  h.material.width = 3;
+  h.material.height = 2;
+  h.material.channelNames = {"Y", "Cb", "Cr", "IR"};
+  h.encoding = SampleEncoding{type, Transfer::kLinear, 2.2f};
+  h.discretization.viewAzimuths = {0.0, 3.0};
+  h.discretization.viewElevations = {0.1, 0.7, 1.2};
+  h.discretization.alphas = {-1.0, 0.0, 1.0};
+  h.discretization.betas = {-0.5, 0.5};
+  h.resampler = "fixture";
+  h.texelsPerBlock = 4;
+  return h;
+}
+
+inline std::vector<float> RandomValues(std::size_t count, float lo, float hi, unsigned seed = 7) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> dist(lo, hi);
+  std::vector<float> values(count);
+  for (float& v : values) v = dist(rng);
+  return values;
+}
+
+inline std::vector<char> ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+inline void WriteAll(const std::string& path, const std::vector<char>& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+}  // namespace btf::test

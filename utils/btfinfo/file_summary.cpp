@@ -1,0 +1,149 @@
+// btfinfo's header descriptions; directions are reported in degrees, as users think of them.
+#include "file_summary.h"
+
+#include "btfcut/errors.h"
+#include "btfcut/formats/onion_btf.h"
+#include "btfcut/formats/temp_btf.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace btf::info {
+namespace {
+
+double Degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
+
+nlohmann::json Degrees(const std::vector<double>& radians) {
+  nlohmann::json list = nlohmann::json::array();
+  for (double r : radians) list.push_back(Degrees(r));
+  return list;
+}
+
+nlohmann::json Directions(const std::vector<SphericalDirection>& directions) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& d : directions) list.push_back({Degrees(d.elevation), Degrees(d.azimuth)});
+  return list;
+}
+
+nlohmann::json Material(const MaterialInfo& m) {
+  return {{"name", m.name},
+          {"source", m.source},
+          {"width", m.width},
+          {"height", m.height},
+          {"channels", m.Channels()},
+          {"channel_names", m.channelNames},
+          {"color_space", m.colorSpace},
+          {"dynamic_range", ToString(m.dynamicRange)}};
+}
+
+nlohmann::json Encoding(const SampleEncoding& e) {
+  nlohmann::json json = {{"type", ToString(e.type)}, {"transfer", ToString(e.transfer)}};
+  if (e.transfer == Transfer::kGamma) json["gamma"] = e.gamma;
+  return json;
+}
+
+nlohmann::json Container(const format::TexelFileReader& reader) {
+  const format::TexelLayout& layout = reader.Layout();
+  return {{"version", reader.Version()},
+          {"file_bytes", reader.FileSize()},
+          {"texels", layout.texelCount},
+          {"texel_bytes", layout.texelBytes},
+          {"texels_per_block", layout.texelsPerBlock},
+          {"blocks", layout.BlockCount()}};
+}
+
+}  // namespace
+
+nlohmann::json Summarize(const std::string& path, bool verify) {
+  nlohmann::json summary;
+  summary["file"] = path;
+  const format::Kind kind = format::DetectKind(path);
+  summary["format"] = format::KindName(kind);
+  switch (kind) {
+    case format::Kind::kTempBtf: {
+      format::TempBtfReader reader(path);
+      const auto& h = reader.Header();
+      summary["container"] = Container(reader.Container());
+      summary["material"] = Material(h.material);
+      summary["encoding"] = Encoding(h.encoding);
+      summary["views"] = {{"count", h.views.size()}, {"directions_deg", Directions(h.views)}};
+      summary["lights"] = {{"count", h.lights.size()}, {"directions_deg", Directions(h.lights)}};
+      summary["samples_per_texel"] = h.SamplesPerTexel();
+      if (verify) reader.Container().VerifyAll();
+      break;
+    }
+    case format::Kind::kOnionBtf: {
+      format::OnionBtfReader reader(path);
+      const auto& h = reader.Header();
+      const auto& d = h.discretization;
+      summary["container"] = Container(reader.Container());
+      summary["material"] = Material(h.material);
+      summary["encoding"] = Encoding(h.encoding);
+      summary["discretization"] = {{"view_azimuths_deg", Degrees(d.viewAzimuths)},
+                                   {"view_elevations_deg", Degrees(d.viewElevations)},
+                                   {"alphas_deg", Degrees(d.alphas)},
+                                   {"betas_deg", Degrees(d.betas)},
+                                   {"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(),
+                                               d.betas.size()}}};
+      summary["resampler"] = h.resampler;
+      summary["values_per_texel"] = h.ValuesPerTexel();
+      if (verify) reader.Container().VerifyAll();
+      break;
+    }
+    case format::Kind::kCodeBtf:
+    case format::Kind::kStateBtf:
+      throw Error(fmt::format("{}: {} files are not readable by this build yet", path, format::KindName(kind)));
+  }
+  if (verify) summary["verified"] = true;
+  return summary;
+}
+
+std::string SummaryText(const nlohmann::json& summary) {
+  std::string text;
+  const auto line = [&](const std::string& key, const std::string& value) { text += fmt::format("{:<22} {}\n", key + ":", value); };
+  const auto list = [](const nlohmann::json& values) {
+    std::string out;
+    for (const auto& v : values) out += (out.empty() ? "" : " ") + fmt::format("{:g}", v.get<double>());
+    return out;
+  };
+  line("file", summary["file"].get<std::string>());
+  line("format", summary["format"].get<std::string>());
+  const auto& c = summary["container"];
+  line("version", std::to_string(c["version"].get<int>()));
+  line("file size", fmt::format("{} bytes", c["file_bytes"].get<std::uint64_t>()));
+  const auto& m = summary["material"];
+  line("material", m["name"].get<std::string>());
+  line("source", m["source"].get<std::string>());
+  line("texels", fmt::format("{} x {}", m["width"].get<unsigned>(), m["height"].get<unsigned>()));
+  std::string names;
+  for (const auto& n : m["channel_names"]) names += (names.empty() ? "" : ",") + n.get<std::string>();
+  line("channels", fmt::format("{} ({})", m["channels"].get<unsigned>(), names));
+  line("color space", m["color_space"].get<std::string>());
+  line("dynamic range", m["dynamic_range"].get<std::string>());
+  const auto& e = summary["encoding"];
+  line("samples", e["type"].get<std::string>() + ", transfer " + e["transfer"].get<std::string>() +
+                      (e.contains("gamma") ? fmt::format(" {:g}", e["gamma"].get<double>()) : ""));
+  if (summary.contains("views")) {
+    line("views", std::to_string(summary["views"]["count"].get<std::size_t>()));
+    line("lights", std::to_string(summary["lights"]["count"].get<std::size_t>()));
+    line("samples per texel", std::to_string(summary["samples_per_texel"].get<std::uint64_t>()));
+  }
+  if (summary.contains("discretization")) {
+    const auto& d = summary["discretization"];
+    const auto& n = d["counts"];
+    line("discretization", fmt::format("{} view azimuths x {} view elevations x {} alpha x {} beta", n[0].get<int>(),
+                                       n[1].get<int>(), n[2].get<int>(), n[3].get<int>()));
+    line("view azimuths deg", list(d["view_azimuths_deg"]));
+    line("view elevations deg", list(d["view_elevations_deg"]));
+    line("alphas deg", list(d["alphas_deg"]));
+    line("betas deg", list(d["betas_deg"]));
+    line("resampler", summary["resampler"].get<std::string>());
+    line("values per texel", std::to_string(summary["values_per_texel"].get<std::uint64_t>()));
+  }
+  line("blocks", fmt::format("{} of {} texels ({} bytes per texel)", c["blocks"].get<std::uint64_t>(),
+                             c["texels_per_block"].get<std::uint64_t>(), c["texel_bytes"].get<std::uint64_t>()));
+  if (summary.contains("verified")) line("checksums", "all blocks verified");
+  return text;
+}
+
+}  // namespace btf::info
