@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The main job: installs, builds, and runs the whole chain that exists today on the bundled default
+# material (synthesize -> preprocess -> inspect), then prints where every output went.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${BTFCUT_BUILD_DIR:-$root/build}
+out=${BTFCUT_OUT_DIR:-$root/out/default}
+bin=$build/bin
+bash "$root/scripts/install-deps.sh"
+bash "$root/scripts/build.sh"
+
+export BTFCUT_TEMP_DIR=${BTFCUT_TEMP_DIR:-$out/temp}
+rm -rf "$out/raw"
+mkdir -p "$out"
+echo "== synthesize the default material (data/materials/default.xml)"
+"$bin/synthesizer" "$root/data/materials/default.xml" "$out/raw" --report "$out/synthesize.json"
+echo "== preprocess (UBO2003 layout) into a tempBTF"
+"$bin/preprocessor" "$root/data/configs/preprocess_ubo2003.xml" "$out/raw" "$out/default.tempBTF" \
+  --report "$out/preprocess.json"
+echo "== inspect"
+"$bin/btfinfo" "$out/default.tempBTF" --verify | tee "$out/default.tempBTF.txt"
+"$bin/btfinfo" "$out/default.tempBTF" --texel 0 0 --out "$out/texel_0_0.csv"
+
+cat <<DONE
+
+Outputs of the main job:
+  raw data set (UBO2003 layout)  $out/raw
+  tempBTF                        $out/default.tempBTF
+  its header                     $out/default.tempBTF.txt
+  texel (0,0) as CSV             $out/texel_0_0.csv
+  reports (JSON)                 $out/synthesize.json $out/preprocess.json
+  logs                           $BTFCUT_TEMP_DIR/logs/
+DONE
