@@ -4,6 +4,7 @@
 
 #include "btfcut/errors.h"
 
+#include <compare>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -22,6 +23,9 @@ namespace btf::config {
 //   BTFCUT_CONFIG_DIR   the directory of the top-level config file
 //   BTFCUT_ARG1 ... BTFCUT_ARGn   the tool's positional arguments after CONFIG.xml
 // An unknown BTFCUT_* token or an argument that was not given is a ConfigError.
+// A marker ends at the first character that cannot continue its name, so "BTFCUT_ARG10" is argument
+// 10 and "BTFCUT_ARG1_onion.onionBTF" is argument 1 followed by "_onion.onionBTF"; the replacement
+// text is not scanned again. Markers work in attribute values, text and `src` include paths.
 struct Markers {
   std::string dataDir;
   std::string tempDir;
@@ -33,9 +37,13 @@ struct Markers {
   static Markers FromEnvironment(std::vector<std::string> args);
 };
 
+// Parsed from "512MiB", "2GiB", "64KiB", "1000000" (plain bytes), "1.5GB". Suffixes B, kB/KB, MB,
+// GB, TB are powers of 1000, KiB, MiB, GiB, TiB powers of 1024; a value that is not a whole number
+// of bytes ("0.3KiB") or above 2^64-1 is an error, never rounded.
 struct ByteSize {
   std::uint64_t bytes = 0;
-};  // parsed from "512MiB", "2GiB", "64KiB", "1000000" (plain bytes), "1.5GB"
+  auto operator<=>(const ByteSize&) const = default;
+};
 
 class Document;
 struct DocumentState;
@@ -54,7 +62,8 @@ class Node {
   int Line() const;
   std::string Where() const;        // "file:line"
 
-  // Children. Child() returns an invalid Node when absent; RequiredChild() throws.
+  // Children. Child() returns an invalid Node when absent; RequiredChild() throws. Both throw when
+  // the element occurs more than once (use Children() for repeated elements).
   Node Child(std::string_view name) const;
   Node RequiredChild(std::string_view name) const;
   std::vector<Node> Children(std::string_view name) const;
@@ -62,12 +71,14 @@ class Node {
 
   // Attributes. Supported T: bool ("true"/"false"/"1"/"0"), int, std::int64_t, unsigned,
   // std::uint64_t, float, double, std::string, ByteSize. Numbers parse in the C locale; trailing
-  // garbage, overflow and NaN are errors.
+  // garbage, overflow and NaN are errors. Surrounding white space is ignored except for strings.
+  // Has() and the optional forms also count as reading the attribute (its name becomes "known").
   bool Has(std::string_view attribute) const;
   template <typename T> T Get(std::string_view attribute) const;              // required
   template <typename T> T Get(std::string_view attribute, T fallback) const;  // optional
   template <typename T> std::optional<T> Find(std::string_view attribute) const;
-  // Range-checked: lo <= value <= hi, else a ConfigError that states the range.
+  // Range-checked: lo <= value <= hi, else a ConfigError that states the range. T: the numeric
+  // types above and ByteSize. A fallback is returned as given.
   template <typename T> T GetInRange(std::string_view attribute, T lo, T hi) const;
   template <typename T> T GetInRange(std::string_view attribute, T lo, T hi, T fallback) const;
   // One of a fixed set of names, e.g. GetEnum("order", {{"sequential", kSeq}, {"halton", kHalton}}).
@@ -81,7 +92,9 @@ class Node {
   std::string Text() const;
   template <typename T> T TextAs() const;
 
-  // XPath 1.0 queries relative to this element; results are marked used.
+  // XPath 1.0 queries relative to this element; results and their ancestors are marked used. An
+  // attribute or text result is marked used and yields its element. Attributes that appear only in
+  // predicates ("Stage[@name='x']") are not marked. A malformed query is a ConfigError here.
   std::vector<Node> Select(std::string_view xpath) const;
   Node SelectOne(std::string_view xpath) const;  // invalid Node when nothing matches
 
@@ -95,6 +108,10 @@ class Node {
   friend class Document;
   Node(std::shared_ptr<DocumentState> state, const void* handle) : state_(std::move(state)), handle_(handle) {}
   std::string RawAttribute(std::string_view attribute) const;  // marks used; throws when absent
+  // Throws a ConfigError located at the attribute: "attribute 'a' of <E>: message".
+  [[noreturn]] void FailAttribute(std::string_view attribute, const std::string& message) const;
+  [[noreturn]] void FailEnum(std::string_view attribute, const std::string& value,
+                             const std::vector<std::string>& names) const;
   std::shared_ptr<DocumentState> state_;
   const void* handle_ = nullptr;  // pugi::xml_node_struct*
 };
@@ -103,6 +120,12 @@ class Node {
 // Includes: an element with a `src` attribute takes the attributes and children of the root
 // element of that file (path relative to the including file); the root must have the same name.
 // Include cycles and missing files are errors naming the including file:line.
+// Merging: an attribute written on the including element wins over the same attribute of the
+// included root (so <Window src="w.xml" size="5"/> overrides one value of a shared file); the
+// included children come first, then the including element's own children. `src` is consumed by
+// the include (it is absent from the merged tree, XPath and EffectiveXml). The merged element
+// itself is located at the including element; every attribute, child and deeper element keeps the
+// file and line it was written at. Text is trimmed of surrounding white space.
 class Document {
  public:
   static Document Load(const std::string& path, const Markers& markers);
@@ -120,5 +143,23 @@ class Document {
  private:
   std::shared_ptr<DocumentState> state_;
 };
+
+template <typename E>
+E Node::GetEnum(std::string_view attribute,
+                const std::vector<std::pair<std::string, E>>& choices) const {
+  const std::string value = RawAttribute(attribute);
+  std::vector<std::string> names;
+  for (const auto& [name, choice] : choices) {
+    if (name == value) return choice;
+    names.push_back(name);
+  }
+  FailEnum(attribute, value, names);
+}
+
+template <typename E>
+E Node::GetEnum(std::string_view attribute, const std::vector<std::pair<std::string, E>>& choices,
+                E fallback) const {
+  return Has(attribute) ? GetEnum(attribute, choices) : fallback;
+}
 
 }  // namespace btf::config
