@@ -1,5 +1,5 @@
 // Direction conventions of btfcut and the spherical <-> Cartesian conversions every tool shares.
-// Onion-Slices (alpha, beta) live in onion_slices.h; the float twin for kernels in common/onion_slices.h.
+// Onion-Slices (alpha, beta): onion_slices.h; the float twin for kernels: common/onion_slices.h.
 //
 // Conventions (also docs/coordinates.md):
 //   - Right-handed frame of the material surface: z = surface normal, x along the image's columns
@@ -8,14 +8,13 @@
 //     theta, the MLVQ thesis calls it phi.
 //   - azimuth: angle in the tangent plane from +x towards +y, in [0, 2*pi). The thesis' theta.
 //   - Direction = [cos(azimuth) sin(elevation), sin(azimuth) sin(elevation), cos(elevation)]
-//     (thesis Eq. 3.2, first line). Directions point away from the surface (towards light / camera).
+//     (thesis Eq. 3.2, first line). Directions point away from the surface, to light or camera.
 //   - Elevation > pi/2 is a direction below the horizon (z < 0). It is not an error: the formulas
 //     stay valid and conversions return it unchanged (CartesianToSpherical returns elevation in
-//     [0, pi]). No conversion produces NaN for finite input; none uses asin/acos on computed values.
+//     [0, pi]). No conversion produces NaN for finite input (no asin/acos of computed values).
 #pragma once
 
 #include <glm/vec3.hpp>
-
 #include <numbers>
 
 namespace btf::geometry {
@@ -30,8 +29,8 @@ struct Spherical {
   bool operator==(const Spherical&) const = default;  // exact: used by file-header comparisons
 };
 
-// Wraps any finite angle into [0, 2*pi). Tiny negative angles give values just below 2*pi, or 0 where
-// that would round to 2*pi itself; -0 gives +0. Non-finite input gives NaN (fmod's contract).
+// Wraps any finite angle into [0, 2*pi). Tiny negative angles give values just below 2*pi, or 0
+// where that would round to 2*pi itself; -0 gives +0. Non-finite input gives NaN (fmod's contract).
 double WrapAzimuth(double azimuth);
 
 // Unit direction of (elevation, azimuth); any finite angles are accepted (Eq. 3.2 as written).
@@ -42,8 +41,8 @@ glm::dvec3 SphericalToCartesian(const Spherical& direction);
 // vector) it is 0; the zero vector gives elevation 0.
 Spherical CartesianToSpherical(const glm::dvec3& direction);
 
-// Angle in [0, pi] between two non-zero directions; atan2 form, accurate for tiny and near-pi angles
-// (acos of the dot product loses half the digits there).
+// Angle in [0, pi] between two non-zero directions; atan2 form, accurate for tiny and near-pi
+// angles (acos of the dot product loses half the digits there).
 double AngleBetween(const glm::dvec3& a, const glm::dvec3& b);
 
 }  // namespace btf::geometry
