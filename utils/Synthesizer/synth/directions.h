@@ -1,0 +1,42 @@
+// Measurement directions of a synthetic data set: the Direction type, rings of equal elevation and
+// the 81-direction sets of the Bonn UBO2003 / ATRIUM and UTIA gonioreflectometers.
+// Conventions: elevation from the normal (0 = normal, pi/2 = grazing), azimuth from +x towards +y.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <string>
+#include <vector>
+
+namespace btf::synth {
+
+// Radians. Same convention and fields as btf::geometry::Spherical.
+struct Direction {
+  double elevation = 0.0;
+  double azimuth = 0.0;
+};
+
+// Unit vector [cos(az) sin(el), sin(az) sin(el), cos(el)], z = surface normal.
+glm::dvec3 ToVector(Direction direction);
+
+// `count` directions at one elevation, azimuths offset + k * 360/count. Degrees, as in the XML.
+struct Ring {
+  double elevationDeg = 0.0;
+  int count = 1;
+  double azimuthOffsetDeg = 0.0;
+};
+
+// Rings in order, each with increasing azimuth: the order of the running numbers in a data set.
+std::vector<Direction> MakeDirections(const std::vector<Ring>& rings);
+
+// The 81 rings of UBO2003 / ATRIUM / UTIA: 0 (1), 15 (6), 30 (12), 45 (18), 60 (20), 75 (24).
+std::vector<Ring> Ubo81Rings();
+
+// Whole degrees, as the data sets spell them in file names (rounded; azimuth wrapped into [0, 360)).
+int ElevationDegrees(Direction direction);
+int AzimuthDegrees(Direction direction);
+
+double Radians(double degrees);
+double Degrees(double radians);
+
+}  // namespace btf::synth
