@@ -2,6 +2,7 @@
 // once for all views); each image's noise is seeded by its running number, so threads cannot reorder it.
 #include "synth/dataset_writer.h"
 
+#include "btfcut/cli/progress.h"
 #include "btfcut/errors.h"
 #include "btfcut/image/image_file.h"
 #include "btfcut/log.h"
@@ -183,26 +184,15 @@ DatasetSummary WriteDataset(const Material& m, const std::filesystem::path& outD
   const int views = static_cast<int>(m.views.size()), lights = static_cast<int>(m.lights.size());
   const int total = views * lights;
   const int toWrite = total - static_cast<int>(m.defects.missing.size()) + static_cast<int>(m.defects.duplicates.size());
-  std::atomic<int> nextLight{0}, done{0}, nextReport{0};
+  std::atomic<int> nextLight{0}, done{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
   std::mutex errorMutex;
   log::Info("synthesizer: writing {} images of {}x{}x{} ({} views x {} lights) to {}", toWrite, m.width, m.height,
             m.channels, views, lights, outDir.string());
 
-  const auto report = [&](int finished) {
-    // Every 5 %: whoever crosses a threshold first reports it; the others skip.
-    int threshold = nextReport.load();
-    while (finished * 20 >= threshold * toWrite && threshold <= 20) {
-      if (nextReport.compare_exchange_weak(threshold, threshold + 1)) {
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const double rate = finished / std::max(seconds, 1e-9);
-        log::Info("synthesizer: {}/{} images ({}%), {:.0f} images/s, ETA {:.1f} s", finished, toWrite,
-                  100 * finished / std::max(toWrite, 1), rate, (toWrite - finished) / std::max(rate, 1e-9));
-        threshold = nextReport.load();
-      }
-    }
-  };
+  cli::Progress progress("synthesize", static_cast<std::uint64_t>(toWrite), "images");
+  const auto report = [&](int) { progress.Advance(); };
 
   const auto work = [&] {
     try {
@@ -243,6 +233,7 @@ DatasetSummary WriteDataset(const Material& m, const std::filesystem::path& outD
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
+  progress.Finish();
   if (error) std::rethrow_exception(error);
 
   DatasetSummary summary;

@@ -7,12 +7,6 @@
 
 namespace btf::synth {
 
-glm::dvec3 ToVector(Direction direction) {
-  const double s = std::sin(direction.elevation);
-  return {std::cos(direction.azimuth) * s, std::sin(direction.azimuth) * s,
-          std::cos(direction.elevation)};
-}
-
 double Radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 double Degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 

@@ -3,6 +3,8 @@
 // Conventions: elevation from the normal (0 = normal, pi/2 = grazing), azimuth from +x towards +y.
 #pragma once
 
+#include "btfcut/geometry/coordinates.h"
+
 #include <glm/vec3.hpp>
 
 #include <string>
@@ -10,14 +12,11 @@
 
 namespace btf::synth {
 
-// Radians. Same convention and fields as btf::geometry::Spherical.
-struct Direction {
-  double elevation = 0.0;
-  double azimuth = 0.0;
-};
+// Radians, the library's convention (geometry/coordinates.h).
+using Direction = geometry::Spherical;
 
 // Unit vector [cos(az) sin(el), sin(az) sin(el), cos(el)], z = surface normal.
-glm::dvec3 ToVector(Direction direction);
+inline glm::dvec3 ToVector(Direction direction) { return geometry::SphericalToCartesian(direction); }
 
 // `count` directions at one elevation, azimuths offset + k * 360/count. Degrees, as in the XML.
 struct Ring {
