@@ -62,8 +62,11 @@ ImageSpec ReadSpec(const std::string& path) {
   return spec;
 }
 
-void ReadPixels(const std::string& path, const ImageSpec& expected, PixelType type,
-                std::span<std::byte> out) {
+namespace {
+
+// The body of ReadPixels and ReadPixelsStrict; returns the file's spec.
+ImageSpec ReadChecked(const std::string& path, const ImageSpec& expected, PixelType type,
+                      std::span<std::byte> out, bool strict) {
   auto input = Open(path);
   const ImageSpec spec = SpecOf(*input);
   if (spec.width != expected.width || spec.height != expected.height) {
@@ -81,7 +84,23 @@ void ReadPixels(const std::string& path, const ImageSpec& expected, PixelType ty
   if (!input->read_image(0, 0, 0, spec.channels, ToOiio(type), out.data())) {
     throw DataError(path, "", "cannot decode image: " + input->geterror());
   }
+  if (strict && input->has_error()) {
+    throw DataError(path, "", "damaged image: " + input->geterror());
+  }
   input->close();
+  return spec;
+}
+
+}  // namespace
+
+void ReadPixels(const std::string& path, const ImageSpec& expected, PixelType type,
+                std::span<std::byte> out) {
+  ReadChecked(path, expected, type, out, false);
+}
+
+ImageSpec ReadPixelsStrict(const std::string& path, const ImageSpec& expected, PixelType type,
+                           std::span<std::byte> out) {
+  return ReadChecked(path, expected, type, out, true);
 }
 
 FloatImage ReadFloat(const std::string& path) {
@@ -102,7 +121,8 @@ void Write(const std::string& path, int width, int height, int channels, PixelTy
   const std::filesystem::path temp =
       target.parent_path() / fmt::format(".{}.tmp{}{}", target.stem().string(), getpid(),
                                          target.extension().string());
-  auto output = OIIO::ImageOutput::create(target.extension().string());
+  // By file name: OpenImageIO takes a bare ".jpg" for a hidden file without extension.
+  auto output = OIIO::ImageOutput::create(target.filename().string());
   if (!output) throw IoError(path, "no image writer for this extension: " + OIIO::geterror());
   OIIO::ImageSpec spec(width, height, channels, ToOiio(type));
   spec.attribute("CompressionQuality", options.jpegQuality);

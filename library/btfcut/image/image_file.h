@@ -28,6 +28,12 @@ ImageSpec ReadSpec(const std::string& path);
 void ReadPixels(const std::string& path, const ImageSpec& expected, PixelType type,
                 std::span<std::byte> out);
 
+// Like ReadPixels, but also returns the file's spec (callers check the stored type without opening
+// the file twice) and treats decoder warnings as errors: a truncated JPEG otherwise decodes to
+// grey with only a warning. For data sets, where a damaged file must not pass silently.
+ImageSpec ReadPixelsStrict(const std::string& path, const ImageSpec& expected, PixelType type,
+                           std::span<std::byte> out);
+
 // Convenience: whole image as linear-as-stored floats (no transfer function is undone).
 struct FloatImage {
   ImageSpec spec;
