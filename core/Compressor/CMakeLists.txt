@@ -1,0 +1,11 @@
+# core/Compressor: onionBTF -> codeBTF by the run-time assembled MLVQ pipeline (spec 6.3).
+# btfcut::compressor holds all logic (the tests link it); `compressor` is the thin executable.
+file(GLOB compressor_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compress/*.cpp)
+add_library(btfcut_compressor STATIC ${compressor_sources})
+add_library(btfcut::compressor ALIAS btfcut_compressor)
+target_include_directories(btfcut_compressor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_compile_definitions(btfcut_compressor PRIVATE BTFCUT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(btfcut_compressor PUBLIC btfcut::common PRIVATE btfcut_warnings)
+
+add_executable(compressor main.cpp)
+target_link_libraries(compressor PRIVATE btfcut::compressor btfcut_warnings)

@@ -1,0 +1,91 @@
+// Compare units (4.4.4, 6.3.4.5): the similarity of input blocks (from the window) with candidate
+// reconstructions of codebook entries. A new metric is one CompareUnit subclass plus one line in
+// the factory table (compare_unit.cpp).
+#pragma once
+
+#include "compress/backend.h"
+#include "compress/compressor_config.h"
+#include "compress/window.h"
+#include "btfcut/mlvq/pipeline_layout.h"
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace btf::compress {
+
+struct Task {
+  std::uint32_t offset = 0;  // first angular sample of the block (6.3.1: a task is one index)
+};
+
+// The outcome of a search for one task over one or more ranges of rows (6.3.2.2: results and
+// best rows). `first` is the lowest row reaching the threshold, `best` the most similar row.
+struct SearchResult {
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+  std::uint32_t first = kNone;
+  float firstSimilarity = -2, firstScale = 1;
+  std::uint32_t best = kNone;
+  float bestSimilarity = -2, bestScale = 1;
+};
+
+// The input side of a batch of tasks as a compare unit precomputed it (6.3.2.2: e.g. the means
+// and variances within the SSIM window). Owned by the node that asked, so that nodes sharing one
+// compare unit can be in the middle of their searches at the same time (a parent's batch waits
+// while its child searches).
+class PreparedBlocks {
+ public:
+  virtual ~PreparedBlocks() = default;
+};
+
+class CompareUnit {
+ public:
+  virtual ~CompareUnit() = default;
+  virtual std::string Type() const = 0;
+  // True when the unit implements the scaling modifier: tokens of its nodes carry a coefficient.
+  virtual bool Scaling() const = 0;
+  // Precomputes the input side of `tasks` for blocks of `blockSamples` samples in `node`'s region.
+  virtual std::unique_ptr<PreparedBlocks> Prepare(const Window& window, const mlvq::NodeLayout& node,
+                                                  std::uint64_t blockSamples, std::span<const Task> tasks) = 0;
+  // Compares the prepared tasks `which` with `count` candidates (count x samples x channels,
+  // channel fastest) that are rows firstRow.. of the codebook, merging into results[which[i]].
+  // With `terminateEarly`, pairs that cannot reach `threshold` may stop early (their similarity
+  // is then only an upper bound below the threshold).
+  virtual void Compare(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
+                       std::span<const float> candidates, std::uint32_t count, std::uint32_t firstRow, double threshold,
+                       bool terminateEarly, std::span<SearchResult> results) = 0;
+  std::uint64_t Comparisons() const { return comparisons_; }
+
+ protected:
+  std::uint64_t comparisons_ = 0;
+};
+
+// SSIM over the spatial window (common/mlvq_ssim.h states exactly how the window enters), with
+// or without the scaling modifier ("SSIM", "SSIMScaling").
+class SsimCompareUnit final : public CompareUnit {
+ public:
+  SsimCompareUnit(const CompareUnitConfig& config, bool scaling, Backend& backend);
+  std::string Type() const override { return scaling_ ? "SSIMScaling" : "SSIM"; }
+  bool Scaling() const override { return scaling_; }
+  std::unique_ptr<PreparedBlocks> Prepare(const Window& window, const mlvq::NodeLayout& node,
+                                          std::uint64_t blockSamples, std::span<const Task> tasks) override;
+  void Compare(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::span<const float> candidates,
+               std::uint32_t count, std::uint32_t firstRow, double threshold, bool terminateEarly,
+               std::span<SearchResult> results) override;
+
+ private:
+  bool scaling_;
+  Backend& backend_;
+  float c1_, c2_;
+  std::vector<float> subStats_, subCentre_, subMean_, cutoff_, similarity_, scale_;
+};
+
+using CompareUnitMaker = std::function<std::unique_ptr<CompareUnit>(const CompareUnitConfig&, Backend&)>;
+// The registered types ("SSIM", "SSIMScaling", ...); nullptr when unknown.
+const CompareUnitMaker* FindCompareUnitType(const std::string& type);
+std::vector<std::string> CompareUnitTypes();
+
+}  // namespace btf::compress

@@ -1,0 +1,46 @@
+// The Compressor's driver (6.3.3): onionBTF -> pipeline -> stages -> postprocessing -> codeBTF,
+// with the figures of the run (sizes, ratio, times) in the log and the --report JSON.
+#pragma once
+
+#include "compress/backend.h"
+#include "compress/compressor_config.h"
+#include "compress/postprocess.h"
+#include "btfcut/cli/report.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace btf::compress {
+
+struct StageResult {
+  std::string name;
+  std::uint64_t texels = 0;
+  double seconds = 0;
+  std::vector<std::pair<std::string, std::uint64_t>> entries;  // codebook rows after the stage
+};
+
+struct CompressionResult {
+  std::vector<StageResult> stages;
+  std::vector<CodebookSizes> codebooks;
+  std::uint64_t codeBtfBytes = 0;
+  std::uint64_t rawBytes = 0;
+  std::string rawBasis;  // how rawBytes was obtained (docs/compressor.md, ratio convention)
+  double ratio = 0;      // rawBytes / codeBtfBytes
+};
+
+// Validates `config` against the input (pipeline, stages) before any work, then compresses.
+// `afterTexel` (tests) sees the pipeline after each texel.
+class Pipeline;
+CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli::Report* report = nullptr,
+                           const std::function<void(Pipeline&, std::uint64_t texel)>& afterTexel = {});
+
+// Builds the pipeline for `config` and the onionBTF header of config.input without compressing:
+// every config error surfaces here (used before FinishConfig so errors precede the work).
+void CheckConfig(const CompressorConfig& config);
+
+// The executable's body: compressor CONFIG.xml IN.onionBTF OUT.codeBTF.
+int Main(int argc, char** argv);
+
+}  // namespace btf::compress

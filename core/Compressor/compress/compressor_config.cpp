@@ -1,0 +1,194 @@
+// Parsing of the Compressor's XML: strict (unknown attributes are errors at CheckAllUsed), typed,
+// ranges checked here, nothing clamped.
+#include "compress/compressor_config.h"
+
+#include "btfcut/opencl/options_from_config.h"
+#include "common/color_transforms.h"
+
+#include <clocale>
+#include <cstdlib>
+
+namespace btf::compress {
+
+const char* ToString(SearchMode mode) {
+  switch (mode) {
+    case SearchMode::kFirst: return "first";
+    case SearchMode::kBest: return "best";
+    case SearchMode::kNone: return "none";
+  }
+  return "?";
+}
+
+const char* ToString(TexelOrder order) {
+  switch (order) {
+    case TexelOrder::kSequential: return "sequential";
+    case TexelOrder::kRandom: return "random";
+    case TexelOrder::kHalton: return "halton";
+  }
+  return "?";
+}
+
+namespace {
+
+const std::vector<std::pair<std::string, SearchMode>> kSearchModes = {
+    {"first", SearchMode::kFirst}, {"best", SearchMode::kBest}, {"none", SearchMode::kNone}};
+
+const std::vector<std::pair<std::string, mlvq::NodeType>> kNodeTypes = {
+    {"FindOrPass", mlvq::NodeType::kFindOrPass},   {"FindOrSave", mlvq::NodeType::kFindOrSave},
+    {"FindOrSplit", mlvq::NodeType::kFindOrSplit}, {"Lookup", mlvq::NodeType::kLookup},
+    {"SplitChannels", mlvq::NodeType::kSplitChannels}, {"Transform", mlvq::NodeType::kTransform},
+    {"Materials", mlvq::NodeType::kMaterials}};
+
+NodeSettings ReadSettings(const config::Node& e, NodeSettings s) {
+  s.threshold = e.GetInRange<double>("threshold", -1.0, 1.0, s.threshold);
+  s.search = e.GetEnum("search", kSearchModes, s.search);
+  s.lock = e.Get<bool>("lock", s.lock);
+  s.cache = e.Get<bool>("cache", s.cache);
+  return s;
+}
+
+}  // namespace
+
+PipelineConfig ReadPipelineConfig(const config::Node& element) {
+  PipelineConfig p;
+  p.where = element;
+  p.root = element.Get<std::string>("root");
+  for (const config::Node& u : element.Children("CompareUnit")) {
+    CompareUnitConfig c;
+    c.where = u;
+    c.id = u.Get<std::string>("id");
+    c.type = u.Get<std::string>("type");
+    c.k1 = u.GetInRange<double>("k1", 0.0, 1.0, c.k1);
+    c.k2 = u.GetInRange<double>("k2", 0.0, 1.0, c.k2);
+    c.range = u.GetInRange<double>("range", 1e-9, 1e9, c.range);
+    p.compareUnits.push_back(c);
+  }
+  for (const config::Node& n : element.Children("Node")) {
+    NodeConfig c;
+    c.where = n;
+    c.id = n.Get<std::string>("id");
+    c.type = n.GetEnum("type", kNodeTypes);
+    if (c.type == mlvq::NodeType::kMaterials) {
+      n.Fail("node type Materials is the automatic root of every pipeline and cannot be configured");
+    }
+    const bool compares = c.type == mlvq::NodeType::kFindOrPass || c.type == mlvq::NodeType::kFindOrSave ||
+                          c.type == mlvq::NodeType::kFindOrSplit;
+    if (compares) {
+      c.compare = n.Get<std::string>("compare");
+      c.settings = ReadSettings(n, c.settings);
+    }
+    if (c.type == mlvq::NodeType::kFindOrSave) {
+      if (n.Has("bits")) c.valueBits = n.GetInRange<unsigned>("bits", 1, 16);
+    } else if (c.type == mlvq::NodeType::kSplitChannels) {
+      for (const config::Node& o : n.Children("Output")) {
+        c.outputs.push_back(o.GetInRange<unsigned>("channels", 1, 1024));
+        c.children.push_back(o.Get<std::string>("target"));
+      }
+      if (c.outputs.empty()) n.Fail("SplitChannels needs at least one <Output channels=\"..\" target=\"..\"/>");
+    } else {
+      c.children.push_back(n.Get<std::string>("child"));
+    }
+    if (c.type == mlvq::NodeType::kTransform) {
+      c.transform = n.GetEnum<std::string>("transform", {{"ycbcr", "ycbcr"}, {"logluv", "logluv"},
+                                                         {"identity", "identity"}, {"auto", "auto"}});
+    }
+    p.nodes.push_back(c);
+  }
+  if (p.nodes.empty()) element.Fail("the pipeline has no <Node>");
+  return p;
+}
+
+std::vector<StageConfig> ReadStagesConfig(const config::Node& element) {
+  std::vector<StageConfig> stages;
+  for (const config::Node& s : element.Children("Stage")) {
+    StageConfig c;
+    c.where = s;
+    c.name = s.Get<std::string>("name", "stage" + std::to_string(stages.size() + 1));
+    const std::string texels = s.Get<std::string>("texels", "rest");
+    if (texels == "rest" || texels == "all") {
+      c.amount = StageConfig::Amount::kRest;
+    } else {
+      const bool percent = !texels.empty() && texels.back() == '%';
+      const std::string number = percent ? texels.substr(0, texels.size() - 1) : texels;
+      char* end = nullptr;
+      std::setlocale(LC_NUMERIC, "C");
+      const double value = std::strtod(number.c_str(), &end);
+      if (number.empty() || end != number.c_str() + number.size() || !(value >= 0)) {
+        s.Fail("attribute 'texels' of <Stage>: expected a count (\"100\"), a percentage (\"1.25%\") or \"rest\", got \"" +
+               texels + "\"");
+      }
+      if (percent) {
+        if (value > 100) s.Fail("attribute 'texels' of <Stage>: a percentage must be 0..100%");
+        c.amount = StageConfig::Amount::kFraction;
+        c.fraction = value / 100.0;
+      } else {
+        if (value != static_cast<double>(static_cast<std::uint64_t>(value))) {
+          s.Fail("attribute 'texels' of <Stage>: a count must be a whole number");
+        }
+        c.amount = StageConfig::Amount::kCount;
+        c.count = static_cast<std::uint64_t>(value);
+      }
+    }
+    c.order = s.GetEnum("order", {{"sequential", TexelOrder::kSequential}, {"random", TexelOrder::kRandom},
+                                  {"halton", TexelOrder::kHalton}}, TexelOrder::kSequential);
+    c.seed = s.Get<std::uint64_t>("seed", 1);
+    c.lock = s.Find<bool>("lock");
+    for (const config::Node& n : s.Children("Node")) {
+      StageNodeOverride o;
+      o.where = n;
+      o.id = n.Get<std::string>("id");
+      o.threshold = n.Has("threshold") ? std::optional<double>(n.GetInRange<double>("threshold", -1.0, 1.0)) : std::nullopt;
+      o.search = n.Has("search") ? std::optional<SearchMode>(n.GetEnum("search", kSearchModes)) : std::nullopt;
+      o.lock = n.Find<bool>("lock");
+      o.cache = n.Find<bool>("cache");
+      c.nodes.push_back(o);
+    }
+    stages.push_back(c);
+  }
+  if (stages.empty()) element.Fail("no <Stage> given");
+  return stages;
+}
+
+CompressorConfig ReadCompressorConfig(const config::Node& element, const std::vector<std::string>& args) {
+  CompressorConfig c;
+  const config::Node onion = element.Child("OnionBTF");
+  const config::Node source = onion ? onion.Child("Source") : config::Node();
+  const config::Node code = element.Child("CodeBTF");
+  const config::Node target = code ? code.Child("Target") : config::Node();
+  c.input = source ? source.Text() : (args.size() >= 1 ? args[0] : std::string());
+  c.output = target ? target.Text() : (args.size() >= 2 ? args[1] : std::string());
+  if (c.input.empty() || c.output.empty()) {
+    element.Fail("the input onionBTF and the output codeBTF are needed: compressor CONFIG.xml IN.onionBTF OUT.codeBTF");
+  }
+  c.device = opencl::DeviceOptionsFromConfig(element.Child("OpenCL"));
+  if (const config::Node compute = element.Child("Compute")) {
+    c.compute.useOpenCL = compute.GetEnum<bool>("backend", {{"opencl", true}, {"cpu", false}}, true);
+    c.compute.minWork = compute.Get<std::uint64_t>("minWork", c.compute.minWork);
+  }
+  c.pipeline = ReadPipelineConfig(element.RequiredChild("Pipeline"));
+  c.stages = ReadStagesConfig(element.RequiredChild("Stages"));
+  if (const config::Node wm = element.Child("WindowManager")) {
+    if (const config::Node w = wm.Child("Window")) {
+      c.window.size = w.GetInRange<unsigned>("size", 1, 63, c.window.size);
+      if (c.window.size % 2 == 0) w.Fail("attribute 'size' of <Window>: must be odd (the texel is the centre)");
+      c.window.sigma = w.GetInRange<double>("sigma", 0.05, 100.0, c.window.sigma);
+    }
+    if (const config::Node cache = wm.Child("Cache")) {
+      c.window.cacheBytes = cache.GetInRange<config::ByteSize>("size", {0}, {1ull << 40}, {c.window.cacheBytes}).bytes;
+    }
+  }
+  if (code) {
+    if (const config::Node o = code.Child("Options")) {
+      c.codeBtf.optimize = o.Get<bool>("optimizeCodebooks", c.codeBtf.optimize);
+      c.codeBtf.floatBits = o.GetInRange<unsigned>("floatBits", 1, 16, c.codeBtf.floatBits);
+      c.codeBtf.hdrLuminanceBits = o.GetInRange<unsigned>("hdrLuminanceBits", 1, 16, c.codeBtf.hdrLuminanceBits);
+    }
+  }
+  if (const config::Node r = element.Child("RawSize")) {
+    c.sourceViews = r.GetInRange<std::uint64_t>("views", 1, 1u << 20);
+    c.sourceLights = r.GetInRange<std::uint64_t>("lights", 1, 1u << 20);
+  }
+  return c;
+}
+
+}  // namespace btf::compress

@@ -1,0 +1,117 @@
+// The Compressor's configuration as typed structs, read in one place from <Compressor> (with its
+// included <Pipeline> and <Stages> files, Appendix E); every error names the config's file:line.
+#pragma once
+
+#include "btfcut/config/config.h"
+#include "btfcut/mlvq/pipeline_layout.h"
+#include "btfcut/opencl/device_options.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace btf::compress {
+
+// 6.3.3.3: stop at the first similar-enough entry, compare all and take the best, or never search
+// (always add: debugging).
+enum class SearchMode { kFirst, kBest, kNone };
+const char* ToString(SearchMode mode);
+
+// What a node does during one stage; the pipeline file gives defaults, stages override them.
+struct NodeSettings {
+  double threshold = 0.95;  // similarity an entry needs to be used
+  SearchMode search = SearchMode::kFirst;
+  bool lock = false;        // no new entries: the best one is used even below the threshold
+  bool cache = true;        // keep reconstructed entries (6.3.6.2)
+};
+
+struct NodeConfig {
+  config::Node where;
+  std::string id;
+  mlvq::NodeType type = mlvq::NodeType::kLookup;
+  std::string compare;                // compare unit id (FindOr* nodes)
+  std::vector<std::string> children;  // by id; SplitChannels: one per <Output>
+  std::vector<std::uint32_t> outputs; // SplitChannels: channels per output
+  std::string transform;              // Transform: ycbcr, logluv, identity, auto (by dynamic range)
+  std::optional<std::uint32_t> valueBits;  // FindOrSave: quantization bits of its values
+  NodeSettings settings;
+};
+
+struct CompareUnitConfig {
+  config::Node where;
+  std::string id;
+  std::string type;      // a registered compare unit type ("SSIM", "SSIMScaling")
+  double k1 = 0.01;      // SSIM constants C1 = (k1 L)^2, C2 = (k2 L)^2 [WBSS04]
+  double k2 = 0.03;
+  double range = 1.0;    // L, the dynamic range of the compared values
+};
+
+struct PipelineConfig {
+  config::Node where;
+  std::string root;  // id of the node below the automatic Materials root
+  std::vector<CompareUnitConfig> compareUnits;
+  std::vector<NodeConfig> nodes;
+};
+
+enum class TexelOrder { kSequential, kRandom, kHalton };
+const char* ToString(TexelOrder order);
+
+struct StageNodeOverride {
+  config::Node where;
+  std::string id;
+  std::optional<double> threshold;
+  std::optional<SearchMode> search;
+  std::optional<bool> lock;
+  std::optional<bool> cache;
+};
+
+struct StageConfig {
+  config::Node where;
+  std::string name;
+  enum class Amount { kCount, kFraction, kRest } amount = Amount::kRest;
+  std::uint64_t count = 0;  // kCount
+  double fraction = 0;      // kFraction, 0..1 of all texels (rounded up)
+  TexelOrder order = TexelOrder::kSequential;
+  std::uint64_t seed = 1;   // kRandom
+  std::optional<bool> lock; // every node, unless a <Node> says otherwise
+  std::vector<StageNodeOverride> nodes;
+};
+
+struct WindowConfig {
+  std::uint32_t size = 11;   // odd, texels per side (6.3.4.2)
+  double sigma = 1.5;        // Gaussian weight, in texels
+  std::uint64_t cacheBytes = 256ull << 20;  // texels kept in memory between windows
+};
+
+struct OutputConfig {
+  bool optimize = true;               // 6.3.7 postprocessing
+  std::uint32_t floatBits = 8;
+  std::uint32_t hdrLuminanceBits = 16;
+};
+
+struct ComputeConfig {
+  bool useOpenCL = true;
+  std::uint64_t minWork = 1u << 18;  // smaller calls run the C++ reference (launch cost)
+};
+
+struct CompressorConfig {
+  std::string input;   // onionBTF
+  std::string output;  // codeBTF
+  opencl::DeviceOptions device;
+  ComputeConfig compute;
+  PipelineConfig pipeline;
+  std::vector<StageConfig> stages;
+  WindowConfig window;
+  OutputConfig codeBtf;
+  std::uint64_t sourceViews = 0;   // override of the raw-size convention (0: unknown)
+  std::uint64_t sourceLights = 0;
+};
+
+// Reads <Compressor>; args are IN.onionBTF OUT.codeBTF unless <OnionBTF><Source> / <CodeBTF><Target>
+// name them. Cross-references (ids, children) are checked by the Pipeline, also at file:line.
+CompressorConfig ReadCompressorConfig(const config::Node& element, const std::vector<std::string>& args);
+PipelineConfig ReadPipelineConfig(const config::Node& element);
+std::vector<StageConfig> ReadStagesConfig(const config::Node& element);
+
+}  // namespace btf::compress

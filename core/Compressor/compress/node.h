@@ -1,0 +1,144 @@
+// Pipeline nodes (4.4.2-3, 6.3.5): the interface every node type implements, and the shared
+// memory of 6.3.2 (window, layout, backend). Node categories: basic nodes derive from Node,
+// nodes with a compare unit from CompareNode, which implements search, locking and the cache.
+#pragma once
+
+#include "compress/backend.h"
+#include "compress/compare_unit.h"
+#include "compress/compressor_config.h"
+#include "compress/window.h"
+#include "btfcut/mlvq/codebook.h"
+#include "btfcut/mlvq/pipeline_layout.h"
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace btf::compress {
+
+class Node;
+
+// Memory common to the whole pipeline (6.3.2).
+struct PipelineState {
+  mlvq::PipelineLayout layout;
+  std::uint32_t counts[mlvq::kDimensions] = {};
+  Window window;
+  Backend* backend = nullptr;
+  std::vector<std::unique_ptr<Node>> nodes;  // by layout index
+  std::uint64_t BlockSamples(std::uint32_t depth) const { return mlvq::BlockSamples(counts, depth); }
+};
+
+// A reconstruction request: write the block of the token into `slot` of the target, starting at
+// angular sample `offset` relative to the slot's first sample.
+struct ReconTask {
+  std::uint32_t slot = 0;
+  std::uint32_t offset = 0;
+};
+
+// The reconstruct memory region (6.3.2): `slots` blocks of `slotSamples` samples, each sample
+// `planeChannels` values of the requesting node's plane. A node writes only its own channels.
+struct ReconTarget {
+  float* data = nullptr;
+  std::uint32_t slots = 0;
+  std::uint64_t slotSamples = 0;
+  std::uint32_t planeChannels = 0;
+  float* At(std::uint32_t slot, std::uint64_t sample) const {
+    return data + (std::uint64_t{slot} * slotSamples + sample) * planeChannels;
+  }
+};
+
+struct NodeStats {
+  std::uint64_t tasks = 0;    // compression tasks received
+  std::uint64_t matched = 0;  // answered by an existing entry
+  std::uint64_t created = 0;  // new entries
+  std::uint64_t forced = 0;   // locked codebook: best entry used below the threshold
+};
+
+class Node {
+ public:
+  Node(PipelineState& state, std::uint32_t index) : state_(state), index_(index) {}
+  virtual ~Node() = default;
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  const mlvq::NodeLayout& Layout() const { return state_.layout.nodes[index_]; }
+  std::uint32_t Index() const { return index_; }
+  std::size_t TokenWords() const { return Layout().token.size(); }
+
+  // Compression (6.3.3.5 compression forward, the children's work, compression return):
+  // appends one token of TokenWords() words per task to `tokens`.
+  virtual void Compress(std::span<const Task> tasks, std::vector<std::uint32_t>& tokens) = 0;
+  // Reconstruction (reconstruction forward, the children's work, reconstruction return) of
+  // `tokens` (TokenWords() each, one per task) into `target`.
+  virtual void Reconstruct(std::span<const ReconTask> tasks, std::span<const std::uint32_t> tokens,
+                           const ReconTarget& target) = 0;
+  // The settings of the stage that begins (nodes with a compare unit).
+  virtual void ApplySettings(const NodeSettings&) {}
+  virtual const mlvq::Codebook* GetCodebook() const { return nullptr; }
+  const NodeStats& Stats() const { return stats_; }
+
+ protected:
+  Node& Child(std::size_t k) const { return *state_.nodes[Layout().children.at(k)]; }
+  PipelineState& state_;
+  std::uint32_t index_;
+  NodeStats stats_;
+};
+
+// Nodes with an attached compare unit (FindOrPass, FindOrSave, FindOrSplit): search the codebook
+// for every task at once (N x M), then take the unmatched tasks one by one, searching the rows
+// added meanwhile first, so that one block of a batch can match another (thesis 4.1).
+class CompareNode : public Node {
+ public:
+  CompareNode(PipelineState& state, std::uint32_t index, CompareUnit& unit, const NodeSettings& settings);
+  void Compress(std::span<const Task> tasks, std::vector<std::uint32_t>& tokens) final;
+  void Reconstruct(std::span<const ReconTask> tasks, std::span<const std::uint32_t> tokens,
+                   const ReconTarget& target) final;
+  void ApplySettings(const NodeSettings& settings) override;
+  const mlvq::Codebook* GetCodebook() const override { return &codebook_; }
+  const NodeSettings& Settings() const { return settings_; }
+
+ protected:
+  // A block no entry matched: compression forward, the children's compression, compression
+  // return. Appends exactly one row to codebook_.
+  virtual void CreateEntry(Task task) = 0;
+  // Reconstruction forward and the children's reconstruction of whole rows (scale 1).
+  virtual void ReconstructRows(std::span<const std::uint32_t> rows, std::span<const ReconTask> tasks,
+                               const ReconTarget& target) = 0;
+  mlvq::Codebook codebook_;
+
+ private:
+  // Candidate blocks (samples x node channels) of rows [first, last): a view of the cache, or
+  // of candidates_ when the stage disables caching.
+  std::span<const float> Candidates(std::uint32_t first, std::uint32_t last);
+  void Search(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::uint32_t first,
+              std::uint32_t last, bool terminateEarly, std::vector<SearchResult>& results);
+  CompareUnit& unit_;
+  NodeSettings settings_;
+  std::vector<float> cache_;  // reconstructed rows (6.3.6.2), while the stage enables it
+  std::uint32_t cachedRows_ = 0;
+  std::vector<float> candidates_, scratch_;
+};
+
+using NodeMaker = std::unique_ptr<Node> (*)(PipelineState&, std::uint32_t index, const NodeConfig*, CompareUnit*);
+// The factory table (nodes.cpp): one line per node type; nullptr when the type has no maker.
+NodeMaker FindNodeType(mlvq::NodeType type);
+
+// The automatic root (6.3.5.5): one token per texel, written when the texel is compressed.
+class MaterialsNode final : public Node {
+ public:
+  MaterialsNode(PipelineState& state, std::uint64_t texels);
+  void Compress(std::span<const Task>, std::vector<std::uint32_t>&) override;
+  void Reconstruct(std::span<const ReconTask> tasks, std::span<const std::uint32_t> tokens,
+                   const ReconTarget& target) override;
+  const mlvq::Codebook* GetCodebook() const override { return &codebook_; }
+  void CompressTexel(std::uint64_t texel);
+  bool Written(std::uint64_t texel) const { return written_.at(texel) != 0; }
+  std::uint64_t WriteCount(std::uint64_t texel) const { return written_.at(texel); }
+
+ private:
+  mlvq::Codebook codebook_;
+  std::vector<std::uint32_t> written_;  // times each texel's row was written (must end at 1)
+};
+
+}  // namespace btf::compress

@@ -1,0 +1,147 @@
+// Pipeline assembly: ids -> indices, layout derivation with errors reported at the config's
+// file:line, node creation through the factory tables.
+#include "compress/pipeline.h"
+
+#include "btfcut/errors.h"
+#include "common/color_transforms.h"
+
+#include <map>
+#include <set>
+
+namespace btf::compress {
+
+Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& header, Backend& backend) {
+  state_.backend = &backend;
+  const auto& d = header.discretization;
+  state_.counts[0] = static_cast<std::uint32_t>(d.viewAzimuths.size());
+  state_.counts[1] = static_cast<std::uint32_t>(d.viewElevations.size());
+  state_.counts[2] = static_cast<std::uint32_t>(d.alphas.size());
+  state_.counts[3] = static_cast<std::uint32_t>(d.betas.size());
+
+  // Compare units by id.
+  std::map<std::string, std::size_t> unitIndex;
+  for (const CompareUnitConfig& u : config.compareUnits) {
+    const CompareUnitMaker* maker = FindCompareUnitType(u.type);
+    if (!maker) {
+      std::string known;
+      for (const auto& t : CompareUnitTypes()) known += (known.empty() ? "" : ", ") + t;
+      u.where.Fail(fmt::format("unknown compare unit type '{}' (known: {})", u.type, known));
+    }
+    if (!unitIndex.emplace(u.id, units_.size()).second) u.where.Fail(fmt::format("compare unit id '{}' is used twice", u.id));
+    units_.push_back((*maker)(u, backend));
+  }
+
+  // Nodes: index 0 is the automatic Materials root, then the configured nodes in order.
+  std::map<std::string, std::uint32_t> nodeIndex;
+  for (std::size_t i = 0; i < config.nodes.size(); ++i) {
+    const NodeConfig& n = config.nodes[i];
+    if (n.id == "Materials") n.where.Fail("the id 'Materials' is reserved for the automatic root");
+    if (!nodeIndex.emplace(n.id, static_cast<std::uint32_t>(i + 1)).second) n.where.Fail(fmt::format("node id '{}' is used twice", n.id));
+  }
+  const auto resolve = [&](const std::string& id, const config::Node& where, const char* what) {
+    const auto it = nodeIndex.find(id);
+    if (it == nodeIndex.end()) where.Fail(fmt::format("{} '{}' names no <Node> of the pipeline", what, id));
+    return it->second;
+  };
+  mlvq::PipelineLayout& layout = state_.layout;
+  layout.nodes.resize(config.nodes.size() + 1);
+  elements_.resize(layout.nodes.size());
+  elements_[0] = config.where;
+  layout.nodes[0].type = mlvq::NodeType::kMaterials;
+  layout.nodes[0].id = "Materials";
+  layout.nodes[0].children = {resolve(config.root, config.where, "the root")};
+  std::vector<CompareUnit*> nodeUnits(layout.nodes.size(), nullptr);
+  for (std::size_t i = 0; i < config.nodes.size(); ++i) {
+    const NodeConfig& n = config.nodes[i];
+    mlvq::NodeLayout& l = layout.nodes[i + 1];
+    elements_[i + 1] = n.where;
+    l.type = n.type;
+    l.id = n.id;
+    for (const std::string& child : n.children) l.children.push_back(resolve(child, n.where, "child"));
+    l.outputs = n.outputs;
+    if (!n.compare.empty()) {
+      const auto it = unitIndex.find(n.compare);
+      if (it == unitIndex.end()) n.where.Fail(fmt::format("compare unit '{}' is not defined in the pipeline", n.compare));
+      nodeUnits[i + 1] = units_[it->second].get();
+      l.scaling = nodeUnits[i + 1]->Scaling();
+    }
+    if (n.type == mlvq::NodeType::kTransform) {
+      const bool hdr = header.material.dynamicRange == DynamicRange::kHdr;
+      l.transform = n.transform == "ycbcr"    ? BTF_TRANSFORM_YCBCR
+                    : n.transform == "logluv" ? BTF_TRANSFORM_LOGLUV
+                    : n.transform == "auto"   ? (hdr ? BTF_TRANSFORM_LOGLUV : BTF_TRANSFORM_YCBCR)
+                                              : BTF_TRANSFORM_IDENTITY;
+    }
+  }
+  struct ErrorContext {
+    const std::vector<config::Node>* elements;
+    const mlvq::PipelineLayout* layout;
+  } context{&elements_, &layout};
+  mlvq::ResolvePipelineLayout(
+      layout, state_.counts, header.material.Channels(),
+      [](void* user, std::uint32_t node, const std::string& message) {
+        const auto* c = static_cast<ErrorContext*>(user);
+        const std::size_t at = node < c->elements->size() ? node : 0;
+        (*c->elements)[at].Fail(fmt::format("node '{}': {}", c->layout->nodes[at].id, message));
+      },
+      &context);
+
+  // Memory and nodes.
+  state_.window.planes.resize(layout.planes);
+  defaults_.resize(layout.nodes.size());
+  state_.nodes.resize(layout.nodes.size());
+  auto materials = std::make_unique<MaterialsNode>(state_, header.material.TexelCount());
+  materials_ = materials.get();
+  state_.nodes[0] = std::move(materials);
+  for (std::size_t i = 0; i < config.nodes.size(); ++i) {
+    const NodeConfig& n = config.nodes[i];
+    const NodeMaker maker = FindNodeType(n.type);
+    if (!maker) n.where.Fail(fmt::format("node type {} cannot be created here", mlvq::ToString(n.type)));
+    defaults_[i + 1] = n.settings;
+    state_.nodes[i + 1] = maker(state_, static_cast<std::uint32_t>(i + 1), &n, nodeUnits[i + 1]);
+  }
+}
+
+const NodeSettings* Pipeline::SettingsOf(std::uint32_t index) const {
+  const auto* node = dynamic_cast<const CompareNode*>(state_.nodes.at(index).get());
+  return node ? &node->Settings() : nullptr;
+}
+
+void Pipeline::ApplyStage(const StageConfig& stage) {
+  std::vector<NodeSettings> settings = defaults_;
+  if (stage.lock) {
+    for (auto& s : settings) s.lock = *stage.lock;
+  }
+  std::set<std::string> seen;
+  for (const StageNodeOverride& o : stage.nodes) {
+    std::uint32_t index = 0;
+    for (std::uint32_t i = 1; i < state_.layout.nodes.size(); ++i) {
+      if (state_.layout.nodes[i].id == o.id) index = i;
+    }
+    if (index == 0) o.where.Fail(fmt::format("stage '{}': no pipeline node has the id '{}'", stage.name, o.id));
+    if (!dynamic_cast<CompareNode*>(state_.nodes[index].get())) {
+      o.where.Fail(fmt::format("stage '{}': node '{}' is a {} node, which has no search settings", stage.name, o.id,
+                               mlvq::ToString(state_.layout.nodes[index].type)));
+    }
+    if (!seen.insert(o.id).second) o.where.Fail(fmt::format("stage '{}': node '{}' is configured twice", stage.name, o.id));
+    NodeSettings& s = settings[index];
+    if (o.threshold) s.threshold = *o.threshold;
+    if (o.search) s.search = *o.search;
+    if (o.lock) s.lock = *o.lock;
+    if (o.cache) s.cache = *o.cache;
+  }
+  for (std::uint32_t i = 1; i < state_.nodes.size(); ++i) state_.nodes[i]->ApplySettings(settings[i]);
+}
+
+void Pipeline::CompressTexel(std::uint64_t texel) { materials_->CompressTexel(texel); }
+
+void Pipeline::ReconstructTexel(std::uint64_t texel, std::span<float> out) {
+  const std::uint64_t samples = state_.BlockSamples(0);
+  const std::uint32_t channels = state_.layout.nodes[0].planeChannels;
+  if (out.size() != samples * channels) throw InternalError("ReconstructTexel: output size mismatch");
+  const ReconTask task[1] = {{0, 0}};
+  const std::uint32_t token[1] = {static_cast<std::uint32_t>(texel)};
+  materials_->Reconstruct(task, token, ReconTarget{out.data(), 1, samples, channels});
+}
+
+}  // namespace btf::compress

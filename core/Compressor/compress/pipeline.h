@@ -1,0 +1,50 @@
+// The Pipeline (6.3.3.1, 6.3.4.7): assembles nodes and compare units from the configuration,
+// resolves connections, split dimensions and channel regions, applies stage settings and drives
+// the compression of one texel at a time.
+#pragma once
+
+#include "compress/backend.h"
+#include "compress/compare_unit.h"
+#include "compress/compressor_config.h"
+#include "compress/node.h"
+#include "btfcut/formats/onion_btf.h"
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace btf::compress {
+
+class Pipeline {
+ public:
+  // Throws ConfigError at the offending element (unknown compare unit, dangling or duplicate id,
+  // a cycle, a node used twice or never, wrong child counts, channel mismatches...) before any
+  // work starts.
+  Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& header, Backend& backend);
+
+  // Stage settings: the pipeline's defaults, then the stage's lock, then its <Node> overrides.
+  void ApplyStage(const StageConfig& stage);
+  // Compresses one texel whose window (plane 0) is already in Window().
+  void CompressTexel(std::uint64_t texel);
+  // Reconstructs texel `texel` (already compressed) from the codebooks: [sample][channel].
+  void ReconstructTexel(std::uint64_t texel, std::span<float> out);
+
+  Window& GetWindow() { return state_.window; }
+  const mlvq::PipelineLayout& Layout() const { return state_.layout; }
+  const Node& GetNode(std::uint32_t index) const { return *state_.nodes.at(index); }
+  MaterialsNode& Materials() { return *materials_; }
+  std::uint32_t NodeCount() const { return static_cast<std::uint32_t>(state_.nodes.size()); }
+  const NodeSettings* SettingsOf(std::uint32_t index) const;
+
+ private:
+  PipelineState state_;
+  std::vector<std::unique_ptr<CompareUnit>> units_;
+  std::vector<NodeSettings> defaults_;       // by node index
+  std::vector<config::Node> elements_;       // config element of each node (errors)
+  MaterialsNode* materials_ = nullptr;
+  std::vector<float> scratch_;
+};
+
+}  // namespace btf::compress

@@ -1,0 +1,105 @@
+// Codebook packing per node and the size bookkeeping of each postprocessing step.
+#include "compress/postprocess.h"
+
+#include "btfcut/errors.h"
+#include "common/color_transforms.h"
+
+namespace btf::compress {
+
+mlvq::PackOptions PackOptionsFor(const mlvq::PipelineLayout& layout, std::uint32_t node, const OutputConfig& output,
+                                 bool hdr, std::optional<std::uint32_t> nodeValueBits) {
+  mlvq::PackOptions options;
+  options.floatBits = output.floatBits;
+  const mlvq::NodeLayout& n = layout.nodes[node];
+  if (n.type != mlvq::NodeType::kFindOrSave) return options;
+  // Which transform produced this node's plane?
+  std::uint32_t planeTransform = BTF_TRANSFORM_IDENTITY;
+  for (const auto& other : layout.nodes) {
+    if (other.type == mlvq::NodeType::kTransform && other.outputPlane == n.plane && n.plane != 0) planeTransform = other.transform;
+  }
+  for (std::uint32_t c = n.channelFirst; c < n.channelFirst + n.channelCount; ++c) {
+    std::uint32_t bits = output.floatBits;
+    if (hdr && ((planeTransform == BTF_TRANSFORM_LOGLUV && c == 0) || planeTransform == BTF_TRANSFORM_IDENTITY)) {
+      bits = output.hdrLuminanceBits;
+    }
+    if (nodeValueBits) bits = *nodeValueBits;
+    options.valueBits.emplace_back(c, bits);
+  }
+  return options;
+}
+
+format::CodeBtf BuildCodeBtf(const Pipeline& pipeline, const PipelineConfig& pipelineConfig,
+                             const format::OnionBtfHeader& header, const OutputConfig& output,
+                             std::uint64_t sourceSamplesPerTexel, std::vector<CodebookSizes>& sizes) {
+  format::CodeBtf code;
+  code.material = header.material;
+  code.discretization = header.discretization;
+  code.compressor = "btfcut compressor " BTFCUT_VERSION;
+  code.sourceSamplesPerTexel = sourceSamplesPerTexel;
+  code.pipeline = pipeline.Layout();
+  const bool hdr = header.material.dynamicRange == DynamicRange::kHdr;
+  sizes.clear();
+  for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
+    const mlvq::Codebook* book = pipeline.GetNode(i).GetCodebook();
+    const mlvq::NodeLayout& node = code.pipeline.nodes[i];
+    if (mlvq::HasCodebook(node.type) != (book != nullptr)) throw InternalError("codebook presence differs from the node type");
+    if (!book) continue;
+    std::optional<std::uint32_t> valueBits;
+    for (const NodeConfig& n : pipelineConfig.nodes) {
+      if (n.id == node.id) valueBits = n.valueBits;
+    }
+    mlvq::PackOptions options = PackOptionsFor(code.pipeline, i, output, hdr, valueBits);
+    CodebookSizes s;
+    s.node = node.id;
+    s.type = mlvq::ToString(node.type);
+    s.entries = book->Rows();
+    s.columns = book->columns;
+    s.basicBytes = s.entries * s.columns * 4;
+    options.packIndices = false;
+    s.quantizedBytes = mlvq::Pack(*book, node, options).bits.size();
+    options.packIndices = true;
+    mlvq::PackedCodebook optimized = mlvq::Pack(*book, node, options);
+    s.optimizedBytes = optimized.bits.size();
+    if (!output.optimize) {
+      options.packIndices = false;
+      options.quantizeFloats = false;
+      optimized = mlvq::Pack(*book, node, options);
+    }
+    s.storedBytes = optimized.bits.size();
+    code.codebooks.push_back({i, std::move(optimized)});
+    sizes.push_back(s);
+  }
+  return code;
+}
+
+nlohmann::json SizesJson(const std::vector<CodebookSizes>& sizes) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& s : sizes) {
+    list.push_back({{"node", s.node},
+                    {"type", s.type},
+                    {"entries", s.entries},
+                    {"columns", s.columns},
+                    {"basic_bytes", s.basicBytes},
+                    {"quantized_bytes", s.quantizedBytes},
+                    {"optimized_bytes", s.optimizedBytes},
+                    {"stored_bytes", s.storedBytes}});
+  }
+  return list;
+}
+
+std::string SizesTable(const std::vector<CodebookSizes>& sizes) {
+  std::string text = fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12}\n", "codebook", "type", "entries",
+                                 "columns", "basic B", "quantized B", "optimized B");
+  std::uint64_t basic = 0, quantized = 0, optimized = 0;
+  for (const auto& s : sizes) {
+    text += fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12}\n", s.node, s.type, s.entries, s.columns,
+                        s.basicBytes, s.quantizedBytes, s.optimizedBytes);
+    basic += s.basicBytes;
+    quantized += s.quantizedBytes;
+    optimized += s.optimizedBytes;
+  }
+  text += fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12}\n", "total", "", "", "", basic, quantized, optimized);
+  return text;
+}
+
+}  // namespace btf::compress

@@ -1,0 +1,329 @@
+// codeBTF reading and writing: one checksummed header (material, discretization, pipeline,
+// section table), then the packed codebooks back to back, each with its CRC in the table.
+#include "btfcut/formats/code_btf.h"
+
+#include "btfcut/errors.h"
+#include "btfcut/formats/material_codec.h"
+#include "btfcut/io/atomic_file.h"
+#include "btfcut/io/byte_codec.h"
+#include "btfcut/io/checksum.h"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+namespace btf::format {
+namespace {
+
+constexpr std::uint32_t kMaxNodes = 4096;
+constexpr std::uint32_t kMaxFields = 1u << 24;
+constexpr std::uint32_t kMaxSteps = 4096;
+constexpr std::uint64_t kMaxZeroBitRows = 1ull << 24;
+
+void PutFields(io::ByteWriter& out, const std::vector<mlvq::Field>& fields) {
+  out.Put<std::uint32_t>(static_cast<std::uint32_t>(fields.size()));
+  for (const auto& f : fields) {
+    out.Put<std::uint8_t>(static_cast<std::uint8_t>(f.kind));
+    out.Put<std::uint32_t>(f.node);
+  }
+}
+
+std::vector<mlvq::Field> GetFields(io::ByteReader& in, const char* field) {
+  const std::uint32_t count = in.GetU32InRange(field, 0, kMaxFields);
+  if (std::uint64_t{count} * 5 > in.Remaining()) throw DataError(in.File(), field, "runs past the header");
+  std::vector<mlvq::Field> fields(count);
+  for (auto& f : fields) {
+    const std::uint8_t kind = in.Get<std::uint8_t>(field);
+    if (kind > static_cast<std::uint8_t>(mlvq::FieldKind::kValue)) throw DataError(in.File(), field, "unknown field kind");
+    f.kind = static_cast<mlvq::FieldKind>(kind);
+    f.node = in.Get<std::uint32_t>(field);
+  }
+  return fields;
+}
+
+std::vector<std::byte> EncodeHeader(const CodeBtf& code) {
+  io::ByteWriter out;
+  PutMaterial(out, code.material);
+  PutDoubles(out, code.discretization.viewAzimuths);
+  PutDoubles(out, code.discretization.viewElevations);
+  PutDoubles(out, code.discretization.alphas);
+  PutDoubles(out, code.discretization.betas);
+  out.PutString(code.compressor);
+  out.Put<std::uint64_t>(code.sourceSamplesPerTexel);
+  const auto& p = code.pipeline;
+  out.Put<std::uint32_t>(static_cast<std::uint32_t>(p.nodes.size()));
+  out.Put<std::uint32_t>(p.planes);
+  for (const auto& n : p.nodes) {
+    out.Put<std::uint8_t>(static_cast<std::uint8_t>(n.type));
+    out.PutString(n.id);
+    out.Put<std::uint32_t>(static_cast<std::uint32_t>(n.children.size()));
+    for (std::uint32_t c : n.children) out.Put<std::uint32_t>(c);
+    for (std::uint32_t v : {n.depth, n.plane, n.planeChannels, n.channelFirst, n.channelCount, n.transform,
+                            n.outputPlane, n.outputChannels}) {
+      out.Put<std::uint32_t>(v);
+    }
+    out.Put<std::uint32_t>(static_cast<std::uint32_t>(n.outputs.size()));
+    for (std::uint32_t c : n.outputs) out.Put<std::uint32_t>(c);
+    out.Put<std::uint8_t>(n.scaling ? 1 : 0);
+    PutFields(out, n.token);
+    PutFields(out, n.entry);
+  }
+  out.Put<std::uint32_t>(static_cast<std::uint32_t>(code.codebooks.size()));
+  for (const auto& s : code.codebooks) {
+    const auto& cb = s.codebook;
+    out.Put<std::uint32_t>(s.node);
+    out.Put<std::uint64_t>(cb.rows);
+    out.Put<std::uint32_t>(static_cast<std::uint32_t>(cb.groups.size()));
+    for (const auto& g : cb.groups) {
+      out.Put<std::uint8_t>(static_cast<std::uint8_t>(g.coding));
+      out.Put<std::uint8_t>(g.bits);
+      out.Put<float>(g.minimum);
+      out.Put<float>(g.maximum);
+      out.Put<std::uint32_t>(g.minInt);
+    }
+    out.Put<std::uint32_t>(static_cast<std::uint32_t>(cb.columnGroup.size()));
+    for (std::uint8_t g : cb.columnGroup) out.Put<std::uint8_t>(g);
+    out.Put<std::uint64_t>(cb.bits.size());
+    out.Put<std::uint32_t>(io::Crc32(cb.bits));
+  }
+  return out.Bytes();
+}
+
+struct SectionEntry {
+  std::uint64_t bytes = 0;
+  std::uint32_t crc = 0;
+};
+
+void ValidateGroup(const std::string& path, const mlvq::ColumnGroup& g, const std::string& field) {
+  switch (g.coding) {
+    case mlvq::GroupCoding::kRaw32:
+      if (g.bits != 32) throw DataError(path, field, "raw groups have 32 bits");
+      break;
+    case mlvq::GroupCoding::kQuantized:
+      if (g.bits > 16) throw DataError(path, field, "quantized groups have at most 16 bits");
+      if (!(g.minimum <= g.maximum)) throw DataError(path, field, "quantization range is inverted");
+      break;
+    case mlvq::GroupCoding::kMinBits:
+      if (g.bits > 32) throw DataError(path, field, "min-bits groups have at most 32 bits");
+      break;
+    default: throw DataError(path, field, "unknown coding");
+  }
+}
+
+}  // namespace
+
+void CodeBtf::Counts(std::uint32_t (&counts)[mlvq::kDimensions]) const {
+  counts[0] = static_cast<std::uint32_t>(discretization.viewAzimuths.size());
+  counts[1] = static_cast<std::uint32_t>(discretization.viewElevations.size());
+  counts[2] = static_cast<std::uint32_t>(discretization.alphas.size());
+  counts[3] = static_cast<std::uint32_t>(discretization.betas.size());
+}
+
+std::uint64_t CodeBtfFileBytes(const CodeBtf& code) {
+  std::uint64_t bytes = kPreambleBytes + EncodeHeader(code).size();
+  for (const auto& s : code.codebooks) bytes += s.codebook.bits.size();
+  return bytes;
+}
+
+void WriteCodeBtf(const std::string& path, const CodeBtf& code) {
+  const std::vector<std::byte> header = EncodeHeader(code);
+  if (header.size() > kMaxHeaderBytes) throw InternalError("codeBTF header exceeds 64 MiB");
+  io::AtomicFile file(path);
+  std::byte preamble[kPreambleBytes] = {};
+  std::memcpy(preamble, Magic(Kind::kCodeBtf), 8);
+  const std::uint32_t words[4] = {kCodeBtfVersion, static_cast<std::uint32_t>(header.size()), io::Crc32(header), 0};
+  std::memcpy(preamble + 8, words, sizeof(words));
+  file.Write(std::span<const std::byte>(preamble, kPreambleBytes));
+  file.Write(header);
+  for (const auto& s : code.codebooks) file.Write(s.codebook.bits);
+  file.Commit();
+}
+
+CodeBtf ReadCodeBtf(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw IoError(path, "is a folder, expected a file");
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) ThrowErrno(path, "cannot open");
+  struct Closer {
+    std::FILE* f;
+    ~Closer() { std::fclose(f); }
+  } closer{file};
+  const std::uint64_t fileSize = std::filesystem::file_size(path);
+  if (fileSize < kPreambleBytes) {
+    throw DataError(path, "preamble", fmt::format("file is {} bytes, shorter than the {}-byte preamble", fileSize, kPreambleBytes));
+  }
+  std::byte preamble[kPreambleBytes];
+  if (std::fread(preamble, 1, kPreambleBytes, file) != kPreambleBytes) ThrowErrno(path, "cannot read");
+  if (std::memcmp(preamble, Magic(Kind::kCodeBtf), 8) != 0) throw DataError(path, "magic", "not a codeBTF file (bad magic)");
+  std::uint32_t words[4];
+  std::memcpy(words, preamble + 8, sizeof(words));
+  if (words[0] == 0 || words[0] > kCodeBtfVersion) {
+    throw DataError(path, "version", fmt::format("codeBTF version {} is not supported (this build reads 1..{})", words[0], kCodeBtfVersion));
+  }
+  if (words[1] > kMaxHeaderBytes || words[1] > fileSize - kPreambleBytes) {
+    throw DataError(path, "header size", fmt::format("header of {} bytes does not fit the {}-byte file", words[1], fileSize));
+  }
+  if (words[3] != 0) throw DataError(path, "reserved", "must be 0");
+  std::vector<std::byte> payload(words[1]);
+  if (std::fread(payload.data(), 1, payload.size(), file) != payload.size()) ThrowErrno(path, "cannot read the header");
+  if (io::Crc32(payload) != words[2]) throw DataError(path, "header checksum", "mismatch: the header is corrupt");
+
+  io::ByteReader in(payload, path);
+  CodeBtf code;
+  code.material = GetMaterial(in);
+  code.discretization.viewAzimuths = GetDoubles(in, "view azimuths", kMaxSteps);
+  code.discretization.viewElevations = GetDoubles(in, "view elevations", kMaxSteps);
+  code.discretization.alphas = GetDoubles(in, "alphas", kMaxSteps);
+  code.discretization.betas = GetDoubles(in, "betas", kMaxSteps);
+  {
+    OnionBtfHeader check;  // the same discretization and material rules as the onionBTF
+    check.material = code.material;
+    check.discretization = code.discretization;
+    check.texelsPerBlock = 1;
+    ValidateOnionBtfHeader(path, check);
+  }
+  code.compressor = in.GetString("compressor");
+  code.sourceSamplesPerTexel = in.Get<std::uint64_t>("source samples per texel");
+
+  auto& p = code.pipeline;
+  const std::uint32_t nodeCount = in.GetU32InRange("node count", 1, kMaxNodes);
+  p.planes = in.GetU32InRange("planes", 1, kMaxNodes);
+  p.nodes.resize(nodeCount);
+  for (auto& n : p.nodes) {
+    const std::uint8_t type = in.Get<std::uint8_t>("node type");
+    if (type > static_cast<std::uint8_t>(mlvq::NodeType::kTransform)) throw DataError(path, "node type", fmt::format("unknown node type {}", type));
+    n.type = static_cast<mlvq::NodeType>(type);
+    n.id = in.GetString("node id");
+    const std::uint32_t children = in.GetU32InRange("node children", 0, nodeCount);
+    for (std::uint32_t i = 0; i < children; ++i) n.children.push_back(in.Get<std::uint32_t>("node child"));
+    for (std::uint32_t* v : {&n.depth, &n.plane, &n.planeChannels, &n.channelFirst, &n.channelCount, &n.transform,
+                             &n.outputPlane, &n.outputChannels}) {
+      *v = in.Get<std::uint32_t>("node region");
+    }
+    const std::uint32_t outputs = in.GetU32InRange("node outputs", 0, nodeCount);
+    for (std::uint32_t i = 0; i < outputs; ++i) n.outputs.push_back(in.Get<std::uint32_t>("node output"));
+    const std::uint8_t scaling = in.Get<std::uint8_t>("node scaling");
+    if (scaling > 1) throw DataError(path, "node scaling", "must be 0 or 1");
+    n.scaling = scaling == 1;
+    n.token = GetFields(in, "node token");
+    n.entry = GetFields(in, "node entry");
+  }
+  std::uint32_t counts[mlvq::kDimensions];
+  code.Counts(counts);
+  mlvq::ValidatePipelineLayout(path, p, counts, code.material.Channels());
+
+  // Section table: exactly one per node with a codebook, in node order.
+  std::vector<SectionEntry> table;
+  std::uint32_t expectedNode = 0;
+  const std::uint32_t sectionCount = in.GetU32InRange("section count", 0, nodeCount);
+  std::uint64_t dataBytes = 0;
+  for (std::uint32_t s = 0; s < sectionCount; ++s) {
+    CodeBtfSection section;
+    section.node = in.Get<std::uint32_t>("section node");
+    while (expectedNode < nodeCount && !mlvq::HasCodebook(p.nodes[expectedNode].type)) ++expectedNode;
+    if (section.node != expectedNode) {
+      throw DataError(path, fmt::format("section {}", s), fmt::format("belongs to node {}, expected node {}", section.node, expectedNode));
+    }
+    ++expectedNode;
+    const std::string field = fmt::format("section {} (node '{}')", s, p.nodes[section.node].id);
+    const auto& node = p.nodes[section.node];
+    auto& cb = section.codebook;
+    cb.rows = in.Get<std::uint64_t>("section rows");
+    const std::uint32_t groups = in.GetU32InRange("section groups", 0, 255);
+    cb.groups.resize(groups);
+    for (auto& g : cb.groups) {
+      const std::uint8_t coding = in.Get<std::uint8_t>("group coding");
+      if (coding > static_cast<std::uint8_t>(mlvq::GroupCoding::kMinBits)) throw DataError(path, field, "unknown group coding");
+      g.coding = static_cast<mlvq::GroupCoding>(coding);
+      g.bits = in.Get<std::uint8_t>("group bits");
+      g.minimum = in.Get<float>("group minimum");
+      g.maximum = in.Get<float>("group maximum");
+      g.minInt = in.Get<std::uint32_t>("group minimum index");
+      ValidateGroup(path, g, field);
+    }
+    const std::uint32_t columns = in.GetU32InRange("section columns", 0, kMaxFields);
+    if (columns != node.entry.size()) throw DataError(path, field, fmt::format("has {} columns, the entry layout {}", columns, node.entry.size()));
+    if (columns > in.Remaining()) throw DataError(path, field, "column groups run past the header");
+    cb.columnGroup.resize(columns);
+    for (auto& g : cb.columnGroup) {
+      g = in.Get<std::uint8_t>("column group");
+      if (g >= groups) throw DataError(path, field, "column group out of range");
+    }
+    for (std::size_t c = 0; c < columns; ++c) {
+      const auto& g = cb.groups[cb.columnGroup[c]];
+      const bool isIndex = node.entry[c].kind == mlvq::FieldKind::kIndex;
+      if (g.coding != mlvq::GroupCoding::kRaw32 && isIndex != (g.coding == mlvq::GroupCoding::kMinBits)) {
+        throw DataError(path, field, "a column's coding does not fit its kind (indices min-bits, floats quantized)");
+      }
+    }
+    const std::uint64_t bytes = in.Get<std::uint64_t>("section bytes");
+    const std::uint32_t crc = in.Get<std::uint32_t>("section checksum");
+    const std::uint64_t rowBits = cb.RowBits();
+    if (node.type == mlvq::NodeType::kMaterials && cb.rows != code.material.TexelCount()) {
+      throw DataError(path, field, fmt::format("Materials has {} rows, the material {} texels", cb.rows, code.material.TexelCount()));
+    }
+    if (rowBits == 0 ? cb.rows > kMaxZeroBitRows : cb.rows > (std::numeric_limits<std::uint64_t>::max() - 7) / rowBits) {
+      throw DataError(path, field, "too many rows");
+    }
+    if (bytes != mlvq::PackedBytes(cb.rows, rowBits)) {
+      throw DataError(path, field, fmt::format("{} bytes, {} rows of {} bits need {}", bytes, cb.rows, rowBits, mlvq::PackedBytes(cb.rows, rowBits)));
+    }
+    if (bytes > fileSize - kPreambleBytes - payload.size() - dataBytes) {
+      throw DataError(path, field, "runs past the end of the file: truncated");
+    }
+    dataBytes += bytes;
+    table.push_back({bytes, crc});
+    code.codebooks.push_back(std::move(section));
+  }
+  while (expectedNode < nodeCount && !mlvq::HasCodebook(p.nodes[expectedNode].type)) ++expectedNode;
+  if (expectedNode != nodeCount) throw DataError(path, "section count", "a node's codebook section is missing");
+  in.ExpectEnd();
+  const std::uint64_t expected = kPreambleBytes + payload.size() + dataBytes;
+  if (expected != fileSize) {
+    throw DataError(path, "file size", fmt::format("file is {} bytes, its header implies {}{}", fileSize, expected,
+                                                   fileSize < expected ? ": truncated" : ": trailing bytes"));
+  }
+  for (std::size_t s = 0; s < code.codebooks.size(); ++s) {
+    auto& bits = code.codebooks[s].codebook.bits;
+    bits.resize(table[s].bytes);
+    if (std::fread(bits.data(), 1, bits.size(), file) != bits.size()) ThrowErrno(path, "cannot read a codebook");
+    if (io::Crc32(bits) != table[s].crc) {
+      throw DataError(path, fmt::format("section {} (node '{}')", s, p.nodes[code.codebooks[s].node].id),
+                      "checksum mismatch: the codebook is corrupt");
+    }
+  }
+  return code;
+}
+
+std::vector<mlvq::Codebook> UnpackCodebooks(const std::string& path, const CodeBtf& code) {
+  const auto& nodes = code.pipeline.nodes;
+  std::vector<mlvq::Codebook> books(nodes.size());
+  for (const auto& s : code.codebooks) {
+    if (s.node >= nodes.size()) throw DataError(path, "section node", "out of range");
+    books[s.node] = mlvq::Unpack(s.codebook);
+    books[s.node].columns = static_cast<std::uint32_t>(nodes[s.node].entry.size());
+  }
+  for (const auto& s : code.codebooks) {
+    const auto& node = nodes[s.node];
+    const auto& book = books[s.node];
+    for (std::uint64_t r = 0; r < book.Rows(); ++r) {
+      const auto row = book.Row(r);
+      for (std::size_t c = 0; c < row.size(); ++c) {
+        const mlvq::Field& f = node.entry[c];
+        if (f.kind == mlvq::FieldKind::kIndex) {
+          if (f.node >= nodes.size() || row[c] >= books[f.node].Rows()) {
+            throw DataError(path, fmt::format("codebook of node '{}' row {}", node.id, r),
+                            fmt::format("index {} outside the {} rows of node {}", row[c],
+                                        f.node < nodes.size() ? books[f.node].Rows() : 0, f.node));
+          }
+        } else if (!std::isfinite(mlvq::WordToFloat(row[c]))) {
+          throw DataError(path, fmt::format("codebook of node '{}' row {}", node.id, r), "value is not finite");
+        }
+      }
+    }
+  }
+  return books;
+}
+
+}  // namespace btf::format

@@ -1,0 +1,74 @@
+// Codebooks in memory (rows of 32-bit words laid out by NodeLayout::entry) and their packed form
+// after postprocessing (thesis 6.3.7): float quantization and minimum-bits integer packing.
+#pragma once
+
+#include "btfcut/mlvq/pipeline_layout.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace btf::mlvq {
+
+// Rows x columns words; floats are stored bit-cast (FieldKind kScale/kValue).
+struct Codebook {
+  std::uint32_t columns = 0;
+  std::vector<std::uint32_t> words;
+  std::uint64_t Rows() const { return columns == 0 ? 0 : words.size() / columns; }
+  std::span<const std::uint32_t> Row(std::uint64_t row) const {
+    return std::span<const std::uint32_t>(words).subspan(row * columns, columns);
+  }
+  bool operator==(const Codebook&) const = default;
+};
+
+float WordToFloat(std::uint32_t word);
+std::uint32_t FloatToWord(float value);
+
+// How one group of columns is stored. Stored as u8: never renumber.
+enum class GroupCoding : std::uint8_t {
+  kRaw32 = 0,      // the 32-bit words as they are
+  kQuantized = 1,  // floats: q = round((v - min) / (max - min) * (2^bits - 1)), bits 0..16
+  kMinBits = 2,    // integers: v - min in `bits` bits, bits = ceil(log2(max - min + 1)), 0..32
+};
+
+struct ColumnGroup {
+  GroupCoding coding = GroupCoding::kRaw32;
+  std::uint8_t bits = 32;
+  float minimum = 0.0f;        // kQuantized
+  float maximum = 0.0f;        // kQuantized
+  std::uint32_t minInt = 0;    // kMinBits
+  bool operator==(const ColumnGroup&) const = default;
+};
+
+// The stored form: every row is the concatenation of its columns' codes, LSB first, rows
+// back to back without padding (docs/formats.md, codeBTF).
+struct PackedCodebook {
+  std::uint64_t rows = 0;
+  std::vector<std::uint8_t> columnGroup;  // per column
+  std::vector<ColumnGroup> groups;
+  std::vector<std::byte> bits;
+  std::uint64_t RowBits() const;
+  bool operator==(const PackedCodebook&) const = default;
+};
+
+// Which columns share a coding (thesis 6.3.7: "for each set of input values"): the same field
+// position within a child token (an index column, a scale column), or the same plane channel
+// (values).
+std::vector<std::uint8_t> ColumnGroups(const NodeLayout& node);
+
+struct PackOptions {
+  bool quantizeFloats = true;
+  bool packIndices = true;
+  std::uint32_t floatBits = 8;
+  // Groups of kValue columns given more bits (HDR luminance leaf): plane channel -> bits.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> valueBits;
+};
+
+PackedCodebook Pack(const Codebook& codebook, const NodeLayout& node, const PackOptions& options);
+// Inverse of Pack (quantized floats come back as their quantized values).
+Codebook Unpack(const PackedCodebook& packed);
+// Bytes of the bit stream: ceil(rows * RowBits / 8).
+std::uint64_t PackedBytes(std::uint64_t rows, std::uint64_t rowBits);
+
+}  // namespace btf::mlvq
