@@ -125,6 +125,13 @@ void Write(const std::string& path, int width, int height, int channels, PixelTy
   auto output = OIIO::ImageOutput::create(target.filename().string());
   if (!output) throw IoError(path, "no image writer for this extension: " + OIIO::geterror());
   OIIO::ImageSpec spec(width, height, channels, ToOiio(type));
+  if (!options.channelNames.empty()) {
+    if (options.channelNames.size() != static_cast<std::size_t>(channels)) {
+      throw InternalError("image::Write: channel name count differs from the channel count");
+    }
+    spec.channelnames = options.channelNames;
+    spec.alpha_channel = -1;
+  }
   spec.attribute("CompressionQuality", options.jpegQuality);
   if (!output->open(temp.string(), spec)) throw IoError(path, "cannot write image: " + output->geterror());
   if (!output->write_image(ToOiio(type), pixels.data()) || !output->close()) {

@@ -42,7 +42,9 @@ struct FloatImage {
 FloatImage ReadFloat(const std::string& path);
 
 struct WriteOptions {
-  int jpegQuality = 95;  // 1..100, JPEG only
+  int jpegQuality = 95;                   // 1..100, JPEG only
+  std::vector<std::string> channelNames;  // empty: OpenImageIO's defaults (R, G, B, A); else one per channel,
+                                          // and no channel is treated as alpha (a 4th band is a band)
 };
 
 // Writes `pixels` (type `type`, width*height*channels elements) to `path`; the format follows the

@@ -7,7 +7,6 @@
 #include "btfcut/image/image_file.h"
 #include "btfcut/log.h"
 #include "synth/color.h"
-#include "synth/image_output.h"
 #include "synth/pattern.h"
 #include "synth/renderer.h"
 
@@ -103,8 +102,8 @@ class Encoder {
       bytes_.resize(radiance.size());
       for (std::size_t k = 0; k < radiance.size(); ++k)
         bytes_[k] = ToU8(o.format == ImageFormat::kJpeg ? GammaEncode(radiance[k], o.gamma) : SrgbEncode(radiance[k]));
-      WriteImageFile(path, m_.width, m_.height, m_.channels, image::PixelType::kU8, std::as_bytes(std::span(bytes_)), {},
-                     m_.defects.jpegQuality);
+      image::Write(path, m_.width, m_.height, m_.channels, image::PixelType::kU8, std::as_bytes(std::span(bytes_)),
+                   {.jpegQuality = m_.defects.jpegQuality, .channelNames = {}});
       return;
     }
     if (o.colorSpace == ColorSpace::kXyz) {
@@ -114,8 +113,9 @@ class Encoder {
           radiance[t + r] = static_cast<float>(kRgbToXyz[r][0] * rgb[0] + kRgbToXyz[r][1] * rgb[1] + kRgbToXyz[r][2] * rgb[2]);
       }
     }
-    WriteImageFile(path, m_.width, m_.height, m_.channels, image::PixelType::kF32, std::as_bytes(std::span(radiance)),
-                   o.format == ImageFormat::kExr ? names_ : std::vector<std::string>{}, m_.defects.jpegQuality);
+    image::Write(path, m_.width, m_.height, m_.channels, image::PixelType::kF32, std::as_bytes(std::span(radiance)),
+                 {.jpegQuality = m_.defects.jpegQuality,
+                  .channelNames = o.format == ImageFormat::kExr ? names_ : std::vector<std::string>{}});
   }
 
  private:
