@@ -98,13 +98,15 @@ ResamplerConfig ParseConfig(const config::Node& tool) {
 }
 
 BatchPlan PlanBatches(std::uint64_t budget, const format::TempBtfHeader& input, std::uint64_t valuesPerTexel,
-                      SampleType encoding, std::uint64_t fixedBytes, std::uint64_t texelCount) {
+                      SampleType encoding, std::uint64_t fixedBytes, std::uint64_t texelCount,
+                      std::uint64_t deviceBytesPerTexel) {
   BatchPlan plan;
   plan.fixedBytes = fixedBytes + kContainerBytes;
   // Two batches in flight (one being resampled, one being read or written): linear input floats and
   // output floats twice, plus the reader's raw records and the writer's encoded records once each.
   plan.bytesPerTexel = 2 * input.SamplesPerTexel() * sizeof(float) + input.TexelBytes() +
-                       2 * valuesPerTexel * sizeof(float) + valuesPerTexel * BytesPerSample(encoding);
+                       2 * valuesPerTexel * sizeof(float) + valuesPerTexel * BytesPerSample(encoding) +
+                       deviceBytesPerTexel;
   if (budget < plan.fixedBytes + plan.bytesPerTexel)
     throw Error(fmt::format("memory budget of {} bytes is too small: the geometry needs {} bytes and one texel {} more",
                             budget, plan.fixedBytes, plan.bytesPerTexel));
@@ -150,7 +152,11 @@ ResampleResult RunResampler(const ResamplerConfig& config, cli::Report* report) 
   const std::uint64_t valuesPerTexel = header.ValuesPerTexel();
   const std::uint64_t fixedBytes = references.size() * sizeof(Feature) * 2 + queries.Size() * (sizeof(Feature) + 1) +
                                    queries.Size() * config.interpolator.k * 16;
-  result.plan = PlanBatches(config.memoryBudget, in, valuesPerTexel, config.encoding, fixedBytes, texelCount);
+  const bool deviceBatches = config.interpolator.type == InterpolatorType::kRbfOpenCL &&
+                             config.interpolator.mode == WeightsMode::kPerTexel;
+  const std::uint64_t deviceBytesPerTexel = deviceBatches ? (in.SamplesPerTexel() + valuesPerTexel) * sizeof(float) : 0;
+  result.plan = PlanBatches(config.memoryBudget, in, valuesPerTexel, config.encoding, fixedBytes, texelCount,
+                            deviceBytesPerTexel);
   log::Info("resampling {} texels ({}x{}, {} channels) from {} samples to {} values per texel with {}, {} texels "
             "per batch", texelCount, in.material.width, in.material.height, in.material.Channels(),
             in.SamplesPerTexel(), valuesPerTexel, interpolator->Describe(), result.plan.texels);

@@ -36,8 +36,11 @@ struct BatchPlan {
   std::uint64_t PlannedBytes() const { return fixedBytes + texels * bytesPerTexel; }
 };
 // Throws btf::Error when not even one texel fits.
+// deviceBytesPerTexel: what the interpolator itself holds per texel of a batch (the per-texel
+// OpenCL kernel's buffers, which live in host memory on PoCL).
 BatchPlan PlanBatches(std::uint64_t budget, const format::TempBtfHeader& input, std::uint64_t valuesPerTexel,
-                      SampleType encoding, std::uint64_t fixedBytes, std::uint64_t texelCount);
+                      SampleType encoding, std::uint64_t fixedBytes, std::uint64_t texelCount,
+                      std::uint64_t deviceBytesPerTexel = 0);
 
 struct ResampleResult {
   std::uint64_t texels = 0;
