@@ -288,9 +288,11 @@ void FolderBtfReader::Probe() {
   const std::string& first = files_.front();
   firstSpec_ = image::ReadSpec(first);
   if (firstSpec_.width <= 0 || firstSpec_.height <= 0) throw DataError(first, "size", "image is empty");
-  if (firstSpec_.channels != 1 && firstSpec_.channels != 3) {
+  // Float images may carry any number of bands (multispectral EXR); 8-bit camera images are grey or RGB.
+  const bool floatFile = IsFloat(firstSpec_.storedType);
+  if (!floatFile && firstSpec_.channels != 1 && firstSpec_.channels != 3) {
     throw DataError(first, "channels",
-                    fmt::format("image has {} channels; expected 1 (grey) or 3 (RGB)", firstSpec_.channels));
+                    fmt::format("8-bit image has {} channels; expected 1 (grey) or 3 (RGB)", firstSpec_.channels));
   }
   if (firstSpec_.storedType == image::PixelType::kU16) {
     throw DataError(first, "type", "16-bit integer images are not supported (8-bit or float only)");
@@ -348,9 +350,19 @@ void FolderBtfReader::Probe() {
   material_.source = fmt::format("{} {}", ToString(options_.layout), options_.directory);
   material_.width = geometry_.width;
   material_.height = geometry_.height;
-  material_.channelNames =
-      geometry_.channels == 3 ? std::vector<std::string>{"R", "G", "B"} : std::vector<std::string>{"Y"};
-  material_.colorSpace = geometry_.channels == 3 ? "linear-rec709" : "linear-grey";
+  if (geometry_.channels == 3 || geometry_.channels == 1) {
+    material_.channelNames =
+        geometry_.channels == 3 ? std::vector<std::string>{"R", "G", "B"} : std::vector<std::string>{"Y"};
+    material_.colorSpace = geometry_.channels == 3 ? "linear-rec709" : "linear-grey";
+  } else {
+    // Multispectral: keep the file's band names, they are all that says what a band means.
+    material_.channelNames = firstSpec_.channelNames;
+    material_.channelNames.resize(geometry_.channels);
+    for (std::uint32_t c = 0; c < geometry_.channels; ++c) {
+      if (material_.channelNames[c].empty()) material_.channelNames[c] = fmt::format("band{}", c);
+    }
+    material_.colorSpace = "spectral";
+  }
   material_.dynamicRange = floatImages_ ? DynamicRange::kHdr : DynamicRange::kLdr;
   log::Info("images {}x{}, {} channels, {} ({}); stored as {}{}", geometry_.width, geometry_.height, geometry_.channels,
             Describe(firstSpec_.storedType), firstSpec_.format, ToString(type),

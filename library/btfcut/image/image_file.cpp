@@ -40,7 +40,7 @@ std::unique_ptr<OIIO::ImageInput> Open(const std::string& path) {
 
 ImageSpec SpecOf(const OIIO::ImageInput& input) {
   const OIIO::ImageSpec& s = input.spec();
-  return ImageSpec{s.width, s.height, s.nchannels, FromOiio(s.format), input.format_name()};
+  return ImageSpec{s.width, s.height, s.nchannels, FromOiio(s.format), input.format_name(), s.channelnames};
 }
 
 }  // namespace

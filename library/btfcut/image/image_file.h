@@ -18,6 +18,7 @@ struct ImageSpec {
   int channels = 0;
   PixelType storedType = PixelType::kU8;  // what the file holds
   std::string format;                     // OpenImageIO's format name: "jpeg", "png", "openexr", "hdr"
+  std::vector<std::string> channelNames;  // as the file names them (EXR: "R", "G", "B" or "450nm", ...)
 };
 
 // Reads only the header.

@@ -69,10 +69,12 @@ Errors CompareToTruth(const synth::Material& material, const fs::path& file, boo
   for (int v = 0; v < static_cast<int>(material.views.size()); ++v) {
     for (int l = 0; l < static_cast<int>(material.lights.size()); ++l) {
       const std::vector<float> truth = Truth(material, v, l, clampToOne);
+      const std::uint32_t channels = header.material.Channels();
       for (std::uint64_t t = 0; t < texels; ++t) {
-        const double pixelMax = std::max({truth[t * 3], truth[t * 3 + 1], truth[t * 3 + 2]});
-        for (std::uint32_t c = 0; c < 3; ++c) {
-          const double expected = truth[t * 3 + c];
+        const double pixelMax = *std::max_element(truth.begin() + static_cast<std::ptrdiff_t>(t * channels),
+                                                  truth.begin() + static_cast<std::ptrdiff_t>((t + 1) * channels));
+        for (std::uint32_t c = 0; c < channels; ++c) {
+          const double expected = truth[t * channels + c];
           const double got = linear[t * header.SamplesPerTexel() + header.SampleIndex(v, l, c)];
           const double error = std::abs(encode(got) - encode(expected));
           errors.worst = std::max(errors.worst, error);
@@ -170,6 +172,26 @@ TEST(PreprocessorReaders, UtiaExrFloatIsExact) {
   ExpectDirections(material, out.result.header);
   EXPECT_EQ(out.result.header.material.dynamicRange, DynamicRange::kHdr);
   // Float in, float out: nothing but the EXR's own float storage.
+  CompareToTruth(
+      material, out.file, false, [](double x) { return x; },
+      [](double truth, double) { return 1e-6 * std::abs(truth) + 1e-9; });
+}
+
+TEST(PreprocessorReaders, UtiaExrMultispectralKeepsEveryBandAndItsName) {
+  const fs::path dir = FreshDir();
+  synth::Material material = TinyMaterial(synth::Layout::kUtia, synth::ImageFormat::kExr);
+  material.channels = 5;
+  material.albedo.colorA = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f};
+  material.albedo.colorB = {0.6f, 0.5f, 0.4f, 0.3f, 0.2f};
+  material.specular[0].color = {0.04f, 0.04f, 0.04f, 0.04f, 0.04f};
+  material.output.channelNames = {"450nm", "500nm", "550nm", "600nm", "650nm"};
+  PreprocessorConfig config = MakeConfig(Layout::kUtia, {}, {});
+  config.input.outputType = OutputType::kF32;
+  const Output out = Preprocess(material, config, dir);
+  const MaterialInfo& info = out.result.header.material;
+  EXPECT_EQ(info.channelNames, material.output.channelNames);
+  EXPECT_EQ(info.colorSpace, "spectral");
+  // Float bands pass through exactly as in the RGB case.
   CompareToTruth(
       material, out.file, false, [](double x) { return x; },
       [](double truth, double) { return 1e-6 * std::abs(truth) + 1e-9; });
