@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 namespace btf::resample {
@@ -137,6 +138,17 @@ TEST(Resampler, OutsideTreatmentZero) {
   EXPECT_GT(values[h.ValueIndex(0, 1, 3, 3, 0)], 0.0f);  // inside: a real value
 }
 
+// ctest passes only the first entry of tests/CMakeLists.txt's environment list (POCL_CACHE_DIR), so
+// the executable and data folders are derived here when absent: build/tests/<exe> -> build/bin.
+std::string EnsureToolEnvironment() {
+  if (!std::getenv("BTFCUT_BIN_DIR")) {
+    const std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe");
+    setenv("BTFCUT_BIN_DIR", (exe.parent_path().parent_path() / "bin").c_str(), 1);
+  }
+  const char* data = std::getenv("BTFCUT_DATA_DIR");
+  return data ? data : BTFCUT_TEST_DATA_DIR;
+}
+
 TEST(ResamplerTool, RunsTheBundledConfigs) {
   test::TempDir dir;
   test::AnalyticBtf spec;
@@ -144,7 +156,7 @@ TEST(ResamplerTool, RunsTheBundledConfigs) {
   spec.height = 1;
   const std::string in = dir.File("in.tempBTF");
   test::WriteAnalyticBtf(in, spec);
-  const std::string data = std::getenv("BTFCUT_DATA_DIR") ? std::getenv("BTFCUT_DATA_DIR") : "data";
+  const std::string data = EnsureToolEnvironment();
   for (const char* name : {"resample.xml", "resample_nn.xml", "resample_rbf_cl.xml"}) {
     const std::string out = dir.File(std::string(name) + ".onionBTF");
     const std::string report = dir.File(std::string(name) + ".json");
