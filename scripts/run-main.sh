@@ -10,12 +10,12 @@ bash "$root/scripts/install-deps.sh"
 bash "$root/scripts/build.sh"
 
 export BTFCUT_TEMP_DIR=${BTFCUT_TEMP_DIR:-$out/temp}
-rm -rf "$out/raw"
+rm -rf "$out/default-ubo2003"
 mkdir -p "$out"
 echo "== synthesize the default material (data/materials/default.xml)"
-"$bin/synthesizer" "$root/data/materials/default.xml" "$out/raw" --report "$out/synthesize.json"
+"$bin/synthesizer" "$root/data/materials/default.xml" "$out/default-ubo2003" --report "$out/synthesize.json"
 echo "== preprocess (UBO2003 layout) into a tempBTF"
-"$bin/preprocessor" "$root/data/configs/preprocess_ubo2003.xml" "$out/raw" "$out/default.tempBTF" \
+"$bin/preprocessor" "$root/data/configs/preprocess_ubo2003.xml" "$out/default-ubo2003" "$out/default.tempBTF" \
   --report "$out/preprocess.json"
 echo "== inspect"
 "$bin/btfinfo" "$out/default.tempBTF" --verify | tee "$out/default.tempBTF.txt"
@@ -24,7 +24,7 @@ echo "== inspect"
 cat <<DONE
 
 Outputs of the main job:
-  raw data set (UBO2003 layout)  $out/raw
+  raw data set (UBO2003 layout)  $out/default-ubo2003
   tempBTF                        $out/default.tempBTF
   its header                     $out/default.tempBTF.txt
   texel (0,0) as CSV             $out/texel_0_0.csv
