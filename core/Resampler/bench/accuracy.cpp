@@ -40,7 +40,8 @@ void WriteMeasured(const synth::Renderer& renderer, const std::string& path) {
   header.material.source = "resampler_accuracy (Synthesizer renderer)";
   header.material.width = static_cast<std::uint32_t>(m.width);
   header.material.height = static_cast<std::uint32_t>(m.height);
-  for (int c = 0; c < m.channels; ++c) header.material.channelNames.push_back(m.channels == 3 ? std::string(1, "RGB"[c]) : fmt::format("S{}", c));
+  for (int c = 0; c < m.channels; ++c)
+    header.material.channelNames.push_back(m.channels == 3 ? std::string(1, "RGB"[c]) : fmt::format("S{}", c));
   header.material.dynamicRange = DynamicRange::kHdr;
   for (const auto& v : m.views) header.views.push_back({v.elevation, v.azimuth});
   for (const auto& l : m.lights) header.lights.push_back({l.elevation, l.azimuth});
@@ -55,7 +56,8 @@ void WriteMeasured(const synth::Renderer& renderer, const std::string& path) {
         renderer.Render(m.views[v], light, image);
         for (std::size_t t = 0; t < texels; ++t)
           for (std::size_t c = 0; c < channels; ++c)
-            all[t * header.SamplesPerTexel() + header.SampleIndex(v, l, static_cast<std::uint32_t>(c))] = image[t * channels + c];
+            all[t * header.SamplesPerTexel() + header.SampleIndex(v, l, static_cast<std::uint32_t>(c))] =
+                image[t * channels + c];
       }
     }
   });
@@ -65,8 +67,8 @@ void WriteMeasured(const synth::Renderer& renderer, const std::string& path) {
 }
 
 // Ground truth at every grid point: [texel][query][channel], and which queries are inside.
-std::vector<float> RenderTruth(const synth::Renderer& renderer, const format::OnionDiscretization& grid,
-                               double maxView, double maxLight, std::vector<std::uint8_t>& inside) {
+std::vector<float> RenderTruth(const synth::Renderer& renderer, const format::OnionDiscretization& grid, double maxView,
+                               double maxLight, std::vector<std::uint8_t>& inside) {
   const synth::Material& m = renderer.GetMaterial();
   const std::size_t texels = static_cast<std::size_t>(m.width) * m.height;
   const std::size_t channels = static_cast<std::size_t>(m.channels);
@@ -109,7 +111,8 @@ int Run(int argc, char** argv) {
                                  {"rbf-opencl k=8", InterpolatorType::kRbfOpenCL, 8},
                                  {"rbf-cpu k=8 per-texel", InterpolatorType::kRbfCpu, 8, WeightsMode::kPerTexel},
                                  {"rbf-opencl k=8 per-texel", InterpolatorType::kRbfOpenCL, 8, WeightsMode::kPerTexel}};
-  std::cout << "| material | interpolator | mean value inside | RMSE inside | max error inside | RMSE all | max error all | prepare s | resample s |\n"
+  std::cout << "| material | interpolator | mean value inside | RMSE inside | max error inside | RMSE all | max error "
+               "all | prepare s | resample s |\n"
                "|---|---|---|---|---|---|---|---|---|\n";
   for (int i = 2; i < argc; ++i) {
     synth::Material material = synth::LoadMaterial(argv[i], config::Markers::FromEnvironment({}));
@@ -149,8 +152,9 @@ int Run(int argc, char** argv) {
           ++nIn;
         }
       }
-      std::cout << fmt::format("| {} | {} | {:.4f} | {:.5f} | {:.4f} | {:.5f} | {:.4f} | {:.2f} | {:.2f} |\n", material.name,
-                               row.name, meanIn / static_cast<double>(nIn), std::sqrt(sumIn / static_cast<double>(nIn)), maxIn,
+      std::cout << fmt::format("| {} | {} | {:.4f} | {:.5f} | {:.4f} | {:.5f} | {:.4f} | {:.2f} | {:.2f} |\n",
+                               material.name, row.name, meanIn / static_cast<double>(nIn),
+                               std::sqrt(sumIn / static_cast<double>(nIn)), maxIn,
                                std::sqrt(sumAll / static_cast<double>(values.size())), maxAll, result.prepareSeconds,
                                result.resampleSeconds);
       std::cout.flush();

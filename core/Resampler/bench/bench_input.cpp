@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
         for (std::size_t s = 0; s < shading.size(); ++s)
           for (int c = 0; c < 3; ++c) {
             const double linear = std::min(1.0, albedo * shading[s] * (1.0 - 0.2 * c));
-            out[s * 3 + static_cast<std::size_t>(c)] = static_cast<std::byte>(std::lround(255.0 * std::pow(linear, 1.0 / 2.2)));
+            out[s * 3 + static_cast<std::size_t>(c)] =
+                static_cast<std::byte>(std::lround(255.0 * std::pow(linear, 1.0 / 2.2)));
           }
       }
       writer.AppendRaw(row);

@@ -12,8 +12,8 @@
 
 namespace btf::resample {
 
-Neighbours FindNeighbours(std::span<const Feature> references, std::span<const Feature> queries,
-                          std::size_t k, unsigned threads) {
+Neighbours FindNeighbours(std::span<const Feature> references, std::span<const Feature> queries, std::size_t k,
+                          unsigned threads) {
   if (references.empty()) throw Error("kNN: there are no measured samples");
   if (k == 0) throw Error("kNN: k must be at least 1");
   if (references.size() > std::numeric_limits<std::uint32_t>::max()) throw Error("kNN: too many samples");

@@ -12,7 +12,8 @@ std::string NearestInterpolator::Describe() const {
   return fmt::format("nearest viewWeight={} lightWeight={}", config_.space.viewWeight, config_.space.lightWeight);
 }
 
-void NearestInterpolator::Prepare(std::span<const Feature> references, const QuerySet& queries, std::uint32_t channels) {
+void NearestInterpolator::Prepare(std::span<const Feature> references, const QuerySet& queries,
+                                  std::uint32_t channels) {
   channels_ = channels;
   samplesPerTexel_ = references.size() * channels;
   valuesPerTexel_ = queries.Size() * channels;

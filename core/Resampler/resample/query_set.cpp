@@ -15,8 +15,8 @@ MeasuredRange MeasuredRange::Of(const format::TempBtfHeader& header) {
   return range;
 }
 
-QuerySet MakeQueries(const format::OnionDiscretization& grid, const MeasuredRange& range,
-                     const OutsidePolicy& policy, const SampleSpace& space) {
+QuerySet MakeQueries(const format::OnionDiscretization& grid, const MeasuredRange& range, const OutsidePolicy& policy,
+                     const SampleSpace& space) {
   QuerySet queries;
   const std::size_t count = grid.ValuesPerChannel();
   queries.features.reserve(count);
@@ -62,9 +62,12 @@ std::vector<Feature> MakeReferences(const format::TempBtfHeader& header, const S
 
 const char* ToString(OutsideTreatment treatment) {
   switch (treatment) {
-    case OutsideTreatment::kClamp: return "clamp";
-    case OutsideTreatment::kZero: return "zero";
-    case OutsideTreatment::kExtrapolate: return "extrapolate";
+    case OutsideTreatment::kClamp:
+      return "clamp";
+    case OutsideTreatment::kZero:
+      return "zero";
+    case OutsideTreatment::kExtrapolate:
+      return "extrapolate";
   }
   return "?";
 }

@@ -45,8 +45,8 @@ struct QuerySet {
 // Directions below this much above the measured maximum count as inside (rounding of degrees).
 inline constexpr double kOutsideTolerance = 1e-9;
 
-QuerySet MakeQueries(const format::OnionDiscretization& grid, const MeasuredRange& range,
-                     const OutsidePolicy& policy, const SampleSpace& space);
+QuerySet MakeQueries(const format::OnionDiscretization& grid, const MeasuredRange& range, const OutsidePolicy& policy,
+                     const SampleSpace& space);
 
 // One reference per measured (view, light) pair, index = view * lights + light: the sample's
 // position in a tempBTF texel record divided by the channel count.

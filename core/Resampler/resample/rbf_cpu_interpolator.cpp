@@ -23,7 +23,8 @@ std::string DescribeRbf(const InterpolatorConfig& config) {
 std::string RbfCpuInterpolator::Describe() const { return "rbf-cpu " + DescribeRbf(config_); }
 
 void RbfCpuInterpolator::Prepare(std::span<const Feature> references, const QuerySet& queries, std::uint32_t channels) {
-  if (config_.k > BTF_RBF_MAX_K) throw Error(fmt::format("RBF: k = {} is above the maximum {}", config_.k, BTF_RBF_MAX_K));
+  if (config_.k > BTF_RBF_MAX_K)
+    throw Error(fmt::format("RBF: k = {} is above the maximum {}", config_.k, BTF_RBF_MAX_K));
   channels_ = channels;
   samplesPerTexel_ = references.size() * channels;
   valuesPerTexel_ = queries.Size() * channels;

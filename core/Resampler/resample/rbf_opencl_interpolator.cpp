@@ -68,8 +68,10 @@ void RbfOpenclInterpolator::SetGeometryArguments(cl::Kernel& kernel) {
   kernel.setArg(9, static_cast<cl_int>(config_.rbf.normalize ? 1 : 0));
 }
 
-void RbfOpenclInterpolator::Prepare(std::span<const Feature> references, const QuerySet& queries, std::uint32_t channels) {
-  if (config_.k > BTF_RBF_MAX_K) throw Error(fmt::format("RBF: k = {} is above the maximum {}", config_.k, BTF_RBF_MAX_K));
+void RbfOpenclInterpolator::Prepare(std::span<const Feature> references, const QuerySet& queries,
+                                    std::uint32_t channels) {
+  if (config_.k > BTF_RBF_MAX_K)
+    throw Error(fmt::format("RBF: k = {} is above the maximum {}", config_.k, BTF_RBF_MAX_K));
   if (!doubles_ && log::FirstTime("resample.opencl.float"))
     log::Warn("rbf-opencl: the device has no double precision; RBF systems are solved in float");
   channels_ = channels;
@@ -90,11 +92,15 @@ void RbfOpenclInterpolator::Prepare(std::span<const Feature> references, const Q
   neighbourBuffer_ = Upload(clContext, neighbours_.indices);
   zero_ = Upload(clContext, queries.zero);
   // Specialised per k (private arrays) and precision; the cache key includes the prelude.
-  const std::string prelude =
-      doubles_ ? fmt::format("#pragma OPENCL EXTENSION cl_khr_fp64 : enable\n#define BTF_RBF_REAL double\n"
-                             "#define BTF_RBF_MAX_K {}\n", neighbours_.k)
-               : fmt::format("#define BTF_RBF_REAL float\n#define BTF_RBF_MAX_K {}\n"
-                             "#define BTF_RBF_PIVOT_FLOOR ((BTF_RBF_REAL)1e-5f)\n", neighbours_.k);
+  const std::string prelude = doubles_
+                                  ? fmt::format(
+                                        "#pragma OPENCL EXTENSION cl_khr_fp64 : enable\n#define BTF_RBF_REAL double\n"
+                                        "#define BTF_RBF_MAX_K {}\n",
+                                        neighbours_.k)
+                                  : fmt::format(
+                                        "#define BTF_RBF_REAL float\n#define BTF_RBF_MAX_K {}\n"
+                                        "#define BTF_RBF_PIVOT_FLOOR ((BTF_RBF_REAL)1e-5f)\n",
+                                        neighbours_.k);
   program_ = context_->Programs().Build("resampler/rbf.cl", prelude);
   if (config_.mode == WeightsMode::kPerTexel || queryCount_ == 0) return;
 

@@ -33,7 +33,7 @@ struct RbfStatusCounts {
 };
 
 // weights: k values out. centers: the k neighbours' reference indices.
-RbfStatus SolveRbfWeights(std::span<const Feature> references, const std::uint32_t* centers,
-                          std::size_t k, const Feature& query, const RbfParams& params, double* weights);
+RbfStatus SolveRbfWeights(std::span<const Feature> references, const std::uint32_t* centers, std::size_t k,
+                          const Feature& query, const RbfParams& params, double* weights);
 
 }  // namespace btf::resample

@@ -46,8 +46,8 @@ ResamplerConfig ParseConfig(const config::Node& tool) {
   config.input = input.Get<std::string>("file");
   const config::Node output = tool.RequiredChild("Output");
   config.output = output.Get<std::string>("file");
-  config.encoding = output.GetEnum<SampleType>("encoding", {{"f32", SampleType::kF32}, {"f16", SampleType::kF16}},
-                                               SampleType::kF32);
+  config.encoding =
+      output.GetEnum<SampleType>("encoding", {{"f32", SampleType::kF32}, {"f16", SampleType::kF16}}, SampleType::kF32);
   config.texelsPerBlock = output.GetInRange<unsigned>("texelsPerBlock", 0u, 1u << 24, 0u);
 
   if (const config::Node grid = tool.Child("Discretization")) {
@@ -70,10 +70,9 @@ ResamplerConfig ParseConfig(const config::Node& tool) {
 
   InterpolatorConfig& ip = config.interpolator;
   const config::Node interp = tool.RequiredChild("Interpolator");
-  ip.type = interp.GetEnum<InterpolatorType>("type",
-                                              {{"nearest", InterpolatorType::kNearest},
-                                               {"rbf-cpu", InterpolatorType::kRbfCpu},
-                                               {"rbf-opencl", InterpolatorType::kRbfOpenCL}});
+  ip.type = interp.GetEnum<InterpolatorType>("type", {{"nearest", InterpolatorType::kNearest},
+                                                      {"rbf-cpu", InterpolatorType::kRbfCpu},
+                                                      {"rbf-opencl", InterpolatorType::kRbfOpenCL}});
   ip.k = interp.GetInRange<unsigned>("k", 1u, 32u, 8u);
   ip.space.viewWeight = interp.GetInRange<double>("viewWeight", 1e-6, 1e6, 1.0);
   ip.space.lightWeight = interp.GetInRange<double>("lightWeight", 1e-6, 1e6, 1.0);
@@ -82,9 +81,9 @@ ResamplerConfig ParseConfig(const config::Node& tool) {
   ip.rbf.regularization = interp.GetInRange<double>("regularization", 0.0, 1.0, 1e-10);
   ip.rbf.normalize = interp.Get<bool>("normalize", true);
   ip.clampNegative = interp.Get<bool>("clampNegative", true);
-  ip.mode = interp.GetEnum<WeightsMode>("weights",
-                                         {{"precomputed", WeightsMode::kPrecomputed}, {"per-texel", WeightsMode::kPerTexel}},
-                                         WeightsMode::kPrecomputed);
+  ip.mode = interp.GetEnum<WeightsMode>(
+      "weights", {{"precomputed", WeightsMode::kPrecomputed}, {"per-texel", WeightsMode::kPerTexel}},
+      WeightsMode::kPrecomputed);
   if (ip.type == InterpolatorType::kNearest) ip.k = 1;
 
   if (const config::Node memory = tool.Child("Memory")) {
@@ -110,8 +109,8 @@ BatchPlan PlanBatches(std::uint64_t budget, const format::TempBtfHeader& input, 
   if (budget < plan.fixedBytes + plan.bytesPerTexel)
     throw Error(fmt::format("memory budget of {} bytes is too small: the geometry needs {} bytes and one texel {} more",
                             budget, plan.fixedBytes, plan.bytesPerTexel));
-  plan.texels = std::min<std::uint64_t>({(budget - plan.fixedBytes) / plan.bytesPerTexel, kMaxBatchTexels,
-                                         std::max<std::uint64_t>(1, texelCount)});
+  plan.texels = std::min<std::uint64_t>(
+      {(budget - plan.fixedBytes) / plan.bytesPerTexel, kMaxBatchTexels, std::max<std::uint64_t>(1, texelCount)});
   return plan;
 }
 
@@ -129,10 +128,11 @@ ResampleResult RunResampler(const ResamplerConfig& config, cli::Report* report) 
   const QuerySet queries = MakeQueries(grid, range, config.outside, config.interpolator.space);
   const std::vector<Feature> references = MakeReferences(in, config.interpolator.space);
   if (queries.viewOutside > 0 || queries.lightOutside > 0)
-    log::Info("{} of {} grid points have a view above the highest measured elevation ({:.1f} deg), {} a light above "
-              "{:.1f} deg: treated as view={}, light={}", queries.viewOutside, queries.Size(),
-              range.maxViewElevation / kDegree, queries.lightOutside, range.maxLightElevation / kDegree,
-              ToString(config.outside.view), ToString(config.outside.light));
+    log::Info(
+        "{} of {} grid points have a view above the highest measured elevation ({:.1f} deg), {} a light above "
+        "{:.1f} deg: treated as view={}, light={}",
+        queries.viewOutside, queries.Size(), range.maxViewElevation / kDegree, queries.lightOutside,
+        range.maxLightElevation / kDegree, ToString(config.outside.view), ToString(config.outside.light));
 
   std::unique_ptr<Interpolator> interpolator = MakeInterpolator(config.interpolator);
   {
@@ -152,14 +152,16 @@ ResampleResult RunResampler(const ResamplerConfig& config, cli::Report* report) 
   const std::uint64_t valuesPerTexel = header.ValuesPerTexel();
   const std::uint64_t fixedBytes = references.size() * sizeof(Feature) * 2 + queries.Size() * (sizeof(Feature) + 1) +
                                    queries.Size() * config.interpolator.k * 16;
-  const bool deviceBatches = config.interpolator.type == InterpolatorType::kRbfOpenCL &&
-                             config.interpolator.mode == WeightsMode::kPerTexel;
+  const bool deviceBatches =
+      config.interpolator.type == InterpolatorType::kRbfOpenCL && config.interpolator.mode == WeightsMode::kPerTexel;
   const std::uint64_t deviceBytesPerTexel = deviceBatches ? (in.SamplesPerTexel() + valuesPerTexel) * sizeof(float) : 0;
   result.plan = PlanBatches(config.memoryBudget, in, valuesPerTexel, config.encoding, fixedBytes, texelCount,
                             deviceBytesPerTexel);
-  log::Info("resampling {} texels ({}x{}, {} channels) from {} samples to {} values per texel with {}, {} texels "
-            "per batch", texelCount, in.material.width, in.material.height, in.material.Channels(),
-            in.SamplesPerTexel(), valuesPerTexel, interpolator->Describe(), result.plan.texels);
+  log::Info(
+      "resampling {} texels ({}x{}, {} channels) from {} samples to {} values per texel with {}, {} texels "
+      "per batch",
+      texelCount, in.material.width, in.material.height, in.material.Channels(), in.SamplesPerTexel(), valuesPerTexel,
+      interpolator->Describe(), result.plan.texels);
 
   const auto resampleStart = std::chrono::steady_clock::now();
   format::OnionBtfWriter writer(config.output, header);
@@ -201,7 +203,8 @@ ResampleResult RunResampler(const ResamplerConfig& config, cli::Report* report) 
   result.peakRssBytes = util::PeakRssBytes();
   const double megabytes = static_cast<double>(result.bytesWritten) / 1e6;
   const double mbPerSecond = result.resampleSeconds > 0 ? megabytes / result.resampleSeconds : 0.0;
-  const double texelsPerSecond = result.resampleSeconds > 0 ? static_cast<double>(texelCount) / result.resampleSeconds : 0.0;
+  const double texelsPerSecond =
+      result.resampleSeconds > 0 ? static_cast<double>(texelCount) / result.resampleSeconds : 0.0;
   figures.AddPhaseSeconds("resample", result.resampleSeconds);
   figures.Set("interpolator", interpolator->Describe());
   figures.Set("output.bytes", result.bytesWritten);
@@ -221,8 +224,8 @@ ResampleResult RunResampler(const ResamplerConfig& config, cli::Report* report) 
   figures.Set("queries.viewOutside", queries.viewOutside);
   figures.Set("queries.lightOutside", queries.lightOutside);
   log::Info("wrote {} ({:.1f} MB) in {:.2f} s: {:.1f} MB/s, {:.0f} texels/s, prepare {:.2f} s, peak memory {:.1f} MiB",
-            config.output, megabytes, result.resampleSeconds, mbPerSecond, texelsPerSecond,
-            result.prepareSeconds, static_cast<double>(result.peakRssBytes) / 1048576.0);
+            config.output, megabytes, result.resampleSeconds, mbPerSecond, texelsPerSecond, result.prepareSeconds,
+            static_cast<double>(result.peakRssBytes) / 1048576.0);
   return result;
 }
 
@@ -236,8 +239,8 @@ int Main(int argc, char** argv) {
   });
   return tool.Run(argc, argv, [](cli::RunContext& context) {
     ResamplerConfig config = ParseConfig(context.ToolConfig());
-    config.interpolator.device = opencl::ApplyDeviceOverrides(config.interpolator.device, context.Options().platform,
-                                                              context.Options().device);
+    config.interpolator.device =
+        opencl::ApplyDeviceOverrides(config.interpolator.device, context.Options().platform, context.Options().device);
     context.FinishConfig();
     RunResampler(config, &context.GetReport());
   });

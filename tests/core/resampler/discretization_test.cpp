@@ -54,7 +54,8 @@ TEST(Queries, LightsNeverBelowTheHorizonAndOutsideTreatments) {
   const format::OnionDiscretization grid = MakeDiscretization({});
   const SampleSpace space;
 
-  const QuerySet extrapolated = MakeQueries(grid, range, {OutsideTreatment::kExtrapolate, OutsideTreatment::kExtrapolate}, space);
+  const QuerySet extrapolated =
+      MakeQueries(grid, range, {OutsideTreatment::kExtrapolate, OutsideTreatment::kExtrapolate}, space);
   ASSERT_EQ(extrapolated.Size(), 13552u);
   EXPECT_EQ(extrapolated.viewOutside, 16u * 11 * 11);  // the 90 degree view row
   EXPECT_GT(extrapolated.lightOutside, 0u);
@@ -72,7 +73,8 @@ TEST(Queries, LightsNeverBelowTheHorizonAndOutsideTreatments) {
   }
   // Clamping keeps the light's azimuth: the alpha = 0, beta = +90 deg light lies along the view azimuth.
   const std::size_t q = ((3 * 7 + 2) * 11 + 5) * 11 + 10;  // thetaV = 67.5 deg, phiV = 30, alpha = 0, beta = 90
-  const geometry::Spherical light = geometry::CartesianToSpherical({clamped.features[q][3], clamped.features[q][4], clamped.features[q][5]});
+  const geometry::Spherical light =
+      geometry::CartesianToSpherical({clamped.features[q][3], clamped.features[q][4], clamped.features[q][5]});
   EXPECT_NEAR(light.elevation, 75 * kDeg, 1e-12);
   EXPECT_NEAR(light.azimuth, 67.5 * kDeg, 1e-12);
 

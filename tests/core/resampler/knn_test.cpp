@@ -45,7 +45,8 @@ TEST(Knn, MatchesBruteForce) {
 TEST(Knn, AzimuthWrapsAround) {
   // Samples at azimuth 1 and 180 deg; a query at 359.5 deg is next to the 1 deg sample.
   const double deg = geometry::kPi / 180.0;
-  std::vector<Feature> references = {Embed({}, {0.5, 1 * deg}, {0.5, 1 * deg}), Embed({}, {0.5, 180 * deg}, {0.5, 180 * deg}),
+  std::vector<Feature> references = {Embed({}, {0.5, 1 * deg}, {0.5, 1 * deg}),
+                                     Embed({}, {0.5, 180 * deg}, {0.5, 180 * deg}),
                                      Embed({}, {0.5, 300 * deg}, {0.5, 300 * deg})};
   const std::vector<Feature> queries = {Embed({}, {0.5, 359.5 * deg}, {0.5, 359.5 * deg})};
   const Neighbours found = FindNeighbours(references, queries, 1, 1);

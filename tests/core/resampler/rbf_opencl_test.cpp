@@ -136,7 +136,8 @@ TEST_F(RbfOpencl, PerTexelKernelMatchesPrecomputedAndCpu) {
     for (std::size_t i = 0; i < reference.size(); ++i) {
       ASSERT_TRUE(std::isfinite(other[i]));
       ASSERT_GE(other[i], 0.0f);  // clampNegative
-      ASSERT_NEAR(other[i], reference[i], kValueRelativeTolerance * (1.0 + std::abs(double{reference[i]}))) << "value " << i;
+      ASSERT_NEAR(other[i], reference[i], kValueRelativeTolerance * (1.0 + std::abs(double{reference[i]})))
+          << "value " << i;
     }
   }
 }

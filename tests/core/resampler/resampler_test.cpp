@@ -160,9 +160,9 @@ TEST(ResamplerTool, RunsTheBundledConfigs) {
   for (const char* name : {"resample.xml", "resample_nn.xml", "resample_rbf_cl.xml"}) {
     const std::string out = dir.File(std::string(name) + ".onionBTF");
     const std::string report = dir.File(std::string(name) + ".json");
-    const test::ToolResult result =
-        test::RunTool("resampler", data + "/configs/" + name + " " + in + " " + out + " --report " + report + " --quiet",
-                      dir.Path().string());
+    const test::ToolResult result = test::RunTool(
+        "resampler", data + "/configs/" + name + " " + in + " " + out + " --report " + report + " --quiet",
+        dir.Path().string());
     ASSERT_EQ(result.exitCode, 0) << name << ": " << result.err;
     format::OnionBtfReader reader(out);
     EXPECT_EQ(reader.Header().discretization.ValuesPerChannel(), 13552u);
@@ -173,7 +173,8 @@ TEST(ResamplerTool, RunsTheBundledConfigs) {
   const std::string bad = dir.File("bad.xml");
   std::ofstream(bad) << "<BTFCut version=\"1.0\"><Resampler><Input file=\"BTFCUT_ARG1\"/>"
                         "<Output file=\"BTFCUT_ARG2\"/><Interpolator type=\"nearest\" kk=\"3\"/></Resampler></BTFCut>";
-  const test::ToolResult result = test::RunTool("resampler", bad + " " + in + " " + dir.File("x.onionBTF"), dir.Path().string());
+  const test::ToolResult result =
+      test::RunTool("resampler", bad + " " + in + " " + dir.File("x.onionBTF"), dir.Path().string());
   EXPECT_EQ(result.exitCode, 1);
   EXPECT_NE(result.err.find("kk"), std::string::npos) << result.err;
 }
