@@ -2,6 +2,7 @@
 #include "file_summary.h"
 
 #include "btfcut/errors.h"
+#include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/temp_btf.h"
 
@@ -90,7 +91,36 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
       if (verify) reader.Container().VerifyAll();
       break;
     }
-    case format::Kind::kCodeBtf:
+    case format::Kind::kCodeBtf: {
+      // The whole file is validated on reading (sizes, structure, every section's checksum).
+      const format::CodeBtf code = format::ReadCodeBtf(path);
+      summary["container"] = {{"version", format::kCodeBtfVersion}, {"file_bytes", format::CodeBtfFileBytes(code)}};
+      summary["material"] = Material(code.material);
+      const auto& d = code.discretization;
+      summary["discretization"] = {{"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(), d.betas.size()}}};
+      summary["compressor"] = code.compressor;
+      summary["source_samples_per_texel"] = code.sourceSamplesPerTexel;
+      nlohmann::json nodes = nlohmann::json::array();
+      for (const auto& n : code.pipeline.nodes) {
+        nlohmann::json children = nlohmann::json::array();
+        for (std::uint32_t c : n.children) children.push_back(code.pipeline.nodes[c].id);
+        nodes.push_back({{"id", n.id}, {"type", mlvq::ToString(n.type)}, {"children", children}, {"depth", n.depth},
+                         {"channels", {n.channelFirst, n.channelCount}}, {"scaling", n.scaling}});
+      }
+      summary["pipeline"] = nodes;
+      nlohmann::json books = nlohmann::json::array();
+      std::uint64_t total = 0;
+      for (const auto& s : code.codebooks) {
+        const auto& n = code.pipeline.nodes[s.node];
+        books.push_back({{"node", n.id}, {"type", mlvq::ToString(n.type)}, {"entries", s.codebook.rows},
+                         {"columns", n.entry.size()}, {"row_bits", s.codebook.RowBits()}, {"bytes", s.codebook.bits.size()}});
+        total += s.codebook.bits.size();
+      }
+      summary["codebooks"] = books;
+      summary["codebook_bytes"] = total;
+      if (verify) format::UnpackCodebooks(path, code);
+      break;
+    }
     case format::Kind::kStateBtf:
       throw Error(fmt::format("{}: {} files are not readable by this build yet", path, format::KindName(kind)));
   }
@@ -101,6 +131,28 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
 std::string SummaryText(const nlohmann::json& summary) {
   std::string text;
   const auto line = [&](const std::string& key, const std::string& value) { text += fmt::format("{:<22} {}\n", key + ":", value); };
+  if (summary["format"] == "codeBTF") {
+    const auto& m = summary["material"];
+    const auto& n = summary["discretization"]["counts"];
+    line("file", summary["file"].get<std::string>());
+    line("format", "codeBTF");
+    line("file size", fmt::format("{} bytes", summary["container"]["file_bytes"].get<std::uint64_t>()));
+    line("material", m["name"].get<std::string>());
+    line("texels", fmt::format("{} x {}, {} channels, {}", m["width"].get<unsigned>(), m["height"].get<unsigned>(),
+                               m["channels"].get<unsigned>(), m["dynamic_range"].get<std::string>()));
+    line("discretization", fmt::format("{} x {} x {} x {}", n[0].get<int>(), n[1].get<int>(), n[2].get<int>(), n[3].get<int>()));
+    line("compressor", summary["compressor"].get<std::string>());
+    line("pipeline nodes", std::to_string(summary["pipeline"].size()));
+    for (const auto& b : summary["codebooks"]) {
+      line("codebook " + b["node"].get<std::string>(),
+           fmt::format("{} entries x {} columns, {} bits per entry, {} bytes ({})", b["entries"].get<std::uint64_t>(),
+                       b["columns"].get<std::uint64_t>(), b["row_bits"].get<std::uint64_t>(), b["bytes"].get<std::uint64_t>(),
+                       b["type"].get<std::string>()));
+    }
+    line("codebook bytes", std::to_string(summary["codebook_bytes"].get<std::uint64_t>()));
+    if (summary.contains("verified")) line("checks", "all indices in range, all values finite");
+    return text;
+  }
   const auto list = [](const nlohmann::json& values) {
     std::string out;
     for (const auto& v : values) out += (out.empty() ? "" : " ") + fmt::format("{:g}", v.get<double>());

@@ -1,0 +1,18 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The thesis' validation setup (7.1, Fig. 7.1): compressor compress_hfm10.xml IN.onionBTF OUT.codeBTF -->
+<BTFCut version="1.0">
+  <Compressor>
+    <OnionBTF><Source>BTFCUT_ARG1</Source></OnionBTF>
+    <OpenCL/>
+    <Compute backend="opencl" minWork="262144"/>
+    <Pipeline src="pipelines/hfm10.xml"/>
+    <Stages src="stages/hfm10.xml"/>
+    <WindowManager>
+      <Window size="11" sigma="1.5"/>
+    </WindowManager>
+    <CodeBTF>
+      <Target>BTFCUT_ARG2</Target>
+      <Options optimizeCodebooks="true"/>
+    </CodeBTF>
+  </Compressor>
+</BTFCut>

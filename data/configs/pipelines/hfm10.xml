@@ -1,0 +1,21 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The validation pipeline of the thesis' Fig. 7.1 (HFM10's codebooks without the separate C
+     codebook, 4.7): P4 splits thetaV, P3 phiV, M merges luminance and chrominance, P2/I2 split
+     alpha, P1/I1 store beta rows. Scaling on P4, P3, M and P1 (4.4.5); chrominance unscaled. -->
+<Pipeline root="P4">
+  <CompareUnit id="ssim" type="SSIM" k1="0.01" k2="0.03" range="1"/>
+  <CompareUnit id="ssimScaling" type="SSIMScaling" k1="0.01" k2="0.03" range="1"/>
+  <Node id="P4" type="FindOrSplit" compare="ssimScaling" child="P3" threshold="0.97"/>
+  <Node id="P3" type="FindOrSplit" compare="ssimScaling" child="M" threshold="0.97"/>
+  <Node id="M" type="FindOrPass" compare="ssimScaling" child="YCC" threshold="0.97"/>
+  <!-- auto: YCbCr for LDR materials, LogLuv for HDR ones (3.5) -->
+  <Node id="YCC" type="Transform" transform="auto" child="LC"/>
+  <Node id="LC" type="SplitChannels">
+    <Output channels="1" target="P2"/>
+    <Output channels="2" target="I2"/>
+  </Node>
+  <Node id="P2" type="FindOrSplit" compare="ssim" child="P1" threshold="0.97"/>
+  <Node id="P1" type="FindOrSave" compare="ssimScaling" threshold="0.97"/>
+  <Node id="I2" type="FindOrSplit" compare="ssim" child="I1" threshold="0.97"/>
+  <Node id="I1" type="FindOrSave" compare="ssim" threshold="0.97"/>
+</Pipeline>

@@ -1,0 +1,7 @@
+# tests/core/compressor: the Compressor on small synthetic onionBTF files (8x8 texels, 4x3x5x5):
+# codeBTF format, SSIM on hand-computed cases, kernels against their C++ references on PoCL,
+# transforms, stages, end-to-end round trips, bad configs and the executable.
+btfcut_add_gtest(test_compressor
+  SOURCES test_data.cpp code_btf_test.cpp ssim_test.cpp transforms_test.cpp kernels_test.cpp cells_test.cpp
+          pipeline_test.cpp executable_test.cpp
+  LIBS btfcut::compressor)

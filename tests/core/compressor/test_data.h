@@ -1,0 +1,32 @@
+// Small synthetic onionBTF files with exact ground truth and repeated structure (a few albedos
+// times one smooth angular function), and configs built from XML text, for the Compressor tests.
+#pragma once
+
+#include "compress/compressor_config.h"
+#include "btfcut/config/config.h"
+#include "btfcut/formats/onion_btf.h"
+
+#include <string>
+#include <vector>
+
+namespace btf::test {
+
+struct SyntheticOnion {
+  format::OnionBtfHeader header;
+  std::vector<float> values;  // all texels, texel-major, as in the file
+};
+
+// width x height texels, discretization counts (thetaV, phiV, alpha, beta), 3 channels (RGB) or
+// `channels`; HDR spans 1e-4..1e4 when `hdr`.
+SyntheticOnion WriteSyntheticOnion(const std::string& path, std::uint32_t width, std::uint32_t height,
+                                   const std::uint32_t (&counts)[4], std::uint32_t channels = 3, bool hdr = false);
+
+// A <BTFCut><Compressor> document from `body` (the children of <Compressor>).
+config::Document CompressorDocument(const std::string& body, const std::vector<std::string>& args);
+compress::CompressorConfig ParseCompressorConfig(const config::Document& document, const std::vector<std::string>& args);
+
+// The hfm10 pipeline inline, with every threshold set to `threshold`; the luminance branch
+// compares with SSIM range `luminanceRange` (HDR: LogLuv's L moves 1/256 per stop).
+std::string Hfm10Pipeline(double threshold, double luminanceRange = 1.0);
+
+}  // namespace btf::test
