@@ -5,4 +5,3 @@ btfcut_add_gtest(test_resampler
   LIBS btfcut::resampler btfcut::common)
 add_dependencies(test_resampler resampler)
 # Where the bundled configs are when the test environment does not say (see resampler_test.cpp).
-target_compile_definitions(test_resampler PRIVATE BTFCUT_TEST_DATA_DIR="${BTFCUT_DATA_DIR}")

@@ -138,16 +138,8 @@ TEST(Resampler, OutsideTreatmentZero) {
   EXPECT_GT(values[h.ValueIndex(0, 1, 3, 3, 0)], 0.0f);  // inside: a real value
 }
 
-// ctest passes only the first entry of tests/CMakeLists.txt's environment list (POCL_CACHE_DIR), so
-// the executable and data folders are derived here when absent: build/tests/<exe> -> build/bin.
-std::string EnsureToolEnvironment() {
-  if (!std::getenv("BTFCUT_BIN_DIR")) {
-    const std::filesystem::path exe = std::filesystem::canonical("/proc/self/exe");
-    setenv("BTFCUT_BIN_DIR", (exe.parent_path().parent_path() / "bin").c_str(), 1);
-  }
-  const char* data = std::getenv("BTFCUT_DATA_DIR");
-  return data ? data : BTFCUT_TEST_DATA_DIR;
-}
+// tests/support/test_main.cpp sets BTFCUT_DATA_DIR and BTFCUT_BIN_DIR for this build tree.
+std::string EnsureToolEnvironment() { return std::getenv("BTFCUT_DATA_DIR"); }
 
 TEST(ResamplerTool, RunsTheBundledConfigs) {
   test::TempDir dir;
