@@ -87,6 +87,7 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
                                    {"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(),
                                                d.betas.size()}}};
       summary["resampler"] = h.resampler;
+      summary["source_directions"] = {{"views", h.sourceViews}, {"lights", h.sourceLights}};
       summary["values_per_texel"] = h.ValuesPerTexel();
       if (verify) reader.Container().VerifyAll();
       break;
@@ -190,6 +191,8 @@ std::string SummaryText(const nlohmann::json& summary) {
     line("alphas deg", list(d["alphas_deg"]));
     line("betas deg", list(d["betas_deg"]));
     line("resampler", summary["resampler"].get<std::string>());
+    line("measured directions", fmt::format("{} views x {} lights", summary["source_directions"]["views"].get<unsigned>(),
+                                            summary["source_directions"]["lights"].get<unsigned>()));
     line("values per texel", std::to_string(summary["values_per_texel"].get<std::uint64_t>()));
   }
   line("blocks", fmt::format("{} of {} texels ({} bytes per texel)", c["blocks"].get<std::uint64_t>(),

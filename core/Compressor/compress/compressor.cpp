@@ -78,9 +78,16 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
   // Raw size convention: views x lights x width x height x channels x (1 byte LDR, 2 bytes HDR).
   const bool hdr = header.material.dynamicRange == DynamicRange::kHdr;
   std::uint64_t samplesPerTexel = 0;
+  std::uint64_t sourceViews = config.sourceViews, sourceLights = config.sourceLights;
   if (config.sourceViews && config.sourceLights) {
     samplesPerTexel = config.sourceViews * config.sourceLights;
     result.rawBasis = fmt::format("views x lights = {} x {} from <RawSize>", config.sourceViews, config.sourceLights);
+  } else if (header.sourceViews && header.sourceLights) {
+    sourceViews = header.sourceViews;
+    sourceLights = header.sourceLights;
+    samplesPerTexel = std::uint64_t{header.sourceViews} * header.sourceLights;
+    result.rawBasis = fmt::format("views x lights = {} x {} measured (from the onionBTF header)", header.sourceViews,
+                                  header.sourceLights);
   } else {
     samplesPerTexel = header.discretization.ValuesPerChannel();
     result.rawBasis = fmt::format(
@@ -90,7 +97,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
   }
   const auto postStart = std::chrono::steady_clock::now();
   format::CodeBtf code = BuildCodeBtf(pipeline, config.pipeline, header, config.codeBtf,
-                                      config.sourceViews * config.sourceLights, result.codebooks);
+                                      sourceViews * sourceLights, result.codebooks);
   format::WriteCodeBtf(config.output, code);
   const double postSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - postStart).count();
   result.codeBtfBytes = format::CodeBtfFileBytes(code);

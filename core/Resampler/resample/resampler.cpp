@@ -147,6 +147,8 @@ ResampleResult RunResampler(const ResamplerConfig& config, cli::Report* report) 
   header.discretization = grid;
   header.resampler = fmt::format("{}; outside view={} light={}", interpolator->Describe(),
                                  ToString(config.outside.view), ToString(config.outside.light));
+  header.sourceViews = static_cast<std::uint32_t>(in.views.size());
+  header.sourceLights = static_cast<std::uint32_t>(in.lights.size());
   header.texelsPerBlock = config.texelsPerBlock;
   const std::uint64_t texelCount = in.material.TexelCount();
   const std::uint64_t valuesPerTexel = header.ValuesPerTexel();

@@ -42,6 +42,8 @@ std::vector<std::byte> EncodeOnionBtfHeader(const OnionBtfHeader& header) {
   PutDoubles(out, header.discretization.alphas);
   PutDoubles(out, header.discretization.betas);
   out.PutString(header.resampler);
+  out.Put(header.sourceViews);
+  out.Put(header.sourceLights);
   out.Put(header.texelsPerBlock);
   return out.Bytes();
 }
@@ -56,6 +58,8 @@ OnionBtfHeader DecodeOnionBtfHeader(const std::string& path, std::span<const std
   header.discretization.alphas = GetDoubles(in, "alphas", kMaxSteps);
   header.discretization.betas = GetDoubles(in, "betas", kMaxSteps);
   header.resampler = in.GetString("resampler", 1u << 16);
+  header.sourceViews = in.GetU32InRange("source views", 0, kMaxDirections);
+  header.sourceLights = in.GetU32InRange("source lights", 0, kMaxDirections);
   header.texelsPerBlock = in.GetU32InRange("texels per block", 1, 1u << 30);
   in.ExpectEnd();
   ValidateOnionBtfHeader(path, header);

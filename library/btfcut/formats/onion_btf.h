@@ -33,6 +33,10 @@ struct OnionBtfHeader {
   SampleEncoding encoding;  // kF32 or kF16, linear
   OnionDiscretization discretization;
   std::string resampler;    // provenance: interpolator and its parameters
+  // The measured views and lights of the source tempBTF: the raw size of the compression ratio
+  // (views x lights x texels x channels, the thesis' convention) needs them. 0 = unknown.
+  std::uint32_t sourceViews = 0;
+  std::uint32_t sourceLights = 0;
   std::uint32_t texelsPerBlock = 0;  // 0: the writer picks blocks of about 4 MiB
 
   std::uint64_t ValuesPerTexel() const { return discretization.ValuesPerChannel() * material.Channels(); }

@@ -42,6 +42,19 @@ TEST(CompressorExecutable, BundledHfm10ConfigCompressesAndReports) {
   EXPECT_EQ(summary["codebooks"].size(), 8u);
 }
 
+TEST(CompressorExecutable, RawSizeUsesTheMeasuredDirectionsTheOnionBtfRecords) {
+  test::TempDir dir;
+  const std::uint32_t counts[4] = {4, 3, 5, 5};
+  test::WriteSyntheticOnion(dir.File("in.onionBTF"), 8, 8, counts, 3, false, 81, 80);
+  const std::string args = DataDir() + "/configs/compress_hfm10.xml '" + dir.File("in.onionBTF") + "' '" +
+                           dir.File("out.codeBTF") + "' --report '" + dir.File("report.json") + "' --quiet";
+  const test::ToolResult r = test::RunTool("compressor", args, dir.Path().string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto report = nlohmann::json::parse(test::Slurp(dir.File("report.json")));
+  EXPECT_EQ(report["raw"]["bytes"].get<std::uint64_t>(), 81u * 80 * 64 * 3);  // views x lights x texels x channels x 1 B
+  EXPECT_NE(report["raw"]["basis"].get<std::string>().find("measured"), std::string::npos);
+}
+
 TEST(CompressorExecutable, UsageAndInputErrors) {
   test::TempDir dir;
   EXPECT_EQ(test::RunTool("compressor", "--help", dir.Path().string()).exitCode, 0);

@@ -9,7 +9,8 @@
 namespace btf::test {
 
 SyntheticOnion WriteSyntheticOnion(const std::string& path, std::uint32_t width, std::uint32_t height,
-                                   const std::uint32_t (&counts)[4], std::uint32_t channels, bool hdr) {
+                                   const std::uint32_t (&counts)[4], std::uint32_t channels, bool hdr,
+                                   std::uint32_t sourceViews, std::uint32_t sourceLights) {
   SyntheticOnion s;
   auto& h = s.header;
   h.material.name = "synthetic";
@@ -27,6 +28,8 @@ SyntheticOnion WriteSyntheticOnion(const std::string& path, std::uint32_t width,
   for (std::uint32_t i = 0; i < counts[2]; ++i) h.discretization.alphas.push_back(-pi / 2 + pi * (i + 0.5) / counts[2]);
   for (std::uint32_t i = 0; i < counts[3]; ++i) h.discretization.betas.push_back(-pi / 2 + pi * (i + 0.5) / counts[3]);
   h.resampler = "synthetic";
+  h.sourceViews = sourceViews;
+  h.sourceLights = sourceLights;
   const std::uint64_t perTexel = h.ValuesPerTexel();
   s.values.resize(perTexel * width * height);
   // Three materials on a 2x2-texel checker; each texel is albedo x one smooth lobe.

@@ -17,9 +17,11 @@ struct SyntheticOnion {
 };
 
 // width x height texels, discretization counts (thetaV, phiV, alpha, beta), 3 channels (RGB) or
-// `channels`; HDR spans 1e-4..1e4 when `hdr`.
+// `channels`; HDR spans 1e-4..1e4 when `hdr`; `sourceViews` x `sourceLights` are recorded as the
+// measured directions (0: unknown).
 SyntheticOnion WriteSyntheticOnion(const std::string& path, std::uint32_t width, std::uint32_t height,
-                                   const std::uint32_t (&counts)[4], std::uint32_t channels = 3, bool hdr = false);
+                                   const std::uint32_t (&counts)[4], std::uint32_t channels = 3, bool hdr = false,
+                                   std::uint32_t sourceViews = 0, std::uint32_t sourceLights = 0);
 
 // A <BTFCut><Compressor> document from `body` (the children of <Compressor>).
 config::Document CompressorDocument(const std::string& body, const std::vector<std::string>& args);

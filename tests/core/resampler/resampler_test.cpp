@@ -94,6 +94,9 @@ TEST(Resampler, HdrAndMultispectralPassThrough) {
   EXPECT_EQ(reader.Header().material, in.material);  // channel names, colour space, HDR flag
   EXPECT_EQ(reader.Header().encoding.type, SampleType::kF16);
   EXPECT_NE(reader.Header().resampler.find("rbf-cpu k=8"), std::string::npos);
+  // The measured counts travel on, for the compression ratio's raw size.
+  EXPECT_EQ(reader.Header().sourceViews, in.views.size());
+  EXPECT_EQ(reader.Header().sourceLights, in.lights.size());
   const Errors errors = CompareWithTruth(config.output, spec);  // values up to ~6: no clipping at 1
   EXPECT_LT(errors.relativeRms, 0.01);
 }

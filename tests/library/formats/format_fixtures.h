@@ -42,6 +42,8 @@ inline format::OnionBtfHeader SmallOnionHeader(SampleType type) {
   h.discretization.alphas = {-1.0, 0.0, 1.0};
   h.discretization.betas = {-0.5, 0.5};
   h.resampler = "fixture";
+  h.sourceViews = 81;
+  h.sourceLights = 80;
   h.texelsPerBlock = 4;
   return h;
 }
