@@ -1,0 +1,229 @@
+// Previewer XML -> PreviewerConfig. Every value is range-checked and every unknown element or
+// attribute is left unread, so RunContext::FinishConfig() rejects it with file:line.
+#include "preview/previewer_config.h"
+
+#include "btfcut/errors.h"
+
+#include <charconv>
+#include <cmath>
+#include <string_view>
+
+namespace btf::preview {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+std::vector<double> Numbers(const config::Node& node, std::string_view attribute, std::size_t count) {
+  const std::string text = node.Get<std::string>(attribute);
+  std::vector<double> values;
+  const char* p = text.data();
+  const char* end = p + text.size();
+  while (true) {
+    while (p < end && (*p == ' ' || *p == '\t' || *p == ',')) ++p;
+    if (p == end) break;
+    double v = 0.0;
+    const auto [next, ec] = std::from_chars(p, end, v);
+    if (ec != std::errc() || !std::isfinite(v))
+      node.Fail(fmt::format("attribute '{}' of <{}>: '{}' is not a list of {} numbers", attribute, node.Name(), text, count));
+    values.push_back(v);
+    p = next;
+  }
+  if (values.size() != count)
+    node.Fail(fmt::format("attribute '{}' of <{}>: '{}' has {} numbers, {} expected", attribute, node.Name(), text, values.size(), count));
+  return values;
+}
+
+glm::dvec3 Vec3(const config::Node& node, std::string_view attribute, glm::dvec3 fallback) {
+  if (!node.Has(attribute)) return fallback;
+  const auto v = Numbers(node, attribute, 3);
+  return {v[0], v[1], v[2]};
+}
+
+// "elevationDeg azimuthDeg", degrees as in the data sets' file names.
+geometry::Spherical Direction(const config::Node& node, std::string_view attribute) {
+  const auto v = Numbers(node, attribute, 2);
+  if (v[0] < 0 || v[0] > 180) node.Fail(fmt::format("attribute '{}': elevation {} is outside [0, 180] deg", attribute, v[0]));
+  return {v[0] * kDeg, geometry::WrapAzimuth(v[1] * kDeg)};
+}
+
+void ReadDataOptions(const config::Node& n, DataSamplerOptions& o) {
+  o.file = n.Get<std::string>("file");
+  o.spatial = n.GetEnum<SpatialFilter>("spatial", {{"nearest", SpatialFilter::kNearest}, {"bilinear", SpatialFilter::kBilinear}},
+                                       SpatialFilter::kNearest);
+  o.foreshortening = n.GetEnum<Foreshortening>(
+      "foreshortening", {{"included", Foreshortening::kIncluded}, {"excluded", Foreshortening::kExcluded}}, Foreshortening::kIncluded);
+  if (n.Has("fadeAboveDeg")) {
+    const std::string fade = n.Get<std::string>("fadeAboveDeg");
+    if (fade != "auto") o.fadeAboveElevation = n.GetInRange<double>("fadeAboveDeg", 1.0, 90.0) * kDeg;
+  }
+  o.memoryBudget = n.Get<config::ByteSize>("memory", config::ByteSize{o.memoryBudget}).bytes;
+}
+
+TextureInfo ReadTexture(const config::Node& n) {
+  return {n.GetInRange<int>("textureWidth", 1, 16384, 256), n.GetInRange<int>("textureHeight", 1, 16384, 256)};
+}
+
+SamplerConfig ParseSampler(const config::Node& n) {
+  const std::string type = n.GetEnum<std::string>(
+      "type", {{"tempBTF", "tempBTF"}, {"onionBTF", "onionBTF"}, {"debug", "debug"}, {"dump", "dump"}, {"codeBTF", "codeBTF"}});
+  if (type == "tempBTF") {
+    TempBtfSamplerOptions o;
+    ReadDataOptions(n, o);
+    o.directions = n.GetEnum<DirectionFilter>("directions", {{"nearest", DirectionFilter::kNearest}, {"shepard", DirectionFilter::kShepard}},
+                                              DirectionFilter::kNearest);
+    o.neighbours = n.GetInRange<int>("neighbours", 1, DirectionSet::kMaxNeighbours, 3);
+    return o;
+  }
+  if (type == "onionBTF") {
+    OnionBtfSamplerOptions o;
+    ReadDataOptions(n, o);
+    o.angular = n.GetEnum<OnionFilter>("angular", {{"nearest", OnionFilter::kNearest}, {"multilinear", OnionFilter::kMultilinear}},
+                                       OnionFilter::kMultilinear);
+    return o;
+  }
+  if (type == "debug") {
+    DebugSamplerOptions o;
+    o.mode = n.GetEnum<DebugMode>("mode", {{"texture", DebugMode::kTexture}, {"normal", DebugMode::kNormal}, {"view", DebugMode::kView},
+                                           {"light", DebugMode::kLight}, {"elevations", DebugMode::kElevations},
+                                           {"onion", DebugMode::kOnion}, {"lambert", DebugMode::kLambert},
+                                           {"checker", DebugMode::kChecker}});
+    o.texture = ReadTexture(n);
+    o.checkerSize = n.GetInRange<int>("checkerSize", 1, 4096, 8);
+    return o;
+  }
+  if (type == "dump") {
+    DumpSamplerOptions o;
+    o.file = n.Get<std::string>("file");
+    o.texture = ReadTexture(n);
+    return o;
+  }
+  n.Fail("the codeBTF sampler needs the Evaluator decode library, which is not built yet");
+}
+
+Camera ParseCamera(const config::Node& n, int index) {
+  Camera c;
+  c.label = n.Get<std::string>("label", fmt::format("camera {}", index));
+  c.position = Vec3(n, "position", c.position);
+  c.target = Vec3(n, "target", c.target);
+  c.up = Vec3(n, "up", c.up);
+  c.fovDeg = n.GetInRange<double>("fovDeg", 1.0, 170.0, c.fovDeg);
+  const glm::dvec3 f = c.target - c.position;
+  const glm::dvec3 side{f.y * c.up.z - f.z * c.up.y, f.z * c.up.x - f.x * c.up.z, f.x * c.up.y - f.y * c.up.x};
+  if (side.x * side.x + side.y * side.y + side.z * side.z < 1e-18)
+    n.Fail("the camera's target must differ from its position and its up vector must not be parallel to the view");
+  return c;
+}
+
+Lighting ParseLighting(const config::Node& n, int index) {
+  Lighting l;
+  l.label = n.Get<std::string>("label", fmt::format("lighting {}", index));
+  for (const config::Node& d : n.Children("Directional")) {
+    DirectionalLight light;
+    light.direction = Direction(d, "direction");
+    light.irradiance = d.GetInRange<double>("irradiance", 0.0, 1e9, 1.0);
+    light.color = Vec3(d, "color", light.color);
+    l.directional.push_back(light);
+  }
+  if (const config::Node e = n.Child("Environment")) {
+    EnvironmentLight env;
+    env.file = e.Get<std::string>("file", "");
+    if (env.file.empty()) {
+      env.generate = e.GetEnum<std::string>("generate", {{"constant", "constant"}, {"sky", "sky"}});
+      env.generateWidth = e.GetInRange<int>("width", 2, 8192, env.generateWidth);
+      env.generateHeight = e.GetInRange<int>("height", 1, 4096, env.generateHeight);
+    }
+    env.lights = e.GetInRange<int>("lights", 1, 65536, env.lights);
+    env.scale = e.GetInRange<double>("scale", 0.0, 1e9, env.scale);
+    env.rotationDeg = e.GetInRange<double>("rotationDeg", -360.0, 360.0, env.rotationDeg);
+    l.environment = env;
+  }
+  if (l.directional.empty() && !l.environment) n.Fail("a <Lighting> needs a <Directional> or an <Environment> light");
+  return l;
+}
+
+}  // namespace
+
+Scene ParseScene(const config::Node& n) {
+  Scene s;
+  s.width = n.GetInRange<int>("width", 1, 16384, s.width);
+  s.height = n.GetInRange<int>("height", 1, 16384, s.height);
+  int i = 0;
+  for (const config::Node& c : n.Children("Camera")) s.cameras.push_back(ParseCamera(c, i++));
+  if (s.cameras.empty()) n.Fail("a <Scene> needs at least one <Camera>");
+  const config::Node o = n.RequiredChild("Object");
+  s.object.type = o.GetEnum<ObjectType>("type", {{"plane", ObjectType::kPlane}, {"sphere", ObjectType::kSphere},
+                                                  {"cylinder", ObjectType::kCylinder}});
+  if (s.object.type == ObjectType::kPlane) {
+    s.object.size = o.GetInRange<double>("size", 1e-6, 1e6, s.object.size);
+    s.object.tiltDeg = o.GetInRange<double>("tiltDeg", -89.0, 89.0, s.object.tiltDeg);
+  } else {
+    s.object.radius = o.GetInRange<double>("radius", 1e-6, 1e6, s.object.radius);
+    if (s.object.type == ObjectType::kCylinder) s.object.height = o.GetInRange<double>("height", 1e-6, 1e6, s.object.height);
+  }
+  if (const config::Node m = n.Child("Mapping")) {
+    s.mapping.tilesU = m.GetInRange<double>("tilesU", 1e-6, 1e6, s.mapping.tilesU);
+    s.mapping.tilesV = m.GetInRange<double>("tilesV", 1e-6, 1e6, s.mapping.tilesV);
+    s.mapping.offsetU = m.GetInRange<double>("offsetU", -1e6, 1e6, s.mapping.offsetU);
+    s.mapping.offsetV = m.GetInRange<double>("offsetV", -1e6, 1e6, s.mapping.offsetV);
+    s.mapping.tiling = m.GetEnum<Tiling>("tiling", {{"repeat", Tiling::kRepeat}, {"clamp", Tiling::kClamp}, {"once", Tiling::kOnce}},
+                                         Tiling::kRepeat);
+  }
+  i = 0;
+  for (const config::Node& l : n.Children("Lighting")) s.lightings.push_back(ParseLighting(l, i++));
+  if (s.lightings.empty()) n.Fail("a <Scene> needs at least one <Lighting>");
+  return s;
+}
+
+PreviewerConfig ParsePreviewerConfig(const config::Node& n) {
+  PreviewerConfig c;
+  if (const config::Node q = n.Child("Quality")) {
+    QualityConfig quality;
+    quality.reference = q.Get<std::string>("reference");
+    quality.test = q.Get<std::string>("test");
+    quality.dynamicRange = q.GetInRange<double>("dynamicRange", 1e-12, 1e12, 1.0);
+    quality.difference = q.Get<std::string>("difference", "");
+    quality.differenceScale = q.GetInRange<float>("differenceScale", 1e-6f, 1e6f, 4.0f);
+    c.quality = quality;
+    return c;
+  }
+  c.sampler = ParseSampler(n.RequiredChild("Sampler"));
+  const config::Node r = n.RequiredChild("Rasterizer");
+  const std::string type = r.GetEnum<std::string>("type", {{"scene", "scene"}, {"pattern", "pattern"}, {"file", "file"}, {"opengl", "opengl"}});
+  if (type == "scene") {
+    c.rasterizer = ParseScene(r.RequiredChild("Scene"));
+  } else if (type == "pattern") {
+    const std::string kind = r.GetEnum<std::string>("kind", {{"texels", "texels"}, {"angular", "angular"}});
+    if (kind == "texels") {
+      TexelsPattern p;
+      for (const config::Node& d : r.Children("Directions")) p.pairs.push_back({Direction(d, "view"), Direction(d, "light")});
+      if (p.pairs.empty()) r.Fail("a texels pattern needs at least one <Directions view=\"el az\" light=\"el az\"/>");
+      c.rasterizer = p;
+    } else {
+      AngularPattern p;
+      p.file = r.Get<std::string>("file");
+      p.cellSize = r.GetInRange<int>("cellSize", 1, 64, p.cellSize);
+      for (const config::Node& t : r.Children("Texel"))
+        p.texels.push_back({t.GetInRange<int>("x", 0, 16383), t.GetInRange<int>("y", 0, 16383)});
+      if (p.texels.empty()) r.Fail("an angular pattern needs at least one <Texel x=\"..\" y=\"..\"/>");
+      c.rasterizer = p;
+    }
+  } else if (type == "file") {
+    c.rasterizer = FileRasterConfig{r.Get<std::string>("file")};
+  } else {
+    r.Fail("the OpenGL (mesh) rasterizer is not implemented yet; use type=\"scene\" with a plane, sphere or cylinder");
+  }
+  const config::Node o = n.RequiredChild("Output");
+  c.output.png = o.Get<std::string>("png", "");
+  c.output.exr = o.Get<std::string>("exr", "");
+  c.output.exposure = o.GetInRange<double>("exposure", -64.0, 64.0, 0.0);
+  c.output.columns = o.GetInRange<int>("columns", 0, 4096, 0);
+  if (c.output.png.empty() && c.output.exr.empty() && !std::holds_alternative<DumpSamplerOptions>(c.sampler))
+    o.Fail("<Output> needs png=\"...\" and/or exr=\"...\"");
+  if (const config::Node rn = n.Child("Render")) {
+    c.render.threads = rn.GetInRange<int>("threads", 1, 256, c.render.threads);
+    c.render.batch = rn.GetInRange<std::uint64_t>("batch", 1, 1u << 24, c.render.batch);
+  }
+  return c;
+}
+
+}  // namespace btf::preview
