@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: installs, builds, and runs the whole chain that exists today on the bundled default
-# material (synthesize -> preprocess -> inspect), then prints where every output went.
+# material (synthesize -> preprocess -> resample -> compress -> inspect), then prints where every
+# output went.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BTFCUT_BUILD_DIR:-$root/build}
@@ -17,17 +18,29 @@ echo "== synthesize the default material (data/materials/default.xml)"
 echo "== preprocess (UBO2003 layout) into a tempBTF"
 "$bin/preprocessor" "$root/data/configs/preprocess_ubo2003.xml" "$out/default-ubo2003" "$out/default.tempBTF" \
   --report "$out/preprocess.json"
+echo "== resample to Onion-Slices (RBF, k = 8)"
+"$bin/resampler" "$root/data/configs/resample.xml" "$out/default.tempBTF" "$out/default.onionBTF" \
+  --report "$out/resample.json"
+echo "== compress (MLVQ, data/configs/compress.xml)"
+"$bin/compressor" "$root/data/configs/compress.xml" "$out/default.onionBTF" "$out/default.codeBTF" \
+  --report "$out/compress.json"
 echo "== inspect"
-"$bin/btfinfo" "$out/default.tempBTF" --verify | tee "$out/default.tempBTF.txt"
-"$bin/btfinfo" "$out/default.tempBTF" --texel 0 0 --out "$out/texel_0_0.csv"
+for f in default.tempBTF default.onionBTF default.codeBTF; do
+  "$bin/btfinfo" "$out/$f" --verify > "$out/$f.txt"
+done
+cat "$out/default.codeBTF.txt"
+"$bin/btfinfo" "$out/default.tempBTF" --texel 0 0 --out "$out/texel_0_0.tempBTF.csv"
+"$bin/btfinfo" "$out/default.onionBTF" --texel 0 0 --out "$out/texel_0_0.onionBTF.csv"
 
 cat <<DONE
 
 Outputs of the main job:
   raw data set (UBO2003 layout)  $out/default-ubo2003
-  tempBTF                        $out/default.tempBTF
-  its header                     $out/default.tempBTF.txt
-  texel (0,0) as CSV             $out/texel_0_0.csv
-  reports (JSON)                 $out/synthesize.json $out/preprocess.json
+  tempBTF (measured samples)     $out/default.tempBTF
+  onionBTF (resampled)           $out/default.onionBTF
+  codeBTF (compressed)           $out/default.codeBTF
+  headers (btfinfo)              $out/*.txt
+  texel (0,0) as CSV             $out/texel_0_0.tempBTF.csv $out/texel_0_0.onionBTF.csv
+  reports (JSON)                 $out/synthesize.json $out/preprocess.json $out/resample.json $out/compress.json
   logs                           $BTFCUT_TEMP_DIR/logs/
 DONE
