@@ -30,8 +30,10 @@ inline std::string Slurp(const std::string& path) {
 inline ToolResult RunTool(const std::string& tool, const std::string& arguments, const std::string& scratchDir) {
   const std::string outPath = scratchDir + "/" + tool + ".stdout";
   const std::string errPath = scratchDir + "/" + tool + ".stderr";
+  // No log file unless the test asks for one: tests must not litter the shared temp dir.
+  const std::string logOption = arguments.find("--log-file") == std::string::npos ? " --no-log-file" : "";
   const std::string command =
-      BinDir() + "/" + tool + " " + arguments + " --no-log-file > '" + outPath + "' 2> '" + errPath + "' < /dev/null";
+      BinDir() + "/" + tool + " " + arguments + logOption + " > '" + outPath + "' 2> '" + errPath + "' < /dev/null";
   const int status = std::system(command.c_str());
   ToolResult result;
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
