@@ -113,8 +113,11 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
       std::uint64_t total = 0;
       for (const auto& s : code.codebooks) {
         const auto& n = code.pipeline.nodes[s.node];
+        std::uint64_t huffmanGroups = 0;  // column groups stored as canonical Huffman codes
+        for (const auto& g : s.codebook.groups) huffmanGroups += g.huffman.empty() ? 0 : 1;
         books.push_back({{"node", n.id}, {"type", mlvq::ToString(n.type)}, {"entries", s.codebook.rows},
-                         {"columns", n.entry.size()}, {"row_bits", s.codebook.RowBits()}, {"bytes", s.codebook.bits.size()}});
+                         {"columns", n.entry.size()}, {"row_bits", s.codebook.RowBits()}, {"bytes", s.codebook.bits.size()},
+                         {"huffman_groups", huffmanGroups}});
         total += s.codebook.bits.size();
       }
       summary["codebooks"] = books;

@@ -182,6 +182,8 @@ CompressorConfig ReadCompressorConfig(const config::Node& element, const std::ve
       c.codeBtf.optimize = o.Get<bool>("optimizeCodebooks", c.codeBtf.optimize);
       c.codeBtf.floatBits = o.GetInRange<unsigned>("floatBits", 1, 16, c.codeBtf.floatBits);
       c.codeBtf.hdrLuminanceBits = o.GetInRange<unsigned>("hdrLuminanceBits", 1, 16, c.codeBtf.hdrLuminanceBits);
+      c.codeBtf.huffman = o.GetEnum("huffman", {{"auto", mlvq::HuffmanMode::kWhenSmaller}, {"off", mlvq::HuffmanMode::kOff},
+                                                {"always", mlvq::HuffmanMode::kAlways}}, c.codeBtf.huffman);
     }
   }
   if (const config::Node r = element.Child("RawSize")) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "btfcut/config/config.h"
+#include "btfcut/mlvq/codebook.h"
 #include "btfcut/mlvq/pipeline_layout.h"
 #include "btfcut/opencl/device_options.h"
 
@@ -88,6 +89,8 @@ struct OutputConfig {
   bool optimize = true;               // 6.3.7 postprocessing
   std::uint32_t floatBits = 8;
   std::uint32_t hdrLuminanceBits = 16;
+  // Canonical Huffman per column group where smaller (6.3.7); "always" exists for tests.
+  mlvq::HuffmanMode huffman = mlvq::HuffmanMode::kWhenSmaller;
 };
 
 struct ComputeConfig {

@@ -60,12 +60,23 @@ format::CodeBtf BuildCodeBtf(const Pipeline& pipeline, const PipelineConfig& pip
     options.packIndices = true;
     mlvq::PackedCodebook optimized = mlvq::Pack(*book, node, options);
     s.optimizedBytes = optimized.bits.size();
+    const auto tableBytes = [](const mlvq::PackedCodebook& p) {
+      std::uint64_t bytes = 0;
+      for (const auto& g : p.groups) bytes += g.huffman.size() * mlvq::kHuffmanEntryBytes;
+      return bytes;
+    };
     if (!output.optimize) {
       options.packIndices = false;
       options.quantizeFloats = false;
       optimized = mlvq::Pack(*book, node, options);
+      s.huffmanBytes = s.optimizedBytes;
+    } else {
+      options.huffman = output.huffman;
+      optimized = mlvq::Pack(*book, node, options);
+      s.huffmanBytes = optimized.bits.size() + tableBytes(optimized);
+      for (const auto& g : optimized.groups) s.huffmanGroups += g.huffman.empty() ? 0 : 1;
     }
-    s.storedBytes = optimized.bits.size();
+    s.storedBytes = optimized.bits.size() + tableBytes(optimized);
     code.codebooks.push_back({i, std::move(optimized)});
     sizes.push_back(s);
   }
@@ -82,23 +93,27 @@ nlohmann::json SizesJson(const std::vector<CodebookSizes>& sizes) {
                     {"basic_bytes", s.basicBytes},
                     {"quantized_bytes", s.quantizedBytes},
                     {"optimized_bytes", s.optimizedBytes},
+                    {"huffman_bytes", s.huffmanBytes},
+                    {"huffman_groups", s.huffmanGroups},
                     {"stored_bytes", s.storedBytes}});
   }
   return list;
 }
 
 std::string SizesTable(const std::vector<CodebookSizes>& sizes) {
-  std::string text = fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12}\n", "codebook", "type", "entries",
-                                 "columns", "basic B", "quantized B", "optimized B");
-  std::uint64_t basic = 0, quantized = 0, optimized = 0;
+  std::string text = fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", "codebook", "type", "entries",
+                                 "columns", "basic B", "quantized B", "optimized B", "huffman B");
+  std::uint64_t basic = 0, quantized = 0, optimized = 0, huffman = 0;
   for (const auto& s : sizes) {
-    text += fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12}\n", s.node, s.type, s.entries, s.columns,
-                        s.basicBytes, s.quantizedBytes, s.optimizedBytes);
+    text += fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", s.node, s.type, s.entries, s.columns,
+                        s.basicBytes, s.quantizedBytes, s.optimizedBytes, s.huffmanBytes);
     basic += s.basicBytes;
     quantized += s.quantizedBytes;
     optimized += s.optimizedBytes;
+    huffman += s.huffmanBytes;
   }
-  text += fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12}\n", "total", "", "", "", basic, quantized, optimized);
+  text += fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", "total", "", "", "", basic, quantized,
+                      optimized, huffman);
   return text;
 }
 

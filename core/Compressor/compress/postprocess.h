@@ -21,7 +21,9 @@ struct CodebookSizes {
   std::uint64_t basicBytes = 0;      // 32-bit words
   std::uint64_t quantizedBytes = 0;  // after float quantization (indices still 32-bit)
   std::uint64_t optimizedBytes = 0;  // after minimum-bits index packing as well
-  std::uint64_t storedBytes = 0;     // what the codeBTF holds (optimized or basic)
+  std::uint64_t huffmanBytes = 0;    // after Huffman coding where smaller, tables included
+  std::uint32_t huffmanGroups = 0;   // column groups that are Huffman coded
+  std::uint64_t storedBytes = 0;     // what the codeBTF holds: bit stream plus Huffman tables
 };
 
 // The pack options of node `node` (float bits, and 16-bit HDR luminance leaves: values of channel

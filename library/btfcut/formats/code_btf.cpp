@@ -9,6 +9,7 @@
 #include "btfcut/io/checksum.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -81,6 +82,11 @@ std::vector<std::byte> EncodeHeader(const CodeBtf& code) {
       out.Put<float>(g.minimum);
       out.Put<float>(g.maximum);
       out.Put<std::uint32_t>(g.minInt);
+      out.Put<std::uint32_t>(static_cast<std::uint32_t>(g.huffman.size()));
+      for (const mlvq::HuffmanCode& h : g.huffman) {
+        out.Put<std::uint32_t>(h.symbol);
+        out.Put<std::uint8_t>(h.length);
+      }
     }
     out.Put<std::uint32_t>(static_cast<std::uint32_t>(cb.columnGroup.size()));
     for (std::uint8_t g : cb.columnGroup) out.Put<std::uint8_t>(g);
@@ -108,6 +114,12 @@ void ValidateGroup(const std::string& path, const mlvq::ColumnGroup& g, const st
       if (g.bits > 32) throw DataError(path, field, "min-bits groups have at most 32 bits");
       break;
     default: throw DataError(path, field, "unknown coding");
+  }
+  if (g.huffman.empty()) return;
+  if (g.coding == mlvq::GroupCoding::kRaw32) throw DataError(path, field, "raw groups are never Huffman coded");
+  if (const auto why = mlvq::CheckHuffmanTable(g.huffman)) throw DataError(path, field, "Huffman table: " + *why);
+  if (g.bits < 32 && g.huffman.back().symbol >= (std::uint64_t{1} << g.bits)) {
+    throw DataError(path, field, "Huffman table: a symbol is wider than the group's bits");
   }
 }
 
@@ -170,6 +182,7 @@ CodeBtf ReadCodeBtf(const std::string& path) {
   if (io::Crc32(payload) != words[2]) throw DataError(path, "header checksum", "mismatch: the header is corrupt");
 
   io::ByteReader in(payload, path);
+  const std::uint32_t version = words[0];
   CodeBtf code;
   code.material = GetMaterial(in);
   code.discretization.viewAzimuths = GetDoubles(in, "view azimuths", kMaxSteps);
@@ -240,6 +253,15 @@ CodeBtf ReadCodeBtf(const std::string& path) {
       g.minimum = in.Get<float>("group minimum");
       g.maximum = in.Get<float>("group maximum");
       g.minInt = in.Get<std::uint32_t>("group minimum index");
+      if (version >= 2) {
+        const std::uint32_t symbols = in.GetU32InRange("group Huffman symbols", 0, 1u << mlvq::kMaxHuffmanLength);
+        if (std::uint64_t{symbols} * mlvq::kHuffmanEntryBytes > in.Remaining()) throw DataError(path, field, "Huffman table runs past the header");
+        g.huffman.resize(symbols);
+        for (auto& h : g.huffman) {
+          h.symbol = in.Get<std::uint32_t>("Huffman symbol");
+          h.length = in.Get<std::uint8_t>("Huffman length");
+        }
+      }
       ValidateGroup(path, g, field);
     }
     const std::uint32_t columns = in.GetU32InRange("section columns", 0, kMaxFields);
@@ -263,10 +285,18 @@ CodeBtf ReadCodeBtf(const std::string& path) {
     if (node.type == mlvq::NodeType::kMaterials && cb.rows != code.material.TexelCount()) {
       throw DataError(path, field, fmt::format("Materials has {} rows, the material {} texels", cb.rows, code.material.TexelCount()));
     }
-    if (rowBits == 0 ? cb.rows > kMaxZeroBitRows : cb.rows > (std::numeric_limits<std::uint64_t>::max() - 7) / rowBits) {
+    const std::uint64_t widestRow = std::max(rowBits, cb.MaxRowBits());
+    if (widestRow == 0 ? cb.rows > kMaxZeroBitRows : cb.rows > (std::numeric_limits<std::uint64_t>::max() - 7) / widestRow) {
       throw DataError(path, field, "too many rows");
     }
-    if (bytes != mlvq::PackedBytes(cb.rows, rowBits)) {
+    if (cb.Variable()) {
+      // Huffman rows vary in length: the stream lies between all-shortest and all-longest rows
+      // (UnpackCodebooks checks that it decodes to exactly its bytes).
+      const std::uint64_t lo = mlvq::PackedBytes(cb.rows, cb.MinRowBits()), hi = mlvq::PackedBytes(cb.rows, cb.MaxRowBits());
+      if (cb.rows == 0 || bytes < lo || bytes > hi) {
+        throw DataError(path, field, fmt::format("{} bytes, {} Huffman-coded rows need {}..{}", bytes, cb.rows, lo, hi));
+      }
+    } else if (bytes != mlvq::PackedBytes(cb.rows, rowBits)) {
       throw DataError(path, field, fmt::format("{} bytes, {} rows of {} bits need {}", bytes, cb.rows, rowBits, mlvq::PackedBytes(cb.rows, rowBits)));
     }
     if (bytes > fileSize - kPreambleBytes - payload.size() - dataBytes) {
@@ -301,7 +331,11 @@ std::vector<mlvq::Codebook> UnpackCodebooks(const std::string& path, const CodeB
   std::vector<mlvq::Codebook> books(nodes.size());
   for (const auto& s : code.codebooks) {
     if (s.node >= nodes.size()) throw DataError(path, "section node", "out of range");
-    books[s.node] = mlvq::Unpack(s.codebook);
+    try {
+      books[s.node] = mlvq::Unpack(s.codebook);
+    } catch (const DataError& e) {
+      throw DataError(path, fmt::format("codebook of node '{}'", nodes[s.node].id), e.what());
+    }
     books[s.node].columns = static_cast<std::uint32_t>(nodes[s.node].entry.size());
   }
   for (const auto& s : code.codebooks) {

@@ -13,7 +13,8 @@
 
 namespace btf::format {
 
-inline constexpr std::uint32_t kCodeBtfVersion = 1;
+// 2: column groups carry a Huffman table (empty for fixed-width groups). 1 still reads.
+inline constexpr std::uint32_t kCodeBtfVersion = 2;
 
 struct CodeBtfSection {
   std::uint32_t node = 0;  // the pipeline node whose codebook this is

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <optional>
 
 namespace btf::mlvq {
 
@@ -21,6 +22,36 @@ std::uint64_t PackedCodebook::RowBits() const {
   for (std::uint8_t g : columnGroup) bitsPerRow += g < groups.size() ? groups[g].bits : 0;
   return bitsPerRow;
 }
+
+bool PackedCodebook::Variable() const {
+  for (const ColumnGroup& g : groups) {
+    if (!g.huffman.empty()) return true;
+  }
+  return false;
+}
+
+namespace {
+
+std::uint64_t RowBitsWith(const PackedCodebook& packed, bool longest) {
+  std::uint64_t bitsPerRow = 0;
+  for (std::uint8_t g : packed.columnGroup) {
+    if (g >= packed.groups.size()) continue;
+    const ColumnGroup& group = packed.groups[g];
+    if (group.huffman.empty()) {
+      bitsPerRow += group.bits;
+      continue;
+    }
+    std::uint32_t extreme = group.huffman.front().length;
+    for (const HuffmanCode& h : group.huffman) extreme = longest ? std::max<std::uint32_t>(extreme, h.length) : std::min<std::uint32_t>(extreme, h.length);
+    bitsPerRow += extreme;
+  }
+  return bitsPerRow;
+}
+
+}  // namespace
+
+std::uint64_t PackedCodebook::MinRowBits() const { return RowBitsWith(*this, false); }
+std::uint64_t PackedCodebook::MaxRowBits() const { return RowBitsWith(*this, true); }
 
 std::uint64_t PackedBytes(std::uint64_t rows, std::uint64_t rowBits) { return (rows * rowBits + 7) / 8; }
 
@@ -79,6 +110,7 @@ class BitReader {
     }
     return value;
   }
+  std::uint64_t Position() const { return bit_; }
 
  private:
   std::span<const std::byte> in_;
@@ -144,32 +176,82 @@ PackedCodebook Pack(const Codebook& codebook, const NodeLayout& node, const Pack
       group.bits = static_cast<std::uint8_t>(group.maximum > group.minimum ? bits : 0);
     }
   }
-  BitWriter writer(packed.bits);
+  // The fixed-width code of every cell, row by row.
+  std::vector<std::uint32_t> codes(packed.rows * packed.columnGroup.size());
   for (std::uint64_t r = 0; r < packed.rows; ++r) {
     for (std::size_t c = 0; c < packed.columnGroup.size(); ++c) {
       const ColumnGroup& group = packed.groups[packed.columnGroup[c]];
       const std::uint32_t w = codebook.words[r * codebook.columns + c];
+      std::uint32_t& code = codes[r * packed.columnGroup.size() + c];
       switch (group.coding) {
-        case GroupCoding::kRaw32: writer.Put(w, 32); break;
-        case GroupCoding::kMinBits: writer.Put(w - group.minInt, group.bits); break;
+        case GroupCoding::kRaw32: code = w; break;
+        case GroupCoding::kMinBits: code = w - group.minInt; break;
         case GroupCoding::kQuantized: {
-          if (group.bits == 0) break;
+          if (group.bits == 0) {
+            code = 0;
+            break;
+          }
           const double levels = static_cast<double>((1u << group.bits) - 1u);
           const double lo = group.minimum, hi = group.maximum;
           const double t = (static_cast<double>(WordToFloat(w)) - lo) / (hi - lo);
-          writer.Put(static_cast<std::uint64_t>(std::lround(std::clamp(t, 0.0, 1.0) * levels)), group.bits);
+          code = static_cast<std::uint32_t>(std::lround(std::clamp(t, 0.0, 1.0) * levels));
           break;
         }
       }
+    }
+  }
+  // Huffman per group, where it pays for its table (or always, when asked).
+  std::vector<HuffmanCoder> coders;
+  std::vector<int> coderOf(groupCount, -1);
+  if (options.huffman != HuffmanMode::kOff && packed.rows > 0) {
+    for (std::size_t g = 0; g < groupCount; ++g) {
+      ColumnGroup& group = packed.groups[g];
+      if (group.coding == GroupCoding::kRaw32) continue;  // raw words stay raw: the "basic" form
+      std::map<std::uint32_t, std::uint64_t> counts;
+      std::uint64_t cells = 0;
+      for (std::size_t c = 0; c < packed.columnGroup.size(); ++c) {
+        if (packed.columnGroup[c] != g) continue;
+        for (std::uint64_t r = 0; r < packed.rows; ++r) ++counts[codes[r * packed.columnGroup.size() + c]];
+        cells += packed.rows;
+      }
+      std::vector<HuffmanCode> table = HuffmanLengths({counts.begin(), counts.end()});
+      std::uint64_t codedBits = table.size() * kHuffmanEntryBytes * 8;
+      for (const HuffmanCode& h : table) codedBits += h.length * counts[h.symbol];
+      if (options.huffman == HuffmanMode::kAlways || codedBits < cells * group.bits) {
+        group.huffman = std::move(table);
+        coderOf[g] = static_cast<int>(coders.size());
+        coders.emplace_back(group.huffman);
+      }
+    }
+  }
+  BitWriter writer(packed.bits);
+  for (std::uint64_t r = 0; r < packed.rows; ++r) {
+    for (std::size_t c = 0; c < packed.columnGroup.size(); ++c) {
+      const std::uint8_t g = packed.columnGroup[c];
+      const std::uint32_t code = codes[r * packed.columnGroup.size() + c];
+      if (coderOf[g] < 0) {
+        writer.Put(code, packed.groups[g].bits);
+        continue;
+      }
+      const auto [value, length] = coders[static_cast<std::size_t>(coderOf[g])].Code(code);
+      for (std::uint32_t b = length; b-- > 0;) writer.Put((value >> b) & 1u, 1);
     }
   }
   return packed;
 }
 
 Codebook Unpack(const PackedCodebook& packed) {
-  if (packed.bits.size() != PackedBytes(packed.rows, packed.RowBits())) {
+  const bool variable = packed.Variable();
+  if (!variable && packed.bits.size() != PackedBytes(packed.rows, packed.RowBits())) {
     throw InternalError("Unpack: bit stream size differs from rows x row bits");
   }
+  std::vector<std::optional<HuffmanCoder>> coders(packed.groups.size());
+  for (std::size_t g = 0; g < packed.groups.size(); ++g) {
+    if (packed.groups[g].huffman.empty()) continue;
+    if (const auto why = CheckHuffmanTable(packed.groups[g].huffman)) throw DataError("codebook", "Huffman table", *why);
+    coders[g].emplace(packed.groups[g].huffman);
+  }
+  const std::uint64_t totalBits = std::uint64_t{packed.bits.size()} * 8;
   Codebook codebook;
   codebook.columns = static_cast<std::uint32_t>(packed.columnGroup.size());
   codebook.words.resize(packed.rows * codebook.columns);
@@ -177,22 +259,46 @@ Codebook Unpack(const PackedCodebook& packed) {
   for (std::uint64_t r = 0; r < packed.rows; ++r) {
     for (std::size_t c = 0; c < packed.columnGroup.size(); ++c) {
       const ColumnGroup& group = packed.groups[packed.columnGroup[c]];
+      std::optional<HuffmanCoder>& coder = coders[packed.columnGroup[c]];
+      std::uint32_t code = 0;
+      if (coder) {
+        coder->Start();
+        bool done = false;
+        while (!done) {
+          if (reader.Position() >= totalBits) throw DataError("codebook", "Huffman stream", fmt::format("ends inside row {}", r));
+          done = coder->Next(static_cast<unsigned>(reader.Get(1)), &code);
+        }
+        if (coder->Failed()) throw DataError("codebook", "Huffman stream", fmt::format("holds no valid code in row {}", r));
+        if (group.bits < 32 && code >= (std::uint64_t{1} << group.bits)) {
+          throw DataError("codebook", "Huffman table", "a symbol is wider than its group's bits");
+        }
+      } else {
+        if (reader.Position() + group.bits > totalBits) throw DataError("codebook", "bit stream", fmt::format("ends inside row {}", r));
+        code = static_cast<std::uint32_t>(reader.Get(group.bits));
+      }
       std::uint32_t& w = codebook.words[r * codebook.columns + c];
       switch (group.coding) {
-        case GroupCoding::kRaw32: w = static_cast<std::uint32_t>(reader.Get(32)); break;
-        case GroupCoding::kMinBits: w = group.minInt + static_cast<std::uint32_t>(reader.Get(group.bits)); break;
+        case GroupCoding::kRaw32: w = code; break;
+        case GroupCoding::kMinBits: w = group.minInt + code; break;
         case GroupCoding::kQuantized: {
           if (group.bits == 0) {
             w = FloatToWord(group.minimum);
             break;
           }
           const double levels = static_cast<double>((1u << group.bits) - 1u);
-          const double q = static_cast<double>(reader.Get(group.bits));
+          const double q = static_cast<double>(code);
           const double lo = group.minimum, hi = group.maximum;
           w = FloatToWord(static_cast<float>(lo + q / levels * (hi - lo)));
           break;
         }
       }
+    }
+  }
+  if (variable) {
+    // Exactly the bytes the codes need, and zero padding: one encoding per codebook.
+    if (PackedBytes(1, reader.Position()) != packed.bits.size()) throw DataError("codebook", "Huffman stream", "has bytes after the last row");
+    while (reader.Position() < totalBits) {
+      if (reader.Get(1) != 0) throw DataError("codebook", "Huffman stream", "padding bits are not zero");
     }
   }
   return codebook;
