@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: installs, builds, and runs the whole chain that exists today on the bundled default
-# material (synthesize -> preprocess -> resample -> compress -> inspect), then prints where every
+# material (synthesize -> preprocess -> resample -> compress -> preview -> inspect), then prints where every
 # output went.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -24,6 +24,11 @@ echo "== resample to Onion-Slices (RBF, k = 8)"
 echo "== compress (MLVQ, data/configs/compress.xml)"
 "$bin/compressor" "$root/data/configs/compress.xml" "$out/default.onionBTF" "$out/default.codeBTF" \
   --report "$out/compress.json"
+echo "== render previews (measured data on a plane, resampled data on a sphere under a sky)"
+"$bin/previewer" "$root/data/configs/previewer_plane.xml" "$out/default.tempBTF" "$out/preview_plane" \
+  --report "$out/preview_plane.json"
+"$bin/previewer" "$root/data/configs/previewer_sphere_env.xml" "$out/default.onionBTF" "$out/preview_sphere" \
+  --report "$out/preview_sphere.json"
 echo "== inspect"
 for f in default.tempBTF default.onionBTF default.codeBTF; do
   "$bin/btfinfo" "$out/$f" --verify > "$out/$f.txt"
@@ -39,6 +44,7 @@ Outputs of the main job:
   tempBTF (measured samples)     $out/default.tempBTF
   onionBTF (resampled)           $out/default.onionBTF
   codeBTF (compressed)           $out/default.codeBTF
+  previews (PNG tone-mapped, EXR linear)  $out/preview_plane.png $out/preview_sphere.png (.exr)
   headers (btfinfo)              $out/*.txt
   texel (0,0) as CSV             $out/texel_0_0.tempBTF.csv $out/texel_0_0.onionBTF.csv
   reports (JSON)                 $out/synthesize.json $out/preprocess.json $out/resample.json $out/compress.json
