@@ -10,12 +10,65 @@
 #include "btfcut/errors.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/onion_btf.h"
+#include "btfcut/formats/state_btf.h"
 #include "btfcut/log.h"
 #include "btfcut/opencl/context.h"
 
 #include <chrono>
+#include <filesystem>
+
+#include <fmt/ranges.h>
 
 namespace btf::compress {
+
+std::string RunFingerprint(const CompressorConfig& config, const format::OnionBtfHeader& header,
+                           const std::string& backend) {
+  // One line per thing that decides the codeBTF, so that a refused resume can name it.
+  std::string f;
+  const auto& m = header.material;
+  const auto& d = header.discretization;
+  f += fmt::format("input {} {}x{} channels {} {} counts {}x{}x{}x{} bytes {}\n", m.name, m.width, m.height,
+                   m.Channels(), m.dynamicRange == DynamicRange::kHdr ? "hdr" : "ldr", d.viewAzimuths.size(),
+                   d.viewElevations.size(), d.alphas.size(), d.betas.size(),
+                   std::filesystem::file_size(config.input));
+  f += fmt::format("backend {} minWork {}\n", backend, config.compute.minWork);
+  for (const auto& u : config.pipeline.compareUnits) {
+    f += fmt::format("unit {} {} {:.17g} {:.17g} {:.17g}\n", u.id, u.type, u.k1, u.k2, u.range);
+  }
+  const auto settings = [](const NodeSettings& s) {
+    return fmt::format("{:.17g} {} {} {}", s.threshold, ToString(s.search), s.lock, s.cache);
+  };
+  f += fmt::format("root {}\n", config.pipeline.root);
+  for (const auto& n : config.pipeline.nodes) {
+    f += fmt::format("node {} {} {} [{}] [{}] {} {} {}\n", n.id, mlvq::ToString(n.type), n.compare, fmt::join(n.children, ","),
+                     fmt::join(n.outputs, ","), n.transform, n.valueBits ? int(*n.valueBits) : -1, settings(n.settings));
+  }
+  for (const auto& st : config.stages) {
+    f += fmt::format("stage {} {} {} {:.17g} {} {} {}\n", st.name, int(st.amount), st.count, st.fraction, ToString(st.order),
+                     st.seed, st.lock ? int(*st.lock) : -1);
+    for (const auto& o : st.nodes) {
+      f += fmt::format("  {} {:.17g} {} {} {}\n", o.id, o.threshold.value_or(-9), o.search ? ToString(*o.search) : "-",
+                       o.lock ? int(*o.lock) : -1, o.cache ? int(*o.cache) : -1);
+    }
+  }
+  f += fmt::format("window {} {:.17g}\n", config.window.size, config.window.sigma);
+  return f;
+}
+
+namespace {
+
+// The first line in which two fingerprints differ (for the refusal message).
+std::string FirstDifference(const std::string& a, const std::string& b) {
+  std::size_t i = 0;
+  for (;;) {
+    const std::size_t ea = a.find('\n', i), eb = b.find('\n', i);
+    const std::string la = a.substr(i, ea - i), lb = b.substr(i, eb - i);
+    if (la != lb || ea == std::string::npos || eb == std::string::npos) return fmt::format("'{}' (state) vs '{}' (now)", la, lb);
+    i = ea + 1;
+  }
+}
+
+}  // namespace
 
 void CheckConfig(const CompressorConfig& config) {
   format::OnionBtfReader reader(config.input);
@@ -39,23 +92,74 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
             header.material.name, header.material.width, header.material.height, header.material.Channels(),
             header.discretization.viewAzimuths.size(), header.discretization.viewElevations.size(),
             header.discretization.alphas.size(), header.discretization.betas.size(), backend.Name());
-  for (const StageConfig& stage : config.stages) {
+  // stateBTF: what a resume continues from, and when the next snapshot is due.
+  const std::string fingerprint = RunFingerprint(config, header, backend.Name());
+  format::StateBtf resume;
+  const bool resuming = !config.state.resume.empty();
+  if (resuming) {
+    resume = format::ReadStateBtf(config.state.resume);
+    if (resume.fingerprint != fingerprint) {
+      throw DataError(config.state.resume, "fingerprint",
+                      "the snapshot belongs to another run (input, pipeline, stages or backend differ): " +
+                          FirstDifference(resume.fingerprint, fingerprint));
+    }
+    if (resume.stage >= config.stages.size()) throw DataError(config.state.resume, "stage", "past the last stage");
+    pipeline.LoadState(config.state.resume, resume);
+    log::Info("resuming from {}: stage '{}', {} texels done", config.state.resume, config.stages[resume.stage].name,
+              resume.texelsDone);
+  }
+  std::uint64_t texelsDone = 0, sinceSnapshot = 0;
+  auto lastSnapshot = std::chrono::steady_clock::now();
+  const auto snapshot = [&](std::uint32_t stageIndex, std::uint64_t stageTexels) {
+    format::StateBtf state;
+    state.fingerprint = fingerprint;
+    state.stage = stageIndex;
+    state.stageTexels = stageTexels;
+    state.texelsDone = texelsDone;
+    pipeline.SaveState(state);
+    format::WriteStateBtf(config.state.target, state);
+    sinceSnapshot = 0;
+    lastSnapshot = std::chrono::steady_clock::now();
+    log::Debug("snapshot {}: stage {}, {} texels done", config.state.target, stageIndex, texelsDone);
+  };
+  const auto snapshotDue = [&] {
+    if (config.state.target.empty()) return false;
+    if (config.state.texels > 0 && sinceSnapshot >= config.state.texels) return true;
+    return config.state.seconds > 0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - lastSnapshot).count() >= config.state.seconds;
+  };
+  for (std::uint32_t stageIndex = 0; stageIndex < config.stages.size(); ++stageIndex) {
+    const StageConfig& stage = config.stages[stageIndex];
     pipeline.ApplyStage(stage);
+    // The queue is a pure function of the stages, so a resume rebuilds it and skips what the
+    // snapshot already holds.
     const std::vector<std::uint64_t> texels = queue.Fill(cells, stage);
+    std::uint64_t skip = 0;
+    if (resuming) skip = stageIndex < resume.stage ? texels.size() : stageIndex == resume.stage ? resume.stageTexels : 0;
+    if (skip > texels.size()) throw DataError(config.state.resume, "stage texels", "more than the stage has");
+    for (std::uint64_t i = 0; i < skip; ++i) {
+      if (!pipeline.Materials().Written(texels[i])) throw DataError(config.state.resume, "Materials", "a texel the state counts as done was not written");
+      cells.MarkProcessed(texels[i]);
+    }
+    texelsDone += skip;
     const auto start = std::chrono::steady_clock::now();
     {
-      cli::Progress progress("stage " + stage.name, texels.size(), "texels");
-      for (std::uint64_t texel : texels) {
+      cli::Progress progress("stage " + stage.name, texels.size() - skip, "texels");
+      for (std::uint64_t i = skip; i < texels.size(); ++i) {
+        const std::uint64_t texel = texels[i];
         windows.Load(texel, pipeline.GetWindow());
         pipeline.CompressTexel(texel);
         cells.MarkProcessed(texel);
+        ++texelsDone;
+        ++sinceSnapshot;
+        if (snapshotDue()) snapshot(stageIndex, i + 1);
         if (afterTexel) afterTexel(pipeline, texel);
         progress.Advance();
       }
     }
     StageResult s;
     s.name = stage.name;
-    s.texels = texels.size();
+    s.texels = texels.size() - skip;
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
       if (const auto* book = pipeline.GetNode(i).GetCodebook()) s.entries.emplace_back(pipeline.Layout().nodes[i].id, book->Rows());
@@ -136,8 +240,17 @@ int Main(int argc, char** argv) {
                   .arguments = "IN.onionBTF OUT.codeBTF",
                   .configElement = "Compressor",
                   .usesOpenCL = true});
+  std::string statePath, resumePath;
+  tool.App().add_option("--state", statePath, "write stateBTF snapshots here (overrides <StateBTF target>)")->group("State");
+  tool.App().add_option("--resume", resumePath, "continue the run this stateBTF snapshot belongs to (snapshots go on "
+                        "into the same file unless --state names another)")->group("State");
   return tool.Run(argc, argv, [&](cli::RunContext& ctx) {
     CompressorConfig config = ReadCompressorConfig(ctx.ToolConfig(), ctx.Args());
+    if (!statePath.empty()) config.state.target = statePath;
+    if (!resumePath.empty()) {
+      config.state.resume = resumePath;
+      if (config.state.target.empty()) config.state.target = resumePath;
+    }
     config.device = opencl::ApplyDeviceOverrides(config.device, ctx.Options().platform, ctx.Options().device);
     CheckConfig(config);
     ctx.FinishConfig();

@@ -6,6 +6,7 @@
 #include "compress/compressor_config.h"
 #include "compress/postprocess.h"
 #include "btfcut/cli/report.h"
+#include "btfcut/formats/onion_btf.h"
 
 #include <functional>
 #include <memory>
@@ -35,6 +36,9 @@ struct CompressionResult {
 class Pipeline;
 CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli::Report* report = nullptr,
                            const std::function<void(Pipeline&, std::uint64_t texel)>& afterTexel = {});
+
+// Everything that decides the codeBTF of a run, as text (stateBTF: resumes must match it).
+std::string RunFingerprint(const CompressorConfig& config, const format::OnionBtfHeader& header, const std::string& backend);
 
 // Builds the pipeline for `config` and the onionBTF header of config.input without compressing:
 // every config error surfaces here (used before FinishConfig so errors precede the work).

@@ -186,6 +186,11 @@ CompressorConfig ReadCompressorConfig(const config::Node& element, const std::ve
                                                 {"always", mlvq::HuffmanMode::kAlways}}, c.codeBtf.huffman);
     }
   }
+  if (const config::Node st = element.Child("StateBTF")) {
+    c.state.target = st.Get<std::string>("target", "");
+    c.state.texels = st.Get<std::uint64_t>("texels", c.state.texels);
+    c.state.seconds = st.GetInRange<double>("seconds", 0.0, 1e9, c.state.seconds);
+  }
   if (const config::Node r = element.Child("RawSize")) {
     c.sourceViews = r.GetInRange<std::uint64_t>("views", 1, 1u << 20);
     c.sourceLights = r.GetInRange<std::uint64_t>("lights", 1, 1u << 20);

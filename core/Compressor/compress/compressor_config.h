@@ -98,6 +98,15 @@ struct ComputeConfig {
   std::uint64_t minWork = 1u << 18;  // smaller calls run the C++ reference (launch cost)
 };
 
+// stateBTF snapshots (6.3.9.1): after every `texels` texels or `seconds` seconds, whichever
+// comes first (0 = that trigger off); no target, no snapshots.
+struct StateConfig {
+  std::string target;
+  std::uint64_t texels = 0;
+  double seconds = 600;
+  std::string resume;  // --resume STATE: continue the run this snapshot belongs to
+};
+
 struct CompressorConfig {
   std::string input;   // onionBTF
   std::string output;  // codeBTF
@@ -107,6 +116,7 @@ struct CompressorConfig {
   std::vector<StageConfig> stages;
   WindowConfig window;
   OutputConfig codeBtf;
+  StateConfig state;
   std::uint64_t sourceViews = 0;   // override of the raw-size convention (0: unknown)
   std::uint64_t sourceLights = 0;
 };

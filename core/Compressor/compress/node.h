@@ -7,6 +7,7 @@
 #include "compress/compare_unit.h"
 #include "compress/compressor_config.h"
 #include "compress/window.h"
+#include "btfcut/formats/state_btf.h"
 #include "btfcut/mlvq/codebook.h"
 #include "btfcut/mlvq/pipeline_layout.h"
 
@@ -77,6 +78,10 @@ class Node {
   virtual void ApplySettings(const NodeSettings&) {}
   virtual const mlvq::Codebook* GetCodebook() const { return nullptr; }
   const NodeStats& Stats() const { return stats_; }
+  // stateBTF (6.3.9.1): what decides later results, and its restoration (checked by the caller
+  // against the layout; DataError naming `path` when it does not fit this node).
+  virtual void SaveState(format::StateBtfNode&) const {}
+  virtual void LoadState(const std::string& /*path*/, const format::StateBtfNode&) {}
 
  protected:
   Node& Child(std::size_t k) const { return *state_.nodes[Layout().children.at(k)]; }
@@ -97,6 +102,8 @@ class CompareNode : public Node {
   void ApplySettings(const NodeSettings& settings) override;
   const mlvq::Codebook* GetCodebook() const override { return &codebook_; }
   const NodeSettings& Settings() const { return settings_; }
+  void SaveState(format::StateBtfNode& state) const override;
+  void LoadState(const std::string& path, const format::StateBtfNode& state) override;
 
  protected:
   // A block no entry matched: compression forward, the children's compression, compression
@@ -132,6 +139,8 @@ class MaterialsNode final : public Node {
   void Reconstruct(std::span<const ReconTask> tasks, std::span<const std::uint32_t> tokens,
                    const ReconTarget& target) override;
   const mlvq::Codebook* GetCodebook() const override { return &codebook_; }
+  void SaveState(format::StateBtfNode& state) const override;
+  void LoadState(const std::string& path, const format::StateBtfNode& state) override;
   void CompressTexel(std::uint64_t texel);
   bool Written(std::uint64_t texel) const { return written_.at(texel) != 0; }
   std::uint64_t WriteCount(std::uint64_t texel) const { return written_.at(texel); }

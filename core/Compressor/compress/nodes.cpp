@@ -21,6 +21,33 @@ CompareNode::CompareNode(PipelineState& state, std::uint32_t index, CompareUnit&
   codebook_.columns = static_cast<std::uint32_t>(Layout().entry.size());
 }
 
+namespace {
+
+// Restores a codebook from a snapshot: the row width must be the layout's.
+void LoadCodebook(const std::string& path, const mlvq::NodeLayout& node, const format::StateBtfNode& state,
+                  mlvq::Codebook& codebook) {
+  if (state.columns != node.entry.size()) {
+    throw DataError(path, fmt::format("node '{}'", node.id),
+                    fmt::format("{} columns in the state, {} in the pipeline", state.columns, node.entry.size()));
+  }
+  codebook.columns = state.columns;
+  codebook.words = state.words;
+}
+
+}  // namespace
+
+void CompareNode::SaveState(format::StateBtfNode& state) const {
+  state.columns = codebook_.columns;
+  state.words = codebook_.words;
+}
+
+void CompareNode::LoadState(const std::string& path, const format::StateBtfNode& state) {
+  LoadCodebook(path, Layout(), state, codebook_);
+  // Reconstructed rows depend only on the (append-only) codebooks: rebuilt on demand.
+  cache_.clear();
+  cachedRows_ = 0;
+}
+
 void CompareNode::ApplySettings(const NodeSettings& settings) {
   settings_ = settings;
   if (!settings_.cache) {
@@ -281,6 +308,13 @@ class LookupNode final : public Node {
     Child(0).Reconstruct(tasks, childTokens, target);
   }
   const mlvq::Codebook* GetCodebook() const override { return &codebook_; }
+  void SaveState(format::StateBtfNode& state) const override {
+    state.columns = codebook_.columns;
+    state.words = codebook_.words;
+  }
+  void LoadState(const std::string& path, const format::StateBtfNode& state) override {
+    LoadCodebook(path, Layout(), state, codebook_);
+  }
 
  private:
   mlvq::Codebook codebook_;
@@ -407,6 +441,24 @@ void MaterialsNode::Reconstruct(std::span<const ReconTask> tasks, std::span<cons
     childTokens.insert(childTokens.end(), row.begin(), row.end());
   }
   Child(0).Reconstruct(tasks, childTokens, target);
+}
+
+void MaterialsNode::SaveState(format::StateBtfNode& state) const {
+  state.columns = codebook_.columns;
+  state.words = codebook_.words;
+  state.extra = written_;
+}
+
+void MaterialsNode::LoadState(const std::string& path, const format::StateBtfNode& state) {
+  if (state.words.size() != codebook_.words.size() || state.extra.size() != written_.size() ||
+      state.columns != codebook_.columns) {
+    throw DataError(path, "node 'Materials'", "the state is for a material of another size");
+  }
+  for (std::uint32_t w : state.extra) {
+    if (w > 1) throw DataError(path, "node 'Materials'", "a texel was compressed more than once");
+  }
+  codebook_.words = state.words;
+  written_ = state.extra;
 }
 
 NodeMaker FindNodeType(mlvq::NodeType type) {

@@ -133,6 +133,37 @@ void Pipeline::ApplyStage(const StageConfig& stage) {
   for (std::uint32_t i = 1; i < state_.nodes.size(); ++i) state_.nodes[i]->ApplySettings(settings[i]);
 }
 
+void Pipeline::SaveState(format::StateBtf& state) const {
+  state.nodes.assign(state_.nodes.size(), {});
+  for (std::size_t i = 0; i < state_.nodes.size(); ++i) state_.nodes[i]->SaveState(state.nodes[i]);
+}
+
+void Pipeline::LoadState(const std::string& path, const format::StateBtf& state) {
+  const auto& nodes = state_.layout.nodes;
+  if (state.nodes.size() != nodes.size()) {
+    throw DataError(path, "node count", fmt::format("{} nodes in the state, {} in the pipeline", state.nodes.size(), nodes.size()));
+  }
+  for (std::size_t i = 0; i < nodes.size(); ++i) state_.nodes[i]->LoadState(path, state.nodes[i]);
+  // Indices must point at existing rows, or reconstruction would read outside a codebook.
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const mlvq::Codebook* book = state_.nodes[i]->GetCodebook();
+    if (!book) continue;
+    for (std::size_t c = 0; c < nodes[i].entry.size(); ++c) {
+      const mlvq::Field& f = nodes[i].entry[c];
+      if (f.kind != mlvq::FieldKind::kIndex) continue;
+      const mlvq::Codebook* target = state_.nodes.at(f.node)->GetCodebook();
+      const std::uint64_t rows = target ? target->Rows() : 0;
+      for (std::uint64_t r = 0; r < book->Rows(); ++r) {
+        // Materials rows of texels not compressed yet are still 0 and never read.
+        if (i == 0 && !materials_->Written(r)) continue;
+        if (book->words[r * book->columns + c] >= rows) {
+          throw DataError(path, fmt::format("node '{}' row {}", nodes[i].id, r), "index outside its target codebook");
+        }
+      }
+    }
+  }
+}
+
 void Pipeline::CompressTexel(std::uint64_t texel) { materials_->CompressTexel(texel); }
 
 void Pipeline::ReconstructTexel(std::uint64_t texel, std::span<float> out) {

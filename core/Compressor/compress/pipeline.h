@@ -37,6 +37,10 @@ class Pipeline {
   MaterialsNode& Materials() { return *materials_; }
   std::uint32_t NodeCount() const { return static_cast<std::uint32_t>(state_.nodes.size()); }
   const NodeSettings* SettingsOf(std::uint32_t index) const;
+  // Every node's state into `state.nodes`; restoring checks row widths and every index against
+  // its target codebook (DataError naming `path`).
+  void SaveState(format::StateBtf& state) const;
+  void LoadState(const std::string& path, const format::StateBtf& state);
 
  private:
   PipelineState state_;
