@@ -36,7 +36,7 @@ std::string RunFingerprint(const CompressorConfig& config, const format::OnionBt
     f += fmt::format("unit {} {} {:.17g} {:.17g} {:.17g}\n", u.id, u.type, u.k1, u.k2, u.range);
   }
   const auto settings = [](const NodeSettings& s) {
-    return fmt::format("{:.17g} {} {} {}", s.threshold, ToString(s.search), s.lock, s.cache);
+    return fmt::format("{:.17g} {} {} {} {}", s.threshold, ToString(s.search), s.lock, s.cache, s.orderCache);
   };
   f += fmt::format("root {}\n", config.pipeline.root);
   for (const auto& n : config.pipeline.nodes) {
@@ -47,8 +47,8 @@ std::string RunFingerprint(const CompressorConfig& config, const format::OnionBt
     f += fmt::format("stage {} {} {} {:.17g} {} {} {}\n", st.name, int(st.amount), st.count, st.fraction, ToString(st.order),
                      st.seed, st.lock ? int(*st.lock) : -1);
     for (const auto& o : st.nodes) {
-      f += fmt::format("  {} {:.17g} {} {} {}\n", o.id, o.threshold.value_or(-9), o.search ? ToString(*o.search) : "-",
-                       o.lock ? int(*o.lock) : -1, o.cache ? int(*o.cache) : -1);
+      f += fmt::format("  {} {:.17g} {} {} {} {}\n", o.id, o.threshold.value_or(-9), o.search ? ToString(*o.search) : "-",
+                       o.lock ? int(*o.lock) : -1, o.cache ? int(*o.cache) : -1, o.orderCache ? int(*o.orderCache) : -1);
     }
   }
   f += fmt::format("window {} {:.17g}\n", config.window.size, config.window.sigma);
@@ -142,6 +142,12 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
       cells.MarkProcessed(texels[i]);
     }
     texelsDone += skip;
+    const auto comparisons = [&] {
+      std::uint64_t total = 0;
+      for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) total += pipeline.GetNode(i).Stats().comparisons;
+      return total;
+    };
+    const std::uint64_t comparisonsBefore = comparisons();
     const auto start = std::chrono::steady_clock::now();
     {
       cli::Progress progress("stage " + stage.name, texels.size() - skip, "texels");
@@ -160,14 +166,16 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     StageResult s;
     s.name = stage.name;
     s.texels = texels.size() - skip;
+    s.comparisons = comparisons() - comparisonsBefore;
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
       if (const auto* book = pipeline.GetNode(i).GetCodebook()) s.entries.emplace_back(pipeline.Layout().nodes[i].id, book->Rows());
     }
     std::string entries;
     for (const auto& [id, rows] : s.entries) entries += fmt::format(" {}={}", id, rows);
-    log::Info("stage '{}': {} texels ({} order) in {:.2f} s ({:.4f} s per texel); entries:{}", s.name, s.texels,
-              ToString(stage.order), s.seconds, s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0, entries);
+    log::Info("stage '{}': {} texels ({} order) in {:.2f} s ({:.4f} s per texel), {} comparisons; entries:{}", s.name,
+              s.texels, ToString(stage.order), s.seconds, s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0,
+              s.comparisons, entries);
     if (report) report->AddPhaseSeconds("stage " + s.name, s.seconds);
     result.stages.push_back(s);
   }
@@ -220,6 +228,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
       for (const auto& [id, rows] : s.entries) entries[id] = rows;
       stages.push_back({{"name", s.name}, {"texels", s.texels}, {"seconds", s.seconds},
                         {"seconds_per_texel", s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0},
+                        {"comparisons", s.comparisons},
                         {"entries", entries}});
     }
     report->Set("stages", stages);

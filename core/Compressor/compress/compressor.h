@@ -20,6 +20,7 @@ struct StageResult {
   std::uint64_t texels = 0;
   double seconds = 0;
   std::vector<std::pair<std::string, std::uint64_t>> entries;  // codebook rows after the stage
+  std::uint64_t comparisons = 0;  // task x candidate pairs compared during the stage
 };
 
 struct CompressionResult {

@@ -44,6 +44,7 @@ NodeSettings ReadSettings(const config::Node& e, NodeSettings s) {
   s.search = e.GetEnum("search", kSearchModes, s.search);
   s.lock = e.Get<bool>("lock", s.lock);
   s.cache = e.Get<bool>("cache", s.cache);
+  s.orderCache = e.Get<bool>("orderCache", s.orderCache);
   return s;
 }
 
@@ -141,6 +142,7 @@ std::vector<StageConfig> ReadStagesConfig(const config::Node& element) {
       o.search = n.Has("search") ? std::optional<SearchMode>(n.GetEnum("search", kSearchModes)) : std::nullopt;
       o.lock = n.Find<bool>("lock");
       o.cache = n.Find<bool>("cache");
+      o.orderCache = n.Find<bool>("orderCache");
       c.nodes.push_back(o);
     }
     stages.push_back(c);

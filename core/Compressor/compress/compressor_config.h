@@ -25,6 +25,9 @@ struct NodeSettings {
   SearchMode search = SearchMode::kFirst;
   bool lock = false;        // no new entries: the best one is used even below the threshold
   bool cache = true;        // keep reconstructed entries (6.3.6.2)
+  // Comparison-order cache (6.3.6.1): first-match searches visit rows most recently used first,
+  // in chunks, and stop once every task of the batch has its match.
+  bool orderCache = false;
 };
 
 struct NodeConfig {
@@ -65,6 +68,7 @@ struct StageNodeOverride {
   std::optional<SearchMode> search;
   std::optional<bool> lock;
   std::optional<bool> cache;
+  std::optional<bool> orderCache;
 };
 
 struct StageConfig {

@@ -54,6 +54,7 @@ struct NodeStats {
   std::uint64_t matched = 0;  // answered by an existing entry
   std::uint64_t created = 0;  // new entries
   std::uint64_t forced = 0;   // locked codebook: best entry used below the threshold
+  std::uint64_t comparisons = 0;  // task x candidate pairs handed to the compare unit
 };
 
 class Node {
@@ -120,11 +121,19 @@ class CompareNode : public Node {
   std::span<const float> Candidates(std::uint32_t first, std::uint32_t last);
   void Search(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::uint32_t first,
               std::uint32_t last, bool terminateEarly, std::vector<SearchResult>& results);
+  // First-match search over the rows in comparison order (6.3.6.1), chunk by chunk, until every
+  // task has a row reaching the threshold.
+  void SearchInOrder(const PreparedBlocks& prepared, std::size_t taskCount, bool terminateEarly,
+                     std::vector<SearchResult>& results);
+  // Candidate blocks of arbitrary rows, back to back (into ordered_).
+  std::span<const float> CandidateRows(std::span<const std::uint32_t> rows);
+  void Touch(std::uint32_t row);  // `row` was just used: it goes to the front of order_
   CompareUnit& unit_;
   NodeSettings settings_;
   std::vector<float> cache_;  // reconstructed rows (6.3.6.2), while the stage enables it
   std::uint32_t cachedRows_ = 0;
-  std::vector<float> candidates_, scratch_;
+  std::vector<float> candidates_, scratch_, ordered_;
+  std::vector<std::uint32_t> order_;  // every row, most recently used first (kept always)
 };
 
 using NodeMaker = std::unique_ptr<Node> (*)(PipelineState&, std::uint32_t index, const NodeConfig*, CompareUnit*);

@@ -39,10 +39,18 @@ void LoadCodebook(const std::string& path, const mlvq::NodeLayout& node, const f
 void CompareNode::SaveState(format::StateBtfNode& state) const {
   state.columns = codebook_.columns;
   state.words = codebook_.words;
+  state.extra = order_;  // decides later first matches
 }
 
 void CompareNode::LoadState(const std::string& path, const format::StateBtfNode& state) {
   LoadCodebook(path, Layout(), state, codebook_);
+  // The comparison order must be a permutation of the rows.
+  std::vector<std::uint8_t> seen(codebook_.Rows(), 0);
+  for (std::uint32_t r : state.extra) {
+    if (r >= seen.size() || seen[r]++) throw DataError(path, fmt::format("node '{}'", Layout().id), "comparison order is not a permutation of the rows");
+  }
+  if (state.extra.size() != seen.size()) throw DataError(path, fmt::format("node '{}'", Layout().id), "comparison order misses rows");
+  order_ = state.extra;
   // Reconstructed rows depend only on the (append-only) codebooks: rebuilt on demand.
   cache_.clear();
   cachedRows_ = 0;
@@ -92,7 +100,77 @@ std::span<const float> CompareNode::Candidates(std::uint32_t first, std::uint32_
 void CompareNode::Search(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::uint32_t first,
                          std::uint32_t last, bool terminateEarly, std::vector<SearchResult>& results) {
   if (first >= last || which.empty()) return;
+  stats_.comparisons += std::uint64_t{which.size()} * (last - first);
   unit_.Compare(prepared, which, Candidates(first, last), last - first, first, settings_.threshold, terminateEarly, results);
+}
+
+std::span<const float> CompareNode::CandidateRows(std::span<const std::uint32_t> rows) {
+  const mlvq::NodeLayout& node = Layout();
+  const std::uint64_t samples = state_.BlockSamples(node.depth);
+  const std::uint64_t block = samples * node.channelCount;
+  ordered_.resize(rows.size() * block);
+  if (settings_.cache) {
+    const std::uint32_t top = *std::max_element(rows.begin(), rows.end()) + 1;
+    if (cachedRows_ < top) Candidates(cachedRows_, top);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      std::copy_n(cache_.begin() + static_cast<std::ptrdiff_t>(rows[i] * block), block, ordered_.begin() + static_cast<std::ptrdiff_t>(i * block));
+    }
+    return ordered_;
+  }
+  std::vector<ReconTask> tasks(rows.size());
+  for (std::uint32_t i = 0; i < rows.size(); ++i) tasks[i] = {i, 0};
+  scratch_.assign(rows.size() * samples * node.planeChannels, 0.0f);
+  ReconstructRows(rows, tasks, ReconTarget{scratch_.data(), static_cast<std::uint32_t>(rows.size()), samples, node.planeChannels});
+  for (std::uint64_t r = 0; r < rows.size(); ++r) {
+    for (std::uint64_t s = 0; s < samples; ++s) {
+      std::copy_n(&scratch_[(r * samples + s) * node.planeChannels + node.channelFirst], node.channelCount,
+                  &ordered_[(r * samples + s) * node.channelCount]);
+    }
+  }
+  return ordered_;
+}
+
+void CompareNode::SearchInOrder(const PreparedBlocks& prepared, std::size_t taskCount, bool terminateEarly,
+                                std::vector<SearchResult>& results) {
+  // Chunks grow 4, 8, 16, ... up to 1024 rows: the recently used rows (the likely matches) come
+  // in small chunks, so the search stops early, while a miss costs only log2(rows) launches.
+  std::size_t chunk = 4;
+  std::vector<std::uint32_t> pending(taskCount);
+  for (std::uint32_t i = 0; i < pending.size(); ++i) pending[i] = i;
+  std::vector<SearchResult> local(taskCount);
+  for (std::size_t at = 0; at < order_.size() && !pending.empty(); at += chunk, chunk = std::min<std::size_t>(chunk * 2, 1024)) {
+    const std::span<const std::uint32_t> rows = std::span<const std::uint32_t>(order_).subspan(at, std::min(chunk, order_.size() - at));
+    std::fill(local.begin(), local.end(), SearchResult{});
+    stats_.comparisons += std::uint64_t{pending.size()} * rows.size();
+    unit_.Compare(prepared, pending, CandidateRows(rows), static_cast<std::uint32_t>(rows.size()), 0, settings_.threshold,
+                  terminateEarly, local);
+    std::vector<std::uint32_t> still;
+    for (std::uint32_t t : pending) {
+      SearchResult& r = results[t];
+      const SearchResult& l = local[t];
+      if (l.first != SearchResult::kNone) {
+        r.first = rows[l.first];  // the first in comparison order, not the lowest row
+        r.firstSimilarity = l.firstSimilarity;
+        r.firstScale = l.firstScale;
+      }
+      if (l.best != SearchResult::kNone && l.bestSimilarity > r.bestSimilarity) {
+        r.best = rows[l.best];
+        r.bestSimilarity = l.bestSimilarity;
+        r.bestScale = l.bestScale;
+      }
+      if (r.first == SearchResult::kNone) still.push_back(t);
+    }
+    pending.swap(still);
+  }
+}
+
+void CompareNode::Touch(std::uint32_t row) {
+  const auto it = std::find(order_.begin(), order_.end(), row);
+  if (it == order_.end()) {
+    order_.insert(order_.begin(), row);
+  } else {
+    std::rotate(order_.begin(), it, it + 1);
+  }
 }
 
 void CompareNode::Compress(std::span<const Task> tasks, std::vector<std::uint32_t>& tokens) {
@@ -108,9 +186,13 @@ void CompareNode::Compress(std::span<const Task> tasks, std::vector<std::uint32_
   std::unique_ptr<PreparedBlocks> prepared;
   if (searching) {
     prepared = unit_.Prepare(state_.window, node, state_.BlockSamples(node.depth), tasks);
-    std::vector<std::uint32_t> all(tasks.size());
-    for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-    Search(*prepared, all, 0, rowsAtStart, terminateEarly, results);
+    if (settings_.orderCache && settings_.search == SearchMode::kFirst && !settings_.lock) {
+      SearchInOrder(*prepared, tasks.size(), terminateEarly, results);
+    } else {
+      std::vector<std::uint32_t> all(tasks.size());
+      for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+      Search(*prepared, all, 0, rowsAtStart, terminateEarly, results);
+    }
   }
   for (std::uint32_t i = 0; i < tasks.size(); ++i) {
     SearchResult& r = results[i];
@@ -152,6 +234,7 @@ void CompareNode::Compress(std::span<const Task> tasks, std::vector<std::uint32_
       ++stats_.created;
       pick = static_cast<std::uint32_t>(codebook_.Rows() - 1);
     }
+    Touch(pick);
     tokens.push_back(pick);
     if (node.scaling) tokens.push_back(FloatToWord(scale));
   }

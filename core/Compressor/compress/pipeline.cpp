@@ -129,6 +129,7 @@ void Pipeline::ApplyStage(const StageConfig& stage) {
     if (o.search) s.search = *o.search;
     if (o.lock) s.lock = *o.lock;
     if (o.cache) s.cache = *o.cache;
+    if (o.orderCache) s.orderCache = *o.orderCache;
   }
   for (std::uint32_t i = 1; i < state_.nodes.size(); ++i) state_.nodes[i]->ApplySettings(settings[i]);
 }

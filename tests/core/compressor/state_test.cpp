@@ -25,11 +25,12 @@ constexpr std::uint32_t kCounts[4] = {4, 3, 5, 5};
 
 std::string Bytes(const std::string& path) { return test::Slurp(path); }
 
-// Three stages exercising every order, strict and relaxed thresholds and locking.
+// Three stages exercising every order, strict and relaxed thresholds, locking and the
+// comparison-order cache (its order decides later matches, so the snapshot must hold it).
 std::string StagedBody(const std::string& state, std::uint64_t interval = 1) {
   return test::Hfm10Pipeline(0.97) + R"(<Stages>
   <Stage name="strict" texels="10%" order="halton"><Node id="M" threshold="0.99"/></Stage>
-  <Stage name="random" texels="20" order="random" seed="5"/>
+  <Stage name="random" texels="20" order="random" seed="5"><Node id="P3" orderCache="true"/><Node id="I1" orderCache="true"/></Stage>
   <Stage name="locked" texels="rest" order="sequential" lock="true"><Node id="I1" lock="false"/></Stage>
 </Stages><WindowManager><Window size="3"/></WindowManager>)" +
          (state.empty() ? std::string() : fmt::format("<StateBTF target=\"{}\" texels=\"{}\" seconds=\"0\"/>", state, interval));
