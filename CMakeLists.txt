@@ -17,6 +17,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(BTFCUT_BUILD_TESTS "Build the test suite" ON)
 option(BTFCUT_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(BTFCUT_BUILD_EXAMPLES "Build examples/ in this tree (they also build alone, via find_package)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BtfcutWarnings)
@@ -44,6 +45,19 @@ add_subdirectory(library)
 add_subdirectory(components)
 add_subdirectory(core)
 add_subdirectory(utils)
+
+# Install and export: the renderer-facing Evaluator (components/Evaluator installs its target).
+include(CMakePackageConfigHelpers)
+install(EXPORT btfcutTargets NAMESPACE btfcut:: DESTINATION lib/cmake/btfcut COMPONENT evaluator)
+configure_package_config_file(cmake/btfcutConfig.cmake.in ${CMAKE_BINARY_DIR}/btfcutConfig.cmake
+                              INSTALL_DESTINATION lib/cmake/btfcut)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/btfcutConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/btfcutConfig.cmake ${CMAKE_BINARY_DIR}/btfcutConfigVersion.cmake
+        DESTINATION lib/cmake/btfcut COMPONENT evaluator)
+if(BTFCUT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 
 if(BTFCUT_BUILD_TESTS)
   enable_testing()

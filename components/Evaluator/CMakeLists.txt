@@ -1,0 +1,34 @@
+# components/Evaluator: the decode library a renderer links (thesis 6.1.3, 6.4). A shared library
+# whose public interface is two headers with standard types only; btfcut::common (formats, OpenCL,
+# logging) is linked in privately and hidden, so an installed copy needs no other btfcut package.
+# It never includes or links compressor code.
+file(GLOB evaluator_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(btfcut_evaluator SHARED ${evaluator_sources})
+add_library(btfcut::Evaluator ALIAS btfcut_evaluator)
+target_include_directories(btfcut_evaluator
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(btfcut_evaluator PRIVATE btfcut::common btfcut_warnings)
+set_target_properties(btfcut_evaluator PROPERTIES
+  OUTPUT_NAME btfcut_evaluator
+  EXPORT_NAME Evaluator
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  PUBLIC_HEADER "include/btfcut/evaluator.h;include/btfcut/evaluator_c.h")
+# The static common library is compiled with default visibility: keep its symbols out of ours.
+target_link_options(btfcut_evaluator PRIVATE "LINKER:--exclude-libs,ALL")
+# A renderer links the C API from C as well as C++: nothing beyond the standard library.
+target_compile_features(btfcut_evaluator INTERFACE cxx_std_20)
+
+install(TARGETS btfcut_evaluator EXPORT btfcutTargets COMPONENT evaluator
+  LIBRARY DESTINATION lib
+  ARCHIVE DESTINATION lib
+  RUNTIME DESTINATION bin
+  PUBLIC_HEADER DESTINATION include/btfcut)
+
+if(BTFCUT_BUILD_BENCHMARKS)
+  add_executable(bench_evaluator bench/bench_evaluator.cpp)
+  target_link_libraries(bench_evaluator PRIVATE btfcut::Evaluator btfcut::common btfcut_warnings)
+endif()

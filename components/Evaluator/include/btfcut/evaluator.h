@@ -1,0 +1,169 @@
+// The Evaluator's C++ API: load a codeBTF (untrusted input) and evaluate the BTF at random access,
+// on OpenCL (generated code, thesis 6.4) or on the C++ path. Only standard headers: links cleanly.
+//
+// Contract: Material::Load validates every size, index and float of the file before use; any bad
+// input throws btf::eval::Error with ErrorCode::kData (or kIo), never crashes, never allocates
+// what the file claims before checking it against the file's size. See docs/evaluator.md.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#if defined(_WIN32)
+#define BTFCUT_EVAL_API __declspec(dllexport)
+#else
+#define BTFCUT_EVAL_API __attribute__((visibility("default")))
+#endif
+
+namespace btf::eval {
+
+enum class ErrorCode : int {
+  kInvalidArgument = 1,  // a caller's mistake: sizes, null pointers, unknown options
+  kIo = 2,               // the file could not be read
+  kData = 3,             // the file is not a valid codeBTF (truncated, corrupted, unsupported)
+  kOpenCL = 4,           // no device, or a build/launch failed (the message has the build log)
+  kInternal = 5,
+};
+
+class BTFCUT_EVAL_API Error : public std::runtime_error {
+ public:
+  Error(ErrorCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  ErrorCode Code() const { return code_; }
+
+ private:
+  ErrorCode code_;
+};
+
+enum class Interpolation : int {
+  kNearest = 0,    // one leaf value
+  kAngular4D = 1,  // linear in thetaV, phiV, alpha, beta: 16 leaf values
+  kFull6D = 2,     // and bilinear in x, y: 64 leaf values
+};
+
+enum class Wrap : int { kTile = 0, kClamp = 1 };  // texture coordinates outside [0, 1)
+
+enum class Backend : int {
+  kAuto = 0,    // OpenCL when a device works, else the C++ path (logged once)
+  kOpenCL = 1,  // OpenCL or an error
+  kCpu = 2,     // the C++ path only (no OpenCL device touched)
+};
+
+struct Options {
+  Backend backend = Backend::kAuto;
+  std::string platform;  // OpenCL platform: index or name substring; empty: any
+  std::string device;    // OpenCL device: index or name substring; empty: prefer a GPU
+  // Write every generated program to this folder (also $BTFCUT_EVALUATOR_DUMP_DIR) as
+  // <material>-<variant>.cl.
+  std::string dumpDirectory;
+  std::string extraBuildOptions;  // appended to the OpenCL build options (e.g. "-cl-mad-enable")
+  unsigned cpuThreads = 0;        // C++ path threads; 0: hardware concurrency
+};
+
+struct EvalSettings {
+  Interpolation interpolation = Interpolation::kAngular4D;
+  Wrap wrap = Wrap::kTile;
+};
+
+// One query in the thesis' order (x, y, thetaV, phiV, thetaI, phiI) with btfcut's names
+// (docs/coordinates.md): x, y texture coordinates in [0, 1) (texel i covers [i, i+1) / width);
+// azimuths in radians from +x towards +y (thesis theta); elevations in radians from the normal
+// (thesis phi, 0 = normal, pi/2 = grazing).
+struct Query {
+  float x = 0, y = 0;
+  float viewAzimuth = 0, viewElevation = 0;
+  float lightAzimuth = 0, lightElevation = 0;
+};
+
+// The same with directions as vectors in the surface frame (z = normal), any non-zero length.
+struct CartesianQuery {
+  float x = 0, y = 0;
+  float view[3] = {0, 0, 1};
+  float light[3] = {0, 0, 1};
+};
+
+struct LightSample {
+  float direction[3] = {0, 0, 1};  // unit, surface frame, upper hemisphere
+  float pdf = 0;                   // with respect to solid angle
+};
+
+// The light distribution at one (x, y, view): piecewise constant over the Onion-Slices cells of
+// the discretization, exactly proportional to the luminance of the nearest-neighbour BTF.
+class BTFCUT_EVAL_API LightDistribution {
+ public:
+  // u1, u2 in [0, 1).
+  LightSample Sample(float u1, float u2) const;
+  // Density (solid angle) of drawing `light` (any length); 0 below the horizon.
+  float Pdf(const float light[3]) const;
+  // Luminance integrated over the hemisphere (0: the distribution is uniform instead).
+  double Total() const { return total_; }
+
+ private:
+  friend class Material;
+  float viewAzimuth_ = 0;
+  std::vector<float> alphaEdges_, sinBetaEdges_, betaEdges_;
+  std::vector<double> cdf_;  // over cells, alpha-major
+  std::vector<float> density_;
+  double total_ = 0;
+};
+
+struct MaterialInfo {
+  std::string name;
+  std::uint32_t width = 0, height = 0;
+  std::vector<std::string> channelNames;
+  bool hdr = false;
+  std::uint32_t counts[4] = {};  // samples of thetaV, phiV, alpha, beta
+  std::uint32_t nodes = 0;
+  std::uint64_t codebookBytes = 0;  // unpacked codebooks in memory (and on the device)
+};
+
+class BTFCUT_EVAL_API Material {
+ public:
+  static Material Load(const std::string& path, const Options& options = {});
+  Material(Material&&) noexcept;
+  Material& operator=(Material&&) noexcept;
+  ~Material();
+
+  const MaterialInfo& Info() const;
+  std::uint32_t Channels() const;
+  bool UsesOpenCL() const;
+  std::string DeviceName() const;  // "" on the C++ path
+
+  // out: queries.size() x Channels() floats (linear, the material's channels).
+  void Evaluate(std::span<const Query> queries, std::span<float> out, const EvalSettings& s = {});
+  void Evaluate(std::span<const CartesianQuery> queries, std::span<float> out,
+                const EvalSettings& s = {});
+  // The C++ path regardless of the backend: the reference the OpenCL path is tested against.
+  void EvaluateCpu(std::span<const Query> queries, std::span<float> out,
+                   const EvalSettings& s = {}) const;
+  void EvaluateCpu(std::span<const CartesianQuery> queries, std::span<float> out,
+                   const EvalSettings& s = {}) const;
+  // The image kernel (OpenCL only, at most 4 channels): coordsA holds width x height RGBA float
+  // texels (x, y, viewAzimuth, viewElevation), coordsB (lightAzimuth, lightElevation, -, -); out
+  // gets RGBA floats (missing channels 0, alpha 1).
+  void EvaluateImage(std::uint32_t width, std::uint32_t height, std::span<const float> coordsA,
+                     std::span<const float> coordsB, std::span<float> out,
+                     const EvalSettings& s = {});
+
+  LightDistribution LightDistributionAt(float x, float y, float viewAzimuth, float viewElevation,
+                                        Wrap wrap = Wrap::kTile) const;
+
+  // The generated OpenCL C program for an interpolation mode (built or not).
+  std::string GeneratedSource(Interpolation interpolation) const;
+  // Seconds: reading and unpacking the file; building programs so far (OpenCL).
+  double LoadSeconds() const;
+  double BuildSeconds() const;
+  // Device time of the last OpenCL Evaluate (kernel only, from profiling events); 0 on the C++ path.
+  double LastKernelSeconds() const;
+
+ private:
+  struct Impl;
+  explicit Material(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace btf::eval

@@ -1,0 +1,79 @@
+/* The Evaluator's C API: an opaque material handle, status codes and a per-thread message.
+   Safe for untrusted codeBTF files: every failure returns a status, never crashes. */
+#ifndef BTFCUT_EVALUATOR_C_H
+#define BTFCUT_EVALUATOR_C_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(_WIN32)
+#define BTFCUT_C_API __declspec(dllexport)
+#else
+#define BTFCUT_C_API __attribute__((visibility("default")))
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct btfcut_material btfcut_material;
+
+typedef enum btfcut_status {
+  BTFCUT_OK = 0,
+  BTFCUT_ERROR_INVALID_ARGUMENT = 1,
+  BTFCUT_ERROR_IO = 2,
+  BTFCUT_ERROR_DATA = 3,
+  BTFCUT_ERROR_OPENCL = 4,
+  BTFCUT_ERROR_INTERNAL = 5
+} btfcut_status;
+
+typedef enum btfcut_interpolation {
+  BTFCUT_NEAREST = 0,
+  BTFCUT_ANGULAR_4D = 1,
+  BTFCUT_FULL_6D = 2
+} btfcut_interpolation;
+
+typedef enum btfcut_wrap { BTFCUT_TILE = 0, BTFCUT_CLAMP = 1 } btfcut_wrap;
+
+typedef enum btfcut_backend {
+  BTFCUT_BACKEND_AUTO = 0,
+  BTFCUT_BACKEND_OPENCL = 1,
+  BTFCUT_BACKEND_CPU = 2
+} btfcut_backend;
+
+/* Same order and conventions as btf::eval::Query (docs/evaluator.md). */
+typedef struct btfcut_query {
+  float x, y;
+  float view_azimuth, view_elevation;
+  float light_azimuth, light_elevation;
+} btfcut_query;
+
+typedef struct btfcut_info {
+  uint32_t width, height, channels;
+  int hdr;
+  uint32_t counts[4];
+} btfcut_info;
+
+/* The message of the last failure on this thread ("" if none); valid until the next call. */
+BTFCUT_C_API const char* btfcut_last_error(void);
+
+/* backend: btfcut_backend. On failure *material is NULL. */
+BTFCUT_C_API btfcut_status btfcut_open(const char* path, int backend, btfcut_material** material);
+BTFCUT_C_API void btfcut_close(btfcut_material* material);
+BTFCUT_C_API btfcut_status btfcut_get_info(const btfcut_material* material, btfcut_info* info);
+
+/* out: count x channels floats. interpolation: btfcut_interpolation; wrap: btfcut_wrap. */
+BTFCUT_C_API btfcut_status btfcut_evaluate(btfcut_material* material, const btfcut_query* queries,
+                                           size_t count, int interpolation, int wrap, float* out);
+
+/* Draws a light direction in proportion to the BTF's luminance at (x, y, view); u1, u2 in [0, 1).
+   direction: 3 floats (unit, surface frame); pdf with respect to solid angle. */
+BTFCUT_C_API btfcut_status btfcut_sample_light(const btfcut_material* material, float x, float y,
+                                               float view_azimuth, float view_elevation, float u1,
+                                               float u2, int wrap, float* direction, float* pdf);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* BTFCUT_EVALUATOR_C_H */

@@ -1,0 +1,105 @@
+// The C API over btf::eval::Material: no exception crosses it; every failure becomes a status
+// and a per-thread message (btfcut_last_error).
+#include "btfcut/evaluator_c.h"
+
+#include "btfcut/evaluator.h"
+
+#include <new>
+#include <string>
+
+struct btfcut_material {
+  btf::eval::Material material;
+};
+
+namespace {
+
+thread_local std::string lastError;
+
+btfcut_status Fail(btfcut_status status, const std::string& message) {
+  lastError = message;
+  return status;
+}
+
+template <typename F>
+btfcut_status Guard(F&& body) {
+  try {
+    lastError.clear();
+    body();
+    return BTFCUT_OK;
+  } catch (const btf::eval::Error& e) {
+    return Fail(static_cast<btfcut_status>(e.Code()), e.what());
+  } catch (const std::bad_alloc&) {
+    return Fail(BTFCUT_ERROR_INTERNAL, "out of memory");
+  } catch (const std::exception& e) {
+    return Fail(BTFCUT_ERROR_INTERNAL, e.what());
+  } catch (...) {
+    return Fail(BTFCUT_ERROR_INTERNAL, "unknown error");
+  }
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* btfcut_last_error(void) { return lastError.c_str(); }
+
+btfcut_status btfcut_open(const char* path, int backend, btfcut_material** material) {
+  if (material) *material = nullptr;
+  if (!path || !material) return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_open: null argument");
+  if (backend < BTFCUT_BACKEND_AUTO || backend > BTFCUT_BACKEND_CPU) {
+    return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_open: unknown backend");
+  }
+  return Guard([&] {
+    btf::eval::Options options;
+    options.backend = static_cast<btf::eval::Backend>(backend);
+    *material = new btfcut_material{btf::eval::Material::Load(path, options)};
+  });
+}
+
+void btfcut_close(btfcut_material* material) { delete material; }
+
+btfcut_status btfcut_get_info(const btfcut_material* material, btfcut_info* info) {
+  if (!material || !info) return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_get_info: null argument");
+  return Guard([&] {
+    const auto& i = material->material.Info();
+    info->width = i.width;
+    info->height = i.height;
+    info->channels = material->material.Channels();
+    info->hdr = i.hdr ? 1 : 0;
+    for (int k = 0; k < 4; ++k) info->counts[k] = i.counts[k];
+  });
+}
+
+btfcut_status btfcut_evaluate(btfcut_material* material, const btfcut_query* queries, size_t count,
+                              int interpolation, int wrap, float* out) {
+  if (!material || (count > 0 && (!queries || !out))) {
+    return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_evaluate: null argument");
+  }
+  static_assert(sizeof(btfcut_query) == sizeof(btf::eval::Query));
+  return Guard([&] {
+    btf::eval::EvalSettings s;
+    s.interpolation = static_cast<btf::eval::Interpolation>(interpolation);
+    s.wrap = static_cast<btf::eval::Wrap>(wrap);
+    const std::size_t channels = material->material.Channels();
+    material->material.Evaluate(
+        std::span<const btf::eval::Query>(reinterpret_cast<const btf::eval::Query*>(queries), count),
+        std::span<float>(out, count * channels), s);
+  });
+}
+
+btfcut_status btfcut_sample_light(const btfcut_material* material, float x, float y,
+                                  float view_azimuth, float view_elevation, float u1, float u2,
+                                  int wrap, float* direction, float* pdf) {
+  if (!material || !direction || !pdf) {
+    return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_sample_light: null argument");
+  }
+  return Guard([&] {
+    const auto d = material->material.LightDistributionAt(x, y, view_azimuth, view_elevation,
+                                                          static_cast<btf::eval::Wrap>(wrap));
+    const btf::eval::LightSample s = d.Sample(u1, u2);
+    for (int k = 0; k < 3; ++k) direction[k] = s.direction[k];
+    *pdf = s.pdf;
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,32 @@
+// Dynamic code generation (thesis 6.4.1.1): every pipeline node contributes declarations, globals
+// and functions (Evaluate_<NodeID>); the master template data/OpenCL/evaluator/evaluate_btf.cl
+// places them and provides EvaluateBTF and the buffer and image kernels.
+#pragma once
+
+#include "model.h"
+
+#include <string>
+#include <vector>
+
+namespace btf::eval {
+
+// What one node contributes.
+struct NodeCode {
+  std::string declarations;  // prototypes, structures
+  std::string globals;       // members of BtfGlobals (pointers to the node's codebook)
+  std::string parameters;    // kernel parameters carrying those globals
+  std::string initialization;  // copies the parameters into BtfGlobals
+  std::string functions;     // Evaluate_<NodeID> and helpers
+};
+
+struct GeneratedProgram {
+  std::string source;
+  // Nodes whose codebook is a kernel parameter, in parameter order (before the fixed ones).
+  std::vector<std::uint32_t> bufferNodes;
+  std::vector<std::string> functionNames;  // per node
+};
+
+// interpolation: BTF_INTERP_*.
+GeneratedProgram GenerateProgram(const Model& model, int interpolation);
+
+}  // namespace btf::eval

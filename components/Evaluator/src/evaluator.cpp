@@ -1,0 +1,345 @@
+// The public C++ API over the model, the C++ path and the OpenCL path: argument checks, backend
+// choice with fallback, threading of the C++ path, and btf:: errors mapped to eval::Error.
+#include "btfcut/evaluator.h"
+
+#include "cpu_decoder.h"
+#include "model.h"
+#include "opencl_path.h"
+
+#include "btfcut/errors.h"
+#include "btfcut/log.h"
+#include "btfcut/opencl/device_selection.h"
+#include "common/onion_slices.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+namespace btf::eval {
+
+namespace {
+
+template <typename F>
+auto Translate(F&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const eval::Error&) {
+    throw;
+  } catch (const DataError& e) {
+    throw eval::Error(ErrorCode::kData, e.what());
+  } catch (const IoError& e) {
+    throw eval::Error(ErrorCode::kIo, e.what());
+  } catch (const OpenCLError& e) {
+    throw eval::Error(ErrorCode::kOpenCL, e.what());
+  } catch (const opencl::DeviceNotFoundError& e) {
+    throw eval::Error(ErrorCode::kOpenCL, e.what());
+  } catch (const UsageError& e) {
+    throw eval::Error(ErrorCode::kInvalidArgument, e.what());
+  } catch (const btf::Error& e) {
+    throw eval::Error(ErrorCode::kInternal, e.what());
+  } catch (const std::bad_alloc&) {
+    throw eval::Error(ErrorCode::kInternal, "out of memory");
+  } catch (const std::exception& e) {
+    throw eval::Error(ErrorCode::kInternal, e.what());
+  }
+}
+
+void CheckSizes(std::size_t queries, std::size_t outputs, std::uint32_t channels) {
+  if (outputs != queries * channels) {
+    throw eval::Error(ErrorCode::kInvalidArgument,
+                      fmt::format("output holds {} floats; {} queries of {} channels need {}",
+                                  outputs, queries, channels, queries * channels));
+  }
+}
+
+int Mode(Interpolation i) {
+  const int m = static_cast<int>(i);
+  if (m < BTF_INTERP_NEAREST || m > BTF_INTERP_FULL) {
+    throw eval::Error(ErrorCode::kInvalidArgument, fmt::format("unknown interpolation {}", m));
+  }
+  return m;
+}
+
+int WrapMode(Wrap w) {
+  const int m = static_cast<int>(w);
+  if (m != BTF_WRAP_TILE && m != BTF_WRAP_CLAMP) {
+    throw eval::Error(ErrorCode::kInvalidArgument, fmt::format("unknown wrap mode {}", m));
+  }
+  return m;
+}
+
+// Weights of the channels in the luminance importance sampling follows.
+std::vector<float> LuminanceWeights(const format::CodeBtf& code) {
+  const auto& m = code.material;
+  const std::uint32_t n = m.Channels();
+  if (n == 3 && m.colorSpace == "linear-rec709") return {0.2126f, 0.7152f, 0.0722f};
+  if (n == 3 && m.colorSpace == "xyz") return {0.0f, 1.0f, 0.0f};
+  return std::vector<float>(n, 1.0f / static_cast<float>(n));
+}
+
+}  // namespace
+
+struct Material::Impl {
+  Options options;
+  Model model;
+  std::unique_ptr<CpuDecoder> cpu;
+  std::unique_ptr<OpenClPath> cl;
+  MaterialInfo info;
+  std::vector<float> luminance;
+  double loadSeconds = 0;
+
+  // records: 6 (spherical) or 8 (Cartesian) floats per query.
+  void RunCpu(const float* records, std::size_t count, bool cartesian, int mode, int wrap,
+              float* out) const {
+    const std::uint32_t channels = model.channels;
+    const auto work = [&](std::size_t begin, std::size_t end) {
+      std::vector<float> scratch(cpu->ScratchSize());
+      for (std::size_t i = begin; i < end; ++i) {
+        const float* q = records + i * (cartesian ? 8 : 6);
+        float viewAzimuth, viewElevation;
+        shared::BtfOnionSlicesF light;
+        if (cartesian) {
+          viewAzimuth = shared::BtfVectorAzimuth(q[2], q[3]);
+          viewElevation = shared::BtfVectorElevation(q[2], q[3], q[4]);
+          light = shared::BtfLightToOnionSlicesF(viewAzimuth, shared::BtfDirectionF{q[5], q[6], q[7]});
+        } else {
+          viewAzimuth = q[2];
+          viewElevation = q[3];
+          light = shared::BtfSphericalToOnionSlicesF(q[2], q[5], q[4]);
+        }
+        const Coords c = MakeCoords(model, q[0], q[1], viewAzimuth, viewElevation, light.alpha,
+                                    light.beta, mode, wrap);
+        cpu->Evaluate(c, mode, out + i * channels, scratch.data());
+      }
+    };
+    unsigned threads = options.cpuThreads ? options.cpuThreads : std::thread::hardware_concurrency();
+    threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(count / 4096 + 1)));
+    if (threads == 1) return work(0, count);
+    std::vector<std::thread> pool;
+    const std::size_t chunk = (count + threads - 1) / threads;
+    for (unsigned t = 0; t < threads; ++t) {
+      const std::size_t begin = std::min(count, t * chunk), end = std::min(count, begin + chunk);
+      pool.emplace_back(work, begin, end);
+    }
+    for (auto& th : pool) th.join();
+  }
+};
+
+Material::Material(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Material::Material(Material&&) noexcept = default;
+Material& Material::operator=(Material&&) noexcept = default;
+Material::~Material() = default;
+
+Material Material::Load(const std::string& path, const Options& options) {
+  return Translate([&] {
+    const int backend = static_cast<int>(options.backend);
+    if (backend < 0 || backend > 2) {
+      throw eval::Error(ErrorCode::kInvalidArgument, fmt::format("unknown backend {}", backend));
+    }
+    auto impl = std::make_unique<Impl>();
+    impl->options = options;
+    const auto start = std::chrono::steady_clock::now();
+    impl->model = LoadModel(path);
+    impl->cpu = std::make_unique<CpuDecoder>(impl->model);
+    impl->loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const Model& m = impl->model;
+    MaterialInfo& info = impl->info;
+    info.name = m.code.material.name;
+    info.width = m.width;
+    info.height = m.height;
+    info.channelNames = m.code.material.channelNames;
+    info.hdr = m.code.material.dynamicRange == DynamicRange::kHdr;
+    for (int k = 0; k < 4; ++k) info.counts[k] = m.counts[k];
+    info.nodes = static_cast<std::uint32_t>(m.code.pipeline.nodes.size());
+    info.codebookBytes = m.codebookBytes;
+    impl->luminance = LuminanceWeights(m.code);
+    if (options.backend != Backend::kCpu) {
+      try {
+        impl->cl = std::make_unique<OpenClPath>(impl->model, options);
+      } catch (const btf::Error& e) {
+        if (options.backend == Backend::kOpenCL) throw;
+        if (log::FirstTime("evaluator-no-opencl")) {
+          log::Warn("evaluator: OpenCL unavailable ({}); using the C++ path", e.what());
+        }
+      }
+    }
+    return Material(std::move(impl));
+  });
+}
+
+const MaterialInfo& Material::Info() const { return impl_->info; }
+std::uint32_t Material::Channels() const { return impl_->model.channels; }
+bool Material::UsesOpenCL() const { return impl_->cl != nullptr; }
+std::string Material::DeviceName() const { return impl_->cl ? impl_->cl->DeviceName() : ""; }
+double Material::LoadSeconds() const { return impl_->loadSeconds; }
+double Material::BuildSeconds() const { return impl_->cl ? impl_->cl->BuildSeconds() : 0.0; }
+double Material::LastKernelSeconds() const { return impl_->cl ? impl_->cl->LastKernelSeconds() : 0.0; }
+
+void Material::Evaluate(std::span<const Query> queries, std::span<float> out, const EvalSettings& s) {
+  Translate([&] {
+    CheckSizes(queries.size(), out.size(), Channels());
+    const int mode = Mode(s.interpolation), wrap = WrapMode(s.wrap);
+    static_assert(sizeof(Query) == 6 * sizeof(float));
+    const float* records = reinterpret_cast<const float*>(queries.data());
+    if (impl_->cl) return impl_->cl->Evaluate(records, queries.size(), false, mode, wrap, out.data());
+    impl_->RunCpu(records, queries.size(), false, mode, wrap, out.data());
+  });
+}
+
+void Material::Evaluate(std::span<const CartesianQuery> queries, std::span<float> out,
+                        const EvalSettings& s) {
+  Translate([&] {
+    CheckSizes(queries.size(), out.size(), Channels());
+    const int mode = Mode(s.interpolation), wrap = WrapMode(s.wrap);
+    static_assert(sizeof(CartesianQuery) == 8 * sizeof(float));
+    const float* records = reinterpret_cast<const float*>(queries.data());
+    if (impl_->cl) return impl_->cl->Evaluate(records, queries.size(), true, mode, wrap, out.data());
+    impl_->RunCpu(records, queries.size(), true, mode, wrap, out.data());
+  });
+}
+
+void Material::EvaluateCpu(std::span<const Query> queries, std::span<float> out,
+                           const EvalSettings& s) const {
+  Translate([&] {
+    CheckSizes(queries.size(), out.size(), Channels());
+    impl_->RunCpu(reinterpret_cast<const float*>(queries.data()), queries.size(), false,
+                  Mode(s.interpolation), WrapMode(s.wrap), out.data());
+  });
+}
+
+void Material::EvaluateCpu(std::span<const CartesianQuery> queries, std::span<float> out,
+                           const EvalSettings& s) const {
+  Translate([&] {
+    CheckSizes(queries.size(), out.size(), Channels());
+    impl_->RunCpu(reinterpret_cast<const float*>(queries.data()), queries.size(), true,
+                  Mode(s.interpolation), WrapMode(s.wrap), out.data());
+  });
+}
+
+void Material::EvaluateImage(std::uint32_t width, std::uint32_t height, std::span<const float> coordsA,
+                             std::span<const float> coordsB, std::span<float> out,
+                             const EvalSettings& s) {
+  Translate([&] {
+    const std::size_t n = std::size_t{width} * height * 4;
+    if (coordsA.size() != n || coordsB.size() != n || out.size() != n) {
+      throw eval::Error(ErrorCode::kInvalidArgument, "EvaluateImage: every image needs width x height x 4 floats");
+    }
+    if (!impl_->cl) throw eval::Error(ErrorCode::kOpenCL, "EvaluateImage needs the OpenCL path");
+    if (Channels() > 4) throw eval::Error(ErrorCode::kInvalidArgument, "EvaluateImage: more than 4 channels");
+    impl_->cl->EvaluateImage(width, height, coordsA.data(), coordsB.data(), Mode(s.interpolation),
+                             WrapMode(s.wrap), out.data());
+  });
+}
+
+std::string Material::GeneratedSource(Interpolation interpolation) const {
+  return Translate([&] { return GenerateProgram(impl_->model, Mode(interpolation)).source; });
+}
+
+// Importance sampling of the light: the table of the nearest-neighbour BTF's luminance over the
+// (alpha, beta) cells of the discretization at the query's texel and nearest view sample.
+LightDistribution Material::LightDistributionAt(float x, float y, float viewAzimuth,
+                                                float viewElevation, Wrap wrap) const {
+  return Translate([&] {
+    const Model& m = impl_->model;
+    LightDistribution d;
+    d.viewAzimuth_ = viewAzimuth;
+    const float half = std::numbers::pi_v<float> / 2;
+    const auto edges = [&](const std::vector<float>& axis) {
+      std::vector<float> e(axis.size() + 1);
+      e.front() = -half;
+      e.back() = half;
+      for (std::size_t i = 1; i < axis.size(); ++i) e[i] = std::clamp(0.5f * (axis[i - 1] + axis[i]), -half, half);
+      return e;
+    };
+    d.alphaEdges_ = edges(m.axes[2]);
+    d.betaEdges_ = edges(m.axes[3]);
+    for (float b : d.betaEdges_) d.sinBetaEdges_.push_back(std::sin(b));
+    const std::uint32_t na = m.counts[2], nb = m.counts[3];
+    Coords c = MakeCoords(m, x, y, viewAzimuth, viewElevation, 0, 0, BTF_INTERP_NEAREST, WrapMode(wrap));
+    std::vector<float> scratch(impl_->cpu->ScratchSize()), value(m.channels);
+    std::vector<double> weight(std::size_t{na} * nb), luminance(weight.size());
+    double total = 0;
+    for (std::uint32_t i = 0; i < na; ++i) {
+      for (std::uint32_t j = 0; j < nb; ++j) {
+        c.d[2] = shared::BtfMakeTaps(i, i, 0.0f);
+        c.d[3] = shared::BtfMakeTaps(j, j, 0.0f);
+        impl_->cpu->Evaluate(c, BTF_INTERP_NEAREST, value.data(), scratch.data());
+        double l = 0;
+        for (std::uint32_t k = 0; k < m.channels; ++k) l += double(impl_->luminance[k]) * value[k];
+        if (!(l > 0) || !std::isfinite(l)) l = 0;
+        const double area = (double(d.alphaEdges_[i + 1]) - d.alphaEdges_[i]) *
+                            (double(d.sinBetaEdges_[j + 1]) - d.sinBetaEdges_[j]);
+        luminance[i * nb + j] = l;
+        weight[i * nb + j] = l * area;
+        total += l * area;
+      }
+    }
+    d.total_ = total;
+    if (!(total > 0) || !std::isfinite(total)) {
+      // Black (or broken) at this point: sample the hemisphere uniformly instead.
+      total = 0;
+      for (std::size_t k = 0; k < weight.size(); ++k) {
+        const std::size_t i = k / nb, j = k % nb;
+        luminance[k] = 1;
+        weight[k] = (double(d.alphaEdges_[i + 1]) - d.alphaEdges_[i]) *
+                    (double(d.sinBetaEdges_[j + 1]) - d.sinBetaEdges_[j]);
+        total += weight[k];
+      }
+      d.total_ = 0;
+    }
+    d.cdf_.resize(weight.size());
+    d.density_.resize(weight.size());
+    double running = 0;
+    for (std::size_t k = 0; k < weight.size(); ++k) {
+      running += weight[k] / total;
+      d.cdf_[k] = running;
+      d.density_[k] = static_cast<float>(luminance[k] / total);
+    }
+    d.cdf_.back() = 1.0;
+    return d;
+  });
+}
+
+LightSample LightDistribution::Sample(float u1, float u2) const {
+  LightSample s;
+  if (cdf_.empty()) return s;
+  u1 = std::clamp(u1, 0.0f, std::nextafter(1.0f, 0.0f));
+  u2 = std::clamp(u2, 0.0f, 1.0f);
+  std::size_t k = std::upper_bound(cdf_.begin(), cdf_.end(), double(u1)) - cdf_.begin();
+  // Cells of zero probability are never chosen: skip forward over them.
+  while (k + 1 < cdf_.size() && density_[k] == 0.0f) ++k;
+  k = std::min(k, cdf_.size() - 1);
+  const double lo = k == 0 ? 0.0 : cdf_[k - 1];
+  const double span = cdf_[k] - lo;
+  const float ua = span > 0 ? static_cast<float>(std::clamp((u1 - lo) / span, 0.0, 1.0)) : 0.5f;
+  const std::size_t nb = betaEdges_.size() - 1;
+  const std::size_t i = k / nb, j = k % nb;
+  const float alpha = alphaEdges_[i] + ua * (alphaEdges_[i + 1] - alphaEdges_[i]);
+  // Uniform in sin(beta): the solid angle element is cos(beta) d alpha d beta.
+  const float sinBeta = sinBetaEdges_[j] + u2 * (sinBetaEdges_[j + 1] - sinBetaEdges_[j]);
+  const float beta = std::asin(std::clamp(sinBeta, -1.0f, 1.0f));
+  const shared::BtfDirectionF dir = shared::BtfOnionSlicesToLightF(viewAzimuth_, shared::BtfOnionSlicesF{alpha, beta});
+  const float len = std::sqrt(dir.x * dir.x + dir.y * dir.y + dir.z * dir.z);
+  s.direction[0] = dir.x / len;
+  s.direction[1] = dir.y / len;
+  s.direction[2] = dir.z / len;
+  s.pdf = density_[k];
+  return s;
+}
+
+float LightDistribution::Pdf(const float light[3]) const {
+  if (cdf_.empty() || !(light[2] > 0.0f)) return 0.0f;
+  const shared::BtfOnionSlicesF o =
+      shared::BtfLightToOnionSlicesF(viewAzimuth_, shared::BtfDirectionF{light[0], light[1], light[2]});
+  const auto cell = [](const std::vector<float>& e, float v) {
+    const std::size_t n = e.size() - 1;
+    const std::size_t at = std::upper_bound(e.begin() + 1, e.end() - 1, v) - (e.begin() + 1);
+    return std::min(at, n - 1);
+  };
+  const std::size_t nb = betaEdges_.size() - 1;
+  return density_[cell(alphaEdges_, o.alpha) * nb + cell(betaEdges_, o.beta)];
+}
+
+}  // namespace btf::eval

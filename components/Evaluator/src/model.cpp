@@ -1,0 +1,80 @@
+// Loading: everything format::ReadCodeBtf and UnpackCodebooks check, then what the Evaluator adds
+// (float axes still strictly increasing, azimuths within one period, 32-bit word offsets).
+#include "model.h"
+
+#include "btfcut/errors.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace btf::eval {
+
+namespace {
+
+std::vector<float> FloatAxis(const std::string& path, const char* field,
+                             const std::vector<double>& values) {
+  std::vector<float> axis;
+  axis.reserve(values.size());
+  for (double v : values) axis.push_back(static_cast<float>(v));
+  for (std::size_t i = 1; i < axis.size(); ++i) {
+    // Double samples that collapse in float would give a zero-width interpolation interval.
+    if (!(axis[i] > axis[i - 1])) {
+      throw DataError(path, field, "samples are not strictly increasing in single precision");
+    }
+  }
+  return axis;
+}
+
+}  // namespace
+
+Model LoadModel(const std::string& path) {
+  Model m;
+  m.path = path;
+  m.code = format::ReadCodeBtf(path);
+  m.books = format::UnpackCodebooks(path, m.code);
+  const auto& d = m.code.discretization;
+  m.axes[0] = FloatAxis(path, "viewAzimuths", d.viewAzimuths);
+  m.axes[1] = FloatAxis(path, "viewElevations", d.viewElevations);
+  m.axes[2] = FloatAxis(path, "alphas", d.alphas);
+  m.axes[3] = FloatAxis(path, "betas", d.betas);
+  for (int k = 0; k < 4; ++k) {
+    if (m.axes[k].empty()) throw DataError(path, mlvq::DimensionName(k), "no samples");
+    m.counts[k] = static_cast<std::uint32_t>(m.axes[k].size());
+  }
+  if (m.axes[0].back() - m.axes[0].front() > 2 * std::numbers::pi_v<float> + 1e-5f) {
+    throw DataError(path, "viewAzimuths", "samples span more than one period (2 pi)");
+  }
+  m.width = m.code.material.width;
+  m.height = m.code.material.height;
+  m.channels = m.code.material.Channels();
+  if (m.width == 0 || m.height == 0 || m.channels == 0) {
+    throw DataError(path, "material", "no texels or no channels");
+  }
+  if (m.books.size() != m.code.pipeline.nodes.size()) {
+    throw DataError(path, "codebooks", "not one codebook slot per node");
+  }
+  for (const auto& book : m.books) {
+    // The generated code addresses codebooks with 32-bit word offsets.
+    if (book.words.size() >= std::numeric_limits<std::uint32_t>::max()) {
+      throw DataError(path, "codebooks", "a codebook has more than 2^32 words");
+    }
+    m.codebookBytes += book.words.size() * sizeof(std::uint32_t);
+  }
+  return m;
+}
+
+Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float viewElevation,
+                  float alpha, float beta, int interpolation, int wrap) {
+  const int nearest = interpolation == BTF_INTERP_NEAREST;
+  Coords c;
+  c.x = shared::BtfTexelTaps(x, m.width, wrap, interpolation == BTF_INTERP_FULL);
+  c.y = shared::BtfTexelTaps(y, m.height, wrap, interpolation == BTF_INTERP_FULL);
+  const float values[4] = {viewAzimuth, viewElevation, alpha, beta};
+  for (int k = 0; k < 4; ++k) {
+    c.d[k] = shared::BtfAxisTaps(m.axes[k].data(), m.counts[k], values[k], k == 0, nearest);
+  }
+  return c;
+}
+
+}  // namespace btf::eval

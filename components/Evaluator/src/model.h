@@ -1,0 +1,38 @@
+// A codeBTF made ready for evaluation: the file read and validated (format::ReadCodeBtf), the
+// codebooks unpacked (format::UnpackCodebooks), plus the checks the Evaluator's own paths rely on.
+#pragma once
+
+#include "btfcut/formats/code_btf.h"
+#include "btfcut/mlvq/codebook.h"
+#include "evaluator/evaluator_common.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace btf::eval {
+
+struct Model {
+  std::string path;
+  format::CodeBtf code;
+  std::vector<mlvq::Codebook> books;  // by node; empty for nodes without a codebook
+  std::vector<float> axes[4];         // thetaV, phiV, alpha, beta sample coordinates (float)
+  std::uint32_t counts[4] = {};
+  std::uint32_t width = 0, height = 0, channels = 0;
+  std::uint64_t codebookBytes = 0;
+};
+
+// Throws DataError/IoError (btf::) for anything a decoder cannot trust.
+Model LoadModel(const std::string& path);
+
+// The taps of one query, computed the same way by the C++ path and the generated code.
+struct Coords {
+  shared::BtfTaps x, y;
+  shared::BtfTaps d[4];
+};
+
+// wrap: BTF_WRAP_*; interpolation: BTF_INTERP_*. Alpha and beta come from common/onion_slices.h.
+Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float viewElevation,
+                  float alpha, float beta, int interpolation, int wrap);
+
+}  // namespace btf::eval

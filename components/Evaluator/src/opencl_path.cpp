@@ -1,0 +1,185 @@
+// Device side: buffers sized from the validated model only, programs named after the file and
+// mode so that a failed build says which generated program it was (and where it was written).
+#include "opencl_path.h"
+
+#include "btfcut/errors.h"
+#include "btfcut/log.h"
+#include "btfcut/opencl/cl_error.h"
+#include "btfcut/opencl/launch.h"
+#include "btfcut/opencl/program_cache.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace btf::eval {
+
+namespace {
+
+const char* ModeName(int interpolation) {
+  return interpolation == BTF_INTERP_NEAREST ? "nearest"
+         : interpolation == BTF_INTERP_ANGULAR ? "4d"
+                                               : "6d";
+}
+
+opencl::DeviceOptions DeviceOptionsOf(const Options& options) {
+  opencl::DeviceOptions d;
+  d.platform = options.platform;
+  d.device = options.device;
+  d.profiling = true;  // kernel timings for the benchmark
+  d.origin = "btf::eval::Options";
+  return d;
+}
+
+std::string WriteSource(const std::string& folder, const std::string& name, const std::string& text) {
+  std::filesystem::create_directories(folder);
+  const std::string path = (std::filesystem::path(folder) / (name + ".cl")).string();
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw IoError(path, "cannot write the generated OpenCL program");
+  return path;
+}
+
+std::string SafeName(std::string name) {
+  for (char& ch : name) {
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
+  }
+  return name;
+}
+
+}  // namespace
+
+OpenClPath::OpenClPath(const Model& model, const Options& options)
+    : model_(model), options_(options), context_(DeviceOptionsOf(options)) {
+  if (options_.dumpDirectory.empty()) {
+    if (const char* dir = std::getenv("BTFCUT_EVALUATOR_DUMP_DIR")) options_.dumpDirectory = dir;
+  }
+  try {
+    books_.resize(model.books.size());
+    for (std::size_t i = 0; i < model.books.size(); ++i) {
+      if (!mlvq::HasCodebook(model.code.pipeline.nodes[i].type)) continue;
+      const auto& words = model.books[i].words;
+      // A zero-sized buffer is invalid in OpenCL; an empty codebook is never indexed.
+      const std::size_t bytes = std::max<std::size_t>(words.size(), 1) * sizeof(std::uint32_t);
+      books_[i] = cl::Buffer(context_.ClContext(), CL_MEM_READ_ONLY, bytes);
+      if (!words.empty()) {
+        context_.Queue().enqueueWriteBuffer(books_[i], CL_TRUE, 0, words.size() * sizeof(std::uint32_t),
+                                            words.data());
+      }
+    }
+  } catch (const cl::Error& e) {
+    opencl::ThrowOpenCLError(e, "uploading the codebooks of " + model.path);
+  }
+}
+
+OpenClPath::Variant& OpenClPath::Get(int interpolation) {
+  auto found = variants_.find(interpolation);
+  if (found != variants_.end()) return found->second;
+  Variant v;
+  v.generated = GenerateProgram(model_, interpolation);
+  const std::string name =
+      SafeName(model_.code.material.name.empty() ? "material" : model_.code.material.name) + "-" +
+      ModeName(interpolation);
+  if (!options_.dumpDirectory.empty()) {
+    const std::string path = WriteSource(options_.dumpDirectory, name, v.generated.source);
+    log::Info("evaluator: generated program written to {}", path);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    v.program = context_.Programs().BuildSource("evaluator:" + model_.path + ":" + ModeName(interpolation),
+                                                v.generated.source, options_.extraBuildOptions);
+  } catch (const btf::Error& e) {
+    // The build log alone rarely suffices: keep the program it refers to.
+    std::string where;
+    try {
+      const std::filesystem::path folder =
+          options_.dumpDirectory.empty() ? std::filesystem::temp_directory_path() / "btfcut-evaluator"
+                                         : std::filesystem::path(options_.dumpDirectory);
+      where = WriteSource(folder.string(), name + "-failed", v.generated.source);
+    } catch (const std::exception&) {
+      where = "(could not be written)";
+    }
+    log::Error("{}\ngenerated program: {}", e.what(), where);
+    throw OpenCLError("clBuildProgram", -11,
+                      fmt::format("{}\ngenerated program: {}", e.what(), where));
+  }
+  buildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  v.buffer = opencl::MakeKernel(v.program, "EvaluateBuffer");
+  v.image = opencl::MakeKernel(v.program, "EvaluateImage");
+  return variants_.emplace(interpolation, std::move(v)).first->second;
+}
+
+void OpenClPath::SetCodebookArgs(const Variant& v, cl::Kernel& kernel) {
+  cl_uint arg = 0;
+  for (std::uint32_t node : v.generated.bufferNodes) kernel.setArg(arg++, books_[node]);
+}
+
+void OpenClPath::Evaluate(const float* records, std::size_t count, bool cartesian, int interpolation,
+                          int wrap, float* out) {
+  std::lock_guard lock(mutex_);
+  if (count == 0) return;
+  Variant& v = Get(interpolation);
+  const std::size_t stride = cartesian ? 8 : 6;
+  const std::size_t inBytes = count * stride * sizeof(float);
+  const std::size_t outBytes = count * model_.channels * sizeof(float);
+  try {
+    if (inBytes > queryBytes_) {
+      queries_ = cl::Buffer(context_.ClContext(), CL_MEM_READ_ONLY, inBytes);
+      queryBytes_ = inBytes;
+    }
+    if (outBytes > resultBytes_) {
+      results_ = cl::Buffer(context_.ClContext(), CL_MEM_WRITE_ONLY, outBytes);
+      resultBytes_ = outBytes;
+    }
+    const auto& queue = context_.Queue();
+    queue.enqueueWriteBuffer(queries_, CL_FALSE, 0, inBytes, records);
+    SetCodebookArgs(v, v.buffer);
+    cl_uint arg = static_cast<cl_uint>(v.generated.bufferNodes.size());
+    v.buffer.setArg(arg++, queries_);
+    v.buffer.setArg(arg++, static_cast<cl_uint>(count));
+    v.buffer.setArg(arg++, static_cast<cl_uint>(cartesian ? 1 : 0));
+    v.buffer.setArg(arg++, static_cast<cl_int>(wrap));
+    v.buffer.setArg(arg++, results_);
+    cl::Event done = opencl::Launch1D(queue, v.buffer, count);
+    queue.enqueueReadBuffer(results_, CL_TRUE, 0, outBytes, out);
+    lastKernelSeconds_ = 1e-9 * static_cast<double>(done.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
+                                                    done.getProfilingInfo<CL_PROFILING_COMMAND_START>());
+  } catch (const cl::Error& e) {
+    opencl::ThrowOpenCLError(e, "evaluating " + model_.path);
+  }
+}
+
+void OpenClPath::EvaluateImage(std::uint32_t width, std::uint32_t height, const float* a,
+                               const float* b, int interpolation, int wrap, float* out) {
+  std::lock_guard lock(mutex_);
+  if (width == 0 || height == 0) return;
+  Variant& v = Get(interpolation);
+  try {
+    const cl::ImageFormat format(CL_RGBA, CL_FLOAT);
+    cl::Image2D imageA(context_.ClContext(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, format, width,
+                       height, 0, const_cast<float*>(a));
+    cl::Image2D imageB(context_.ClContext(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, format, width,
+                       height, 0, const_cast<float*>(b));
+    cl::Image2D result(context_.ClContext(), CL_MEM_WRITE_ONLY, format, width, height);
+    SetCodebookArgs(v, v.image);
+    cl_uint arg = static_cast<cl_uint>(v.generated.bufferNodes.size());
+    v.image.setArg(arg++, imageA);
+    v.image.setArg(arg++, imageB);
+    v.image.setArg(arg++, result);
+    v.image.setArg(arg++, static_cast<cl_int>(wrap));
+    const std::size_t local = 8;
+    const auto& queue = context_.Queue();
+    queue.enqueueNDRangeKernel(v.image, cl::NullRange,
+                               cl::NDRange(opencl::RoundUpToMultiple(width, local),
+                                           opencl::RoundUpToMultiple(height, local)),
+                               cl::NDRange(local, local));
+    cl::array<cl::size_type, 3> origin = {0, 0, 0};
+    cl::array<cl::size_type, 3> region = {width, height, 1};
+    queue.enqueueReadImage(result, CL_TRUE, origin, region, 0, 0, out);
+  } catch (const cl::Error& e) {
+    opencl::ThrowOpenCLError(e, "evaluating images of " + model_.path);
+  }
+}
+
+}  // namespace btf::eval

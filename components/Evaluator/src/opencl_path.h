@@ -1,0 +1,53 @@
+// The OpenCL decode path: the codebooks uploaded once, one generated program per interpolation
+// mode (built on first use through the context's ProgramCache), buffer and image kernels.
+#pragma once
+
+#include "code_generator.h"
+#include "model.h"
+
+#include "btfcut/evaluator.h"
+#include "btfcut/opencl/context.h"
+
+#include <CL/opencl.hpp>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace btf::eval {
+
+class OpenClPath {
+ public:
+  OpenClPath(const Model& model, const Options& options);
+  std::string DeviceName() const { return context_.Info().deviceName; }
+  // records: count x (6 or 8) floats; out: count x channels.
+  void Evaluate(const float* records, std::size_t count, bool cartesian, int interpolation,
+                int wrap, float* out);
+  void EvaluateImage(std::uint32_t width, std::uint32_t height, const float* a, const float* b,
+                     int interpolation, int wrap, float* out);
+  double BuildSeconds() const { return buildSeconds_; }
+  double LastKernelSeconds() const { return lastKernelSeconds_; }
+
+ private:
+  struct Variant {
+    GeneratedProgram generated;
+    cl::Program program;
+    cl::Kernel buffer, image;
+  };
+  Variant& Get(int interpolation);
+  void SetCodebookArgs(const Variant& v, cl::Kernel& kernel);
+
+  const Model& model_;
+  Options options_;
+  opencl::Context context_;
+  std::vector<cl::Buffer> books_;  // by node (empty handle for nodes without a codebook)
+  std::map<int, Variant> variants_;
+  cl::Buffer queries_, results_;
+  std::size_t queryBytes_ = 0, resultBytes_ = 0;
+  double buildSeconds_ = 0;
+  double lastKernelSeconds_ = 0;
+  std::mutex mutex_;
+};
+
+}  // namespace btf::eval

@@ -1,0 +1,92 @@
+// The Evaluator's master template (thesis 6.4.1.1): the code generator puts every node's
+// declarations, globals and functions at the markers below and adds the codebook parameters.
+//
+// The generator's prelude defines BTF_INTERPOLATION (BTF_INTERP_*), BTF_CHANNELS, BTF_WIDTH,
+// BTF_HEIGHT, BTF_COUNT_0..3 and BTF_ROOT (the root's Evaluate_ function); it puts the axis
+// tables kBtfAxis0..3 first among the globals. Contraction stays off so that the C++ path (cpu_decoder.cpp), which performs the
+// same operations in the same order, agrees to rounding of the built-in functions.
+#pragma OPENCL FP_CONTRACT OFF
+
+#include "../common/onion_slices.h"
+#include "../common/color_transforms.h"
+#include "evaluator_common.h"
+
+/* The taps of one query in the six dimensions: what every node's function indexes with. */
+typedef struct BtfCoords {
+  BtfTaps x;
+  BtfTaps y;
+  BtfTaps d[4]; /* thetaV, phiV, alpha, beta */
+} BtfCoords;
+
+typedef struct BtfGlobals BtfGlobals;
+
+//@DECLARATIONS
+
+//@GLOBALS
+
+//@FUNCTIONS
+
+/* The entry point: one BTF value (BTF_CHANNELS floats) at texture coordinates (x, y), view
+   (azimuth, elevation) and a light given in Onion-Slices coordinates. */
+static void EvaluateBTF(const BtfGlobals* g, float x, float y, float viewAzimuth,
+                        float viewElevation, BtfOnionSlicesF light, int wrap, float* result) {
+  const int nearest = BTF_INTERPOLATION == BTF_INTERP_NEAREST;
+  BtfCoords c;
+  c.x = BtfTexelTaps(x, BTF_WIDTH, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL);
+  c.y = BtfTexelTaps(y, BTF_HEIGHT, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL);
+  c.d[0] = BtfAxisTaps(kBtfAxis0, BTF_COUNT_0, viewAzimuth, 1, nearest);
+  c.d[1] = BtfAxisTaps(kBtfAxis1, BTF_COUNT_1, viewElevation, 0, nearest);
+  c.d[2] = BtfAxisTaps(kBtfAxis2, BTF_COUNT_2, light.alpha, 0, nearest);
+  c.d[3] = BtfAxisTaps(kBtfAxis3, BTF_COUNT_3, light.beta, 0, nearest);
+  for (int k = 0; k < BTF_CHANNELS; ++k) result[k] = 0.0f;
+  BTF_ROOT(&c, g, (__global const uint*)0, result);
+}
+
+/* Buffer variant. queries: `count` records of 6 floats (x, y, viewAzimuth, viewElevation,
+   lightAzimuth, lightElevation), or of 8 floats (x, y, view xyz, light xyz) when cartesian != 0.
+   out: count x BTF_CHANNELS floats. The global size is rounded up: guard gid < count. */
+__kernel void EvaluateBuffer(/*@KERNEL_PARAMS@*/ __global const float* queries, uint count,
+                             uint cartesian, int wrap, __global float* out) {
+  const uint gid = get_global_id(0);
+  if (gid >= count) return;
+  BtfGlobals g;
+  //@GLOBALS_INIT
+  float result[BTF_CHANNELS];
+  if (cartesian) {
+    __global const float* q = queries + (size_t)gid * 8u;
+    const float viewAzimuth = BtfVectorAzimuth(q[2], q[3]);
+    const float viewElevation = BtfVectorElevation(q[2], q[3], q[4]);
+    BtfDirectionF light;
+    light.x = q[5];
+    light.y = q[6];
+    light.z = q[7];
+    EvaluateBTF(&g, q[0], q[1], viewAzimuth, viewElevation,
+                BtfLightToOnionSlicesF(viewAzimuth, light), wrap, result);
+  } else {
+    __global const float* q = queries + (size_t)gid * 6u;
+    EvaluateBTF(&g, q[0], q[1], q[2], q[3], BtfSphericalToOnionSlicesF(q[2], q[5], q[4]), wrap,
+                result);
+  }
+  for (int k = 0; k < BTF_CHANNELS; ++k) out[(size_t)gid * BTF_CHANNELS + k] = result[k];
+}
+
+/* Image variant (for sharing with graphics APIs): coordsA texels (x, y, viewAzimuth,
+   viewElevation), coordsB (lightAzimuth, lightElevation, -, -); out gets up to four channels. */
+__kernel void EvaluateImage(/*@KERNEL_PARAMS@*/ __read_only image2d_t coordsA,
+                            __read_only image2d_t coordsB, __write_only image2d_t out, int wrap) {
+  const int2 pixel = (int2)((int)get_global_id(0), (int)get_global_id(1));
+  if (pixel.x >= get_image_width(out) || pixel.y >= get_image_height(out)) return;
+  const sampler_t s = CLK_NORMALIZED_COORDS_FALSE | CLK_ADDRESS_CLAMP_TO_EDGE | CLK_FILTER_NEAREST;
+  const float4 a = read_imagef(coordsA, s, pixel);
+  const float4 b = read_imagef(coordsB, s, pixel);
+  BtfGlobals g;
+  //@GLOBALS_INIT
+  float result[BTF_CHANNELS];
+  EvaluateBTF(&g, a.x, a.y, a.z, a.w, BtfSphericalToOnionSlicesF(a.z, b.y, b.x), wrap, result);
+  float4 v = (float4)(0.0f, 0.0f, 0.0f, 1.0f);
+  v.x = result[0];
+  if (BTF_CHANNELS > 1) v.y = result[BTF_CHANNELS > 1 ? 1 : 0];
+  if (BTF_CHANNELS > 2) v.z = result[BTF_CHANNELS > 2 ? 2 : 0];
+  if (BTF_CHANNELS > 3) v.w = result[BTF_CHANNELS > 3 ? 3 : 0];
+  write_imagef(out, pixel, v);
+}

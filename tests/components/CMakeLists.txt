@@ -1,0 +1,2 @@
+# tests/components: one folder per component.
+btfcut_add_subdirectories()

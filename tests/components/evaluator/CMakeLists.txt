@@ -1,0 +1,18 @@
+# tests/components/evaluator: the Evaluator on codeBTFs made by the real compressor (tests may
+# link btfcut::compressor; the library may not), frozen golden files, truncation/corruption loops,
+# importance sampling, and an outside project built against an install of the package.
+btfcut_add_gtest(test_evaluator
+  SOURCES fixtures.cpp ${CMAKE_SOURCE_DIR}/tests/core/compressor/test_data.cpp evaluator_test.cpp
+          golden_test.cpp sampling_test.cpp
+  LIBS btfcut::Evaluator btfcut::compressor)
+target_compile_definitions(test_evaluator PRIVATE
+  BTFCUT_EVALUATOR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+target_include_directories(test_evaluator PRIVATE ${CMAKE_SOURCE_DIR}/tests/core/compressor)
+
+# find_package(btfcut) from outside: install the evaluator component into the build tree, then
+# configure, build and run examples/ against that prefix.
+add_test(NAME evaluator_example_find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DGENERATOR=${CMAKE_GENERATOR} -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/ldr_hfm10.codeBTF
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/example_build.cmake)
+set_tests_properties(evaluator_example_find_package PROPERTIES TIMEOUT 300)

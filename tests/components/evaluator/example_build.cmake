@@ -1,0 +1,21 @@
+# Installs the evaluator component of BUILD_DIR into BUILD_DIR/test-install, then configures,
+# builds and runs examples/ as an outside project that only knows find_package(btfcut).
+set(prefix ${BUILD_DIR}/test-install)
+set(exampleBuild ${BUILD_DIR}/test-example-build)
+file(REMOVE_RECURSE ${prefix} ${exampleBuild})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  message(STATUS "${out}")
+endfunction()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --component evaluator --prefix ${prefix})
+if(EXISTS ${prefix}/include/btfcut/code_btf.h OR EXISTS ${prefix}/lib/libbtfcut_compressor.a)
+  message(FATAL_ERROR "the install contains more than the Evaluator")
+endif()
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples -B ${exampleBuild} -G ${GENERATOR}
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${exampleBuild})
+run(${exampleBuild}/shade_plane ${GOLDEN})
+run(${exampleBuild}/shade_plane_c ${GOLDEN})

@@ -1,0 +1,131 @@
+// Compression of the synthetic inputs through btfcut::compressor (tests only: the Evaluator
+// itself never links it), and query generation.
+#include "fixtures.h"
+
+#include "compress/backend.h"
+#include "compress/compressor.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+#include <unistd.h>
+
+namespace btf::test {
+
+namespace {
+
+std::string ProcessFolder() {
+  const char* base = std::getenv("BTFCUT_TEMP_DIR");
+  const auto folder = std::filesystem::path(base ? base : "/tmp") / "tests" /
+                      fmt::format("evaluator-{}", ::getpid());
+  std::filesystem::create_directories(folder);
+  return folder.string();
+}
+
+}  // namespace
+
+const Compressed& CompressedFile(const std::string& key, const std::string& pipeline,
+                                 std::uint32_t size, std::uint32_t channels, bool hdr,
+                                 const std::string& extraBody) {
+  static std::map<std::string, std::unique_ptr<Compressed>> cache;
+  auto& slot = cache[key];
+  if (slot) return *slot;
+  auto c = std::make_unique<Compressed>();
+  const std::string folder = ProcessFolder();
+  c->onionPath = folder + "/" + key + ".onionBTF";
+  c->codePath = folder + "/" + key + ".codeBTF";
+  const std::vector<std::string> args = {c->onionPath, c->codePath};
+  c->onion = WriteSyntheticOnion(args[0], size, size, kEvalCounts, channels, hdr);
+  const std::string body = pipeline +
+                           "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window "
+                           "size=\"3\"/></WindowManager>" +
+                           extraBody;
+  const auto doc = CompressorDocument(body, args);
+  const compress::CompressorConfig config = ParseCompressorConfig(doc, args);
+  compress::CpuBackend cpu;
+  compress::Compress(config, cpu);
+  slot = std::move(c);
+  return *slot;
+}
+
+std::string SplitLayoutPipeline(int splits) {
+  // Levels above the separation split thetaV, phiV, alpha in turn (scaled); below it both
+  // branches split the remaining dimensions and store the rest.
+  const char* dims[] = {"T", "P", "A"};
+  std::string nodes;
+  std::string parentChild = splits == 0 ? "YCC" : "S0";
+  for (int k = 0; k < splits; ++k) {
+    const std::string child = k + 1 < splits ? fmt::format("S{}", k + 1) : "YCC";
+    nodes += fmt::format(
+        "<Node id=\"S{}\" type=\"FindOrSplit\" compare=\"ssimScaling\" child=\"{}\" threshold=\"0.95\"/>",
+        k, child);
+  }
+  (void)dims;
+  nodes += "<Node id=\"YCC\" type=\"Transform\" transform=\"auto\" child=\"LC\"/>";
+  nodes += "<Node id=\"LC\" type=\"SplitChannels\"><Output channels=\"1\" target=\"L0\"/><Output channels=\"2\" target=\"C0\"/></Node>";
+  for (const char* branch : {"L", "C"}) {
+    for (int k = splits; k < 3; ++k) {
+      const std::string child = fmt::format("{}{}", branch, k - splits + 1);
+      nodes += fmt::format(
+          "<Node id=\"{}{}\" type=\"FindOrSplit\" compare=\"ssim\" child=\"{}\" threshold=\"0.95\"/>",
+          branch, k - splits, child);
+    }
+    nodes += fmt::format("<Node id=\"{}{}\" type=\"FindOrSave\" compare=\"{}\" threshold=\"0.95\"/>",
+                         branch, 3 - splits, branch[0] == 'L' ? "ssimScaling" : "ssim");
+  }
+  return fmt::format(
+      "<Pipeline root=\"{}\"><CompareUnit id=\"ssim\" type=\"SSIM\"/>"
+      "<CompareUnit id=\"ssimScaling\" type=\"SSIMScaling\"/>{}</Pipeline>",
+      parentChild, nodes);
+}
+
+std::vector<eval::Query> RandomQueries(std::size_t n, std::uint32_t seed, float spread) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  const float pi = std::numbers::pi_v<float>;
+  std::vector<eval::Query> q(n);
+  for (auto& e : q) {
+    // spread > 1 leaves the domain: tiling/clamping of x, y, wrapping of azimuths, clamped
+    // elevations up to below the horizon.
+    e = {spread * (2 * u(rng) - 1), spread * (2 * u(rng) - 1), spread * 2 * pi * u(rng),
+         std::min(spread, 1.1f) * pi / 2 * u(rng), spread * 2 * pi * u(rng), std::min(spread, 1.1f) * pi / 2 * u(rng)};
+    if (spread <= 1.0f) {
+      e.x = u(rng);
+      e.y = u(rng);
+    }
+  }
+  return q;
+}
+
+std::vector<eval::CartesianQuery> ToCartesian(const std::vector<eval::Query>& q) {
+  std::vector<eval::CartesianQuery> out(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const auto dir = [](float azimuth, float elevation, float* v) {
+      v[0] = std::cos(azimuth) * std::sin(elevation);
+      v[1] = std::sin(azimuth) * std::sin(elevation);
+      v[2] = std::cos(elevation);
+    };
+    out[i].x = q[i].x;
+    out[i].y = q[i].y;
+    dir(q[i].viewAzimuth, q[i].viewElevation, out[i].view);
+    dir(q[i].lightAzimuth, q[i].lightElevation, out[i].light);
+  }
+  return out;
+}
+
+Comparison Compare(const std::vector<float>& a, const std::vector<float>& b, double absolute,
+                   double relative) {
+  Comparison c;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    const double d = std::abs(double(a[i]) - double(b[i]));
+    if (!(d <= absolute + relative * std::abs(double(b[i])))) ++c.violations;
+    c.worst = std::max(c.worst, d / std::max(1e-6, std::abs(double(b[i]))));
+  }
+  if (a.size() != b.size()) c.violations += 1;
+  return c;
+}
+
+}  // namespace btf::test

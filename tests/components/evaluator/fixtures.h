@@ -1,0 +1,45 @@
+// Shared helpers of the Evaluator tests: codeBTFs made by the real compressor from the synthetic
+// onionBTFs of tests/core/compressor, cached per process (compression and PoCL builds are slow).
+#pragma once
+
+#include "btfcut/evaluator.h"
+#include "core/compressor/test_data.h"
+
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace btf::test {
+
+inline constexpr std::uint32_t kEvalCounts[4] = {4, 3, 5, 5};
+
+struct Compressed {
+  std::string onionPath, codePath;
+  SyntheticOnion onion;
+};
+
+// Compresses a synthetic size x size onionBTF with `pipeline` (a <Pipeline> element) in one stage
+// on the CPU backend; `key` names the files in a per-process folder that outlives the tests.
+const Compressed& CompressedFile(const std::string& key, const std::string& pipeline,
+                                 std::uint32_t size = 8, std::uint32_t channels = 3,
+                                 bool hdr = false, const std::string& extraBody = {});
+
+// The pipelines of the issue: default/validation (thesis Fig. 7.1) and the four split layouts
+// (luminance and chrominance separated after 0, 1, 2 or 3 FindOrSplit levels).
+std::string SplitLayoutPipeline(int splitsBeforeSeparation);
+
+std::vector<eval::Query> RandomQueries(std::size_t n, std::uint32_t seed, float spread = 1.0f);
+std::vector<eval::CartesianQuery> ToCartesian(const std::vector<eval::Query>& q);
+
+// |a - b| <= absolute + relative * |b| for every element; returns the number of violations
+// and the worst relative error seen.
+struct Comparison {
+  std::size_t violations = 0;
+  double worst = 0;
+};
+Comparison Compare(const std::vector<float>& a, const std::vector<float>& b, double absolute,
+                   double relative);
+
+}  // namespace btf::test
