@@ -44,8 +44,8 @@ std::string RunFingerprint(const CompressorConfig& config, const format::OnionBt
                      fmt::join(n.outputs, ","), n.transform, n.valueBits ? int(*n.valueBits) : -1, settings(n.settings));
   }
   for (const auto& st : config.stages) {
-    f += fmt::format("stage {} {} {} {:.17g} {} {} {}\n", st.name, int(st.amount), st.count, st.fraction, ToString(st.order),
-                     st.seed, st.lock ? int(*st.lock) : -1);
+    f += fmt::format("stage {} {} {} {:.17g} {} {} {} {:.17g}\n", st.name, int(st.amount), st.count, st.fraction,
+                     ToString(st.order), st.seed, st.lock ? int(*st.lock) : -1, st.threshold.value_or(-9));
     for (const auto& o : st.nodes) {
       f += fmt::format("  {} {:.17g} {} {} {} {}\n", o.id, o.threshold.value_or(-9), o.search ? ToString(*o.search) : "-",
                        o.lock ? int(*o.lock) : -1, o.cache ? int(*o.cache) : -1, o.orderCache ? int(*o.orderCache) : -1);

@@ -134,6 +134,7 @@ std::vector<StageConfig> ReadStagesConfig(const config::Node& element) {
                                   {"halton", TexelOrder::kHalton}}, TexelOrder::kSequential);
     c.seed = s.Get<std::uint64_t>("seed", 1);
     c.lock = s.Find<bool>("lock");
+    if (s.Has("threshold")) c.threshold = s.GetInRange<double>("threshold", -1.0, 1.0);
     for (const config::Node& n : s.Children("Node")) {
       StageNodeOverride o;
       o.where = n;

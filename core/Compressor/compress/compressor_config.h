@@ -80,6 +80,7 @@ struct StageConfig {
   TexelOrder order = TexelOrder::kSequential;
   std::uint64_t seed = 1;   // kRandom
   std::optional<bool> lock; // every node, unless a <Node> says otherwise
+  std::optional<double> threshold;  // every compare node, unless a <Node> says otherwise
   std::vector<StageNodeOverride> nodes;
 };
 

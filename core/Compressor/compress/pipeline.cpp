@@ -112,6 +112,9 @@ void Pipeline::ApplyStage(const StageConfig& stage) {
   if (stage.lock) {
     for (auto& s : settings) s.lock = *stage.lock;
   }
+  if (stage.threshold) {
+    for (auto& s : settings) s.threshold = *stage.threshold;
+  }
   std::set<std::string> seen;
   for (const StageNodeOverride& o : stage.nodes) {
     std::uint32_t index = 0;

@@ -1,0 +1,23 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The 3D luminance/chrominance split (thesis Fig. 8.2 (c)): luminance and chrominance are
+     compressed separately from the level on which blocks have 3 angular dimensions left (after
+     the view azimuth split). Above the split the nodes compare RGB with the scaling modifier;
+     below it the luminance nodes scale, the chrominance nodes do not (4.4.5). -->
+<Pipeline root="P4">
+  <CompareUnit id="ssim" type="SSIM" k1="0.01" k2="0.03" range="1"/>
+  <CompareUnit id="ssimScaling" type="SSIMScaling" k1="0.01" k2="0.03" range="1"/>
+  <Node id="P4" type="FindOrSplit" compare="ssimScaling" child="M" threshold="0.97"/>
+  <Node id="M" type="FindOrPass" compare="ssimScaling" child="YCC" threshold="0.97"/>
+  <!-- auto: YCbCr for LDR materials, LogLuv for HDR ones (3.5) -->
+  <Node id="YCC" type="Transform" transform="auto" child="LC"/>
+  <Node id="LC" type="SplitChannels">
+    <Output channels="1" target="P3L"/>
+    <Output channels="2" target="P3C"/>
+  </Node>
+  <Node id="P3L" type="FindOrSplit" compare="ssimScaling" child="P2L" threshold="0.97"/>
+  <Node id="P2L" type="FindOrSplit" compare="ssimScaling" child="P1L" threshold="0.97"/>
+  <Node id="P1L" type="FindOrSave" compare="ssimScaling" threshold="0.97"/>
+  <Node id="P3C" type="FindOrSplit" compare="ssim" child="P2C" threshold="0.97"/>
+  <Node id="P2C" type="FindOrSplit" compare="ssim" child="P1C" threshold="0.97"/>
+  <Node id="P1C" type="FindOrSave" compare="ssim" threshold="0.97"/>
+</Pipeline>
