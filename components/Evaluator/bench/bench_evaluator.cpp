@@ -36,7 +36,7 @@ std::vector<Query> RandomQueries(std::size_t n) {
   const float pi = std::numbers::pi_v<float>;
   std::vector<Query> q(n);
   for (auto& e : q) {
-    e = {u(rng), u(rng), 2 * pi * u(rng), std::acos(u(rng)), 2 * pi * u(rng), std::acos(u(rng))};
+    e = {u(rng), u(rng), 2 * pi * u(rng), std::acos(u(rng)), 2 * pi * u(rng), std::acos(u(rng))};  // uniform over the hemisphere
   }
   return q;
 }
@@ -56,7 +56,8 @@ std::vector<Query> CoherentQueries(std::size_t n) {
   };
   for (std::size_t r = 0; r < side; ++r) {
     for (std::size_t c = 0; c < side; ++c) {
-      const float px = (c + 0.5f) / side, py = (r + 0.5f) / side;
+      const float px = (static_cast<float>(c) + 0.5f) / static_cast<float>(side);
+      const float py = (static_cast<float>(r) + 0.5f) / static_cast<float>(side);
       Query e;
       e.x = 4 * px;
       e.y = 4 * py;
@@ -130,8 +131,12 @@ int main(int argc, char** argv) {
           };
           if (opencl) {
             const double b0 = material.BuildSeconds();
-            once();  // builds the program on first use
-            result[modeName]["build_seconds"] = material.BuildSeconds() - b0;
+            once();  // builds the program on first use (and warms caches)
+            if (!result[modeName].contains("build_seconds")) {
+              result[modeName]["build_seconds"] = material.BuildSeconds() - b0;
+            }
+          } else {
+            once();
           }
           double bestWall = 1e300, bestKernel = 1e300;
           for (int r = 0; r < repeats; ++r) {
@@ -140,10 +145,10 @@ int main(int argc, char** argv) {
           }
           nlohmann::json& e = result[modeName][setName];
           e["queries"] = queries.size();
-          e["evaluations_per_second"] = queries.size() / bestWall;  // including transfers
-          if (opencl) e["kernel_evaluations_per_second"] = queries.size() / bestKernel;
+          e["evaluations_per_second"] = static_cast<double>(queries.size()) / bestWall;  // including transfers
+          if (opencl) e["kernel_evaluations_per_second"] = static_cast<double>(queries.size()) / bestKernel;
           btf::log::Info("{} {} {}: {:.2f} M/s", opencl ? "opencl" : "cpu", modeName, setName,
-                         queries.size() / bestWall * 1e-6);
+                         static_cast<double>(queries.size()) / bestWall * 1e-6);
         }
       }
       return result;
@@ -153,7 +158,7 @@ int main(int argc, char** argv) {
     out["cpu"]["threads"] = std::thread::hardware_concurrency();
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    out["peak_resident_mib"] = usage.ru_maxrss / 1024.0;
+    out["peak_resident_mib"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
     std::fputs((out.dump(2) + "\n").c_str(), stdout);
   });
 }

@@ -135,7 +135,7 @@ class Generator {
     const bool interpolate = interpolation_ != BTF_INTERP_NEAREST;
     const std::uint32_t first = n.channelFirst, count = n.channelCount, pc = n.planeChannels;
     std::string body;
-    const auto child = [&](std::uint32_t k) { return names_[n.children[k]]; };
+    const auto child = [&](std::size_t k) { return names_[n.children[k]]; };
     switch (n.type) {
       case NodeType::kMaterials: {
         const auto row = [&](const char* tx, const char* ty) {
