@@ -12,14 +12,70 @@
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/log.h"
+#include "btfcut/mlvq/texel_decoder.h"
 #include "btfcut/opencl/context.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include <fmt/ranges.h>
 
 namespace btf::compress {
+
+namespace {
+
+// Decodes the written file texel by texel and compares it with the input (CompressionResult).
+void MeasureQuality(const std::string& codePath, format::OnionBtfReader& reader, CompressionResult& result) {
+  const format::CodeBtf code = format::ReadCodeBtf(codePath);
+  mlvq::TexelDecoder decoder(code, codePath);
+  const auto& header = reader.Header();
+  const std::uint64_t perTexel = header.ValuesPerTexel();
+  const std::uint32_t channels = header.material.Channels();
+  const std::uint64_t samples = perTexel / channels;
+  std::vector<float> input(perTexel), decoded(perTexel);
+  // L of the SSIM constants: the input's largest value (1 for LDR data in 0..1).
+  double peak = 0;
+  for (std::uint64_t t = 0; t < header.material.TexelCount(); ++t) {
+    reader.ReadLinear(t, 1, input);
+    for (float v : input) peak = std::max(peak, static_cast<double>(v));
+  }
+  const double c1 = (0.01 * peak) * (0.01 * peak), c2 = (0.03 * peak) * (0.03 * peak);
+  double error = 0, energy = 0, ssim = 0;
+  for (std::uint64_t t = 0; t < header.material.TexelCount(); ++t) {
+    reader.ReadLinear(t, 1, input);
+    decoder.DecodeTexel(static_cast<std::uint32_t>(t % header.material.width), static_cast<std::uint32_t>(t / header.material.width), decoded);
+    for (std::uint32_t c = 0; c < channels; ++c) {
+      double mx = 0, my = 0;
+      for (std::uint64_t s = 0; s < samples; ++s) {
+        mx += input[s * channels + c];
+        my += decoded[s * channels + c];
+      }
+      mx /= static_cast<double>(samples);
+      my /= static_cast<double>(samples);
+      double vx = 0, vy = 0, cxy = 0;
+      for (std::uint64_t s = 0; s < samples; ++s) {
+        const double x = input[s * channels + c], y = decoded[s * channels + c];
+        vx += (x - mx) * (x - mx);
+        vy += (y - my) * (y - my);
+        cxy += (x - mx) * (y - my);
+        error += (x - y) * (x - y);
+        energy += x * x;
+      }
+      vx /= static_cast<double>(samples);
+      vy /= static_cast<double>(samples);
+      cxy /= static_cast<double>(samples);
+      ssim += ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2));
+    }
+  }
+  const double values = static_cast<double>(perTexel) * static_cast<double>(header.material.TexelCount());
+  result.rmse = std::sqrt(error / values);
+  result.relativeRmse = energy > 0 ? std::sqrt(error / energy) : 0.0;
+  result.meanSsim = ssim / (static_cast<double>(channels) * static_cast<double>(header.material.TexelCount()));
+}
+
+}  // namespace
 
 std::string RunFingerprint(const CompressorConfig& config, const format::OnionBtfHeader& header,
                            const std::string& backend) {
@@ -219,6 +275,13 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
   log::Info("wrote {} ({} bytes); raw size {} bytes; compression ratio 1:{:.1f}", config.output, result.codeBtfBytes,
             result.rawBytes, result.ratio);
   log::Info("raw size basis: {}", result.rawBasis);
+  if (config.measureQuality) {
+    const auto qualityStart = std::chrono::steady_clock::now();
+    MeasureQuality(config.output, reader, result);
+    log::Info("reconstruction quality (decoded codeBTF vs input, {:.2f} s): mean SSIM {:.5f}, RMSE {:.6g}, relative RMSE {:.5f}",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - qualityStart).count(), result.meanSsim,
+              result.rmse, result.relativeRmse);
+  }
 
   if (report) {
     report->AddPhaseSeconds("postprocess and write", postSeconds);
@@ -238,6 +301,11 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     report->Set("raw.bytes", result.rawBytes);
     report->Set("raw.basis", result.rawBasis);
     report->Set("compression_ratio", result.ratio);
+    if (config.measureQuality) {
+      report->Set("quality.mean_ssim", result.meanSsim);
+      report->Set("quality.rmse", result.rmse);
+      report->Set("quality.relative_rmse", result.relativeRmse);
+    }
     report->Set("backend", backend.Name());
   }
   return result;

@@ -30,6 +30,12 @@ struct CompressionResult {
   std::uint64_t rawBytes = 0;
   std::string rawBasis;  // how rawBytes was obtained (docs/compressor.md, ratio convention)
   double ratio = 0;      // rawBytes / codeBtfBytes
+  // Reconstruction quality: the written codeBTF decoded (mlvq::TexelDecoder) against the input,
+  // over all texels and values. SSIM per texel and channel over its angular samples (Eq. 3.3,
+  // k1 0.01, k2 0.03, L = the input's maximum), averaged.
+  double rmse = 0;
+  double relativeRmse = 0;  // rmse / RMS of the input
+  double meanSsim = 0;
 };
 
 // Validates `config` against the input (pipeline, stages) before any work, then compresses.

@@ -189,6 +189,7 @@ CompressorConfig ReadCompressorConfig(const config::Node& element, const std::ve
                                                 {"always", mlvq::HuffmanMode::kAlways}}, c.codeBtf.huffman);
     }
   }
+  if (const config::Node q = element.Child("Quality")) c.measureQuality = q.Get<bool>("measure", c.measureQuality);
   if (const config::Node st = element.Child("StateBTF")) {
     c.state.target = st.Get<std::string>("target", "");
     c.state.texels = st.Get<std::uint64_t>("texels", c.state.texels);

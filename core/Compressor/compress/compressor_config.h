@@ -122,6 +122,7 @@ struct CompressorConfig {
   WindowConfig window;
   OutputConfig codeBtf;
   StateConfig state;
+  bool measureQuality = true;  // <Quality measure="..."/>: decode the output and compare (one pass)
   std::uint64_t sourceViews = 0;   // override of the raw-size convention (0: unknown)
   std::uint64_t sourceLights = 0;
 };
