@@ -123,7 +123,7 @@ class Generator {
     const mlvq::NodeLayout& n = nodes[index];
     NodeCode code;
     const std::string& name = names_[index];
-    code.declarations = fmt::format("/* node {} '{}': {} */\nstatic void {}{};\n", index, n.id,
+    code.declarations = fmt::format("/* node {} '{}': {} */\nBTF_NODE_FUNCTION void {}{};\n", index, n.id,
                                     mlvq::ToString(n.type), name, kSignature);
     const bool hasBook = mlvq::HasCodebook(n.type);
     const std::uint32_t columns = m_.books[index].columns;
@@ -233,7 +233,7 @@ class Generator {
         break;
       }
     }
-    code.functions = fmt::format("static void {}{} {{\n{}}}\n\n", name, kSignature, body);
+    code.functions = fmt::format("BTF_NODE_FUNCTION void {}{} {{\n{}}}\n\n", name, kSignature, body);
     return code;
   }
 

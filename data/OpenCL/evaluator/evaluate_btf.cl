@@ -20,6 +20,10 @@ typedef struct BtfCoords {
 
 typedef struct BtfGlobals BtfGlobals;
 
+/* Every node function is inlined into the kernel: PoCL only vectorises across work-items (and
+   keeps the private result arrays in registers) when no call is left; measured 2-3x. */
+#define BTF_NODE_FUNCTION static inline __attribute__((always_inline))
+
 //@DECLARATIONS
 
 //@GLOBALS
@@ -28,7 +32,7 @@ typedef struct BtfGlobals BtfGlobals;
 
 /* The entry point: one BTF value (BTF_CHANNELS floats) at texture coordinates (x, y), view
    (azimuth, elevation) and a light given in Onion-Slices coordinates. */
-static void EvaluateBTF(const BtfGlobals* g, float x, float y, float viewAzimuth,
+BTF_NODE_FUNCTION void EvaluateBTF(const BtfGlobals* g, float x, float y, float viewAzimuth,
                         float viewElevation, BtfOnionSlicesF light, int wrap, float* result) {
   const int nearest = BTF_INTERPOLATION == BTF_INTERP_NEAREST;
   BtfCoords c;
