@@ -17,6 +17,8 @@ packages=(
   python3
   # previewer MSSIM test: a venv with scikit-image from PyPI (tests/utils/previewer/setup_skimage_venv.sh)
   python3-venv
+  # OpenGL rasterizer and previewer_int: libepoxy (GL loader), Mesa's llvmpipe under Xvfb for tests
+  libepoxy-dev xvfb xauth libgl1-mesa-dri libglx-mesa0 mesa-utils
 )
 
 missing=()

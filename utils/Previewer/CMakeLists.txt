@@ -11,3 +11,9 @@ target_link_libraries(btfcut_previewer PUBLIC btfcut::common btfcut::imageio glm
 
 add_executable(previewer main.cpp)
 target_link_libraries(previewer PRIVATE btfcut::previewer btfcut_warnings)
+
+# type="opengl" (preview/opengl_rasterizer.cpp) when components/RasterizerOpenGL could be built.
+if(TARGET btfcut::rasterizer_gl)
+  target_link_libraries(btfcut_previewer PUBLIC btfcut::rasterizer_gl)
+  target_compile_definitions(btfcut_previewer PUBLIC BTFCUT_HAVE_OPENGL=1)
+endif()

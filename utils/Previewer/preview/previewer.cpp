@@ -8,6 +8,7 @@
 #include "btfcut/log.h"
 #include "btfcut/quality/image_quality.h"
 #include "preview/file_rasterizer.h"
+#include "preview/opengl_rasterizer.h"
 #include "preview/scene_rasterizer.h"
 
 #include <chrono>
@@ -33,6 +34,7 @@ std::unique_ptr<Rasterizer> MakeRasterizer(const RasterizerConfig& config, Textu
         using T = std::decay_t<decltype(o)>;
         if constexpr (std::is_same_v<T, Scene>) return std::make_unique<SceneRasterizer>(o, texture);
         else if constexpr (std::is_same_v<T, FileRasterConfig>) return std::make_unique<FileRasterizer>(o.file);
+        else if constexpr (std::is_same_v<T, OpenGlSceneConfig>) return MakeOpenGlRasterizer(o.scene, texture);
         else return std::make_unique<PatternRasterizer>(o, texture);
       },
       config);
@@ -79,6 +81,11 @@ RenderResult RunPreviewer(const PreviewerConfig& config, cli::Report* report) {
     if (const auto* scene = dynamic_cast<const SceneRasterizer*>(rasterizer.get())) {
       report->Set("render.castSeconds", scene->CastSeconds());
       report->Set("render.environmentSeconds", scene->EnvironmentSeconds());
+    }
+    if (const auto* opengl = dynamic_cast<const OpenGlRasterizer*>(rasterizer.get())) {
+      report->Set("render.castSeconds", opengl->CastSeconds());
+      report->Set("render.environmentSeconds", opengl->EnvironmentSeconds());
+      report->Set("render.openglDriver", opengl->DriverDescription());
     }
     if (!config.output.png.empty()) report->Set("output.png", config.output.png);
     if (!config.output.exr.empty()) report->Set("output.exr", config.output.exr);

@@ -6,6 +6,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <string_view>
 
 namespace btf::preview {
@@ -152,13 +153,18 @@ Scene ParseScene(const config::Node& n) {
   if (s.cameras.empty()) n.Fail("a <Scene> needs at least one <Camera>");
   const config::Node o = n.RequiredChild("Object");
   s.object.type = o.GetEnum<ObjectType>("type", {{"plane", ObjectType::kPlane}, {"sphere", ObjectType::kSphere},
-                                                  {"cylinder", ObjectType::kCylinder}});
-  if (s.object.type == ObjectType::kPlane) {
+                                                  {"cylinder", ObjectType::kCylinder}, {"mesh", ObjectType::kMesh}});
+  if (s.object.type == ObjectType::kMesh) {
+    // Relative to the file the element came from, so a scene and its mesh travel together.
+    const std::filesystem::path file = o.Get<std::string>("file");
+    s.object.file = file.is_absolute() ? file.string() : (std::filesystem::path(o.File()).parent_path() / file).string();
+  } else if (s.object.type == ObjectType::kPlane) {
     s.object.size = o.GetInRange<double>("size", 1e-6, 1e6, s.object.size);
     s.object.tiltDeg = o.GetInRange<double>("tiltDeg", -89.0, 89.0, s.object.tiltDeg);
   } else {
     s.object.radius = o.GetInRange<double>("radius", 1e-6, 1e6, s.object.radius);
     if (s.object.type == ObjectType::kCylinder) s.object.height = o.GetInRange<double>("height", 1e-6, 1e6, s.object.height);
+    s.object.segments = o.GetInRange<int>("segments", 3, 16384, s.object.segments);
   }
   if (const config::Node m = n.Child("Mapping")) {
     s.mapping.tilesU = m.GetInRange<double>("tilesU", 1e-6, 1e6, s.mapping.tilesU);
@@ -173,6 +179,8 @@ Scene ParseScene(const config::Node& n) {
   if (s.lightings.empty()) n.Fail("a <Scene> needs at least one <Lighting>");
   return s;
 }
+
+SamplerConfig ParseSamplerConfig(const config::Node& sampler) { return ParseSampler(sampler); }
 
 PreviewerConfig ParsePreviewerConfig(const config::Node& n) {
   PreviewerConfig c;
@@ -210,7 +218,7 @@ PreviewerConfig ParsePreviewerConfig(const config::Node& n) {
   } else if (type == "file") {
     c.rasterizer = FileRasterConfig{r.Get<std::string>("file")};
   } else {
-    r.Fail("the OpenGL (mesh) rasterizer is not implemented yet; use type=\"scene\" with a plane, sphere or cylinder");
+    c.rasterizer = OpenGlSceneConfig{ParseScene(r.RequiredChild("Scene"))};
   }
   const config::Node o = n.RequiredChild("Output");
   c.output.png = o.Get<std::string>("png", "");

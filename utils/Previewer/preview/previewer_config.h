@@ -22,7 +22,12 @@ using SamplerConfig = std::variant<TempBtfSamplerOptions, OnionBtfSamplerOptions
 struct FileRasterConfig {
   std::string file;
 };
-using RasterizerConfig = std::variant<Scene, TexelsPattern, AngularPattern, FileRasterConfig>;
+// <Rasterizer type="opengl">: the same <Scene>, rasterized through OpenGL (preview/opengl_rasterizer.h),
+// which also takes <Object type="mesh" file="x.obj"/>.
+struct OpenGlSceneConfig {
+  Scene scene;
+};
+using RasterizerConfig = std::variant<Scene, TexelsPattern, AngularPattern, FileRasterConfig, OpenGlSceneConfig>;
 
 // <Quality reference= test= dynamicRange= difference= differenceScale=/>: compares two images.
 struct QualityConfig {
@@ -44,5 +49,7 @@ struct PreviewerConfig {
 PreviewerConfig ParsePreviewerConfig(const config::Node& previewer);
 // <Scene> on its own (tests, generated scenes).
 Scene ParseScene(const config::Node& scene);
+// <Sampler> on its own (previewer_int reads the same element).
+SamplerConfig ParseSamplerConfig(const config::Node& sampler);
 
 }  // namespace btf::preview

@@ -21,17 +21,21 @@ struct Camera {
   double fovDeg = 40.0;  // vertical field of view of the pinhole
 };
 
-enum class ObjectType { kPlane, kSphere, kCylinder };
+enum class ObjectType { kPlane, kSphere, kCylinder, kMesh };
 
 // plane: a size x size square through the origin, normal +z tilted by tiltDeg about +x;
 // sphere: radius about the origin; cylinder: radius, height along z centred on the origin, the
 // side only (no caps; the inner side seen through the openings is masked out).
+// mesh (type="opengl" only): a Wavefront OBJ in world coordinates, its (u, v) as the object's.
+// segments: how finely the OpenGL rasterizer tessellates a sphere or cylinder around z.
 struct Object {
   ObjectType type = ObjectType::kPlane;
   double size = 2.0;
   double tiltDeg = 0.0;
   double radius = 1.0;
   double height = 2.0;
+  std::string file;   // mesh
+  int segments = 256; // sphere, cylinder under the OpenGL rasterizer
 };
 
 enum class Tiling { kRepeat, kClamp, kOnce };

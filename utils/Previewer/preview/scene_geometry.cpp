@@ -91,6 +91,7 @@ std::optional<SurfaceHit> Intersect(const Object& object, const Ray& ray) {
     case ObjectType::kPlane: return Plane(object, ray);
     case ObjectType::kSphere: return Sphere(object, ray);
     case ObjectType::kCylinder: return Cylinder(object, ray);
+    case ObjectType::kMesh: return std::nullopt;  // meshes go through the OpenGL rasterizer only
   }
   return std::nullopt;
 }

@@ -23,6 +23,7 @@ const char* GeometryName(ObjectType type) {
     case ObjectType::kPlane: return "plane";
     case ObjectType::kSphere: return "sphere";
     case ObjectType::kCylinder: return "cylinder";
+    case ObjectType::kMesh: return "mesh";
   }
   return "?";
 }
@@ -32,6 +33,7 @@ const char* GeometryName(ObjectType type) {
 SceneRasterizer::SceneRasterizer(Scene scene, TextureInfo texture)
     : scene_(std::move(scene)), texture_(texture), lights_(scene_.lightings.size()) {
   if (scene_.cameras.empty() || scene_.lightings.empty()) throw Error("a scene needs at least one camera and one lighting");
+  if (scene_.object.type == ObjectType::kMesh) throw Error("a mesh object needs <Rasterizer type=\"opengl\">");
   effects_.geometry = GeometryName(scene_.object.type);
   for (const Lighting& l : scene_.lightings) {
     effects_.directionalLights += static_cast<int>(l.directional.size());
