@@ -41,6 +41,16 @@ const char* GeometryName(ObjectType type) {
   return "?";
 }
 
+// The Previewer's mapping is gaining an orientation (image rows against v, the default, or along
+// it); follow it when the member exists, so this file builds against either version of scene.h.
+// Its first enumerator (value 0) is the image orientation.
+bool RowsRunAgainstV(const Mapping& mapping) {
+  return [](const auto& m) {
+    if constexpr (requires { m.orientation; }) return m.orientation == decltype(m.orientation){};
+    else return false;
+  }(mapping);
+}
+
 double Seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -138,9 +148,17 @@ void OpenGlRasterizer::CastCamera(int camera) {
   context_->MakeCurrent();
   gbuffer_->Rasterize({cam.position, cam.target, cam.up, cam.fovDeg}, scene_.width, scene_.height, *frame_);
   const Mapping& m = scene_.mapping;
+  const bool rowsAgainstV = RowsRunAgainstV(m);
   surface_.Resize(scene_.width, scene_.height);
   for (std::size_t p = 0; p < surface_.PixelCount(); ++p) {
     if (!frame_->valid[p]) continue;
+    if (rowsAgainstV) {
+      // As SceneRasterizer does for TextureOrientation::kImage: rows run against v and the local y
+      // axis follows the rows.
+      frame_->uv[p].y = 1.0f - frame_->uv[p].y;
+      frame_->bitangent[p] = -frame_->bitangent[p];
+      frame_->view[p].y = -frame_->view[p].y;
+    }
     // The mapping exactly as SceneRasterizer applies it, so both rasterizers agree texel for texel.
     double tu = frame_->uv[p].x * m.tilesU + m.offsetU, tv = frame_->uv[p].y * m.tilesV + m.offsetV;
     if (m.tiling == Tiling::kOnce && (tu < 0 || tu >= 1 || tv < 0 || tv >= 1)) continue;
