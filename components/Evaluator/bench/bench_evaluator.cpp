@@ -1,5 +1,5 @@
 // bench_evaluator FILE.codeBTF: evaluations per second (random and coherent coordinates, nearest /
-// 4D / 6D, OpenCL and C++ paths), load time and memory, printed as JSON. Not a test.
+// 4D / 6D, OpenCL and C++ paths; medians of alternating repetitions), load time and memory, as JSON.
 #include "btfcut/cli/tool.h"
 #include "btfcut/errors.h"
 #include "btfcut/evaluator.h"
@@ -9,11 +9,14 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -79,12 +82,17 @@ int main(int argc, char** argv) {
                        .usesOpenCL = true});
   std::string path;
   std::size_t clQueries = 1 << 21, cpuQueries = 1 << 18;
-  int repeats = 3;
+  int repeats = 7;
+  bool sideBySide = true;
   CLI::App& app = tool.App();
   app.add_option("file", path, "the codeBTF to evaluate")->required();
   app.add_option("--queries", clQueries, "queries per OpenCL run")->capture_default_str();
   app.add_option("--cpu-queries", cpuQueries, "queries per C++ run")->capture_default_str();
-  app.add_option("--repeats", repeats, "timed runs per case (the best counts)")->capture_default_str();
+  app.add_option("--repeats", repeats, "timed runs per case (the median counts)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_flag("!--no-side-by-side", sideBySide,
+               "skip the precise-math OpenCL build that otherwise runs alternately with the default");
   return tool.Run(argc, argv, [&](btf::cli::RunContext& run) {
     nlohmann::json out;
     out["file"] = path;
@@ -110,51 +118,88 @@ int main(int argc, char** argv) {
                    {"codebook_bytes", info.codebookBytes},
                    {"resident_mib_added", ResidentMiB() - before}};
     out["opencl_device"] = material.DeviceName();
+    // The precise-math build of the same kernels (built-in trigonometry), run side by side with
+    // the default one: the machine is shared and noisy, so the two alternate repetition by
+    // repetition and the ratio of their medians is what to quote.
+    std::optional<btf::eval::Material> precise;
+    if (sideBySide && material.UsesOpenCL()) {
+      btf::eval::Options p = options;
+      p.backend = btf::eval::Backend::kOpenCL;
+      p.extraBuildOptions = (p.extraBuildOptions.empty() ? "" : p.extraBuildOptions + " ") +
+                            "-DBTF_EVAL_PRECISE_MATH";
+      precise = btf::eval::Material::Load(path, p);
+    }
     const std::pair<const char*, Interpolation> modes[] = {
         {"nearest", Interpolation::kNearest}, {"4d", Interpolation::kAngular4D}, {"6d", Interpolation::kFull6D}};
-    const auto measure = [&](bool opencl, std::size_t n) {
-      nlohmann::json result;
-      const std::pair<const char*, std::vector<Query>> sets[] = {{"random", RandomQueries(n)},
-                                                                 {"coherent", CoherentQueries(n)}};
-      for (const auto& [modeName, mode] : modes) {
-        for (const auto& [setName, queries] : sets) {
-          std::vector<float> values(queries.size() * material.Channels());
-          btf::eval::EvalSettings s{mode, btf::eval::Wrap::kTile};
-          const auto once = [&] {
-            const auto t0 = std::chrono::steady_clock::now();
-            if (opencl) {
-              material.Evaluate(queries, values, s);
-            } else {
-              material.EvaluateCpu(queries, values, s);
-            }
-            return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          };
-          if (opencl) {
-            const double b0 = material.BuildSeconds();
-            once();  // builds the program on first use (and warms caches)
-            if (!result[modeName].contains("build_seconds")) {
-              result[modeName]["build_seconds"] = material.BuildSeconds() - b0;
-            }
+    const auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      const std::size_t n = v.size();
+      return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+    };
+    struct Contender {
+      const char* name;
+      btf::eval::Material* m;
+      bool opencl;
+      std::size_t n;
+    };
+    std::vector<Contender> contenders;
+    if (material.UsesOpenCL()) contenders.push_back({"opencl", &material, true, clQueries});
+    if (precise) contenders.push_back({"opencl_precise_math", &*precise, true, clQueries});
+    contenders.push_back({"cpu", &material, false, cpuQueries});
+    std::map<std::size_t, std::pair<std::vector<Query>, std::vector<Query>>> sets;
+    for (const auto& c : contenders) {
+      if (!sets.count(c.n)) sets[c.n] = {RandomQueries(c.n), CoherentQueries(c.n)};
+    }
+    for (const auto& [modeName, mode] : modes) {
+      for (const char* setName : {"random", "coherent"}) {
+        const bool random = std::string(setName) == "random";
+        std::vector<std::vector<double>> walls(contenders.size()), kernels(contenders.size());
+        std::vector<std::vector<float>> values(contenders.size());
+        const btf::eval::EvalSettings s{mode, btf::eval::Wrap::kTile};
+        const auto once = [&](std::size_t k) {
+          const Contender& c = contenders[k];
+          const auto& queries = random ? sets[c.n].first : sets[c.n].second;
+          values[k].resize(queries.size() * material.Channels());
+          const auto t0 = std::chrono::steady_clock::now();
+          if (c.opencl) {
+            c.m->Evaluate(queries, values[k], s);
           } else {
-            once();
+            c.m->EvaluateCpu(queries, values[k], s);
           }
-          double bestWall = 1e300, bestKernel = 1e300;
-          for (int r = 0; r < repeats; ++r) {
-            bestWall = std::min(bestWall, once());
-            if (opencl) bestKernel = std::min(bestKernel, material.LastKernelSeconds());
+          return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        };
+        for (std::size_t k = 0; k < contenders.size(); ++k) {
+          const Contender& c = contenders[k];
+          const double b0 = c.m->BuildSeconds();
+          once(k);  // builds the program on first use (and warms caches)
+          nlohmann::json& m = out[c.name][modeName];
+          if (c.opencl && !m.contains("build_seconds")) m["build_seconds"] = c.m->BuildSeconds() - b0;
+        }
+        for (int r = 0; r < repeats; ++r) {
+          for (std::size_t k = 0; k < contenders.size(); ++k) {
+            walls[k].push_back(once(k));
+            if (contenders[k].opencl) kernels[k].push_back(contenders[k].m->LastKernelSeconds());
           }
-          nlohmann::json& e = result[modeName][setName];
-          e["queries"] = queries.size();
-          e["evaluations_per_second"] = static_cast<double>(queries.size()) / bestWall;  // including transfers
-          if (opencl) e["kernel_evaluations_per_second"] = static_cast<double>(queries.size()) / bestKernel;
-          btf::log::Info("{} {} {}: {:.2f} M/s", opencl ? "opencl" : "cpu", modeName, setName,
-                         static_cast<double>(queries.size()) / bestWall * 1e-6);
+        }
+        for (std::size_t k = 0; k < contenders.size(); ++k) {
+          const Contender& c = contenders[k];
+          const double n = static_cast<double>(c.n == 0 ? 0 : (random ? sets[c.n].first : sets[c.n].second).size());
+          nlohmann::json& e = out[c.name][modeName][setName];
+          e["queries"] = n;
+          e["repeats"] = repeats;
+          // Medians (the machine is shared); the best run too, for comparison with older figures.
+          e["evaluations_per_second"] = n / median(walls[k]);  // including transfers
+          e["best_evaluations_per_second"] = n / *std::min_element(walls[k].begin(), walls[k].end());
+          if (c.opencl) e["kernel_evaluations_per_second"] = n / median(kernels[k]);
+          btf::log::Info("{} {} {}: {:.2f} M/s (median of {})", c.name, modeName, setName,
+                         n / median(walls[k]) * 1e-6, repeats);
+        }
+        if (precise) {
+          out["opencl"][modeName][setName]["speedup_over_precise_math"] =
+              median(walls[1]) / median(walls[0]);
         }
       }
-      return result;
-    };
-    if (material.UsesOpenCL()) out["opencl"] = measure(true, clQueries);
-    out["cpu"] = measure(false, cpuQueries);
+    }
     out["cpu"]["threads"] = std::thread::hardware_concurrency();
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);

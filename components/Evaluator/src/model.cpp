@@ -26,6 +26,19 @@ std::vector<float> FloatAxis(const std::string& path, const char* field,
   return axis;
 }
 
+// BtfAxisIndex's closed form needs its guess within one sample: every sample within 1 % of a step
+// of s[0] + i h guarantees that with a wide margin for float rounding.
+float InverseStep(const std::vector<float>& axis) {
+  const std::size_t n = axis.size();
+  if (n < 3) return 0.0f;
+  const double step = (double(axis.back()) - double(axis.front())) / double(n - 1);
+  if (!(step > 0)) return 0.0f;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::abs(double(axis[i]) - (double(axis.front()) + double(i) * step)) > 0.01 * step) return 0.0f;
+  }
+  return static_cast<float>(1.0 / step);
+}
+
 }  // namespace
 
 Model LoadModel(const std::string& path) {
@@ -41,6 +54,11 @@ Model LoadModel(const std::string& path) {
   for (int k = 0; k < 4; ++k) {
     if (m.axes[k].empty()) throw DataError(path, mlvq::DimensionName(k), "no samples");
     m.counts[k] = static_cast<std::uint32_t>(m.axes[k].size());
+    m.inverseSteps[k] = InverseStep(m.axes[k]);
+    // BtfAxisIndex's fixed binary search covers 2^16 + 1 samples.
+    if (m.inverseSteps[k] == 0.0f && m.counts[k] > 65537u) {
+      throw DataError(path, mlvq::DimensionName(k), "more than 65537 non-uniform samples");
+    }
   }
   if (m.axes[0].back() - m.axes[0].front() > 2 * std::numbers::pi_v<float> + 1e-5f) {
     throw DataError(path, "viewAzimuths", "samples span more than one period (2 pi)");
@@ -68,11 +86,12 @@ Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float vie
                   float alpha, float beta, int interpolation, int wrap) {
   const int nearest = interpolation == BTF_INTERP_NEAREST;
   Coords c;
-  c.x = shared::BtfTexelTaps(x, m.width, wrap, interpolation == BTF_INTERP_FULL);
-  c.y = shared::BtfTexelTaps(y, m.height, wrap, interpolation == BTF_INTERP_FULL);
+  c.x = shared::BtfTexelTapsFlat(x, m.width, wrap, interpolation == BTF_INTERP_FULL);
+  c.y = shared::BtfTexelTapsFlat(y, m.height, wrap, interpolation == BTF_INTERP_FULL);
   const float values[4] = {viewAzimuth, viewElevation, alpha, beta};
   for (int k = 0; k < 4; ++k) {
-    c.d[k] = shared::BtfAxisTaps(m.axes[k].data(), m.counts[k], values[k], k == 0, nearest);
+    c.d[k] = shared::BtfAxisTapsFlat(m.axes[k].data(), m.counts[k], values[k], k == 0, nearest,
+                                        m.inverseSteps[k]);
   }
   return c;
 }

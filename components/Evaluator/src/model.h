@@ -18,6 +18,8 @@ struct Model {
   std::vector<mlvq::Codebook> books;  // by node; empty for nodes without a codebook
   std::vector<float> axes[4];         // thetaV, phiV, alpha, beta sample coordinates (float)
   std::uint32_t counts[4] = {};
+  // 1 / step of an axis whose samples are uniform (closed-form taps), 0 otherwise (BtfAxisIndex).
+  float inverseSteps[4] = {};
   std::uint32_t width = 0, height = 0, channels = 0;
   std::uint64_t codebookBytes = 0;
 };

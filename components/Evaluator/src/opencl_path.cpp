@@ -106,6 +106,7 @@ OpenClPath::Variant& OpenClPath::Get(int interpolation) {
   }
   buildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   v.buffer = opencl::MakeKernel(v.program, "EvaluateBuffer");
+  v.cartesian = opencl::MakeKernel(v.program, "EvaluateBufferCartesian");
   v.image = opencl::MakeKernel(v.program, "EvaluateImage");
   return variants_.emplace(interpolation, std::move(v)).first->second;
 }
@@ -134,15 +135,23 @@ void OpenClPath::Evaluate(const float* records, std::size_t count, bool cartesia
     }
     const auto& queue = context_.Queue();
     queue.enqueueWriteBuffer(queries_, CL_FALSE, 0, inBytes, records);
-    SetCodebookArgs(v, v.buffer);
+    cl::Kernel& kernel = cartesian ? v.cartesian : v.buffer;
+    SetCodebookArgs(v, kernel);
     cl_uint arg = static_cast<cl_uint>(v.generated.bufferNodes.size());
-    v.buffer.setArg(arg++, queries_);
-    v.buffer.setArg(arg++, static_cast<cl_uint>(count));
-    v.buffer.setArg(arg++, static_cast<cl_uint>(cartesian ? 1 : 0));
-    v.buffer.setArg(arg++, static_cast<cl_int>(wrap));
-    v.buffer.setArg(arg++, results_);
-    cl::Event done = opencl::Launch1D(queue, v.buffer, count);
-    queue.enqueueReadBuffer(results_, CL_TRUE, 0, outBytes, out);
+    kernel.setArg(arg++, queries_);
+    kernel.setArg(arg++, static_cast<cl_uint>(count));
+    kernel.setArg(arg++, static_cast<cl_int>(wrap));
+    kernel.setArg(arg++, results_);
+    cl::Event done = opencl::Launch1D(queue, kernel, count);
+    // The kernels write channel-major (see evaluate_btf.cl): interleave on the host, a few
+    // percent of the kernel time, against a kernel that vectorises only with that layout.
+    planar_.resize(count * model_.channels);
+    queue.enqueueReadBuffer(results_, CL_TRUE, 0, outBytes, planar_.data());
+    const std::size_t channels = model_.channels;
+    for (std::size_t k = 0; k < channels; ++k) {
+      const float* from = planar_.data() + k * count;
+      for (std::size_t i = 0; i < count; ++i) out[i * channels + k] = from[i];
+    }
     lastKernelSeconds_ = 1e-9 * static_cast<double>(done.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
                                                     done.getProfilingInfo<CL_PROFILING_COMMAND_START>());
   } catch (const cl::Error& e) {

@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <vector>
 #include <string>
 
 namespace btf::eval {
@@ -33,7 +34,7 @@ class OpenClPath {
   struct Variant {
     GeneratedProgram generated;
     cl::Program program;
-    cl::Kernel buffer, image;
+    cl::Kernel buffer, cartesian, image;  // EvaluateBuffer, EvaluateBufferCartesian, EvaluateImage
   };
   Variant& Get(int interpolation);
   void SetCodebookArgs(const Variant& v, cl::Kernel& kernel);
@@ -45,6 +46,7 @@ class OpenClPath {
   std::map<int, Variant> variants_;
   cl::Buffer queries_, results_;
   std::size_t queryBytes_ = 0, resultBytes_ = 0;
+  std::vector<float> planar_;  // the buffer kernels' channel-major results, before interleaving
   double buildSeconds_ = 0;
   double lastKernelSeconds_ = 0;
   std::mutex mutex_;

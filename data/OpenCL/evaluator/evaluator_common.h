@@ -12,23 +12,31 @@
 #define BTF_EVALUATOR_COMMON_H
 
 #ifdef __OPENCL_C_VERSION__
-#define BTF_EVAL_FUNCTION static inline
+/* Inlined always: a call returns BtfTaps as {i64, float}, which stops PoCL's work-item loop from
+   being vectorised (and PoCL's inliner leaves the larger helpers as calls). */
+#define BTF_EVAL_FUNCTION static inline __attribute__((always_inline))
 #define BTF_EVAL_CONSTANT __constant
+/* PoCL does not unroll at program build; the fixed-step search must become straight-line code. */
+#define BTF_EVAL_UNROLL _Pragma("unroll")
 #define BTF_EVAL_BEGIN
 #define BTF_EVAL_END
 #else
 #include <cmath>
 #define BTF_EVAL_FUNCTION inline
 #define BTF_EVAL_CONSTANT
+#define BTF_EVAL_UNROLL
 #define BTF_EVAL_BEGIN   \
   namespace btf::shared { \
   using std::floor;       \
   using std::fmin;        \
   using std::fmax;        \
   using std::atan2;       \
+  using std::sqrt;        \
   using std::hypot;
 #define BTF_EVAL_END }
 #endif
+
+#include "../common/onion_slices.h"
 
 /* Interpolation modes; the numbers are part of the C API (btfcut_interpolation): never renumber. */
 #define BTF_INTERP_NEAREST 0
@@ -78,6 +86,71 @@ BTF_EVAL_FUNCTION unsigned int BtfAxisSearch(BTF_EVAL_CONSTANT const float* s, u
   return lo;
 }
 
+/* The same index without a data-dependent loop, so that a work-group vectoriser can run it.
+   inverseStep > 0 (the model found the axis uniform, every sample within 1 % of a step from
+   s[0] + i h, BtfAxisInverseStep): the closed-form guess (c - s[0]) / h is then off by at most one
+   and one correction each way makes it exact. inverseStep == 0: a binary search over 16 fixed
+   steps (n <= 65536, which the model checks) whose untaken steps are selects. Both give exactly
+   BtfAxisSearch's answer, so the golden files do not see which one ran. */
+BTF_EVAL_FUNCTION unsigned int BtfAxisIndex(BTF_EVAL_CONSTANT const float* s, unsigned int n,
+                                            float c, float inverseStep) {
+  unsigned int i = 0u;
+  if (inverseStep > 0.0f) {
+    const float guess = fmin(fmax((c - s[0]) * inverseStep, 0.0f), (float)(n - 2u));
+    i = (unsigned int)guess;
+    i = (i > 0u && s[i] > c) ? i - 1u : i;
+    i = (i + 1u <= n - 2u && s[i + 1u] <= c) ? i + 1u : i;
+  } else {
+    BTF_EVAL_UNROLL for (int bit = 15; bit >= 0; --bit) {
+      const unsigned int step = 1u << bit;
+      const unsigned int next = i + step;
+      const unsigned int at = next <= n - 2u ? next : n - 2u;
+      i = (next <= n - 2u && s[at] <= c) ? next : i;
+    }
+  }
+  return i;
+}
+
+/* Taps of a coordinate, with BtfAxisIndex (see there for inverseStep). Every case is computed and
+   one chosen field by field: a branch, or a select of a whole BtfTaps (an aggregate), keeps LLVM's
+   loop vectoriser from running the work-item loop PoCL builds around the kernel. */
+BTF_EVAL_FUNCTION BtfTaps BtfAxisTapsFlat(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c,
+                                          int periodic, int nearest, float inverseStep) {
+  if (n < 2u) return BtfMakeTaps(0u, 0u, 0.0f);
+  const float first = s[0];
+  const float last = s[n - 1u];
+  int wrapped = 0;
+  float wrapWeight = 0.0f;
+  if (periodic) {
+    /* Into [s0, s0 + 2 pi); NaN and infinities fail the range test below and give sample 0. */
+    float r = c - first;
+    r = r - BTF_TWO_PI_F * floor(r / BTF_TWO_PI_F);
+    r = (r >= 0.0f && r < BTF_TWO_PI_F) ? r : 0.0f;
+    c = first + r;
+    wrapped = c >= last;
+    const float span = first + BTF_TWO_PI_F - last;
+    wrapWeight = span > 0.0f ? fmin(fmax((c - last) / span, 0.0f), 1.0f) : 0.0f;
+  }
+  const int below = !(c > first); /* or NaN */
+  const int above = c >= last;
+  const float inside = (below || above) ? first : c;
+  const unsigned int i = BtfAxisIndex(s, n, inside, inverseStep);
+  const float w = fmin(fmax((inside - s[i]) / (s[i + 1u] - s[i]), 0.0f), 1.0f);
+  unsigned int i0 = below ? 0u : i;
+  unsigned int i1 = below ? 0u : i + 1u;
+  float weight = below ? 0.0f : w;
+  i0 = above ? n - 1u : i0;
+  i1 = above ? n - 1u : i1;
+  weight = above ? 0.0f : weight;
+  i0 = wrapped ? n - 1u : i0;
+  i1 = wrapped ? 0u : i1;
+  weight = wrapped ? wrapWeight : weight;
+  /* BtfNearestTaps, on the fields. */
+  const unsigned int closer = weight >= 0.5f ? i1 : i0;
+  return BtfMakeTaps(nearest ? closer : i0, nearest ? closer : i1, nearest ? 0.0f : weight);
+}
+
+/* The reference form (loops and early returns); BtfAxisTapsFlat gives the same taps. */
 BTF_EVAL_FUNCTION BtfTaps BtfAxisTaps(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c,
                                       int periodic, int nearest) {
   BtfTaps t = BtfMakeTaps(0u, 0u, 0.0f);
@@ -139,6 +212,27 @@ BTF_EVAL_FUNCTION BtfTaps BtfTexelTaps(float u, unsigned int size, int wrap, int
   return BtfMakeTaps(i0, i1, w);
 }
 
+/* BtfTexelTaps without branches on data, field by field (see BtfAxisTapsFlat): the same taps. */
+BTF_EVAL_FUNCTION BtfTaps BtfTexelTapsFlat(float u, unsigned int size, int wrap, int bilinear) {
+  const float f = u * (float)size;
+  if (!bilinear) {
+    const unsigned int i = BtfWrapTexel(f, size, wrap);
+    return BtfMakeTaps(i, i, 0.0f);
+  }
+  const float g = f - 0.5f;
+  const float floored = floor(g);
+  const float fraction = g - floored;
+  const int valid = fraction >= 0.0f && fraction <= 1.0f;
+  const float base = valid ? floored : 0.0f;
+  const float w = valid ? fraction : 0.0f;
+  const int low = wrap == BTF_WRAP_CLAMP && g <= 0.0f;
+  const int high = wrap == BTF_WRAP_CLAMP && !low && g >= (float)size - 1.0f;
+  const unsigned int i0 = BtfWrapTexel(base, size, wrap);
+  const unsigned int i1 = BtfWrapTexel(base + 1.0f, size, wrap);
+  return BtfMakeTaps(low ? 0u : (high ? size - 1u : i0), low ? 0u : (high ? size - 1u : i1),
+                     (low || high) ? 0.0f : w);
+}
+
 /* Azimuth (from +x towards +y, 0 where undefined) and elevation (from +z) of a view vector. */
 BTF_EVAL_FUNCTION float BtfVectorAzimuth(float x, float y) {
   if (x == 0.0f && y == 0.0f) return 0.0f;
@@ -148,6 +242,20 @@ BTF_EVAL_FUNCTION float BtfVectorAzimuth(float x, float y) {
 
 BTF_EVAL_FUNCTION float BtfVectorElevation(float x, float y, float z) {
   return atan2(hypot(x, y), z);
+}
+
+/* The same two with the fast arctangent of common/onion_slices.h (the vectorised kernels). */
+BTF_EVAL_FUNCTION float BtfVectorAzimuthFast(float x, float y) {
+  const float a = BtfFastAtan2F(y, x);
+  return (x == 0.0f && y == 0.0f) ? 0.0f : (a < 0.0f ? a + BTF_TWO_PI_F : a);
+}
+
+BTF_EVAL_FUNCTION float BtfVectorElevationFast(float x, float y, float z) {
+  /* Divided by the largest component first, so that the squares cannot overflow. */
+  const float m = fmax(fmax(BtfFastAbsF(x), BtfFastAbsF(y)), BtfFastAbsF(z));
+  const float inv = m > 0.0f ? 1.0f / m : 1.0f;
+  const float sx = x * inv, sy = y * inv;
+  return BtfFastAtan2F(sqrt(sx * sx + sy * sy), z * inv);
 }
 
 BTF_EVAL_END

@@ -3,7 +3,7 @@
 # importance sampling, and an outside project built against an install of the package.
 btfcut_add_gtest(test_evaluator
   SOURCES fixtures.cpp ${CMAKE_SOURCE_DIR}/tests/core/compressor/test_data.cpp evaluator_test.cpp
-          golden_test.cpp sampling_test.cpp
+          golden_test.cpp sampling_test.cpp fast_math_test.cpp
   LIBS btfcut::Evaluator btfcut::compressor)
 target_compile_definitions(test_evaluator PRIVATE
   BTFCUT_EVALUATOR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
