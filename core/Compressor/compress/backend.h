@@ -14,6 +14,10 @@ class Context;
 
 namespace btf::compress {
 
+// The two readings of "SSIM of a block" (docs/compressor.md): per angular sample over the
+// spatial window (the thesis' window manager, 6.3.4.2), or over the block's own samples.
+enum class CompareMode : std::uint32_t { kWindow = 0, kBlock = 1 };
+
 // N input blocks against M candidates, E = samples x channels values each (channel fastest).
 struct CompareInput {
   std::span<const float> stats;      // N x E x 4: mu_x, sigma_x^2, a, b (common/mlvq_ssim.h)
@@ -24,6 +28,15 @@ struct CompareInput {
   std::uint32_t tasks = 0, candidateCount = 0, elements = 0;
   float centreWeight = 1, c1 = 0, c2 = 0;
   bool scaling = false;
+  // Last, so that aggregate initialisations of the window mode keep compiling.
+  CompareMode mode = CompareMode::kWindow;
+  // kBlock only: N x channels x 2 (mu_x, sigma_x^2 over the block's samples); `centre` then holds
+  // x - mu_x of the block itself and `stats` is unused.
+  std::span<const float> blockStats;
+  std::uint32_t channels = 1;
+  // Optional N x M: pairs with a non-zero entry are not compared (candidate pruning); their
+  // similarity is written as -2 and the compare unit puts its bound there.
+  std::span<const std::uint8_t> skip;
 };
 
 // Job j: target[targetOffset[j] + s * targetStride + c] = factor[j] * source[sourceOffset[j] + s * channels + c].

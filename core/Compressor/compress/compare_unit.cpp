@@ -4,6 +4,11 @@
 
 #include "btfcut/errors.h"
 
+#include "common/mlvq_ssim.h"
+#include "compressor/block_ssim.h"
+
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace btf::compress {
@@ -12,13 +17,45 @@ namespace {
 struct SsimPrepared final : PreparedBlocks {
   std::uint32_t elements = 0;
   float centreWeight = 1;
-  std::vector<float> stats, centre, mean;  // per task: E x 4, E, 1
+  std::vector<float> stats, centre, mean;  // per task: E x 4, E, 1 (window mode)
+  std::uint32_t channels = 1;
+  std::vector<float> blockStats;           // per task: K x 2 (block mode; centre: x - mu_x)
 };
+
+// Block mode: the moments of the centre texel's own block, per channel, in double.
+void PrepareBlocks(const Window& window, const mlvq::NodeLayout& node, std::uint64_t blockSamples,
+                   std::span<const Task> tasks, SsimPrepared& prepared) {
+  const std::uint32_t k = node.channelCount;
+  const std::uint32_t e = prepared.elements;
+  prepared.channels = k;
+  prepared.centre.assign(tasks.size() * e, 0.0f);
+  prepared.blockStats.assign(tasks.size() * k * 2, 0.0f);
+  prepared.mean.assign(tasks.size(), 0.0f);
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const float* x = window.At(node.plane, window.centre, tasks[i].offset);
+    double total = 0;
+    for (std::uint32_t c = 0; c < k; ++c) {
+      double sum = 0;
+      for (std::uint64_t s = 0; s < blockSamples; ++s) sum += x[s * node.planeChannels + node.channelFirst + c];
+      const double mu = sum / static_cast<double>(blockSamples);
+      double var = 0;
+      for (std::uint64_t s = 0; s < blockSamples; ++s) {
+        const double d = x[s * node.planeChannels + node.channelFirst + c] - mu;
+        var += d * d;
+        prepared.centre[i * e + s * k + c] = static_cast<float>(d);
+      }
+      prepared.blockStats[(i * k + c) * 2] = static_cast<float>(mu);
+      prepared.blockStats[(i * k + c) * 2 + 1] = static_cast<float>(var / static_cast<double>(blockSamples));
+      total += sum;
+    }
+    prepared.mean[i] = static_cast<float>(total / e);
+  }
+}
 
 }  // namespace
 
-SsimCompareUnit::SsimCompareUnit(const CompareUnitConfig& config, bool scaling, Backend& backend)
-    : scaling_(scaling), backend_(backend),
+SsimCompareUnit::SsimCompareUnit(const CompareUnitConfig& config, bool scaling, bool block, Backend& backend)
+    : scaling_(scaling), block_(block), prune_(config.prune), backend_(backend),
       c1_(static_cast<float>((config.k1 * config.range) * (config.k1 * config.range))),
       c2_(static_cast<float>((config.k2 * config.range) * (config.k2 * config.range))) {}
 
@@ -31,6 +68,10 @@ std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, c
   const double wc = centreWeight_;
   prepared->elements = elements_;
   prepared->centreWeight = centreWeight_;
+  if (block_) {
+    PrepareBlocks(window, node, blockSamples, tasks, *prepared);
+    return prepared;
+  }
   std::vector<float>& stats_ = prepared->stats;
   std::vector<float>& centre_ = prepared->centre;
   std::vector<float>& mean_ = prepared->mean;
@@ -91,13 +132,24 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
   const std::vector<float>& centre_ = prepared.centre;
   const std::vector<float>& mean_ = prepared.mean;
   const std::size_t n = which.size();
-  subStats_.resize(n * elements_ * 4);
+  const std::uint32_t k = prepared.channels;
+  if (block_) {
+    subStats_.resize(n * k * 2);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::copy_n(prepared.blockStats.begin() + static_cast<std::ptrdiff_t>(which[i] * k * 2), k * 2,
+                  subStats_.begin() + static_cast<std::ptrdiff_t>(i * k * 2));
+    }
+  } else {
+    subStats_.resize(n * elements_ * 4);
+  }
   subCentre_.resize(n * elements_);
   subMean_.resize(n);
   cutoff_.assign(n, terminateEarly ? static_cast<float>(threshold) : -2.0f);
   for (std::size_t i = 0; i < n; ++i) {
-    std::copy_n(stats_.begin() + static_cast<std::ptrdiff_t>(which[i] * elements_ * 4), elements_ * 4,
-                subStats_.begin() + static_cast<std::ptrdiff_t>(i * elements_ * 4));
+    if (!block_) {
+      std::copy_n(stats_.begin() + static_cast<std::ptrdiff_t>(which[i] * elements_ * 4), elements_ * 4,
+                  subStats_.begin() + static_cast<std::ptrdiff_t>(i * elements_ * 4));
+    }
     std::copy_n(centre_.begin() + static_cast<std::ptrdiff_t>(which[i] * elements_), elements_,
                 subCentre_.begin() + static_cast<std::ptrdiff_t>(i * elements_));
     subMean_[i] = mean_[which[i]];
@@ -105,7 +157,13 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
   similarity_.resize(n * count);
   scale_.resize(n * count);
   CompareInput in;
-  in.stats = subStats_;
+  if (block_) {
+    in.mode = CompareMode::kBlock;
+    in.blockStats = subStats_;
+    in.channels = k;
+  } else {
+    in.stats = subStats_;
+  }
   in.centre = subCentre_;
   in.inputMean = subMean_;
   in.cutoff = cutoff_;
@@ -117,7 +175,17 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
   in.c1 = c1_;
   in.c2 = c2_;
   in.scaling = scaling_;
+  const bool pruning = block_ && prune_ && terminateEarly;
+  if (pruning) {
+    PruneByBound(prepared, which, candidates, count, threshold);
+    in.skip = skip_;
+  }
   backend_.Compare(in, similarity_, scale_);
+  if (pruning) {
+    for (std::size_t p = 0; p < skip_.size(); ++p) {
+      if (skip_[p]) similarity_[p] = bound_[p];
+    }
+  }
   comparisons_ += n * count;
   for (std::size_t i = 0; i < n; ++i) {
     SearchResult& r = results[which[i]];
@@ -138,13 +206,70 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
   }
 }
 
+// The bound behind candidate pruning. Per channel SSIM = l * cs with the luminance term
+// l = (2 mu_x mu_y + C1) / (mu_x^2 + mu_y^2 + C1), |l| <= 1, and by Cauchy-Schwarz
+// |sigma_xy| <= sigma_x sigma_y, so |cs| <= (2 sigma_x sigma_y + C2) / (sigma_x^2 + sigma_y^2 + C2).
+// Both need only the two blocks' means and variances: O(channels) per pair instead of
+// O(samples x channels), and the scaling modifier multiplies mu_y by f and sigma_y by |f|.
+void SsimCompareUnit::PruneByBound(const PreparedBlocks& preparedBlocks, std::span<const std::uint32_t> which,
+                                   std::span<const float> candidates, std::uint32_t count, double threshold) {
+  const auto& prepared = dynamic_cast<const SsimPrepared&>(preparedBlocks);
+  const std::uint32_t k = prepared.channels, e = prepared.elements, samples = e / k;
+  candidateStats_.assign(std::size_t{count} * (k * 2 + 1), 0.0);
+  for (std::uint32_t m = 0; m < count; ++m) {
+    const float* y = candidates.data() + std::uint64_t{m} * e;
+    double* st = &candidateStats_[std::size_t{m} * (k * 2 + 1)];
+    for (std::uint32_t c = 0; c < k; ++c) {
+      double sum = 0, sum2 = 0;
+      for (std::uint32_t s = 0; s < samples; ++s) sum += y[s * k + c];
+      const double mu = sum / samples;
+      for (std::uint32_t s = 0; s < samples; ++s) sum2 += (y[s * k + c] - mu) * (y[s * k + c] - mu);
+      st[2 * c] = mu;
+      st[2 * c + 1] = std::sqrt(sum2 / samples);
+    }
+    // The candidate mean summed in float as the kernel does, so that the scaling coefficient of
+    // the bound is the one the exact comparison would use.
+    float fsum = 0.0f;
+    for (std::uint32_t i = 0; i < e; ++i) fsum += y[i];
+    st[2 * k] = fsum / static_cast<float>(e);
+  }
+  const double c1 = c1_, c2 = c2_;
+  const double limit = threshold - 1e-4;  // float rounding in the exact path must not matter
+  skip_.assign(which.size() * count, 0);
+  bound_.assign(which.size() * count, 0.0f);
+  for (std::size_t i = 0; i < which.size(); ++i) {
+    const float* bs = &prepared.blockStats[std::size_t{which[i]} * k * 2];
+    const float inputMean = prepared.mean[which[i]];
+    for (std::uint32_t m = 0; m < count; ++m) {
+      const double* st = &candidateStats_[std::size_t{m} * (k * 2 + 1)];
+      const double f = scaling_ ? shared::BtfScalingCoefficient(inputMean, static_cast<float>(st[2 * k])) : 1.0;
+      double bound = 0;
+      for (std::uint32_t c = 0; c < k; ++c) {
+        const double muX = bs[2 * c], varX = std::max(0.0f, bs[2 * c + 1]), sdX = std::sqrt(varX);
+        const double muY = f * st[2 * c], sdY = std::abs(f) * st[2 * c + 1];
+        const double l = (2 * muX * muY + c1) / (muX * muX + muY * muY + c1);
+        const double cs = (2 * sdX * sdY + c2) / (varX + sdY * sdY + c2);
+        bound += std::abs(l) * cs;
+      }
+      bound /= k;
+      if (bound < limit) {
+        skip_[i * count + m] = 1;
+        bound_[i * count + m] = static_cast<float>(bound);
+        ++pruned_;
+      }
+    }
+  }
+}
+
 namespace {
 
 // The factory table: one line per compare unit type.
 const std::map<std::string, CompareUnitMaker>& Registry() {
   static const std::map<std::string, CompareUnitMaker> registry = {
-      {"SSIM", [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, false, b); }},
-      {"SSIMScaling", [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, true, b); }},
+      {"SSIM", [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, false, false, b); }},
+      {"SSIMScaling", [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, true, false, b); }},
+      {"BlockSSIM", [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, false, true, b); }},
+      {"BlockSSIMScaling", [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, true, true, b); }},
   };
   return registry;
 }

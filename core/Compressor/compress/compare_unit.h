@@ -58,17 +58,24 @@ class CompareUnit {
                        std::span<const float> candidates, std::uint32_t count, std::uint32_t firstRow, double threshold,
                        bool terminateEarly, std::span<SearchResult> results) = 0;
   std::uint64_t Comparisons() const { return comparisons_; }
+  // Pairs of Comparisons() that candidate pruning decided without the full comparison.
+  std::uint64_t Pruned() const { return pruned_; }
 
  protected:
   std::uint64_t comparisons_ = 0;
+  std::uint64_t pruned_ = 0;
 };
 
 // SSIM over the spatial window (common/mlvq_ssim.h states exactly how the window enters), with
-// or without the scaling modifier ("SSIM", "SSIMScaling").
+// or without the scaling modifier ("SSIM", "SSIMScaling"); or, with `block`, SSIM per channel over
+// the block's own angular samples, averaged over the channels ("BlockSSIM", "BlockSSIMScaling":
+// HFM10's reading, the window is not used; no early termination).
 class SsimCompareUnit final : public CompareUnit {
  public:
-  SsimCompareUnit(const CompareUnitConfig& config, bool scaling, Backend& backend);
-  std::string Type() const override { return scaling_ ? "SSIMScaling" : "SSIM"; }
+  SsimCompareUnit(const CompareUnitConfig& config, bool scaling, bool block, Backend& backend);
+  std::string Type() const override {
+    return std::string(block_ ? "Block" : "") + (scaling_ ? "SSIMScaling" : "SSIM");
+  }
   bool Scaling() const override { return scaling_; }
   std::unique_ptr<PreparedBlocks> Prepare(const Window& window, const mlvq::NodeLayout& node,
                                           std::uint64_t blockSamples, std::span<const Task> tasks) override;
@@ -77,8 +84,15 @@ class SsimCompareUnit final : public CompareUnit {
                std::span<SearchResult> results) override;
 
  private:
+  void PruneByBound(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::span<const float> candidates,
+                    std::uint32_t count, double threshold);
   bool scaling_;
+  bool block_;
+  bool prune_;
   Backend& backend_;
+  std::vector<double> candidateStats_;
+  std::vector<std::uint8_t> skip_;
+  std::vector<float> bound_;
   float c1_, c2_;
   std::vector<float> subStats_, subCentre_, subMean_, cutoff_, similarity_, scale_;
 };

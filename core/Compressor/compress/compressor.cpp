@@ -204,6 +204,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
       return total;
     };
     const std::uint64_t comparisonsBefore = comparisons();
+    const std::uint64_t prunedBefore = pipeline.PrunedPairs();
     const auto start = std::chrono::steady_clock::now();
     {
       cli::Progress progress("stage " + stage.name, texels.size() - skip, "texels");
@@ -223,15 +224,16 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     s.name = stage.name;
     s.texels = texels.size() - skip;
     s.comparisons = comparisons() - comparisonsBefore;
+    s.pruned = pipeline.PrunedPairs() - prunedBefore;
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
       if (const auto* book = pipeline.GetNode(i).GetCodebook()) s.entries.emplace_back(pipeline.Layout().nodes[i].id, book->Rows());
     }
     std::string entries;
     for (const auto& [id, rows] : s.entries) entries += fmt::format(" {}={}", id, rows);
-    log::Info("stage '{}': {} texels ({} order) in {:.2f} s ({:.4f} s per texel), {} comparisons; entries:{}", s.name,
-              s.texels, ToString(stage.order), s.seconds, s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0,
-              s.comparisons, entries);
+    log::Info("stage '{}': {} texels ({} order) in {:.2f} s ({:.4f} s per texel), {} comparisons ({} pruned); entries:{}",
+              s.name, s.texels, ToString(stage.order), s.seconds, s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0,
+              s.comparisons, s.pruned, entries);
     if (report) report->AddPhaseSeconds("stage " + s.name, s.seconds);
     result.stages.push_back(s);
   }
@@ -292,6 +294,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
       stages.push_back({{"name", s.name}, {"texels", s.texels}, {"seconds", s.seconds},
                         {"seconds_per_texel", s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0},
                         {"comparisons", s.comparisons},
+                        {"pruned", s.pruned},
                         {"entries", entries}});
     }
     report->Set("stages", stages);

@@ -21,6 +21,7 @@ struct StageResult {
   double seconds = 0;
   std::vector<std::pair<std::string, std::uint64_t>> entries;  // codebook rows after the stage
   std::uint64_t comparisons = 0;  // task x candidate pairs compared during the stage
+  std::uint64_t pruned = 0;       // of those, decided by the pruning bound alone
 };
 
 struct CompressionResult {

@@ -62,6 +62,7 @@ PipelineConfig ReadPipelineConfig(const config::Node& element) {
     c.k1 = u.GetInRange<double>("k1", 0.0, 1.0, c.k1);
     c.k2 = u.GetInRange<double>("k2", 0.0, 1.0, c.k2);
     c.range = u.GetInRange<double>("range", 1e-9, 1e9, c.range);
+    c.prune = u.Get<bool>("prune", c.prune);
     p.compareUnits.push_back(c);
   }
   for (const config::Node& n : element.Children("Node")) {

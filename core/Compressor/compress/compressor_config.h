@@ -49,6 +49,9 @@ struct CompareUnitConfig {
   double k1 = 0.01;      // SSIM constants C1 = (k1 L)^2, C2 = (k2 L)^2 [WBSS04]
   double k2 = 0.03;
   double range = 1.0;    // L, the dynamic range of the compared values
+  // Block units: skip pairs whose SSIM bound from block means and variances (compare_unit.cpp)
+  // cannot reach the threshold. Exact up to float rounding (a 1e-4 margin); off = exhaustive.
+  bool prune = true;
 };
 
 struct PipelineConfig {

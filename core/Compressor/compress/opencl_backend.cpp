@@ -36,6 +36,7 @@ class OpenCLBackend final : public Backend {
   OpenCLBackend(const opencl::Context& context, std::uint64_t minWork) : context_(context), minWork_(minWork) {
     const cl::Program program = context.Programs().Build("compressor/compressor.cl");
     compare_ = opencl::MakeKernel(program, "SsimCompare");
+    blockCompare_ = opencl::MakeKernel(program, "BlockSsimCompare");
     gather_ = opencl::MakeKernel(program, "GatherScale");
     transform_ = opencl::MakeKernel(program, "ColorTransform");
   }
@@ -45,6 +46,7 @@ class OpenCLBackend final : public Backend {
     const std::uint64_t pairs = std::uint64_t{in.tasks} * in.candidateCount;
     if (pairs == 0) return;
     if (pairs * in.elements < minWork_) return cpu_.Compare(in, similarity, scale);
+    if (in.mode == CompareMode::kBlock) return CompareBlocks(in, similarity, scale);
     const auto& q = context_.Queue();
     cl::Buffer& stats = Upload(0, in.stats);
     cl::Buffer& centre = Upload(1, in.centre);
@@ -68,6 +70,35 @@ class OpenCLBackend final : public Backend {
     compare_.setArg(12, in.c2);
     compare_.setArg(13, static_cast<cl_uint>(in.scaling ? 1 : 0));
     opencl::Launch1D(q, compare_, pairs);
+    q.enqueueReadBuffer(sim, CL_FALSE, 0, pairs * sizeof(float), similarity.data());
+    q.enqueueReadBuffer(scl, CL_TRUE, 0, pairs * sizeof(float), scale.data());
+  }
+
+  void CompareBlocks(const CompareInput& in, std::span<float> similarity, std::span<float> scale) {
+    const std::uint64_t pairs = std::uint64_t{in.tasks} * in.candidateCount;
+    const auto& q = context_.Queue();
+    cl::Buffer& centre = Upload(0, in.centre);
+    cl::Buffer& stats = Upload(1, in.blockStats);
+    cl::Buffer& mean = Upload(2, in.inputMean);
+    cl::Buffer& candidates = Upload(4, in.candidates);
+    cl::Buffer& sim = buffers_[5].Get(context_.ClContext(), pairs * sizeof(float));
+    cl::Buffer& scl = buffers_[6].Get(context_.ClContext(), pairs * sizeof(float));
+    blockCompare_.setArg(0, centre);
+    blockCompare_.setArg(1, stats);
+    blockCompare_.setArg(2, mean);
+    blockCompare_.setArg(3, candidates);
+    blockCompare_.setArg(4, sim);
+    blockCompare_.setArg(5, scl);
+    blockCompare_.setArg(6, in.tasks);
+    blockCompare_.setArg(7, in.candidateCount);
+    blockCompare_.setArg(8, in.elements);
+    blockCompare_.setArg(9, in.channels);
+    blockCompare_.setArg(10, in.c1);
+    blockCompare_.setArg(11, in.c2);
+    blockCompare_.setArg(12, static_cast<cl_uint>(in.scaling ? 1 : 0));
+    blockCompare_.setArg(13, Upload(3, in.skip));
+    blockCompare_.setArg(14, static_cast<cl_uint>(in.skip.empty() ? 0 : 1));
+    opencl::Launch1D(q, blockCompare_, pairs);
     q.enqueueReadBuffer(sim, CL_FALSE, 0, pairs * sizeof(float), similarity.data());
     q.enqueueReadBuffer(scl, CL_TRUE, 0, pairs * sizeof(float), scale.data());
   }
@@ -125,7 +156,7 @@ class OpenCLBackend final : public Backend {
   const opencl::Context& context_;
   std::uint64_t minWork_;
   CpuBackend cpu_;
-  cl::Kernel compare_, gather_, transform_;
+  cl::Kernel compare_, blockCompare_, gather_, transform_;
   DeviceBuffer buffers_[7];
 };
 

@@ -42,9 +42,17 @@ class Pipeline {
   void SaveState(format::StateBtf& state) const;
   void LoadState(const std::string& path, const format::StateBtf& state);
 
+  // Pairs decided by candidate pruning so far, over every compare unit.
+  std::uint64_t PrunedPairs() const {
+    std::uint64_t total = 0;
+    for (const auto& u : units_) total += u->Pruned();
+    return total;
+  }
+
  private:
   PipelineState state_;
   std::vector<std::unique_ptr<CompareUnit>> units_;
+
   std::vector<NodeSettings> defaults_;       // by node index
   std::vector<config::Node> elements_;       // config element of each node (errors)
   MaterialsNode* materials_ = nullptr;

@@ -60,6 +60,34 @@ TEST_F(Kernels, SsimCompareMatchesTheReference) {
   }
 }
 
+TEST_F(Kernels, BlockSsimCompareMatchesTheReference) {
+  std::mt19937 random(45);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  const std::uint32_t n = 5, m = 41, k = 3, e = 11 * k;
+  std::vector<float> centre(n * e), blockStats(n * k * 2), mean(n), cutoff(n, -2.0f), candidates(m * e);
+  for (auto& v : centre) v = 0.3f * (unit(random) - 0.5f);
+  for (std::uint32_t i = 0; i < n * k; ++i) {
+    blockStats[2 * i] = unit(random);
+    blockStats[2 * i + 1] = 0.02f * unit(random);
+  }
+  for (auto& v : mean) v = unit(random);
+  for (auto& v : candidates) v = unit(random);
+  for (std::uint32_t c = 0; c < k; ++c) candidates[c] = 0.0f;  // a partly black candidate
+  for (bool scaling : {false, true}) {
+    CompareInput in{{}, centre, mean, cutoff, candidates, n, m, e, 1.0f, 1e-4f, 9e-4f, scaling};
+    in.mode = CompareMode::kBlock;
+    in.blockStats = blockStats;
+    in.channels = k;
+    std::vector<float> simGpu(n * m), scaleGpu(n * m), simCpu(n * m), scaleCpu(n * m);
+    backend_->Compare(in, simGpu, scaleGpu);
+    CpuBackend().Compare(in, simCpu, scaleCpu);
+    for (std::uint32_t i = 0; i < n * m; ++i) {
+      EXPECT_NEAR(simGpu[i], simCpu[i], 2e-5f) << "pair " << i << " scaling " << scaling;
+      EXPECT_NEAR(scaleGpu[i], scaleCpu[i], 1e-6f * std::abs(scaleCpu[i]) + 1e-7f);
+    }
+  }
+}
+
 TEST_F(Kernels, GatherScaleMatchesTheReference) {
   std::mt19937 random(43);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);

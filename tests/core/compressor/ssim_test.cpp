@@ -45,7 +45,7 @@ SearchResult CompareOne(CompareUnit& unit, const Window& w, std::uint64_t sample
 TEST(Ssim, OneTexelWindowIsTheLuminanceTerm) {
   // (2xy + C1) / (x^2 + y^2 + C1) with x = 0.5, y = 0.25, C1 = 1e-4: 0.2501 / 0.3126.
   CpuBackend cpu;
-  SsimCompareUnit unit(CompareUnitConfig{}, false, cpu);
+  SsimCompareUnit unit(CompareUnitConfig{}, false, false, cpu);
   const Window w = MakeWindow({1.0f}, 0, 1, {0.5f});
   EXPECT_NEAR(CompareOne(unit, w, 1, {0.25f}).bestSimilarity, 0.2501 / 0.3126, 1e-6);
 }
@@ -55,7 +55,7 @@ TEST(Ssim, TheCandidateReplacesTheCentreOfTheWeightedWindow) {
   // Y = (0.2, 0.3, 0.4): mu_x 0.45, mu_y 0.30, sigma_x^2 0.0275, sigma_y^2 0.005, sigma_xy 0.005,
   // SSIM = (0.27 + 1e-4)(0.01 + 9e-4) / ((0.2025 + 0.09 + 1e-4)(0.0325 + 9e-4)) = 0.3012522.
   CpuBackend cpu;
-  SsimCompareUnit unit(CompareUnitConfig{}, false, cpu);
+  SsimCompareUnit unit(CompareUnitConfig{}, false, false, cpu);
   const Window w = MakeWindow({0.25f, 0.5f, 0.25f}, 1, 1, {0.2f, 0.6f, 0.4f});
   EXPECT_NEAR(CompareOne(unit, w, 1, {0.3f}).bestSimilarity, 0.3012522, 2e-6);
   // The original centre value is a perfect match.
@@ -65,7 +65,7 @@ TEST(Ssim, TheCandidateReplacesTheCentreOfTheWeightedWindow) {
 TEST(Ssim, BlockSimilarityIsTheMeanOverSamples) {
   // Two samples, 1x1 window: the mean of (2xy+C1)/(x^2+y^2+C1) for (0.5, 0.25) and (0.4, 0.4).
   CpuBackend cpu;
-  SsimCompareUnit unit(CompareUnitConfig{}, false, cpu);
+  SsimCompareUnit unit(CompareUnitConfig{}, false, false, cpu);
   const Window w = MakeWindow({1.0f}, 0, 2, {0.5f, 0.4f});
   EXPECT_NEAR(CompareOne(unit, w, 2, {0.25f, 0.4f}).bestSimilarity, (0.2501 / 0.3126 + 1.0) / 2, 1e-6);
 }
@@ -81,7 +81,7 @@ TEST(Ssim, MatchesABruteForceWindowOnRandomData) {
   std::vector<float> y(4);
   for (auto& v : y) v = value(random);
   CpuBackend cpu;
-  SsimCompareUnit unit(CompareUnitConfig{}, false, cpu);
+  SsimCompareUnit unit(CompareUnitConfig{}, false, false, cpu);
   const Window w = MakeWindow(weights, 4, 4, x);
   double expected = 0;
   for (int s = 0; s < 4; ++s) {
@@ -104,7 +104,7 @@ TEST(Ssim, MatchesABruteForceWindowOnRandomData) {
 
 TEST(Ssim, ScalingMatchesUpToScale) {
   CpuBackend cpu;
-  SsimCompareUnit plain(CompareUnitConfig{}, false, cpu), scaled(CompareUnitConfig{}, true, cpu);
+  SsimCompareUnit plain(CompareUnitConfig{}, false, false, cpu), scaled(CompareUnitConfig{}, true, false, cpu);
   const Window w = MakeWindow({0.25f, 0.5f, 0.25f}, 1, 2, {0.2f, 0.3f, 0.6f, 0.2f, 0.4f, 0.1f});
   const std::vector<float> twice = {1.2f, 0.4f};  // 2x the centre texel
   const SearchResult r = CompareOne(scaled, w, 2, twice);
@@ -115,7 +115,7 @@ TEST(Ssim, ScalingMatchesUpToScale) {
 
 TEST(Ssim, DegenerateBlocksGiveFiniteValues) {
   CpuBackend cpu;
-  SsimCompareUnit plain(CompareUnitConfig{}, false, cpu), scaled(CompareUnitConfig{}, true, cpu);
+  SsimCompareUnit plain(CompareUnitConfig{}, false, false, cpu), scaled(CompareUnitConfig{}, true, false, cpu);
   const Window black = MakeWindow({0.25f, 0.5f, 0.25f}, 1, 2, std::vector<float>(6, 0.0f));
   const Window flat = MakeWindow({0.25f, 0.5f, 0.25f}, 1, 2, std::vector<float>(6, 0.5f));
   // Zero variance on both sides: equal blocks are a perfect match, black included (C1, C2 > 0).
@@ -141,7 +141,7 @@ TEST(Ssim, EarlyTerminationKeepsTheFirstMatch) {
   // Candidate 23 is the centre texel itself.
   std::copy_n(x.begin() + 4 * 16, 16, candidates.begin() + 23 * 16);
   CpuBackend cpu;
-  SsimCompareUnit unit(CompareUnitConfig{}, true, cpu);
+  SsimCompareUnit unit(CompareUnitConfig{}, true, false, cpu);
   const Task task[1] = {{0}};
   auto prepared = unit.Prepare(w, OneChannel(), 16, task);
   const std::uint32_t which[1] = {0};
@@ -152,6 +152,56 @@ TEST(Ssim, EarlyTerminationKeepsTheFirstMatch) {
   EXPECT_EQ(early[0].first, 23u);
   EXPECT_EQ(early[0].best, full[0].best);
   EXPECT_NEAR(early[0].firstSimilarity, full[0].firstSimilarity, 0.0);
+}
+
+TEST(BlockSsim, IsEq33OverTheBlocksOwnSamples) {
+  // x = (0.2, 0.4, 0.6), y = (0.3, 0.3, 0.6): mu_x = mu_y = 0.4 (luminance term 1),
+  // sigma_x^2 0.08/3, sigma_y^2 0.06/3, sigma_xy 0.06/3; SSIM = (0.04 + 9e-4) / (0.14/3 + 9e-4).
+  // The window's other texels must not matter: a 2-texel window whose neighbour is far off.
+  CpuBackend cpu;
+  SsimCompareUnit unit(CompareUnitConfig{}, false, true, cpu);
+  const Window w = MakeWindow({0.5f, 0.5f}, 0, 3, {0.2f, 0.4f, 0.6f, 9.0f, 9.0f, 9.0f});
+  const double expected = (0.04 + 9e-4) / (0.14 / 3 + 9e-4);
+  EXPECT_NEAR(CompareOne(unit, w, 3, {0.3f, 0.3f, 0.6f}).bestSimilarity, expected, 2e-6);
+  EXPECT_NEAR(CompareOne(unit, w, 3, {0.2f, 0.4f, 0.6f}).bestSimilarity, 1.0, 1e-6);
+  EXPECT_EQ(unit.Type(), "BlockSSIM");
+}
+
+TEST(BlockSsim, IsFarMoreSensitiveThanTheWindowToTheCentre) {
+  // The measurement behind the default compare unit (docs/compressor.md): an 11x11 window of
+  // sigma 1.5 gives the centre texel weight 0.071, so over a textured neighbourhood (a texel
+  // checkerboard of 0.1 and 0.9) a flat candidate (all 0.5) for a strongly varying centre block
+  // still scores above 0.9: the neighbours carry the window's variance. The block unit rejects it.
+  std::vector<std::uint64_t> texels;
+  std::uint32_t centre = 0;
+  const std::vector<float> weights = WindowWeights(5, 5, 11, 11, 11, 1.5, texels, centre);
+  const std::uint64_t samples = 8;
+  std::vector<float> values(weights.size() * samples), candidate(samples, 0.5f);
+  for (std::size_t t = 0; t < weights.size(); ++t) {
+    const bool odd = (texels[t] % 11 + texels[t] / 11) % 2 != 0;
+    for (std::uint64_t s = 0; s < samples; ++s) values[t * samples + s] = odd ? 0.9f : 0.1f;
+  }
+  for (std::uint64_t s = 0; s < samples; ++s) values[centre * samples + s] = s % 2 ? 0.8f : 0.2f;
+  const Window w = MakeWindow(weights, centre, samples, values);
+  CpuBackend cpu;
+  SsimCompareUnit window(CompareUnitConfig{}, false, false, cpu), block(CompareUnitConfig{}, false, true, cpu);
+  EXPECT_NEAR(weights[centre], 0.0707, 5e-4);
+  EXPECT_GT(CompareOne(window, w, samples, candidate).bestSimilarity, 0.9);
+  EXPECT_LT(CompareOne(block, w, samples, candidate).bestSimilarity, 0.05);
+}
+
+TEST(BlockSsim, ConstantBlocksAndScalingStayFinite) {
+  CpuBackend cpu;
+  SsimCompareUnit scaled(CompareUnitConfig{}, true, true, cpu);
+  const Window flat = MakeWindow({1.0f}, 0, 4, {0.3f, 0.3f, 0.3f, 0.3f});
+  // Zero variance on both sides: C2/C2, and the scaled candidate has the input's level.
+  const SearchResult r = CompareOne(scaled, flat, 4, {0.6f, 0.6f, 0.6f, 0.6f});
+  EXPECT_NEAR(r.bestSimilarity, 1.0, 1e-6);
+  EXPECT_NEAR(r.bestScale, 0.5, 1e-6);
+  // A zero candidate cannot be scaled (coefficient 1) and a black input block is finite too.
+  EXPECT_TRUE(std::isfinite(CompareOne(scaled, flat, 4, {0, 0, 0, 0}).bestSimilarity));
+  const Window black = MakeWindow({1.0f}, 0, 4, {0, 0, 0, 0});
+  EXPECT_TRUE(std::isfinite(CompareOne(scaled, black, 4, {0.1f, 0.2f, 0, 0}).bestSimilarity));
 }
 
 }  // namespace
