@@ -4,6 +4,7 @@
 #include "btfcut/errors.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/onion_btf.h"
+#include "btfcut/formats/state_btf.h"
 #include "btfcut/formats/temp_btf.h"
 
 #include <cmath>
@@ -125,8 +126,28 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
       if (verify) format::UnpackCodebooks(path, code);
       break;
     }
-    case format::Kind::kStateBtf:
-      throw Error(fmt::format("{}: {} files are not readable by this build yet", path, format::KindName(kind)));
+    case format::Kind::kStateBtf: {
+      // Reading checks magic, version, sizes and the payload CRC, so --verify adds nothing here.
+      const format::StateBtf state = format::ReadStateBtf(path);
+      summary["container"] = {{"version", format::kStateBtfVersion}};
+      summary["stage"] = state.stage;
+      summary["stage_texels"] = state.stageTexels;
+      summary["texels_done"] = state.texelsDone;
+      nlohmann::json nodes = nlohmann::json::array();
+      for (std::size_t i = 0; i < state.nodes.size(); ++i) {
+        const auto& n = state.nodes[i];
+        nodes.push_back({{"index", i},
+                         {"columns", n.columns},
+                         {"rows", n.columns ? n.words.size() / n.columns : 0},
+                         {"words", n.words.size()},
+                         {"extra_words", n.extra.size()}});
+      }
+      summary["nodes"] = nodes;
+      // The fingerprint is the run's text (input, backend, pipeline, stages, window): shown in
+      // full in the JSON, its first line in the text summary.
+      summary["fingerprint"] = state.fingerprint;
+      break;
+    }
   }
   if (verify) summary["verified"] = true;
   return summary;
@@ -155,6 +176,22 @@ std::string SummaryText(const nlohmann::json& summary) {
     }
     line("codebook bytes", std::to_string(summary["codebook_bytes"].get<std::uint64_t>()));
     if (summary.contains("verified")) line("checks", "all indices in range, all values finite");
+    return text;
+  }
+  if (summary["format"] == "stateBTF") {
+    line("file", summary["file"].get<std::string>());
+    line("format", "stateBTF");
+    line("version", std::to_string(summary["container"]["version"].get<int>()));
+    line("texels done", std::to_string(summary["texels_done"].get<std::uint64_t>()));
+    line("stage", fmt::format("{} ({} texels of it done)", summary["stage"].get<std::uint32_t>(),
+                              summary["stage_texels"].get<std::uint64_t>()));
+    for (const auto& n : summary["nodes"]) {
+      line(fmt::format("node {}", n["index"].get<std::size_t>()),
+           fmt::format("{} rows x {} columns, {} extra words", n["rows"].get<std::uint64_t>(), n["columns"].get<std::uint32_t>(),
+                       n["extra_words"].get<std::uint64_t>()));
+    }
+    const std::string f = summary["fingerprint"].get<std::string>();
+    line("fingerprint", fmt::format("{} bytes, starts '{}'", f.size(), f.substr(0, std::min<std::size_t>(f.find('\n'), 60))));
     return text;
   }
   const auto list = [](const nlohmann::json& values) {

@@ -160,5 +160,29 @@ TEST(StateBtf, KilledCompressorProcessResumesToTheSameBytes) {
   EXPECT_EQ(Bytes(killed), Bytes(dir.File("whole.codeBTF"))) << "killed after " << done << " texels";
 }
 
+TEST(StateBtf, BtfinfoSummarisesASnapshot) {
+  // btfinfo's stateBTF case (utils/btfinfo/file_summary.cpp): progress, node sizes, fingerprint.
+  test::TempDir dir;
+  const std::string in = dir.File("in.onionBTF");
+  test::WriteSyntheticOnion(in, 8, 8, kCounts);
+  const std::string config = dir.File("c.xml");
+  std::ofstream(config) << "<BTFCut version=\"1.0\"><Compressor><Compute backend=\"cpu\"/>" << test::Hfm10Pipeline(0.9)
+                        << "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>"
+                        << "<StateBTF texels=\"10\" seconds=\"0\"/></Compressor></BTFCut>\n";
+  const std::string state = dir.File("s.stateBTF");
+  ASSERT_EQ(test::RunTool("compressor", fmt::format("'{}' '{}' '{}' --state '{}' --quiet", config, in, dir.File("o.codeBTF"), state),
+                          dir.Path().string())
+                .exitCode,
+            0);
+  const test::ToolResult text = test::RunTool("btfinfo", "'" + state + "' --verify", dir.Path().string());
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("stateBTF"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("texels done:"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("node 1:"), std::string::npos) << text.out;
+  // A damaged snapshot fails cleanly with exit code 1.
+  std::filesystem::resize_file(state, std::filesystem::file_size(state) - 3);
+  EXPECT_EQ(test::RunTool("btfinfo", "'" + state + "'", dir.Path().string()).exitCode, 1);
+}
+
 }  // namespace
 }  // namespace btf
