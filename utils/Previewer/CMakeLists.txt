@@ -8,6 +8,8 @@ add_library(btfcut::previewer ALIAS btfcut_previewer)
 target_include_directories(btfcut_previewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(btfcut_previewer PUBLIC btfcut::common btfcut::imageio glm::glm
                       PRIVATE Threads::Threads btfcut_warnings)
+# The codeBTF sampler decodes through the Evaluator's public API only (btfcut/evaluator.h).
+target_link_libraries(btfcut_previewer PUBLIC btfcut::Evaluator)
 
 add_executable(previewer main.cpp)
 target_link_libraries(previewer PRIVATE btfcut::previewer btfcut_warnings)

@@ -2,9 +2,11 @@
 # against hand-built grids, analytic scenes, cosine handling, environment convergence, the raster
 # file, the executable on the bundled configs, and MSSIM against scikit-image.
 btfcut_add_gtest(test_previewer
-  SOURCES quality_test.cpp sampler_test.cpp scene_test.cpp raster_file_test.cpp tool_test.cpp
+  SOURCES quality_test.cpp sampler_test.cpp scene_test.cpp raster_file_test.cpp tool_test.cpp codebtf_test.cpp
+          compare_test.cpp orientation_test.cpp
   LIBS btfcut::previewer btfcut::synth)
-add_dependencies(test_previewer previewer)
+# The codeBTF and compare tests make their data with the real tools.
+add_dependencies(test_previewer previewer compressor synthesizer preprocessor resampler)
 
 # MSSIM against scikit-image (PyPI) in a venv of the build tree. The fixture creates it once; if
 # that fails (no network), the dependent test is reported as not run, i.e. failed, never skipped.

@@ -122,9 +122,13 @@ TEST(PreviewerTool, ConfigErrorsNameFileAndLine) {
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("bad.xml:3"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("gama"), std::string::npos) << r.err;
-  std::ofstream(config) << "<BTFCut version=\"1.0\">\n<Previewer>\n<Sampler type=\"codeBTF\" file=\"x\"/>\n</Previewer>\n</BTFCut>\n";
+  // A codeBTF sampler parses now (codebtf_test.cpp); a missing file is the Evaluator's I/O error.
+  std::ofstream(config) << "<BTFCut version=\"1.0\">\n<Previewer>\n<Sampler type=\"codeBTF\" file=\"missing.codeBTF\"/>\n"
+                           "<Rasterizer type=\"pattern\" kind=\"texels\"><Directions view=\"0 0\" light=\"0 0\"/></Rasterizer>\n"
+                           "<Output png=\"x.png\"/>\n</Previewer>\n</BTFCut>\n";
   r = btf::test::RunTool("previewer", config, dir.Path().string());
   EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("missing.codeBTF"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("Evaluator"), std::string::npos) << r.err;
 }
 

@@ -7,6 +7,7 @@
 #include "btfcut/image/image_file.h"
 #include "btfcut/log.h"
 #include "btfcut/quality/image_quality.h"
+#include "preview/compare.h"
 #include "preview/file_rasterizer.h"
 #include "preview/opengl_rasterizer.h"
 #include "preview/scene_rasterizer.h"
@@ -23,6 +24,7 @@ std::unique_ptr<Sampler> MakeSampler(const SamplerConfig& config) {
         if constexpr (std::is_same_v<T, TempBtfSamplerOptions>) return std::make_unique<TempBtfSampler>(o);
         else if constexpr (std::is_same_v<T, OnionBtfSamplerOptions>) return std::make_unique<OnionBtfSampler>(o);
         else if constexpr (std::is_same_v<T, DebugSamplerOptions>) return std::make_unique<DebugSampler>(o);
+        else if constexpr (std::is_same_v<T, CodeBtfSamplerOptions>) return std::make_unique<CodeBtfSampler>(o);
         else return std::make_unique<DumpSampler>(o);
       },
       config);
@@ -87,6 +89,14 @@ RenderResult RunPreviewer(const PreviewerConfig& config, cli::Report* report) {
       report->Set("render.environmentSeconds", opengl->EnvironmentSeconds());
       report->Set("render.openglDriver", opengl->DriverDescription());
     }
+    if (const auto* code = dynamic_cast<const CodeBtfSampler*>(sampler.get())) {
+      report->Set("evaluator.queries", code->EvaluatorQueries());
+      report->Set("evaluator.seconds", code->EvaluatorSeconds());
+      report->Set("evaluator.evaluationsPerSecond", code->EvaluationsPerSecond());  // program builds excluded
+      report->Set("evaluator.backend", code->UsesOpenCL() ? "opencl" : "cpu");
+      report->Set("evaluator.loadSeconds", code->LoadSeconds());
+      report->Set("evaluator.buildSeconds", code->BuildSeconds());
+    }
     if (!config.output.png.empty()) report->Set("output.png", config.output.png);
     if (!config.output.exr.empty()) report->Set("output.exr", config.output.exr);
   }
@@ -132,15 +142,24 @@ QualityResult RunQuality(const QualityConfig& config, cli::Report* report) {
 int Main(int argc, char** argv) {
   cli::Tool tool(cli::ToolSpec{
       .name = "previewer",
-      .summary = "Renders preview images of tempBTF / onionBTF data (rasterizer + sampler), or compares two images (MSSIM, PSNR).",
+      .summary = "Renders preview images of tempBTF / onionBTF / codeBTF data (rasterizer + sampler), compares an original with its "
+                 "codeBTF (compare.xml), or compares two images (MSSIM, PSNR).",
       .arguments = "[ARGS] (as the config uses them: BTFCUT_ARG1, ...)",
       .configElement = "Previewer",
-      .usesOpenCL = false,
+      .usesOpenCL = true,  // --platform / --device for the codeBTF sampler (the Evaluator)
   });
   return tool.Run(argc, argv, [](cli::RunContext& context) {
-    const PreviewerConfig config = ParsePreviewerConfig(context.ToolConfig());
+    PreviewerConfig config = ParsePreviewerConfig(context.ToolConfig());
     context.FinishConfig();
-    if (config.quality) {
+    const auto& platform = context.Options().platform;
+    const auto& device = context.Options().device;
+    if (auto* code = std::get_if<CodeBtfSamplerOptions>(&config.sampler)) {
+      if (platform) code->platform = *platform;
+      if (device) code->device = *device;
+    }
+    if (config.compare) {
+      RunCompare(*config.compare, config.render, platform, device, &context.GetReport());
+    } else if (config.quality) {
       RunQuality(*config.quality, &context.GetReport());
     } else {
       RunPreviewer(config, &context.GetReport());

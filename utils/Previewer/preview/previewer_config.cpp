@@ -64,6 +64,19 @@ TextureInfo ReadTexture(const config::Node& n) {
   return {n.GetInRange<int>("textureWidth", 1, 16384, 256), n.GetInRange<int>("textureHeight", 1, 16384, 256)};
 }
 
+// The Evaluator's modes (thesis 6.4) under the names the configs use.
+eval::Interpolation ReadInterpolation(const config::Node& n) {
+  return n.GetEnum<eval::Interpolation>(
+      "interpolation",
+      {{"nearest", eval::Interpolation::kNearest}, {"4d", eval::Interpolation::kAngular4D}, {"6d", eval::Interpolation::kFull6D}},
+      eval::Interpolation::kAngular4D);
+}
+
+eval::Backend ReadBackend(const config::Node& n) {
+  return n.GetEnum<eval::Backend>("backend", {{"auto", eval::Backend::kAuto}, {"opencl", eval::Backend::kOpenCL}, {"cpu", eval::Backend::kCpu}},
+                                  eval::Backend::kAuto);
+}
+
 SamplerConfig ParseSampler(const config::Node& n) {
   const std::string type = n.GetEnum<std::string>(
       "type", {{"tempBTF", "tempBTF"}, {"onionBTF", "onionBTF"}, {"debug", "debug"}, {"dump", "dump"}, {"codeBTF", "codeBTF"}});
@@ -98,7 +111,19 @@ SamplerConfig ParseSampler(const config::Node& n) {
     o.texture = ReadTexture(n);
     return o;
   }
-  n.Fail("the codeBTF sampler needs the Evaluator decode library, which is not built yet");
+  CodeBtfSamplerOptions o;
+  o.file = n.Get<std::string>("file");
+  o.interpolation = ReadInterpolation(n);
+  o.backend = ReadBackend(n);
+  o.platform = n.Get<std::string>("platform", "");
+  o.device = n.Get<std::string>("device", "");
+  o.foreshortening = n.GetEnum<Foreshortening>(
+      "foreshortening", {{"included", Foreshortening::kIncluded}, {"excluded", Foreshortening::kExcluded}}, Foreshortening::kIncluded);
+  if (n.Has("fadeAboveDeg")) {
+    const std::string fade = n.Get<std::string>("fadeAboveDeg");
+    if (fade != "auto") o.fadeAboveElevation = n.GetInRange<double>("fadeAboveDeg", 1.0, 90.0) * kDeg;
+  }
+  return o;
 }
 
 Camera ParseCamera(const config::Node& n, int index) {
@@ -171,6 +196,8 @@ Scene ParseScene(const config::Node& n) {
     s.mapping.tilesV = m.GetInRange<double>("tilesV", 1e-6, 1e6, s.mapping.tilesV);
     s.mapping.offsetU = m.GetInRange<double>("offsetU", -1e6, 1e6, s.mapping.offsetU);
     s.mapping.offsetV = m.GetInRange<double>("offsetV", -1e6, 1e6, s.mapping.offsetV);
+    s.mapping.orientation = m.GetEnum<TextureOrientation>(
+        "orientation", {{"image", TextureOrientation::kImage}, {"frame", TextureOrientation::kFrame}}, TextureOrientation::kImage);
     s.mapping.tiling = m.GetEnum<Tiling>("tiling", {{"repeat", Tiling::kRepeat}, {"clamp", Tiling::kClamp}, {"once", Tiling::kOnce}},
                                          Tiling::kRepeat);
   }
@@ -192,6 +219,28 @@ PreviewerConfig ParsePreviewerConfig(const config::Node& n) {
     quality.difference = q.Get<std::string>("difference", "");
     quality.differenceScale = q.GetInRange<float>("differenceScale", 1e-6f, 1e6f, 4.0f);
     c.quality = quality;
+    return c;
+  }
+  if (const config::Node cmp = n.Child("Compare")) {
+    CompareConfig compare;
+    compare.original = cmp.Get<std::string>("original");
+    compare.compressed = cmp.Get<std::string>("compressed");
+    compare.outDir = cmp.Get<std::string>("outDir");
+    compare.interpolation = ReadInterpolation(cmp);
+    compare.backend = ReadBackend(cmp);
+    compare.exposure = cmp.GetInRange<double>("exposure", -64.0, 64.0, 0.0);
+    compare.differenceScale = cmp.GetInRange<float>("differenceScale", 1e-6f, 1e6f, 4.0f);
+    compare.columns = cmp.GetInRange<int>("columns", 0, 4096, 0);
+    for (const config::Node& sc : cmp.Children("Scene")) compare.scenes.push_back(ParseScene(sc));
+    if (compare.scenes.empty()) cmp.Fail("<Compare> needs at least one <Scene>");
+    for (const Scene& sc : compare.scenes)
+      if (sc.width != compare.scenes.front().width || sc.height != compare.scenes.front().height)
+        cmp.Fail("every <Scene> of a <Compare> must have the same width and height (their sub-images are tiled)");
+    if (const config::Node rn = n.Child("Render")) {
+      c.render.threads = rn.GetInRange<int>("threads", 1, 256, c.render.threads);
+      c.render.batch = rn.GetInRange<std::uint64_t>("batch", 1, 1u << 24, c.render.batch);
+    }
+    c.compare = compare;
     return c;
   }
   c.sampler = ParseSampler(n.RequiredChild("Sampler"));

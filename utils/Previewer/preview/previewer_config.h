@@ -3,6 +3,7 @@
 #pragma once
 
 #include "btfcut/config/config.h"
+#include "preview/codebtf_sampler.h"
 #include "preview/data_samplers.h"
 #include "preview/debug_sampler.h"
 #include "preview/dump_sampler.h"
@@ -17,7 +18,8 @@
 
 namespace btf::preview {
 
-using SamplerConfig = std::variant<TempBtfSamplerOptions, OnionBtfSamplerOptions, DebugSamplerOptions, DumpSamplerOptions>;
+using SamplerConfig =
+    std::variant<TempBtfSamplerOptions, OnionBtfSamplerOptions, DebugSamplerOptions, DumpSamplerOptions, CodeBtfSamplerOptions>;
 
 struct FileRasterConfig {
   std::string file;
@@ -38,8 +40,24 @@ struct QualityConfig {
   float differenceScale = 4.0f;  // Appendix B shows differences x4
 };
 
+// <Compare original= compressed= outDir= interpolation= ...> with one or more <Scene>: renders the
+// standard scene from the original (tempBTF or onionBTF, told apart by the file's magic) and from
+// the codeBTF, then writes both images, their difference and MSSIM / PSNR (compare.h).
+struct CompareConfig {
+  std::string original;
+  std::string compressed;
+  std::string outDir;
+  eval::Interpolation interpolation = eval::Interpolation::kAngular4D;
+  eval::Backend backend = eval::Backend::kAuto;
+  std::vector<Scene> scenes;       // rendered in order; their sub-images are tiled into one image
+  double exposure = 0.0;           // PNG tone mapping (output.h)
+  float differenceScale = 4.0f;    // Appendix B
+  int columns = 0;                 // sub-images per row; 0: one row
+};
+
 struct PreviewerConfig {
   std::optional<QualityConfig> quality;  // set: compare images, nothing else
+  std::optional<CompareConfig> compare;  // set: render original vs codeBTF and compare
   SamplerConfig sampler;
   RasterizerConfig rasterizer;
   OutputOptions output;

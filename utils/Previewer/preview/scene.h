@@ -40,13 +40,22 @@ struct Object {
 
 enum class Tiling { kRepeat, kClamp, kOnce };
 
+// How texture rows run on the object. The BTF frame is right-handed with x along columns, y along
+// rows and z out of the surface (docs/coordinates.md), so a front view that keeps that frame shows
+// row 0 at the bottom: the data sets' images upside down. kImage (default) maps row 0 to v = 1, the
+// top of a plane seen with its +y up and the north pole of a sphere, and hands the sampler the
+// local y axis along increasing rows (minus the surface's v direction), so lighting stays consistent
+// with the texture as the data sets show it. kFrame keeps rows along v (the earlier behaviour).
+enum class TextureOrientation { kImage, kFrame };
+
 // The object's (u, v) in [0, 1]^2 become texture positions (u * tilesU + offsetU) * width,
-// (v * tilesV + offsetV) * height. repeat: the texture tiles; clamp: one tile, edges stretched;
+// (v' * tilesV + offsetV) * height with v' = 1 - v (kImage) or v (kFrame). repeat: the texture tiles; clamp: one tile, edges stretched;
 // once: one tile, the rest masked out.
 struct Mapping {
   double tilesU = 1.0, tilesV = 1.0;
   double offsetU = 0.0, offsetV = 0.0;
   Tiling tiling = Tiling::kRepeat;
+  TextureOrientation orientation = TextureOrientation::kImage;
 };
 
 struct DirectionalLight {

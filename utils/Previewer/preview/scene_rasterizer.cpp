@@ -96,8 +96,13 @@ void SceneRasterizer::CastCamera(int camera) {
     for (int column = 0; column < scene_.width; ++column) {
       const std::size_t p = static_cast<std::size_t>(row) * scene_.width + column;
       const Ray ray = CameraRay(cam, scene_.width, scene_.height, column, row);
-      const auto hit = Intersect(scene_.object, ray);
+      auto hit = Intersect(scene_.object, ray);
       if (!hit) continue;
+      if (m.orientation == TextureOrientation::kImage) {
+        // Rows run against v: the local y axis of the BTF follows them (scene.h, TextureOrientation).
+        hit->v = 1.0 - hit->v;
+        hit->bitangent = -hit->bitangent;
+      }
       double tu = hit->u * m.tilesU + m.offsetU, tv = hit->v * m.tilesV + m.offsetV;
       if (m.tiling == Tiling::kOnce && (tu < 0 || tu >= 1 || tv < 0 || tv >= 1)) continue;
       if (m.tiling == Tiling::kClamp) {
