@@ -24,6 +24,8 @@ echo "== resample to Onion-Slices (RBF, k = 8)"
 echo "== compress (MLVQ, data/configs/compress.xml)"
 "$bin/compressor" "$root/data/configs/compress.xml" "$out/default.onionBTF" "$out/default.codeBTF" \
   --report "$out/compress.json"
+echo "== compare the measured data with the codeBTF on the standard scene (MSSIM, PSNR; difference x4)"
+"$bin/previewer" "$root/data/configs/compare.xml" "$out/default.tempBTF" "$out/default.codeBTF" "$out/compare" --report "$out/compare.json"
 echo "== render previews (measured data on a plane, resampled data on a sphere under a sky)"
 "$bin/previewer" "$root/data/configs/previewer_plane.xml" "$out/default.tempBTF" "$out/preview_plane" \
   --report "$out/preview_plane.json"
@@ -45,6 +47,8 @@ Outputs of the main job:
   onionBTF (resampled)           $out/default.onionBTF
   codeBTF (compressed)           $out/default.codeBTF
   previews (PNG tone-mapped, EXR linear)  $out/preview_plane.png $out/preview_sphere.png (.exr)
+  original vs compressed         $out/compare/original.png compressed.png difference.png (x4) (.exr)
+  comparison (MSSIM, PSNR)       $out/compare.json
   headers (btfinfo)              $out/*.txt
   texel (0,0) as CSV             $out/texel_0_0.tempBTF.csv $out/texel_0_0.onionBTF.csv
   reports (JSON)                 $out/synthesize.json $out/preprocess.json $out/resample.json $out/compress.json
