@@ -29,9 +29,12 @@ for c in "${cases[@]}"; do
   IFS=: read -r unit threshold size sigma <<<"$c"
   name="${unit}_${threshold}_${size}_${sigma}"
   pipeline="$out/configs/pipelines/$name.xml"
-  sed -e "s/threshold=\"[0-9.]*\"/threshold=\"$threshold\"/" "$root/data/configs/pipelines/hfm10.xml" > "$pipeline"
+  # Every unit first to its window type, then (block) all to the block type: the node wiring of
+  # hfm10.xml stays, only the metric changes.
+  sed -e "s/threshold=\"[0-9.]*\"/threshold=\"$threshold\"/" -e 's/type="BlockSSIM/type="SSIM/' \
+    "$root/data/configs/pipelines/hfm10.xml" > "$pipeline"
   if [ "$unit" = block ]; then
-    sed -i -e 's/type="SSIMScaling"/type="BlockSSIMScaling"/' -e 's/type="SSIM"/type="BlockSSIM"/' "$pipeline"
+    sed -i -e 's/type="SSIM/type="BlockSSIM/' "$pipeline"
     size=1 sigma=1
   fi
   cat > "$out/configs/$name.xml" <<XML
