@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -156,6 +157,12 @@ int main(int argc, char** argv) {
         std::vector<std::vector<double>> walls(contenders.size()), kernels(contenders.size());
         std::vector<std::vector<float>> values(contenders.size());
         const btf::eval::EvalSettings s{mode, btf::eval::Wrap::kTile};
+        std::vector<std::vector<double>> cpuTimes(contenders.size());
+        const auto processSeconds = [] {
+          timespec t{};
+          clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+          return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+        };
         const auto once = [&](std::size_t k) {
           const Contender& c = contenders[k];
           const auto& queries = random ? sets[c.n].first : sets[c.n].second;
@@ -177,7 +184,9 @@ int main(int argc, char** argv) {
         }
         for (int r = 0; r < repeats; ++r) {
           for (std::size_t k = 0; k < contenders.size(); ++k) {
+            const double c0 = processSeconds();
             walls[k].push_back(once(k));
+            cpuTimes[k].push_back(processSeconds() - c0);
             if (contenders[k].opencl) kernels[k].push_back(contenders[k].m->LastKernelSeconds());
           }
         }
@@ -191,6 +200,10 @@ int main(int argc, char** argv) {
           e["evaluations_per_second"] = n / median(walls[k]);  // including transfers
           e["best_evaluations_per_second"] = n / *std::min_element(walls[k].begin(), walls[k].end());
           if (c.opencl) e["kernel_evaluations_per_second"] = n / median(kernels[k]);
+          // Per second of CPU time of all this process's threads (PoCL's included): what the
+          // code costs, nearly independent of how many cores the other users of the machine hold.
+          // Times hardware_concurrency() it estimates the rate of an otherwise idle machine.
+          e["evaluations_per_cpu_second"] = n / median(cpuTimes[k]);
           btf::log::Info("{} {} {}: {:.2f} M/s (median of {})", c.name, modeName, setName,
                          n / median(walls[k]) * 1e-6, repeats);
         }

@@ -1,19 +1,23 @@
 # compare_benches.py: runs two bench_evaluator builds (a baseline and a candidate) alternately on one
 # codeBTF and prints per-case medians and candidate/baseline ratios; the machine is shared and noisy.
 #
-#   python3 compare_benches.py BASELINE_BENCH CANDIDATE_BENCH FILE.codeBTF [--rounds N] [-- ARGS...]
+#   python3 compare_benches.py BASELINE_BENCH CANDIDATE_BENCH FILE.codeBTF [--rounds N] [ARGS...]
 #
-# Each round runs both executables once (ARGS go to both, e.g. --repeats 3); the figure of a case
+# Each round runs both executables once (ARGS, any option the script does not know, go to both); the figure of a case
 # in one round is that run's evaluations_per_second; medians are over the rounds.
 import argparse
 import json
+import os
 import statistics
 import subprocess
 import sys
 
 
-def Run(bench, path, args):
-    done = subprocess.run([bench, path, *args], capture_output=True, text=True, check=True)
+def Run(bench, path, args, libraryPath):
+    env = dict(os.environ)
+    if libraryPath:
+        env["LD_LIBRARY_PATH"] = libraryPath
+    done = subprocess.run([bench, path, *args], capture_output=True, text=True, check=True, env=env)
     return json.loads(done.stdout)
 
 
@@ -32,13 +36,17 @@ def main():
     parser.add_argument("candidate")
     parser.add_argument("file")
     parser.add_argument("--rounds", type=int, default=5)
-    parser.add_argument("args", nargs="*")
-    options = parser.parse_args()
+    parser.add_argument("--candidate-extra", default="", help="more arguments for the candidate only")
+    parser.add_argument("--baseline-library-path", default="",
+                        help="LD_LIBRARY_PATH of the baseline only (a copied build whose RUNPATH points elsewhere)")
+    options, options.args = parser.parse_known_args()
     figures = {"baseline": {}, "candidate": {}}
     for _ in range(options.rounds):
         for name in ("baseline", "candidate"):
             bench = getattr(options, name)
-            for case, wall, kernel in Cases(Run(bench, options.file, options.args)):
+            args = options.args + (options.candidate_extra.split() if name == "candidate" else [])
+            library = options.baseline_library_path if name == "baseline" else ""
+            for case, wall, kernel in Cases(Run(bench, options.file, args, library)):
                 figures[name].setdefault(case, []).append((wall, kernel))
     print(f"{'case':28} {'baseline M/s':>13} {'candidate M/s':>14} {'ratio':>6}   (medians of {options.rounds} rounds; kernel-only in brackets)")
     for case in figures["candidate"]:

@@ -86,12 +86,13 @@ Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float vie
                   float alpha, float beta, int interpolation, int wrap) {
   const int nearest = interpolation == BTF_INTERP_NEAREST;
   Coords c;
-  c.x = shared::BtfTexelTapsFlat(x, m.width, wrap, interpolation == BTF_INTERP_FULL);
-  c.y = shared::BtfTexelTapsFlat(y, m.height, wrap, interpolation == BTF_INTERP_FULL);
+  // The branchy reference forms: on one query at a time they beat the branch-free ones the
+  // kernels use, and give the same taps (tests/components/evaluator/fast_math_test.cpp).
+  c.x = shared::BtfTexelTaps(x, m.width, wrap, interpolation == BTF_INTERP_FULL);
+  c.y = shared::BtfTexelTaps(y, m.height, wrap, interpolation == BTF_INTERP_FULL);
   const float values[4] = {viewAzimuth, viewElevation, alpha, beta};
   for (int k = 0; k < 4; ++k) {
-    c.d[k] = shared::BtfAxisTapsFlat(m.axes[k].data(), m.counts[k], values[k], k == 0, nearest,
-                                        m.inverseSteps[k]);
+    c.d[k] = shared::BtfAxisTaps(m.axes[k].data(), m.counts[k], values[k], k == 0, nearest);
   }
   return c;
 }
