@@ -29,7 +29,7 @@ cp -r "$cfgdir/pipelines" "$cfgdir/stages" "$out/configs/"
 cp "$config" "$out/configs/on.xml"
 cp "$config" "$out/configs/off.xml"
 pipeline=$(sed -n 's/.*<Pipeline src="\([^"]*\)".*/\1/p' "$config")
-sed 's/<CompareUnit \([^/]*\)\/>/<CompareUnit \1 prune="false"\/>/' "$cfgdir/$pipeline" > "$out/configs/pipelines/off.xml"
+sed -e 's/ prune="[a-z]*"//' -e 's/<CompareUnit \([^/]*\)\/>/<CompareUnit \1 prune="false"\/>/' "$cfgdir/$pipeline" > "$out/configs/pipelines/off.xml"
 sed -i "s#<Pipeline src=\"$pipeline\"/>#<Pipeline src=\"pipelines/off.xml\"/>#" "$out/configs/off.xml"
 echo "| size | pruning | seconds | texels/s | comparisons | pruned | ratio | mean SSIM | rel. RMSE |"
 echo "|---|---|---|---|---|---|---|---|---|"
