@@ -40,7 +40,8 @@ std::vector<Query> RandomQueries(std::size_t n) {
   const float pi = std::numbers::pi_v<float>;
   std::vector<Query> q(n);
   for (auto& e : q) {
-    e = {u(rng), u(rng), 2 * pi * u(rng), std::acos(u(rng)), 2 * pi * u(rng), std::acos(u(rng))};  // uniform over the hemisphere
+    e = {u(rng),          u(rng),           2 * pi * u(rng), std::acos(u(rng)),
+         2 * pi * u(rng), std::acos(u(rng))};  // uniform over the hemisphere
   }
   return q;
 }
@@ -112,10 +113,12 @@ int main(int argc, char** argv) {
     }();
     const double loadWall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto& info = material.Info();
-    out["material"] = {{"name", info.name}, {"width", info.width}, {"height", info.height},
-                       {"channels", material.Channels()}, {"nodes", info.nodes},
-                       {"counts", {info.counts[0], info.counts[1], info.counts[2], info.counts[3]}}};
-    out["load"] = {{"seconds", loadWall}, {"read_and_unpack_seconds", material.LoadSeconds()},
+    out["material"] = {
+        {"name", info.name},     {"width", info.width},
+        {"height", info.height}, {"channels", material.Channels()},
+        {"nodes", info.nodes},   {"counts", {info.counts[0], info.counts[1], info.counts[2], info.counts[3]}}};
+    out["load"] = {{"seconds", loadWall},
+                   {"read_and_unpack_seconds", material.LoadSeconds()},
                    {"codebook_bytes", info.codebookBytes},
                    {"resident_mib_added", ResidentMiB() - before}};
     out["opencl_device"] = material.DeviceName();
@@ -126,8 +129,7 @@ int main(int argc, char** argv) {
     if (sideBySide && material.UsesOpenCL()) {
       btf::eval::Options p = options;
       p.backend = btf::eval::Backend::kOpenCL;
-      p.extraBuildOptions = (p.extraBuildOptions.empty() ? "" : p.extraBuildOptions + " ") +
-                            "-DBTF_EVAL_PRECISE_MATH";
+      p.extraBuildOptions = (p.extraBuildOptions.empty() ? "" : p.extraBuildOptions + " ") + "-DBTF_EVAL_PRECISE_MATH";
       precise = btf::eval::Material::Load(path, p);
     }
     const std::pair<const char*, Interpolation> modes[] = {
@@ -204,12 +206,11 @@ int main(int argc, char** argv) {
           // code costs, nearly independent of how many cores the other users of the machine hold.
           // Times hardware_concurrency() it estimates the rate of an otherwise idle machine.
           e["evaluations_per_cpu_second"] = n / median(cpuTimes[k]);
-          btf::log::Info("{} {} {}: {:.2f} M/s (median of {})", c.name, modeName, setName,
-                         n / median(walls[k]) * 1e-6, repeats);
+          btf::log::Info("{} {} {}: {:.2f} M/s (median of {})", c.name, modeName, setName, n / median(walls[k]) * 1e-6,
+                         repeats);
         }
         if (precise) {
-          out["opencl"][modeName][setName]["speedup_over_precise_math"] =
-              median(walls[1]) / median(walls[0]);
+          out["opencl"][modeName][setName]["speedup_over_precise_math"] = median(walls[1]) / median(walls[0]);
         }
       }
     }

@@ -17,8 +17,7 @@ using mlvq::NodeType;
 
 namespace {
 
-constexpr const char* kSignature =
-    "(const BtfCoords* c, const BtfGlobals* g, __global const uint* token, float* out)";
+constexpr const char* kSignature = "(const BtfCoords* c, const BtfGlobals* g, __global const uint* token, float* out)";
 
 std::string Identifier(const std::string& id) {
   std::string name;
@@ -38,8 +37,7 @@ std::string PerChannel(std::uint32_t first, std::uint32_t count, F&& statement) 
   return code;
 }
 
-std::string Lerp(const char* a, const char* b, const std::string& w, std::uint32_t first,
-                 std::uint32_t count) {
+std::string Lerp(const char* a, const char* b, const std::string& w, std::uint32_t first, std::uint32_t count) {
   return PerChannel(first, count, [&](std::uint32_t k) {
     return fmt::format("  {0}[{3}] = {0}[{3}] + {2} * ({1}[{3}] - {0}[{3}]);\n", a, b, w, k);
   });
@@ -47,9 +45,9 @@ std::string Lerp(const char* a, const char* b, const std::string& w, std::uint32
 
 std::string Scale(const mlvq::NodeLayout& n) {
   if (!n.scaling) return {};
-  return "  const float s = as_float(token[1]);\n" +
-         PerChannel(n.channelFirst, n.channelCount,
-                    [](std::uint32_t k) { return fmt::format("  out[{0}] = out[{0}] * s;\n", k); });
+  return "  const float s = as_float(token[1]);\n" + PerChannel(n.channelFirst, n.channelCount, [](std::uint32_t k) {
+           return fmt::format("  out[{0}] = out[{0}] * s;\n", k);
+         });
 }
 
 class Generator {
@@ -104,9 +102,9 @@ class Generator {
         "#define BTF_COUNT_2 {}u\n#define BTF_COUNT_3 {}u\n#define BTF_ROOT {}\n"
         "#define BTF_INVERSE_STEP_0 {:.9e}f\n#define BTF_INVERSE_STEP_1 {:.9e}f\n"
         "#define BTF_INVERSE_STEP_2 {:.9e}f\n#define BTF_INVERSE_STEP_3 {:.9e}f\n",
-        m_.code.material.name, nodes.size(), interpolation_, m_.channels, m_.width, m_.height,
-        m_.counts[0], m_.counts[1], m_.counts[2], m_.counts[3], names_[0], m_.inverseSteps[0],
-        m_.inverseSteps[1], m_.inverseSteps[2], m_.inverseSteps[3]);
+        m_.code.material.name, nodes.size(), interpolation_, m_.channels, m_.width, m_.height, m_.counts[0],
+        m_.counts[1], m_.counts[2], m_.counts[3], names_[0], m_.inverseSteps[0], m_.inverseSteps[1], m_.inverseSteps[2],
+        m_.inverseSteps[3]);
     program.source = prelude + source;
     program.functionNames = names_;
     return program;
@@ -151,15 +149,13 @@ class Generator {
     switch (n.type) {
       case NodeType::kMaterials: {
         const auto row = [&](const char* tx, const char* ty) {
-          return fmt::format("g->book_{} + (c->{}.i0 * {}u + c->{}.i0) * {}u", index, ty, m_.width,
-                             tx, columns);
+          return fmt::format("g->book_{} + (c->{}.i0 * {}u + c->{}.i0) * {}u", index, ty, m_.width, tx, columns);
         };
         if (interpolation_ != BTF_INTERP_FULL) {
           body += fmt::format("  {}(c, g, {}, out);\n", child(0), row("x", "y"));
         } else {
           const auto at = [&](const char* ix, const char* iy) {
-            return fmt::format("g->book_{} + (c->y.{} * {}u + c->x.{}) * {}u", index, iy, m_.width,
-                               ix, columns);
+            return fmt::format("g->book_{} + (c->y.{} * {}u + c->x.{}) * {}u", index, iy, m_.width, ix, columns);
           };
           body += fmt::format("  float b[{0}], cc[{0}], d[{0}];\n", pc);
           body += fmt::format("  {}(c, g, {}, out);\n", child(0), at("i0", "i0"));
@@ -174,14 +170,12 @@ class Generator {
       }
       case NodeType::kFindOrPass:
       case NodeType::kLookup:
-        body += fmt::format("  {}(c, g, g->book_{} + token[0] * {}u, out);\n", child(0), index,
-                            columns);
+        body += fmt::format("  {}(c, g, g->book_{} + token[0] * {}u, out);\n", child(0), index, columns);
         body += Scale(n);
         break;
       case NodeType::kFindOrSplit: {
         const std::size_t width = nodes[n.children[0]].token.size();
-        body += fmt::format("  __global const uint* row = g->book_{} + token[0] * {}u;\n", index,
-                            columns);
+        body += fmt::format("  __global const uint* row = g->book_{} + token[0] * {}u;\n", index, columns);
         body += fmt::format("  {}(c, g, row + c->d[{}].i0 * {}u, out);\n", child(0), n.depth, width);
         if (interpolate) {
           body += fmt::format("  float t[{}];\n", pc);
@@ -192,8 +186,7 @@ class Generator {
         break;
       }
       case NodeType::kFindOrSave: {
-        body += fmt::format("  __global const uint* row = g->book_{} + token[0] * {}u;\n", index,
-                            columns);
+        body += fmt::format("  __global const uint* row = g->book_{} + token[0] * {}u;\n", index, columns);
         body += PerChannel(first, count, [](std::uint32_t k) { return fmt::format("  out[{}] = 0.0f;\n", k); });
         const std::uint32_t dims = 4 - n.depth;
         std::uint64_t strides[4] = {};
@@ -208,16 +201,13 @@ class Generator {
           for (std::uint32_t j = 0; j < dims; ++j) {
             const std::uint32_t dim = n.depth + j;
             const bool upper = (corner >> j) & 1u;
-            sample = fmt::format("{} + c->d[{}].{} * {}u", sample, dim, upper ? "i1" : "i0",
-                                 strides[dim]);
+            sample = fmt::format("{} + c->d[{}].{} * {}u", sample, dim, upper ? "i1" : "i0", strides[dim]);
             if (interpolate) {
               weight = fmt::format("({} * {})", weight,
-                                   upper ? fmt::format("c->d[{}].w", dim)
-                                         : fmt::format("(1.0f - c->d[{}].w)", dim));
+                                   upper ? fmt::format("c->d[{}].w", dim) : fmt::format("(1.0f - c->d[{}].w)", dim));
             }
           }
-          body += fmt::format("  {{\n    const uint s = ({}) * {}u;\n    const float w = {};\n", sample,
-                              count, weight);
+          body += fmt::format("  {{\n    const uint s = ({}) * {}u;\n    const float w = {};\n", sample, count, weight);
           body += PerChannel(0, count, [&](std::uint32_t k) {
             return fmt::format("    out[{0}] = out[{0}] + w * as_float(row[s + {1}u]);\n", first + k, k);
           });
@@ -237,9 +227,8 @@ class Generator {
       case NodeType::kTransform: {
         body += fmt::format("  float t[{}];\n  {}(c, g, token, t);\n", n.outputChannels, child(0));
         if (n.transform == BTF_TRANSFORM_IDENTITY) {
-          body += PerChannel(0, count, [&](std::uint32_t k) {
-            return fmt::format("  out[{}] = t[{}];\n", first + k, k);
-          });
+          body +=
+              PerChannel(0, count, [&](std::uint32_t k) { return fmt::format("  out[{}] = t[{}];\n", first + k, k); });
         } else {
           body += fmt::format(
               "  const BtfColor3 v = BtfApplyTransform({}u, 1, BtfMakeColor3(t[0], t[1], t[2]));\n"

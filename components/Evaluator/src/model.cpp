@@ -12,8 +12,7 @@ namespace btf::eval {
 
 namespace {
 
-std::vector<float> FloatAxis(const std::string& path, const char* field,
-                             const std::vector<double>& values) {
+std::vector<float> FloatAxis(const std::string& path, const char* field, const std::vector<double>& values) {
   std::vector<float> axis;
   axis.reserve(values.size());
   for (double v : values) axis.push_back(static_cast<float>(v));
@@ -82,8 +81,8 @@ Model LoadModel(const std::string& path) {
   return m;
 }
 
-Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float viewElevation,
-                  float alpha, float beta, int interpolation, int wrap) {
+Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float viewElevation, float alpha, float beta,
+                  int interpolation, int wrap) {
   const int nearest = interpolation == BTF_INTERP_NEAREST;
   Coords c;
   // The branchy reference forms: on one query at a time they beat the branch-free ones the

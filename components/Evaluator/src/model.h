@@ -34,7 +34,7 @@ struct Coords {
 };
 
 // wrap: BTF_WRAP_*; interpolation: BTF_INTERP_*. Alpha and beta come from common/onion_slices.h.
-Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float viewElevation,
-                  float alpha, float beta, int interpolation, int wrap);
+Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float viewElevation, float alpha, float beta,
+                  int interpolation, int wrap);
 
 }  // namespace btf::eval

@@ -18,9 +18,7 @@ namespace btf::eval {
 namespace {
 
 const char* ModeName(int interpolation) {
-  return interpolation == BTF_INTERP_NEAREST ? "nearest"
-         : interpolation == BTF_INTERP_ANGULAR ? "4d"
-                                               : "6d";
+  return interpolation == BTF_INTERP_NEAREST ? "nearest" : interpolation == BTF_INTERP_ANGULAR ? "4d" : "6d";
 }
 
 opencl::DeviceOptions DeviceOptionsOf(const Options& options) {
@@ -64,8 +62,7 @@ OpenClPath::OpenClPath(const Model& model, const Options& options)
       const std::size_t bytes = std::max<std::size_t>(words.size(), 1) * sizeof(std::uint32_t);
       books_[i] = cl::Buffer(context_.ClContext(), CL_MEM_READ_ONLY, bytes);
       if (!words.empty()) {
-        context_.Queue().enqueueWriteBuffer(books_[i], CL_TRUE, 0, words.size() * sizeof(std::uint32_t),
-                                            words.data());
+        context_.Queue().enqueueWriteBuffer(books_[i], CL_TRUE, 0, words.size() * sizeof(std::uint32_t), words.data());
       }
     }
   } catch (const cl::Error& e) {
@@ -78,9 +75,8 @@ OpenClPath::Variant& OpenClPath::Get(int interpolation) {
   if (found != variants_.end()) return found->second;
   Variant v;
   v.generated = GenerateProgram(model_, interpolation);
-  const std::string name =
-      SafeName(model_.code.material.name.empty() ? "material" : model_.code.material.name) + "-" +
-      ModeName(interpolation);
+  const std::string name = SafeName(model_.code.material.name.empty() ? "material" : model_.code.material.name) + "-" +
+                           ModeName(interpolation);
   if (!options_.dumpDirectory.empty()) {
     const std::string path = WriteSource(options_.dumpDirectory, name, v.generated.source);
     log::Info("evaluator: generated program written to {}", path);
@@ -93,16 +89,15 @@ OpenClPath::Variant& OpenClPath::Get(int interpolation) {
     // The build log alone rarely suffices: keep the program it refers to.
     std::string where;
     try {
-      const std::filesystem::path folder =
-          options_.dumpDirectory.empty() ? std::filesystem::temp_directory_path() / "btfcut-evaluator"
-                                         : std::filesystem::path(options_.dumpDirectory);
+      const std::filesystem::path folder = options_.dumpDirectory.empty()
+                                               ? std::filesystem::temp_directory_path() / "btfcut-evaluator"
+                                               : std::filesystem::path(options_.dumpDirectory);
       where = WriteSource(folder.string(), name + "-failed", v.generated.source);
     } catch (const std::exception&) {
       where = "(could not be written)";
     }
     log::Error("{}\ngenerated program: {}", e.what(), where);
-    throw OpenCLError("clBuildProgram", -11,
-                      fmt::format("{}\ngenerated program: {}", e.what(), where));
+    throw OpenCLError("clBuildProgram", -11, fmt::format("{}\ngenerated program: {}", e.what(), where));
   }
   buildSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   v.buffer = opencl::MakeKernel(v.program, "EvaluateBuffer");
@@ -116,8 +111,8 @@ void OpenClPath::SetCodebookArgs(const Variant& v, cl::Kernel& kernel) {
   for (std::uint32_t node : v.generated.bufferNodes) kernel.setArg(arg++, books_[node]);
 }
 
-void OpenClPath::Evaluate(const float* records, std::size_t count, bool cartesian, int interpolation,
-                          int wrap, float* out) {
+void OpenClPath::Evaluate(const float* records, std::size_t count, bool cartesian, int interpolation, int wrap,
+                          float* out) {
   std::lock_guard lock(mutex_);
   if (count == 0) return;
   Variant& v = Get(interpolation);
@@ -159,17 +154,17 @@ void OpenClPath::Evaluate(const float* records, std::size_t count, bool cartesia
   }
 }
 
-void OpenClPath::EvaluateImage(std::uint32_t width, std::uint32_t height, const float* a,
-                               const float* b, int interpolation, int wrap, float* out) {
+void OpenClPath::EvaluateImage(std::uint32_t width, std::uint32_t height, const float* a, const float* b,
+                               int interpolation, int wrap, float* out) {
   std::lock_guard lock(mutex_);
   if (width == 0 || height == 0) return;
   Variant& v = Get(interpolation);
   try {
     const cl::ImageFormat format(CL_RGBA, CL_FLOAT);
-    cl::Image2D imageA(context_.ClContext(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, format, width,
-                       height, 0, const_cast<float*>(a));
-    cl::Image2D imageB(context_.ClContext(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, format, width,
-                       height, 0, const_cast<float*>(b));
+    cl::Image2D imageA(context_.ClContext(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, format, width, height, 0,
+                       const_cast<float*>(a));
+    cl::Image2D imageB(context_.ClContext(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, format, width, height, 0,
+                       const_cast<float*>(b));
     cl::Image2D result(context_.ClContext(), CL_MEM_WRITE_ONLY, format, width, height);
     SetCodebookArgs(v, v.image);
     cl_uint arg = static_cast<cl_uint>(v.generated.bufferNodes.size());
@@ -179,10 +174,10 @@ void OpenClPath::EvaluateImage(std::uint32_t width, std::uint32_t height, const 
     v.image.setArg(arg++, static_cast<cl_int>(wrap));
     const std::size_t local = 8;
     const auto& queue = context_.Queue();
-    queue.enqueueNDRangeKernel(v.image, cl::NullRange,
-                               cl::NDRange(opencl::RoundUpToMultiple(width, local),
-                                           opencl::RoundUpToMultiple(height, local)),
-                               cl::NDRange(local, local));
+    queue.enqueueNDRangeKernel(
+        v.image, cl::NullRange,
+        cl::NDRange(opencl::RoundUpToMultiple(width, local), opencl::RoundUpToMultiple(height, local)),
+        cl::NDRange(local, local));
     cl::array<cl::size_type, 3> origin = {0, 0, 0};
     cl::array<cl::size_type, 3> region = {width, height, 1};
     queue.enqueueReadImage(result, CL_TRUE, origin, region, 0, 0, out);

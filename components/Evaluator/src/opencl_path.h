@@ -13,8 +13,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <vector>
 #include <string>
+#include <vector>
 
 namespace btf::eval {
 
@@ -23,10 +23,9 @@ class OpenClPath {
   OpenClPath(const Model& model, const Options& options);
   std::string DeviceName() const { return context_.Info().deviceName; }
   // records: count x (6 or 8) floats; out: count x channels.
-  void Evaluate(const float* records, std::size_t count, bool cartesian, int interpolation,
-                int wrap, float* out);
-  void EvaluateImage(std::uint32_t width, std::uint32_t height, const float* a, const float* b,
-                     int interpolation, int wrap, float* out);
+  void Evaluate(const float* records, std::size_t count, bool cartesian, int interpolation, int wrap, float* out);
+  void EvaluateImage(std::uint32_t width, std::uint32_t height, const float* a, const float* b, int interpolation,
+                     int wrap, float* out);
   double BuildSeconds() const { return buildSeconds_; }
   double LastKernelSeconds() const { return lastKernelSeconds_; }
 

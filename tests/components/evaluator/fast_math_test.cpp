@@ -19,9 +19,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Angle difference folded into [-pi, pi]: alpha = pi and -pi are the same direction.
-double AngleError(double a, double b) {
-  return std::abs(std::remainder(a - b, 2 * kPi));
-}
+double AngleError(double a, double b) { return std::abs(std::remainder(a - b, 2 * kPi)); }
 
 TEST(FastMath, SinCosWithinTheStatedError) {
   std::mt19937 rng(7);
@@ -74,8 +72,8 @@ TEST(FastMath, OnionSlicesWithinTheStatedErrorOfTheExactForm) {
   const auto account = [&](const shared::BtfOnionSlicesF& f, const shared::BtfOnionSlicesF& e,
                            const geometry::OnionSlices& d) {
     // An alpha error counts as the distance on the sphere it makes: times cos(beta).
-    fastToExact = std::max({fastToExact, AngleError(f.alpha, e.alpha) * std::cos(d.beta),
-                            double(std::abs(f.beta - e.beta))});
+    fastToExact =
+        std::max({fastToExact, AngleError(f.alpha, e.alpha) * std::cos(d.beta), double(std::abs(f.beta - e.beta))});
     fastToDouble = std::max({fastToDouble, AngleError(f.alpha, d.alpha), std::abs(double(f.beta) - d.beta)});
     exactToDouble = std::max({exactToDouble, AngleError(e.alpha, d.alpha), std::abs(double(e.beta) - d.beta)});
   };
@@ -110,8 +108,8 @@ TEST(FastMath, VectorAnglesWithinTheStatedError) {
     const float s = std::exp2(40.0f * u(rng));
     const float x = u(rng) * s, y = u(rng) * s, z = u(rng) * s;
     worst = std::max(worst, AngleError(shared::BtfVectorAzimuthFast(x, y), shared::BtfVectorAzimuth(x, y)));
-    worst = std::max(worst, double(std::abs(shared::BtfVectorElevationFast(x, y, z) -
-                                            shared::BtfVectorElevation(x, y, z))));
+    worst = std::max(worst,
+                     double(std::abs(shared::BtfVectorElevationFast(x, y, z) - shared::BtfVectorElevation(x, y, z))));
   }
   EXPECT_LE(worst, 6e-7);
   EXPECT_EQ(shared::BtfVectorAzimuthFast(0.0f, 0.0f), 0.0f);
@@ -136,7 +134,8 @@ TEST(FastMath, BranchFreeTapsEqualTheReferenceTaps) {
     std::vector<float> coords = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
                                  -std::numeric_limits<float>::infinity()};
     for (float s : axis) {
-      for (float c : {s, std::nextafter(s, -10.0f), std::nextafter(s, 10.0f), s + 2 * pi, s - 2 * pi}) coords.push_back(c);
+      for (float c : {s, std::nextafter(s, -10.0f), std::nextafter(s, 10.0f), s + 2 * pi, s - 2 * pi})
+        coords.push_back(c);
     }
     for (std::size_t i = 0; i + 1 < axis.size(); ++i) coords.push_back(0.5f * (axis[i] + axis[i + 1]));
     for (int i = 0; i < 20000; ++i) coords.push_back(u(rng));
@@ -149,9 +148,9 @@ TEST(FastMath, BranchFreeTapsEqualTheReferenceTaps) {
             const shared::BtfTaps a = shared::BtfAxisTaps(axis.data(), n, c, periodic, nearest);
             const shared::BtfTaps b = shared::BtfAxisTapsFlat(axis.data(), n, c, periodic, nearest, inverseStep);
             ASSERT_TRUE(a.i0 == b.i0 && a.i1 == b.i1 && std::memcmp(&a.w, &b.w, sizeof a.w) == 0)
-                << "n " << n << " c " << c << " periodic " << periodic << " nearest " << nearest
-                << " inverseStep " << inverseStep << ": " << a.i0 << " " << a.i1 << " " << a.w << " vs " << b.i0
-                << " " << b.i1 << " " << b.w;
+                << "n " << n << " c " << c << " periodic " << periodic << " nearest " << nearest << " inverseStep "
+                << inverseStep << ": " << a.i0 << " " << a.i1 << " " << a.w << " vs " << b.i0 << " " << b.i1 << " "
+                << b.w;
           }
         }
       }
@@ -162,11 +161,17 @@ TEST(FastMath, BranchFreeTapsEqualTheReferenceTaps) {
 TEST(FastMath, BranchFreeTexelTapsEqualTheReferenceTaps) {
   std::mt19937 rng(12);
   std::uniform_real_distribution<float> u(-3.0f, 3.0f);
-  std::vector<float> coords = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
-                               -std::numeric_limits<float>::infinity(), 0.0f, -0.0f, 1.0f, 0.5f};
+  std::vector<float> coords = {std::numeric_limits<float>::quiet_NaN(),
+                               std::numeric_limits<float>::infinity(),
+                               -std::numeric_limits<float>::infinity(),
+                               0.0f,
+                               -0.0f,
+                               1.0f,
+                               0.5f};
   for (int i = 0; i < 20000; ++i) coords.push_back(u(rng));
   for (std::uint32_t size : {1u, 2u, 5u, 32u}) {
-    for (std::uint32_t i = 0; i <= 2 * size; ++i) coords.push_back((static_cast<float>(i) * 0.5f) / static_cast<float>(size));
+    for (std::uint32_t i = 0; i <= 2 * size; ++i)
+      coords.push_back((static_cast<float>(i) * 0.5f) / static_cast<float>(size));
     for (int wrap : {BTF_WRAP_TILE, BTF_WRAP_CLAMP}) {
       for (int bilinear = 0; bilinear < 2; ++bilinear) {
         for (float c : coords) {
