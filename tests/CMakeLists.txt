@@ -13,14 +13,20 @@ target_compile_definitions(btfcut_test_main PRIVATE
   BTFCUT_TEST_DATA_DIR="${BTFCUT_DATA_DIR}"
   BTFCUT_TEST_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 
-# btfcut_add_gtest(<name> SOURCES <files...> LIBS <targets...>)
+# btfcut_add_gtest(<name> SOURCES <files...> LIBS <targets...> [FILTER <gtest filter>])
+# FILTER keeps tests out of ctest that only make sense when run on purpose (e.g. "-Golden.Regenerate"),
+# so that the suite never reports a skipped test.
 function(btfcut_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "FILTER" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} btfcut_test_main btfcut_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(filter)
+  if(ARG_FILTER)
+    set(filter TEST_FILTER ${ARG_FILTER})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 ${filter} PROPERTIES TIMEOUT 600)
 endfunction()
 
 btfcut_add_subdirectories()

@@ -1,5 +1,5 @@
-// A fresh folder per test under $BTFCUT_TEMP_DIR (ctest sets it) or the system temp dir,
-// removed when the test ends so runs never see each other's files.
+// A fresh folder per test (and process) under $BTFCUT_TEMP_DIR or the system temp dir, removed
+// when the test ends so runs never see each other's files.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <unistd.h>
 
 namespace btf::test {
 
@@ -15,7 +16,10 @@ class TempDir {
   TempDir() {
     const char* base = std::getenv("BTFCUT_TEMP_DIR");
     const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "test";
+    // The pid keeps apart the processes ctest runs in parallel, which matters where a suite-level
+    // fixture (no current test) makes its folder.
+    std::string name = (info ? std::string(info->test_suite_name()) + "." + info->name() : "suite") + "." +
+                       std::to_string(getpid());
     for (char& c : name) {
       if (c == '/') c = '_';
     }

@@ -4,7 +4,9 @@
 btfcut_add_gtest(test_evaluator
   SOURCES fixtures.cpp ${CMAKE_SOURCE_DIR}/tests/core/compressor/test_data.cpp evaluator_test.cpp
           golden_test.cpp sampling_test.cpp fast_math_test.cpp
-  LIBS btfcut::Evaluator btfcut::compressor)
+  LIBS btfcut::Evaluator btfcut::compressor
+  # Golden.Regenerate rewrites golden/ and is run by hand only (see golden_test.cpp)
+  FILTER "-Golden.Regenerate")
 target_compile_definitions(test_evaluator PRIVATE
   BTFCUT_EVALUATOR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 target_include_directories(test_evaluator PRIVATE ${CMAKE_SOURCE_DIR}/tests/core/compressor)

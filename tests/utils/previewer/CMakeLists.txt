@@ -4,7 +4,9 @@
 btfcut_add_gtest(test_previewer
   SOURCES quality_test.cpp sampler_test.cpp scene_test.cpp raster_file_test.cpp tool_test.cpp codebtf_test.cpp
           compare_test.cpp orientation_test.cpp
-  LIBS btfcut::previewer btfcut::synth)
+  LIBS btfcut::previewer btfcut::synth
+  # run only by previewer_mssim_vs_skimage below, which provides the venv
+  FILTER "-MssimReference.*")
 # The codeBTF and compare tests make their data with the real tools.
 add_dependencies(test_previewer previewer compressor synthesizer preprocessor resampler)
 
@@ -18,7 +20,7 @@ add_test(NAME previewer_mssim_vs_skimage
          COMMAND test_previewer --gtest_filter=MssimReference.*)
 set_tests_properties(previewer_mssim_vs_skimage PROPERTIES
   FIXTURES_REQUIRED previewer_skimage TIMEOUT 120
-  ENVIRONMENT "${BTFCUT_TEST_ENV};BTFCUT_SKIMAGE_PYTHON=${previewer_venv}/bin/python;BTFCUT_SKIMAGE_SCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/mssim_reference.py"
+  ENVIRONMENT "BTFCUT_SKIMAGE_PYTHON=${previewer_venv}/bin/python;BTFCUT_SKIMAGE_SCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/mssim_reference.py"
   # a skip would pass silently: demand the comparison lines
   PASS_REGULAR_EXPRESSION "scikit-image -?[0-9]"
   FAIL_REGULAR_EXPRESSION "SKIPPED|FAILED")
