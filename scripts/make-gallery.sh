@@ -38,7 +38,7 @@ cmp = json.load(open(f"{out}/compare.json"))
 comp = json.load(open(f"{out}/compress.json"))
 env = json.load(open(f"{out}/environment.json"))
 figures = {
-    "material": "data/materials/default.xml (32 x 32 texels, 81 x 81 directions)",
+    "material": "data/materials/default.xml (16 x 16 texels, 81 x 81 directions)",
     "compressionRatio": comp.get("compression_ratio"),
     "mssim": cmp["compare"]["mssim"],
     "psnr": cmp["compare"]["psnr"],

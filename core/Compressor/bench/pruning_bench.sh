@@ -15,7 +15,7 @@ config=${4:-$root/data/configs/compress.xml}
 bin=$build/bin
 mkdir -p "$out"
 if [ ! -f "$out/m.onionBTF" ]; then
-  sed "s/width=\"32\" height=\"32\"/width=\"$size\" height=\"$size\"/" "$root/data/materials/default.xml" > "$out/material.xml"
+  sed -E "s/width=\"[0-9]+\" height=\"[0-9]+\"/width=\"$size\" height=\"$size\"/" "$root/data/materials/default.xml" > "$out/material.xml"
   "$bin/synthesizer" "$out/material.xml" "$out/raw" --quiet
   "$bin/preprocessor" "$root/data/configs/preprocess_ubo2003.xml" "$out/raw" "$out/m.tempBTF" --quiet
   "$bin/resampler" "$root/data/configs/resample.xml" "$out/m.tempBTF" "$out/m.onionBTF" --quiet

@@ -32,7 +32,7 @@ TEST(DefaultQuality, SmallSynthesizedMaterialReachesTheBound) {
   // The bundled default material at 8 x 8 texels (same weave, lobes and 81 x 81 directions):
   // the same kind of data as docs/compressor.md's sweep, small enough for the test suite.
   std::string material = test::Slurp(DataDir() + "/materials/default.xml");
-  material = std::regex_replace(material, std::regex("width=\"32\" height=\"32\""), "width=\"8\" height=\"8\"");
+  material = std::regex_replace(material, std::regex("width=\"[0-9]+\" height=\"[0-9]+\""), "width=\"8\" height=\"8\"");
   ASSERT_NE(material.find("width=\"8\""), std::string::npos);
   std::ofstream(dir.File("material.xml")) << material;
   const std::string d = dir.Path().string();
