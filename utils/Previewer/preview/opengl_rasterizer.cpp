@@ -4,6 +4,7 @@
 
 #include "btfcut/errors.h"
 #include "preview/environment.h"
+#include "preview/scene_lights.h"
 
 #if BTFCUT_HAVE_OPENGL
 #include "rasterizer_gl/gbuffer_rasterizer.h"
@@ -92,19 +93,11 @@ RasterEffects OpenGlRasterizer::Effects() const {
   return effects;
 }
 
-int OpenGlRasterizer::SubImageCount() const { return static_cast<int>(scene_.cameras.size() * scene_.lightings.size()); }
+int OpenGlRasterizer::SubImageCount() const { return SceneSubImageCount(scene_); }
 
-std::vector<std::string> OpenGlRasterizer::SubImageLabels() const {
-  std::vector<std::string> labels;
-  for (const Camera& c : scene_.cameras)
-    for (const Lighting& l : scene_.lightings) labels.push_back(c.label + " / " + l.label);
-  return labels;
-}
+std::vector<std::string> OpenGlRasterizer::SubImageLabels() const { return SceneSubImageLabels(scene_); }
 
-int OpenGlRasterizer::PassCount(int subImage) const {
-  const Lighting& l = scene_.lightings[static_cast<std::size_t>(subImage) % scene_.lightings.size()];
-  return static_cast<int>(l.directional.size()) + (l.environment ? l.environment->lights : 0);
-}
+int OpenGlRasterizer::PassCount(int subImage) const { return ScenePassCount(scene_, subImage); }
 
 void OpenGlRasterizer::SetCamera(int camera, const Camera& value) {
   scene_.cameras.at(static_cast<std::size_t>(camera)) = value;
@@ -117,27 +110,9 @@ void OpenGlRasterizer::SetLighting(int lighting, const Lighting& value) {
   lights_[static_cast<std::size_t>(lighting)].reset();
 }
 
-const std::vector<OpenGlRasterizer::Light>& OpenGlRasterizer::LightsOf(int lighting) {
+const std::vector<SceneLight>& OpenGlRasterizer::LightsOf(int lighting) {
   auto& slot = lights_[static_cast<std::size_t>(lighting)];
-  if (slot) return *slot;
-  const Lighting& l = scene_.lightings[static_cast<std::size_t>(lighting)];
-  std::vector<Light> lights;
-  for (std::size_t i = 0; i < l.directional.size(); ++i) {
-    const DirectionalLight& d = l.directional[i];
-    const glm::dvec3 e = d.color * d.irradiance;
-    lights.push_back({glm::vec3(geometry::SphericalToCartesian(d.direction)),
-                      {static_cast<float>(e.x), static_cast<float>(e.y), static_cast<float>(e.z)},
-                      fmt::format("directional {}", i)});
-  }
-  if (l.environment) {
-    const auto start = std::chrono::steady_clock::now();
-    const EnvironmentMap map = LoadEnvironment(*l.environment);
-    int i = 0;
-    for (const VirtualLight& v : HaltonLights(map, l.environment->lights, l.environment->rotationDeg))
-      lights.push_back({glm::vec3(v.direction), v.radiance, fmt::format("environment {}", i++)});
-    environmentSeconds_ += Seconds(start);
-  }
-  slot = std::move(lights);
+  if (!slot) slot = BuildSceneLights(scene_.lightings[static_cast<std::size_t>(lighting)], environmentSeconds_);
   return *slot;
 }
 
@@ -187,14 +162,14 @@ const CoordinateRaster& OpenGlRasterizer::Surface(int camera) {
 LightPass OpenGlRasterizer::Pass(int subImage, int pass) {
   const int lighting = subImage % static_cast<int>(scene_.lightings.size());
   CastCamera(subImage / static_cast<int>(scene_.lightings.size()));
-  const Light& light = LightsOf(lighting)[static_cast<std::size_t>(pass)];
+  const SceneLight& light = LightsOf(lighting)[static_cast<std::size_t>(pass)];
   LightPass out;
   out.label = light.label;
   out.radiance = light.radiance;
   out.raster = surface_;
   for (std::size_t p = 0; p < out.raster.PixelCount(); ++p) {
     if (!out.raster.valid[p]) continue;
-    const glm::vec3 l = light.direction;
+    const glm::vec3 l(light.direction);
     out.raster.coords[p].light = glm::normalize(
         glm::vec3(glm::dot(l, frame_->tangent[p]), glm::dot(l, frame_->bitangent[p]), glm::dot(l, frame_->normal[p])));
   }

@@ -2,6 +2,8 @@
 // or cylinder tessellated, drawn through components/RasterizerOpenGL into BTF coordinates.
 #pragma once
 
+#include "preview/scene_lights.h"
+
 #include "preview/rasterizer.h"
 #include "preview/scene.h"
 
@@ -46,12 +48,7 @@ class OpenGlRasterizer : public Rasterizer {
   std::size_t TriangleCount() const { return triangles_; }
 
  private:
-  struct Light {
-    glm::vec3 direction;
-    std::array<float, 3> radiance;
-    std::string label;
-  };
-  const std::vector<Light>& LightsOf(int lighting);
+  const std::vector<SceneLight>& LightsOf(int lighting);
   void CastCamera(int camera);
 
   Scene scene_;
@@ -60,7 +57,7 @@ class OpenGlRasterizer : public Rasterizer {
   gl::Context* context_ = nullptr;
   std::unique_ptr<gl::GBufferRasterizer> gbuffer_;
   std::unique_ptr<gl::GBuffer> frame_;
-  std::vector<std::optional<std::vector<Light>>> lights_;
+  std::vector<std::optional<std::vector<SceneLight>>> lights_;
   int castCamera_ = -1;
   CoordinateRaster surface_;
   std::size_t triangles_ = 0;

@@ -4,6 +4,7 @@
 
 #include "btfcut/errors.h"
 #include "preview/scene_geometry.h"
+#include "preview/scene_lights.h"
 
 #include <glm/geometric.hpp>
 
@@ -45,43 +46,15 @@ SceneRasterizer::SceneRasterizer(Scene scene, TextureInfo texture)
   }
 }
 
-int SceneRasterizer::SubImageCount() const {
-  return static_cast<int>(scene_.cameras.size() * scene_.lightings.size());
-}
+int SceneRasterizer::SubImageCount() const { return SceneSubImageCount(scene_); }
 
-std::vector<std::string> SceneRasterizer::SubImageLabels() const {
-  std::vector<std::string> labels;
-  for (const Camera& c : scene_.cameras)
-    for (const Lighting& l : scene_.lightings) labels.push_back(c.label + " / " + l.label);
-  return labels;
-}
+std::vector<std::string> SceneRasterizer::SubImageLabels() const { return SceneSubImageLabels(scene_); }
 
-int SceneRasterizer::PassCount(int subImage) const {
-  const Lighting& l = scene_.lightings[static_cast<std::size_t>(subImage) % scene_.lightings.size()];
-  return static_cast<int>(l.directional.size()) + (l.environment ? l.environment->lights : 0);
-}
+int SceneRasterizer::PassCount(int subImage) const { return ScenePassCount(scene_, subImage); }
 
-const std::vector<SceneRasterizer::Light>& SceneRasterizer::LightsOf(int lighting) {
+const std::vector<SceneLight>& SceneRasterizer::LightsOf(int lighting) {
   auto& slot = lights_[static_cast<std::size_t>(lighting)];
-  if (slot) return *slot;
-  const Lighting& l = scene_.lightings[static_cast<std::size_t>(lighting)];
-  std::vector<Light> lights;
-  for (std::size_t i = 0; i < l.directional.size(); ++i) {
-    const DirectionalLight& d = l.directional[i];
-    const glm::dvec3 e = d.color * d.irradiance;
-    lights.push_back({geometry::SphericalToCartesian(d.direction),
-                      {static_cast<float>(e.x), static_cast<float>(e.y), static_cast<float>(e.z)},
-                      fmt::format("directional {}", i)});
-  }
-  if (l.environment) {  // the only place an environment map is ever read or sampled
-    const auto start = std::chrono::steady_clock::now();
-    const EnvironmentMap map = LoadEnvironment(*l.environment);
-    int i = 0;
-    for (const VirtualLight& v : HaltonLights(map, l.environment->lights, l.environment->rotationDeg))
-      lights.push_back({v.direction, v.radiance, fmt::format("environment {}", i++)});
-    environmentSeconds_ += Seconds(start);
-  }
-  slot = std::move(lights);
+  if (!slot) slot = BuildSceneLights(scene_.lightings[static_cast<std::size_t>(lighting)], environmentSeconds_);
   return *slot;
 }
 
@@ -126,7 +99,7 @@ void SceneRasterizer::CastCamera(int camera) {
 LightPass SceneRasterizer::Pass(int subImage, int pass) {
   const int lighting = subImage % static_cast<int>(scene_.lightings.size());
   CastCamera(subImage / static_cast<int>(scene_.lightings.size()));
-  const Light& light = LightsOf(lighting)[static_cast<std::size_t>(pass)];
+  const SceneLight& light = LightsOf(lighting)[static_cast<std::size_t>(pass)];
   LightPass out;
   out.label = light.label;
   out.radiance = light.radiance;

@@ -3,6 +3,8 @@
 // sampled only when a lighting has one; the surface of a camera is cast once for all its passes.
 #pragma once
 
+#include "preview/scene_lights.h"
+
 #include "preview/environment.h"
 #include "preview/rasterizer.h"
 #include "preview/scene.h"
@@ -32,18 +34,13 @@ class SceneRasterizer : public Rasterizer {
   double EnvironmentSeconds() const { return environmentSeconds_; }
 
  private:
-  struct Light {
-    glm::dvec3 direction;
-    std::array<float, 3> radiance;
-    std::string label;
-  };
-  const std::vector<Light>& LightsOf(int lighting);
+  const std::vector<SceneLight>& LightsOf(int lighting);
   void CastCamera(int camera);
 
   Scene scene_;
   TextureInfo texture_;
   RasterEffects effects_;
-  std::vector<std::optional<std::vector<Light>>> lights_;  // per lighting, built on first use
+  std::vector<std::optional<std::vector<SceneLight>>> lights_;  // per lighting, built on first use
   int castCamera_ = -1;
   CoordinateRaster surface_;  // the cast camera's coordinates, light not yet filled in
   std::vector<SurfaceFrame> frames_;
