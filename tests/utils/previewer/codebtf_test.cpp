@@ -25,25 +25,6 @@ std::string DataDir() {
   return d ? d : "data";
 }
 
-// A compressor config whose pipeline never matches (threshold 1 everywhere, exact 16-bit floats
-// are not even needed: the Compressor reports RMSE 0), so the codeBTF holds the onionBTF itself.
-void WriteLosslessConfig(const std::string& path) {
-  std::ofstream(path) << R"(<BTFCut version="1.0"><Compressor>
-  <OnionBTF><Source>BTFCUT_ARG1</Source></OnionBTF>
-  <Compute backend="cpu"/>
-  <Pipeline root="P4">
-    <CompareUnit id="ssim" type="SSIM" k1="0.01" k2="0.03" range="1"/>
-    <Node id="P4" type="FindOrSplit" compare="ssim" child="P3" threshold="1"/>
-    <Node id="P3" type="FindOrSplit" compare="ssim" child="P2" threshold="1"/>
-    <Node id="P2" type="FindOrSplit" compare="ssim" child="P1" threshold="1"/>
-    <Node id="P1" type="FindOrSave" compare="ssim" threshold="1"/>
-  </Pipeline>
-  <Stages><Stage name="all" texels="rest" order="sequential"/></Stages>
-  <CodeBTF><Target>BTFCUT_ARG2</Target><Options optimizeCodebooks="false" floatBits="16"/></CodeBTF>
-</Compressor></BTFCut>
-)";
-}
-
 // 4 x 4 texels, an asymmetric grid, values varying along every axis and texel (so that nearest,
 // 4D and 6D all give different images), positive and below 1.
 struct Fixture {
@@ -60,7 +41,7 @@ struct Fixture {
                  0.05f * static_cast<float>(e) + 0.04f * static_cast<float>(al) * (c == 1 ? -0.5f : 1.0f) +
                  0.025f * static_cast<float>(b) + 0.06f * static_cast<float>(c);
         });
-    WriteLosslessConfig(dir.File("lossless.xml"));
+    test::WriteLosslessConfig(dir.File("lossless.xml"));
     const auto r = btf::test::RunTool(
         "compressor", "'" + dir.File("lossless.xml") + "' '" + onion + "' '" + code + "' --quiet", dir.Path().string());
     EXPECT_EQ(r.exitCode, 0) << r.err;

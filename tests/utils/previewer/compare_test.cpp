@@ -3,6 +3,7 @@
 // tempBTF and from its onionBTF; a codeBTF without matching must compare as (nearly) identical.
 #include "support/run_tool.h"
 #include "support/temp_dir.h"
+#include "test_data.h"
 
 #include "btfcut/image/image_file.h"
 
@@ -36,20 +37,7 @@ class CompareTool : public ::testing::Test {
         DataDir() + "/configs/preprocess_ubo2003.xml '" + File("raw") + "' '" + File("m.tempBTF") + "'");
     Run("resampler", DataDir() + "/configs/resample.xml '" + File("m.tempBTF") + "' '" + File("m.onionBTF") + "'");
     Run("compressor", DataDir() + "/configs/compress.xml '" + File("m.onionBTF") + "' '" + File("m.codeBTF") + "'");
-    std::ofstream(File("lossless.xml")) << R"(<BTFCut version="1.0"><Compressor>
-  <OnionBTF><Source>BTFCUT_ARG1</Source></OnionBTF>
-  <Compute backend="cpu"/>
-  <Pipeline root="P4">
-    <CompareUnit id="ssim" type="SSIM" k1="0.01" k2="0.03" range="1"/>
-    <Node id="P4" type="FindOrSplit" compare="ssim" child="P3" threshold="1"/>
-    <Node id="P3" type="FindOrSplit" compare="ssim" child="P2" threshold="1"/>
-    <Node id="P2" type="FindOrSplit" compare="ssim" child="P1" threshold="1"/>
-    <Node id="P1" type="FindOrSave" compare="ssim" threshold="1"/>
-  </Pipeline>
-  <Stages><Stage name="all" texels="rest" order="sequential"/></Stages>
-  <CodeBTF><Target>BTFCUT_ARG2</Target><Options optimizeCodebooks="false" floatBits="16"/></CodeBTF>
-</Compressor></BTFCut>
-)";
+    btf::preview::test::WriteLosslessConfig(File("lossless.xml"));
     Run("compressor", "'" + File("lossless.xml") + "' '" + File("m.onionBTF") + "' '" + File("lossless.codeBTF") + "'");
   }
   static void TearDownTestSuite() {

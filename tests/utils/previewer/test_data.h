@@ -7,6 +7,7 @@
 #include "synth/renderer.h"
 
 #include <functional>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,25 @@ inline format::OnionBtfHeader WriteOnionBtf(const std::string& path, int width, 
   writer.AppendLinear(values);
   writer.Commit();
   return header;
+}
+
+// A compressor config whose pipeline never matches (threshold 1 everywhere, exact 16-bit floats
+// are not even needed: the Compressor reports RMSE 0), so the codeBTF holds the onionBTF itself.
+inline void WriteLosslessConfig(const std::string& path) {
+  std::ofstream(path) << R"(<BTFCut version="1.0"><Compressor>
+  <OnionBTF><Source>BTFCUT_ARG1</Source></OnionBTF>
+  <Compute backend="cpu"/>
+  <Pipeline root="P4">
+    <CompareUnit id="ssim" type="SSIM" k1="0.01" k2="0.03" range="1"/>
+    <Node id="P4" type="FindOrSplit" compare="ssim" child="P3" threshold="1"/>
+    <Node id="P3" type="FindOrSplit" compare="ssim" child="P2" threshold="1"/>
+    <Node id="P2" type="FindOrSplit" compare="ssim" child="P1" threshold="1"/>
+    <Node id="P1" type="FindOrSave" compare="ssim" threshold="1"/>
+  </Pipeline>
+  <Stages><Stage name="all" texels="rest" order="sequential"/></Stages>
+  <CodeBTF><Target>BTFCUT_ARG2</Target><Options optimizeCodebooks="false" floatBits="16"/></CodeBTF>
+</Compressor></BTFCut>
+)";
 }
 
 }  // namespace btf::preview::test
