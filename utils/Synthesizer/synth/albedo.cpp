@@ -74,7 +74,8 @@ std::vector<float> BakeAlbedo(const Material& m) {
       }
       for (int k = 0; k < m.channels; ++k) {
         const double ca = a.colorA[k], cb = a.colorB[k];
-        const double value = (ca + (cb - ca) * mix) * shade;
+        const double base = a.logMix ? std::exp(std::log(ca) + (std::log(cb) - std::log(ca)) * mix) : ca + (cb - ca) * mix;
+        const double value = base * shade;
         out[t * m.channels + k] = static_cast<float>(value);
       }
     }

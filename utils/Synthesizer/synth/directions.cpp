@@ -21,6 +21,17 @@ std::vector<Direction> MakeDirections(const std::vector<Ring>& rings) {
   return directions;
 }
 
+std::vector<Direction> WithinElevations(const std::vector<Direction>& directions, double minDeg, double maxDeg) {
+  // Ring elevations went through Radians(); the slack keeps a bound equal to a ring's elevation inside.
+  constexpr double kSlackDeg = 1e-9;
+  std::vector<Direction> kept;
+  for (const Direction& d : directions) {
+    const double deg = Degrees(d.elevation);
+    if (deg >= minDeg - kSlackDeg && deg <= maxDeg + kSlackDeg) kept.push_back(d);
+  }
+  return kept;
+}
+
 std::vector<Ring> Ubo81Rings() {
   return {{0, 1, 0}, {15, 6, 0}, {30, 12, 0}, {45, 18, 0}, {60, 20, 0}, {75, 24, 0}};
 }

@@ -28,6 +28,9 @@ struct Ring {
 // Rings in order, each with increasing azimuth: the order of the running numbers in a data set.
 std::vector<Direction> MakeDirections(const std::vector<Ring>& rings);
 
+// The directions whose elevation lies in [minDeg, maxDeg] (inclusive, to rounding), order kept.
+std::vector<Direction> WithinElevations(const std::vector<Direction>& directions, double minDeg, double maxDeg);
+
 // The 81 rings of UBO2003 / ATRIUM / UTIA: 0 (1), 15 (6), 30 (12), 45 (18), 60 (20), 75 (24).
 std::vector<Ring> Ubo81Rings();
 

@@ -37,6 +37,18 @@ std::string FindProblem(const Material& m) {
     return fmt::format("albedo colours need {} values (one per channel)", m.channels);
   if (m.albedo.pattern == Pattern::kImage && m.albedo.file.empty()) return "albedo image without a file";
   if (!(m.albedo.scale > 0) || m.albedo.octaves < 1) return "albedo scale and octaves must be positive";
+  if (m.albedo.logMix) {
+    if (m.albedo.pattern == Pattern::kConstant || m.albedo.pattern == Pattern::kImage)
+      return "albedo mix=\"log\" needs a pattern that mixes two colours (noise, weave or tiles)";
+    for (const auto* colors : {&m.albedo.colorA, &m.albedo.colorB})
+      for (float c : *colors)
+        if (!(c > 0)) return "albedo mix=\"log\" needs colorA and colorB > 0 in every channel";
+  }
+  if (!m.emission.empty()) {
+    if (!sized(m.emission)) return fmt::format("emission colour needs {} values (one per channel)", m.channels);
+    for (float e : m.emission)
+      if (!(e >= 0) || !std::isfinite(e)) return "emission must be finite and >= 0";
+  }
   if (m.heightField.enabled) {
     const HeightFieldParams& h = m.heightField;
     if (h.pattern == Pattern::kConstant || h.pattern == Pattern::kImage)

@@ -22,6 +22,9 @@ struct AlbedoParams {
   double grout = 1.0;         // tiles only: grout width in texels
   std::string file;           // image only: read through btf::image::ReadFloat, tiled
   double fileGamma = 1.0;     // image only: linear = stored^fileGamma
+  // Mix A..B geometrically (A^(1-t) B^t) instead of linearly: an albedo spanning decades (HDR
+  // stress cases) then covers every decade evenly instead of sitting near the brighter end.
+  bool logMix = false;
 };
 
 // Height in texel widths, zero mean. Off (enabled = false): flat, nothing is computed.
@@ -100,6 +103,10 @@ struct Material {
   std::vector<Direction> views;
   std::vector<Direction> lights;
   DefectParams defects;
+  // Per-channel radiance added to every sample whatever the view and light (a self-luminous
+  // surface). With a black albedo it is the only way to a BTF constant in every dimension.
+  // Empty: none.
+  std::vector<float> emission;
 };
 
 // A grey diffuse material with defaults everywhere and the 81 x 81 directions (a base for tests).

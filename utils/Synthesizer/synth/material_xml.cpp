@@ -5,6 +5,7 @@
 #include "btfcut/errors.h"
 #include "synth/material_check.h"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <sstream>
@@ -55,7 +56,10 @@ AlbedoParams ParseAlbedo(const Node& n, const Material& m) {
   }
   a.colorA = Channels(n, "colorA", m.channels, 0.5f);
   a.colorB = a.pattern == Pattern::kConstant ? a.colorA : Channels(n, "colorB", m.channels, 0.1f);
-  if (a.pattern != Pattern::kConstant) a.scale = n.GetInRange("scale", 1.0, 1e4, 8.0);
+  if (a.pattern != Pattern::kConstant) {
+    a.scale = n.GetInRange("scale", 1.0, 1e4, 8.0);
+    a.logMix = n.GetEnum("mix", {{"linear", false}, {"log", true}}, false);
+  }
   if (a.pattern == Pattern::kNoise) a.octaves = n.GetInRange("octaves", 1, 8, 3);
   if (a.pattern == Pattern::kTiles) a.grout = n.GetInRange("grout", 0.0, 1e4, 1.0);
   return a;
@@ -121,13 +125,12 @@ OutputParams ParseOutput(const Node& n, int channels) {
   return o;
 }
 
-std::vector<Direction> ParseDirections(const Node& n) {
-  if (!n) return MakeDirections(Ubo81Rings());
+std::vector<Ring> ParseRings(const Node& n) {
   const std::vector<Node> rings = n.Children("Ring");
   if (n.Has("preset")) {
     n.GetEnum<int>("preset", {{"ubo81", 0}});
     if (!rings.empty()) n.Fail("give either preset or <Ring> elements, not both");
-    return MakeDirections(Ubo81Rings());
+    return Ubo81Rings();
   }
   if (rings.empty()) n.Fail("needs preset=\"ubo81\" or at least one <Ring elevation count azimuthOffset>");
   std::vector<Ring> list;
@@ -136,7 +139,35 @@ std::vector<Direction> ParseDirections(const Node& n) {
                     r.GetInRange("azimuthOffset", -360.0, 360.0, 0.0)});
     if (list.back().elevationDeg == 0.0 && list.back().count != 1) r.Fail("the ring at elevation 0 is one direction (count=\"1\")");
   }
-  return MakeDirections(list);
+  return list;
+}
+
+// The set, then minElevation/maxElevation (keep that band, e.g. grazing lights only), then drop
+// (indices into what is left: holes in the sampling, as when a gonioreflectometer skips a position).
+std::vector<Direction> ParseDirections(const Node& n) {
+  if (!n) return MakeDirections(Ubo81Rings());
+  std::vector<Direction> set = MakeDirections(ParseRings(n));
+  const double lo = n.GetInRange("minElevation", 0.0, 90.0, 0.0);
+  const double hi = n.GetInRange("maxElevation", 0.0, 90.0, 90.0);
+  if (lo > hi) n.Fail(fmt::format("minElevation {} is above maxElevation {}", lo, hi));
+  set = WithinElevations(set, lo, hi);
+  if (set.empty()) n.Fail(fmt::format("no direction of the set lies within elevations {}..{} degrees", lo, hi));
+  if (n.Has("drop")) {
+    std::vector<int> drop;
+    for (const std::string& w : Words(n.Get<std::string>("drop"))) {
+      int index = -1;
+      const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), index);
+      if (ec != std::errc() || end != w.data() + w.size() || index < 0 || index >= static_cast<int>(set.size()))
+        n.Fail(fmt::format("drop: '{}' is not a direction index in 0..{}", w, set.size() - 1));
+      if (std::find(drop.begin(), drop.end(), index) != drop.end()) n.Fail(fmt::format("drop: index {} given twice", index));
+      drop.push_back(index);
+    }
+    if (drop.empty()) n.Fail("drop needs at least one direction index");
+    if (drop.size() == set.size()) n.Fail("drop would remove every direction of the set");
+    std::sort(drop.rbegin(), drop.rend());
+    for (int index : drop) set.erase(set.begin() + index);
+  }
+  return set;
 }
 
 DirectionPair ParsePair(const Node& n, const Material& m) {
@@ -190,11 +221,16 @@ Material ParseMaterial(const config::Document& document) {
     m.subsurface.radius = s.GetInRange("radius", 0.01, 1e3, 1.5);
     m.subsurface.fraction = s.GetInRange("fraction", 0.0, 1.0, 0.5);
   }
+  if (const Node e = n.Child("Emission")) {
+    if (!e.Has("color")) e.Fail("needs color (per-channel radiance added to every sample)");
+    const std::vector<float> color = Channels(e, "color", m.channels, 0.0f);
+    if (e.Get<bool>("enabled", true)) m.emission = color;
+  }
   m.output = ParseOutput(n.Child("Output"), m.channels);
   m.views = ParseDirections(n.Child("Views"));
   m.lights = ParseDirections(n.Child("Lights"));
   m.defects = ParseDefects(n.Child("Defects"), m);
-  for (const char* single : {"Albedo", "HeightField", "Subsurface", "Output", "Views", "Lights", "Defects"})
+  for (const char* single : {"Albedo", "HeightField", "Subsurface", "Emission", "Output", "Views", "Lights", "Defects"})
     if (n.Children(single).size() > 1) n.Children(single)[1].Fail(fmt::format("<{}> may appear only once", single));
   root.CheckAllUsed();
   if (const std::string problem = FindProblem(m); !problem.empty()) n.Fail(problem);

@@ -1,5 +1,5 @@
 // The BTF model. Diffuse: albedo/pi * E with E = I max(0, n.l) * visibility (optionally blurred);
-// specular lobes on top. Every effect that is off is skipped, not computed with neutral values.
+// emission and specular lobes on top. Every effect that is off is skipped, not computed with neutral values.
 #include "synth/renderer.h"
 
 #include "btfcut/errors.h"
@@ -128,6 +128,7 @@ void Renderer::Render(Direction view, const LightState& light, std::span<float> 
         irradiance = static_cast<float>(light.uniformIrradiance);
       }
       for (int c = 0; c < channels; ++c) px[c] = static_cast<float>(static_cast<double>(albedo[c] * irradiance) / std::numbers::pi);
+      for (std::size_t c = 0; c < m.emission.size(); ++c) px[c] += m.emission[c];
       if (!m.specular.empty() && visibility > 0.0f) {
         for (const SpecularLobe& lobe : m.specular)
           AddSpecular(lobe, MakeFrame(normal, lobe.rotation), l, v, intensity * static_cast<double>(visibility), px);
