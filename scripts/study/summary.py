@@ -1,0 +1,36 @@
+# summary.md of the accuracy-vs-time study: one Markdown table per material (every point, and each
+# point's time, size, quality and decode rate relative to the material's default point).
+import os
+
+
+def _fmt(v, digits=3):
+    if isinstance(v, float):
+        return f"{v:.{digits}g}" if abs(v) < 1e5 else f"{v:,.0f}"
+    return str(v)
+
+
+def table(rows):
+    default = next(r for r in rows if r["knob"] == "default")
+    head = ("| knob | value | resample s | compress s | codeBTF bytes | ratio | MSSIM | PSNR dB | "
+            "RMSE vs truth | decode M eval/s | time × | size × | ΔMSSIM |")
+    out = [head, "|" + "---|" * (head.count("|") - 1)]
+    for r in rows:
+        out.append("| " + " | ".join([
+            r["knob"], str(r["value"]), f"{r['resample_s']:.2f}", f"{r['compress_s']:.2f}",
+            f"{r['codebtf_bytes']:,}", f"1:{r['ratio']:.0f}", f"{r['mssim']:.4f}", f"{r['psnr']:.2f}",
+            f"{r['truth_rmse']:.4g}", f"{r['decode_evals_per_s'] / 1e6:.2f}",
+            f"{r['compress_s'] / default['compress_s']:.2f}", f"{r['codebtf_bytes'] / default['codebtf_bytes']:.2f}",
+            f"{r['mssim'] - default['mssim']:+.4f}"]) + " |")
+    return "\n".join(out)
+
+
+def write(rows, notes, path, mode, seconds):
+    parts = [f"# Accuracy-vs-time study: {mode} mode, {len(rows)} points, {seconds:.0f} s", ""]
+    for material in sorted({r["material"] for r in rows}, key=lambda m: [r["material"] for r in rows].index(m)):
+        parts += [f"## {material}", "", table([r for r in rows if r["material"] == material]), ""]
+    if notes:
+        parts += ["## Left out", ""] + [f"- {n}" for n in notes] + [""]
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write("\n".join(parts))
+    os.replace(tmp, path)

@@ -1,0 +1,111 @@
+# What the accuracy-vs-time study sweeps: the materials of each mode and, per material, one point per
+# knob value around the default (every other knob at its default, so each row isolates one knob).
+from dataclasses import dataclass, field
+
+# name, bundled material (data/materials/), Preprocessor config, channels
+MATERIALS = {
+    "diffuse": ("diffuse.xml", "preprocess_ubo2003.xml", 3),
+    "specular": ("specular_shadowed.xml", "preprocess_ubo2003.xml", 3),
+    "hdr": ("hdr_atrium.xml", "preprocess_atrium_hdr.xml", 3),
+    "multispectral": ("multispectral.xml", "preprocess_utia.xml", 5),
+}
+
+# side: texels per side; grid: onion discretization (None = the bundled 16 x 7 x 11 x 11);
+# scene: compare image side (None = the bundled 160); knobs: materials that get every knob, the
+# others get the default, other_thresholds (default: thresholds) and, unless other_interpolation is
+# False, the decode interpolation; bench: bench_evaluator's query counts.
+MODES = {
+    "quick": dict(side=6, grid=(8, 4, 5, 5), scene=64, knobs=["specular"], workers=2,
+                  thresholds=[0.8, 0.99], other_thresholds=[0.8], other_interpolation=False, float_bits=[4],
+                  layouts=["hfm10", "split4d"], resamplers=[("nearest", 1), ("rbf-cpu", 16)],
+                  bench=["--queries", "32768", "--cpu-queries", "4096", "--repeats", "2"], timeout=300),
+    "medium": dict(side=8, grid=None, scene=None, knobs=["diffuse", "specular"], workers=1,
+                   thresholds=[0.8, 0.9, 0.99], float_bits=[4, 6, 12, 16],
+                   layouts=["hfm10", "split1d", "split2d", "split3d", "split4d"],
+                   resamplers=[("nearest", 1), ("rbf-cpu", 4), ("rbf-cpu", 16)],
+                   bench=["--queries", "524288", "--cpu-queries", "65536", "--repeats", "5"], timeout=3600),
+    "full": dict(side=16, grid=None, scene=None, knobs=["diffuse", "specular", "hdr", "multispectral"],
+                 workers=1, thresholds=[0.8, 0.9, 0.95, 0.99], float_bits=[4, 6, 12, 16],
+                 layouts=["hfm10", "split1d", "split2d", "split3d", "split4d"],
+                 resamplers=[("nearest", 1), ("rbf-cpu", 4), ("rbf-cpu", 16)],
+                 bench=["--queries", "1048576", "--cpu-queries", "131072", "--repeats", "5"], timeout=7200),
+}
+
+DEFAULT_RESAMPLER = ("rbf-cpu", 8)
+DEFAULT_THRESHOLD = 0.97  # every compare node of data/configs/pipelines/hfm10.xml
+
+
+@dataclass
+class Point:
+    material: str
+    knob: str        # "default" for the reference point of a material
+    value: str
+    resampler: tuple = DEFAULT_RESAMPLER
+    config: str = "compress.xml"            # bundled Compressor config the variant starts from
+    edits: dict = field(default_factory=dict)
+    interpolation: str = "4d"
+    method: str = "mlvq"                    # or "pca"
+    pca_rank: int = 0
+
+    @property
+    def id(self):
+        return f"{self.material}-{self.knob}-{self.value}".replace(".", "p").replace(" ", "_")
+
+    @property
+    def onion(self):
+        """Which onionBTF the point compresses (one per material and resampler)."""
+        kind, k = self.resampler
+        return f"{self.material}-{kind}-k{k}"
+
+    @property
+    def code_key(self):
+        """Points with the same key share one codeBTF (decode interpolation only changes the decode)."""
+        return (self.onion, self.config, tuple(sorted(self.edits.items())), self.method, self.pca_rank)
+
+
+def points(mode, materials, optional):
+    """The sweep of `mode`; `optional` maps the knobs that depend on work not yet landed
+    ("modifiers", "pca") to whether they are available. Returns (points, notes on what was left out)."""
+    m = MODES[mode]
+    out, notes = [], []
+    for name in materials:
+        spectral = MATERIALS[name][2] > 3
+        base = {"spectral": True} if spectral else {}
+
+        def add(knob, value, **kw):
+            kw["edits"] = {**base, **kw.get("edits", {})}
+            out.append(Point(name, knob, str(value), **kw))
+
+        full = name in m["knobs"]
+        add("default", "default")
+        for t in m["thresholds"] if full else m.get("other_thresholds", m["thresholds"]):
+            add("threshold", t, edits={"threshold": t})
+        if full or m.get("other_interpolation", True):
+            for interp in ("nearest", "6d"):
+                add("interpolation", interp, interpolation=interp)
+        if not full:
+            continue
+        add("search", "best", edits={"search": "best"})
+        add("scaling", "off", edits={"scaling": False})
+        add("prune", "off", edits={"prune": False})
+        add("huffman", "off", edits={"huffman": "off"})
+        add("optimize", "off", edits={"optimize": False})
+        for bits in m["float_bits"]:
+            add("floatBits", bits, edits={"floatBits": bits})
+        for kind, k in m["resamplers"]:
+            add("resampler", "nn" if kind == "nearest" else f"rbf k={k}", resampler=(kind, k))
+        if spectral:
+            notes.append(f"{name}: layouts skipped (the split layouts separate luminance and chrominance of RGB)")
+        else:
+            for layout in m["layouts"]:
+                add("layout", layout, config=f"compress_{layout}.xml")
+        if not spectral:
+            if optional["modifiers"]:
+                add("modifiers", "rotate+mirror", config="compress_modifiers.xml")
+            else:
+                notes.append(f"{name}: rotating/mirroring modifiers skipped (data/configs/compress_modifiers.xml not there yet)")
+        if optional["pca"]:
+            out.append(Point(name, "pca", "pca", method="pca"))
+        else:
+            notes.append(f"{name}: PCA baseline skipped (pca_baseline not built yet)")
+    return out, notes

@@ -1,0 +1,25 @@
+# The accuracy-vs-time study (scripts/study/run-study.sh, docs/accuracy-vs-time.md): its ground-truth
+# helper, and the quick mode as a test (tiny materials, every knob, CSV and plots checked).
+if(NOT "Synthesizer" IN_LIST BTFCUT_SKIP_COMPONENTS)
+  # Decoded onionBTF/codeBTF values against the Synthesizer's analytic model on the onion grid.
+  add_executable(study_truth_rmse truth_rmse.cpp)
+  target_link_libraries(study_truth_rmse PRIVATE btfcut::common btfcut::synth btfcut_warnings)
+  set_target_properties(study_truth_rmse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+
+  # matplotlib (PyPI) in a venv of the build tree, made once by a fixture so that the study's own
+  # time limit measures the study; without network the dependent test is not run, i.e. fails.
+  set(study_venv ${CMAKE_BINARY_DIR}/study-venv)
+  add_test(NAME study_venv COMMAND ${CMAKE_SOURCE_DIR}/scripts/study/setup-venv.sh ${study_venv})
+  set_tests_properties(study_venv PROPERTIES FIXTURES_SETUP study_venv TIMEOUT 600)
+  # Quick mode: synthesize, resample, compress, compare, bench every sweep point, then
+  # scripts/study/check.py asserts the CSV is complete and finite, the plots exist and sizes and
+  # qualities behave (stricter thresholds never smaller, ratios and MSSIM in plausible ranges).
+  add_test(NAME study_quick
+           COMMAND ${CMAKE_SOURCE_DIR}/scripts/study/run-study.sh --quick ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/test-tmp/study-quick)
+  set_tests_properties(study_quick PROPERTIES
+    FIXTURES_REQUIRED study_venv TIMEOUT 300
+    ENVIRONMENT "BTFCUT_STUDY_VENV=${study_venv};POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache"
+    PASS_REGULAR_EXPRESSION "study check: passed"
+    FAIL_REGULAR_EXPRESSION "study check: FAILED")
+endif()
