@@ -41,6 +41,9 @@ void MeasureQuality(const std::string& codePath, format::OnionBtfReader& reader,
     reader.ReadLinear(t, 1, input);
     for (float v : input) peak = std::max(peak, static_cast<double>(v));
   }
+  // An all-black input has no scale of its own; constants of 0 would make every SSIM 0 / 0 (NaN in
+  // the report). The nominal LDR range keeps a black reconstruction at SSIM 1.
+  if (!(peak > 0)) peak = 1;
   const double c1 = (0.01 * peak) * (0.01 * peak), c2 = (0.03 * peak) * (0.03 * peak);
   double error = 0, energy = 0, ssim = 0;
   for (std::uint64_t t = 0; t < header.material.TexelCount(); ++t) {
