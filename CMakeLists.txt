@@ -37,6 +37,7 @@ find_package(Imath REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # header-only; the PCA baseline's SVD (utils/PcaBaseline)
 
 # Where the tools find data/ (configs, OpenCL sources) when run from the build tree.
 set(BTFCUT_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)

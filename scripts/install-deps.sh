@@ -11,6 +11,7 @@ packages=(
   # libraries of the product
   libflann-dev liblz4-dev libopenimageio-dev openimageio-tools libopenexr-dev libimath-dev
   libpugixml-dev libglm-dev libglfw3-dev zlib1g-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  libeigen3-dev  # the PCA/SVD baseline's dense linear algebra (utils/PcaBaseline), header-only
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # scripts (benchmark and study drivers)
