@@ -28,6 +28,8 @@ def check(out):
     for r in rows:
         where = f"{r['material']} {r['knob']}={r['value']}"
         for c in NUMERIC:
+            if c == "input_mean_ssim" and r["method"] == "pca" and r[c] == "":
+                continue  # pca_baseline reports RMSE, not SSIM, against its input
             try:
                 v = float(r[c])
             except (KeyError, ValueError):

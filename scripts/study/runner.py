@@ -47,9 +47,11 @@ class Tools:
             raise StepError(f"{name}: {' '.join(cmd)} exited {rc}\n{tail}")
         return seconds
 
-    def run_report(self, name, tool, args, report):
-        """Runs with --report and returns (wall seconds, the parsed report)."""
-        seconds = self.run(name, tool, list(args) + ["--report", report, "--quiet", "--no-log-file"])
+    def run_report(self, name, tool, args, report, options_first=False):
+        """Runs with --report and returns (wall seconds, the parsed report). options_first: the
+        common options go before args (tools with subcommands take them there)."""
+        common = ["--report", report, "--quiet", "--no-log-file"]
+        seconds = self.run(name, tool, common + list(args) if options_first else list(args) + common)
         with open(report) as f:
             return seconds, json.load(f)
 

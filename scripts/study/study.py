@@ -30,6 +30,8 @@ class Study:
             os.makedirs(os.path.join(self.out, d), exist_ok=True)
         self.optional = {"modifiers": os.path.exists(os.path.join(self.configs, "compress_modifiers.xml")),
                          "pca": self.tools.exists("pca_baseline")}
+        for knob in args.skip or []:  # e.g. a build older than the knob's config
+            self.optional[knob] = False
         self.points, self.notes = sweep.points(args.mode, args.materials or list(sweep.MATERIALS), self.optional)
 
     def p(self, *parts):
@@ -94,7 +96,26 @@ class Study:
         parallel([lambda k=k, pt=pt: one(k, pt) for k, pt in pca], self.workers)
 
     def pca(self, pt, onion):
-        raise StepError("the PCA baseline is not wired in yet")
+        """pca_baseline compress at the size of the matched codeBTF, and decode to an onionBTF for
+        the truth helper and the rendered comparison."""
+        match = self.codes[pt.match]["file"]
+        pca = self.p("code", pt.id + ".pcaBTF")
+        try:
+            _, r = self.tools.run_report(f"pca-{pt.id}", "pca_baseline", ["compress", onion, pca, "--match", match],
+                                         self.report(f"pca-{pt.id}"), options_first=True)
+        except StepError as e:
+            # On small materials a codeBTF can be smaller than the PCA's mean and one basis vector
+            # per channel (each costs a value per angular sample): then the smallest PCA, K = 1.
+            self.notes.append(f"{pt.material}: PCA cannot reach the size of {os.path.basename(match)} "
+                              f"({os.path.getsize(match)} bytes): K = 1 per channel instead ({str(e).strip().splitlines()[-1][-90:]})")
+            _, r = self.tools.run_report(f"pca-{pt.id}", "pca_baseline", ["compress", onion, pca, "--components", "1"],
+                                         self.report(f"pca-{pt.id}"), options_first=True)
+        decoded = self.p("data", pt.id + "-decoded.onionBTF")
+        self.tools.run_report(f"pca-decode-{pt.id}", "pca_baseline", ["decode", pca, decoded],
+                              self.report(f"pca-decode-{pt.id}"), options_first=True)
+        return {"file": pca, "decoded": decoded, "match": match, "compress_s": r["wall_seconds"],
+                "bytes": r["output"]["bytes"], "ratio": r["compression_ratio"], "input_rmse": r["quality"]["rmse"],
+                "input_mean_ssim": ""}  # pca_baseline reports no SSIM against its input
 
     # 4. decode: compare renders and evaluation rates
     def decode(self):
@@ -105,24 +126,52 @@ class Study:
                                     self.mode["scene"])
 
         def compare(pt):
-            code = self.codes[pt.code_key]["file"]
-            _, r = self.tools.run_report(f"compare-{pt.id}", "previewer",
-                                         [self.p("configs", f"compare-{pt.interpolation}.xml"),
-                                          self.p("data", pt.material + ".tempBTF"), code, self.p("compare", pt.id)],
-                                         self.report(f"compare-{pt.id}"))
+            code = self.codes[pt.code_key]
+            config = self.p("configs", f"compare-{pt.interpolation}.xml")
+            if pt.method == "mlvq":
+                _, r = self.tools.run_report(f"compare-{pt.id}", "previewer",
+                                             [config, self.p("data", pt.material + ".tempBTF"), code["file"],
+                                              self.p("compare", pt.id)], self.report(f"compare-{pt.id}"))
+                self.compares[pt.id] = r["quality"]
+                return
+            # PCA: compare renders its original side from an onionBTF exactly as the tempBTF side of
+            # the MLVQ points (same scenes, layout, tone mapping); that original.png against the
+            # tempBTF's original.png of the matched MLVQ point is the PCA's image quality.
+            render = self.p("compare", pt.id + "-render")
+            self.tools.run_report(f"render-{pt.id}", "previewer", [config, code["decoded"], code["match"], render],
+                                  self.report(f"render-{pt.id}"))
+            reference = os.path.join(self.p("compare", self.mlvq_ids[pt.match]), "original.png")
+            _, r = self.tools.run_report(f"quality-{pt.id}", "previewer",
+                                         [os.path.join(self.configs, "previewer_quality.xml"), reference,
+                                          os.path.join(render, "original.png"), self.p("compare", pt.id + "-difference.png")],
+                                         self.report(f"quality-{pt.id}"))
             self.compares[pt.id] = r["quality"]
 
         def bench(key):
             name = os.path.basename(self.codes[key]["file"]).rsplit(".", 1)[0]
             out = self.report(f"bench-{name}")
+            if key[3] == "pca":  # the PCA decoder's own bench: same query counts, same JSON shape
+                queries, repeats = self.mode["bench"][1], self.mode["bench"][5]
+                _, r = self.tools.run_report(f"bench-{name}", "pca_baseline",
+                                             ["bench", self.codes[key]["file"], "--queries", queries, "--repeats", repeats],
+                                             out, options_first=True)
+                self.benches[key] = {("cpu" if k == "cpp" else k): v for k, v in r["bench"].items()}
+                return
             self.tools.run(f"bench-{name}", "bench_evaluator",
                            [self.codes[key]["file"], "--no-side-by-side", "--quiet", "--no-log-file"] + self.mode["bench"],
                            stdout_file=out)
             with open(out) as f:
                 self.benches[key] = json.load(f)
-        jobs = [lambda pt=pt: compare(pt) for pt in self.points]
+        self.mlvq_ids = {}
+        for pt in self.points:
+            if pt.method == "mlvq" and pt.interpolation == "4d":
+                self.mlvq_ids.setdefault(pt.code_key, pt.id)
+        mlvq = [pt for pt in self.points if pt.method == "mlvq"]
+        jobs = [lambda pt=pt: compare(pt) for pt in mlvq]
         jobs += [lambda k=k: bench(k) for k in {pt.code_key for pt in self.points}]
         parallel(jobs, self.workers)
+        # PCA renders compare with the MLVQ originals written above
+        parallel([lambda pt=pt: compare(pt) for pt in self.points if pt.method == "pca"], self.workers)
 
     # 5. ground truth: every onionBTF and codeBTF of a material against the analytic model
     def truth(self):
@@ -130,7 +179,7 @@ class Study:
 
         def one(name):
             files = sorted({self.p("data", pt.onion + ".onionBTF") for pt in self.points if pt.material == name})
-            files += sorted({self.codes[pt.code_key]["file"] for pt in self.points if pt.material == name})
+            files += sorted({self.decoded(pt) for pt in self.points if pt.material == name})
             out = self.p("truth", name + ".json")
             self.tools.run(f"truth-{name}", "study_truth_rmse", [self.p("materials", name + ".xml"), out] + files)
             with open(out) as f:
@@ -138,12 +187,18 @@ class Study:
                     self.truths[entry["file"]] = entry
         parallel([lambda n=n: one(n) for n in sorted({pt.material for pt in self.points})], self.workers)
 
+    def decoded(self, pt):
+        """The file the truth helper reads for a point: the codeBTF, or the PCA's decoded onionBTF."""
+        code = self.codes[pt.code_key]
+        return code.get("decoded", code["file"])
+
     def row(self, pt):
         code = self.codes[pt.code_key]
         bench = self.benches[pt.code_key]
         backend = "opencl" if "opencl" in bench else "cpu"
-        rate = bench[backend][pt.interpolation]["random"]
-        truth = self.truths[code["file"]]
+        rate = bench[backend][pt.interpolation]
+        rate = rate.get("random", rate)  # bench_evaluator splits random/coherent queries, pca_baseline has random only
+        truth = self.truths[self.decoded(pt)]
         q = self.compares[pt.id]
         kind, k = pt.resampler
         return {"material": pt.material, "knob": pt.knob, "value": pt.value, "method": pt.method,
@@ -177,6 +232,7 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--materials", nargs="*", choices=sorted(sweep.MATERIALS))
     ap.add_argument("--workers", type=int, default=0)
+    ap.add_argument("--skip", nargs="*", choices=["modifiers", "pca"], help="leave these optional knobs out")
     args = ap.parse_args()
     start = time.monotonic()
     s = Study(args)
@@ -198,6 +254,8 @@ def main():
     with open(s.p("run.json"), "w") as f:
         json.dump({"mode": args.mode, "seconds": elapsed, "points": len(rows), "notes": s.notes,
                    "plots": written, "optional": s.optional}, f, indent=2)
+    for note in s.notes:
+        print(f"study: note: {note}")
     print(f"study: {len(rows)} rows in {csv_path}, {len(written)} plots, {elapsed:.0f} s in all")
     return 0
 

@@ -24,10 +24,30 @@ def table(rows):
     return "\n".join(out)
 
 
+def pca_pairs(rows):
+    """MLVQ against the PCA baseline at (nearly) the same file size: one line per pair."""
+    head = ("| material | MLVQ point | MLVQ bytes | PCA bytes | MLVQ MSSIM | PCA MSSIM | MLVQ RMSE vs truth | "
+            "PCA RMSE vs truth | MLVQ decode M eval/CPU-s | PCA decode M eval/CPU-s |")
+    out = [head, "|" + "---|" * (head.count("|") - 1)]
+    for r in rows:
+        if r["method"] != "pca":
+            continue
+        knob, _, value = r["value"].removeprefix("= ").partition(" ")
+        m = next(x for x in rows if x["material"] == r["material"] and x["method"] == "mlvq" and x["knob"] == knob
+                 and (knob == "default" or x["value"] == value))
+        out.append(f"| {r['material']} | {(knob + ' ' + value).strip()} | {m['codebtf_bytes']:,} | {r['codebtf_bytes']:,} | "
+                   f"{m['mssim']:.4f} | {r['mssim']:.4f} | {m['truth_rmse']:.4g} | {r['truth_rmse']:.4g} | "
+                   f"{m['decode_evals_per_cpu_s'] / 1e6:.2f} | {r['decode_evals_per_cpu_s'] / 1e6:.2f} |")
+    return "\n".join(out) if len(out) > 2 else ""
+
+
 def write(rows, notes, path, mode, seconds):
     parts = [f"# Accuracy-vs-time study: {mode} mode, {len(rows)} points, {seconds:.0f} s", ""]
     for material in sorted({r["material"] for r in rows}, key=lambda m: [r["material"] for r in rows].index(m)):
         parts += [f"## {material}", "", table([r for r in rows if r["material"] == material]), ""]
+    pairs = pca_pairs(rows)
+    if pairs:
+        parts += ["## MLVQ and the PCA baseline at equal sizes", "", pairs, ""]
     if notes:
         parts += ["## Left out", ""] + [f"- {n}" for n in notes] + [""]
     tmp = path + ".tmp"

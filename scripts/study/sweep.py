@@ -18,16 +18,19 @@ MODES = {
     "quick": dict(side=6, grid=(8, 4, 5, 5), scene=64, knobs=["specular"], workers=2,
                   thresholds=[0.8, 0.99], other_thresholds=[0.8], other_interpolation=False, float_bits=[4],
                   layouts=["hfm10", "split4d"], resamplers=[("nearest", 1), ("rbf-cpu", 16)],
+                  modifiers=["mirror", "rotate+mirror"],
                   bench=["--queries", "32768", "--cpu-queries", "4096", "--repeats", "2"], timeout=300),
     "medium": dict(side=8, grid=None, scene=None, knobs=["diffuse", "specular"], workers=1,
                    thresholds=[0.8, 0.9, 0.99], float_bits=[4, 6, 12, 16],
                    layouts=["hfm10", "split1d", "split2d", "split3d", "split4d"],
                    resamplers=[("nearest", 1), ("rbf-cpu", 4), ("rbf-cpu", 16)],
-                   bench=["--queries", "524288", "--cpu-queries", "65536", "--repeats", "5"], timeout=3600),
+                   modifiers=["rotate", "mirror", "rotate+mirror"],
+                   bench=["--queries", "262144", "--cpu-queries", "32768", "--repeats", "3"], timeout=3600),
     "full": dict(side=16, grid=None, scene=None, knobs=["diffuse", "specular", "hdr", "multispectral"],
                  workers=1, thresholds=[0.8, 0.9, 0.95, 0.99], float_bits=[4, 6, 12, 16],
                  layouts=["hfm10", "split1d", "split2d", "split3d", "split4d"],
                  resamplers=[("nearest", 1), ("rbf-cpu", 4), ("rbf-cpu", 16)],
+                 modifiers=["rotate", "mirror", "rotate+mirror"],
                  bench=["--queries", "1048576", "--cpu-queries", "131072", "--repeats", "5"], timeout=7200),
 }
 
@@ -45,7 +48,7 @@ class Point:
     edits: dict = field(default_factory=dict)
     interpolation: str = "4d"
     method: str = "mlvq"                    # or "pca"
-    pca_rank: int = 0
+    match: tuple = ()                       # pca: the code_key of the MLVQ point whose size it takes
 
     @property
     def id(self):
@@ -60,7 +63,7 @@ class Point:
     @property
     def code_key(self):
         """Points with the same key share one codeBTF (decode interpolation only changes the decode)."""
-        return (self.onion, self.config, tuple(sorted(self.edits.items())), self.method, self.pca_rank)
+        return (self.onion, self.config, tuple(sorted(self.edits.items())), self.method, self.match)
 
 
 def points(mode, materials, optional):
@@ -99,13 +102,16 @@ def points(mode, materials, optional):
         else:
             for layout in m["layouts"]:
                 add("layout", layout, config=f"compress_{layout}.xml")
-        if not spectral:
-            if optional["modifiers"]:
-                add("modifiers", "rotate+mirror", config="compress_modifiers.xml")
-            else:
-                notes.append(f"{name}: rotating/mirroring modifiers skipped (data/configs/compress_modifiers.xml not there yet)")
-        if optional["pca"]:
-            out.append(Point(name, "pca", "pca", method="pca"))
+        if optional["modifiers"]:
+            for which in m["modifiers"]:
+                add("modifiers", which, config="compress_modifiers.xml", edits={"modifiers": which})
         else:
-            notes.append(f"{name}: PCA baseline skipped (pca_baseline not built yet)")
+            notes.append(f"{name}: rotating/mirroring modifiers skipped (data/configs/compress_modifiers.xml not there yet)")
+    # The PCA baseline at the size of each MLVQ default and threshold point (pca_baseline --match).
+    for mlvq in [p for p in out if p.knob in ("default", "threshold")]:
+        if optional["pca"]:
+            value = "= default" if mlvq.knob == "default" else f"= threshold {mlvq.value}"
+            out.append(Point(mlvq.material, "pca", value, method="pca", match=mlvq.code_key))
+    if not optional["pca"]:
+        notes.append("PCA baseline skipped (pca_baseline not built)")
     return out, notes

@@ -76,7 +76,18 @@ def make_spectral(pipeline):
         root.remove(by_id[nid])
 
 
+def keep_modifiers(pipeline, which):
+    """On a pipeline with rotate/mirror attributes (pipelines/modifiers.xml): keep only `which`
+    ("rotate", "mirror" or "rotate+mirror") of them."""
+    keep = set(which.split("+"))
+    for n in _nodes(pipeline):
+        for attr in ("rotate", "mirror"):
+            if attr not in keep:
+                n.attrib.pop(attr, None)
+
+
 PIPELINE_EDITS = {
+    "modifiers": keep_modifiers,
     "threshold": set_threshold,
     "search": set_search,
     "prune": set_prune,
