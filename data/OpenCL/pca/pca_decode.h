@@ -14,11 +14,18 @@
 #include "../evaluator/evaluator_common.h"
 
 #ifdef __OPENCL_C_VERSION__
-#define BTF_PCA_FUNCTION static inline
+/* Inlined always: PoCL leaves calls returning structs, which stops its work-item loop vectoriser. */
+#define BTF_PCA_FUNCTION static inline __attribute__((always_inline))
 #define BTF_PCA_GLOBAL __global
+/* Straight-line taps for the work-group vectoriser; the C++ path keeps the branchy reference
+   forms, faster one query at a time. Both give the same taps (tests/components/evaluator). */
+#define BTF_PCA_TEXEL_TAPS BtfTexelTapsFlat
+#define BTF_PCA_AXIS_TAPS(s, n, c, periodic, nearest) BtfAxisTapsFlat(s, n, c, periodic, nearest, 0.0f)
 #define BTF_PCA_BEGIN
 #define BTF_PCA_END
 #else
+#define BTF_PCA_TEXEL_TAPS BtfTexelTaps
+#define BTF_PCA_AXIS_TAPS BtfAxisTaps
 #define BTF_PCA_FUNCTION inline
 #define BTF_PCA_GLOBAL
 #define BTF_PCA_BEGIN namespace btf::shared {
@@ -110,14 +117,16 @@ BTF_PCA_FUNCTION void BtfPcaEvaluate(BtfPcaView m, BTF_EVAL_CONSTANT const float
                                      float* scratch) {
   const int nearest = interpolation == BTF_INTERP_NEAREST;
   const int full = interpolation == BTF_INTERP_FULL;
-  const BtfTaps tx = BtfTexelTaps(q[0], width, wrap, full);
-  const BtfTaps ty = BtfTexelTaps(q[1], height, wrap, full);
-  const BtfOnionSlicesF light = BtfSphericalToOnionSlicesF(q[2], q[5], q[4]);
+  /* The fast Onion-Slices conversion of the Evaluator's kernels (straight-line, within the error
+     stated in common/onion_slices.h) on both paths, so that they agree. */
+  const BtfTaps tx = BTF_PCA_TEXEL_TAPS(q[0], width, wrap, full);
+  const BtfTaps ty = BTF_PCA_TEXEL_TAPS(q[1], height, wrap, full);
+  const BtfOnionSlicesF light = BtfSphericalToOnionSlicesFastF(q[2], q[5], q[4]);
   const float coordinates[4] = {q[2], q[3], light.alpha, light.beta};
   BtfTaps d[4];
   unsigned int offset = 0u;
   for (unsigned int j = 0u; j < 4u; ++j) {
-    d[j] = BtfAxisTaps(axes + offset, counts[j], coordinates[j], j == 0u, nearest);
+    d[j] = BTF_PCA_AXIS_TAPS(axes + offset, counts[j], coordinates[j], j == 0u, nearest);
     offset += counts[j];
   }
   unsigned int samples[16];
