@@ -17,11 +17,22 @@
 namespace btf::test::hard {
 namespace {
 
-ChainResult RunCase(const std::string& material, const std::string& preprocessConfig, const TempDir& dir) {
-  ChainResult r = RunChain(material, preprocessConfig, dir);
-  PrintFigures(material, r);
-  return r;
-}
+class HardCases : public ::testing::Test {
+ protected:
+  // Runs the chain on data/materials/hard/<material>.xml and prints its figures.
+  const ChainResult& Run(const std::string& material, const std::string& preprocessConfig) {
+    r_ = RunChain(material, preprocessConfig, dir_);
+    PrintFigures(material, r_);
+    return r_;
+  }
+  // Run, then the checks every completing case must pass; false if they failed fatally.
+  bool Completes(const std::string& material, const std::string& preprocessConfig) {
+    ExpectFiniteEverywhere(Run(material, preprocessConfig));
+    return !HasFatalFailure();
+  }
+  TempDir dir_;
+  ChainResult r_;
+};
 
 // The bundled compare.xml with another exposure (scenes by absolute path), run on the chain's files.
 nlohmann::json CompareAtExposure(const TempDir& dir, int stops) {
@@ -40,31 +51,27 @@ nlohmann::json CompareAtExposure(const TempDir& dir, int stops) {
 
 double Elevation(const SphericalDirection& d) { return synth::Degrees(d.elevation); }
 
-TEST(HardCases, GrazingLightsOnly) {
-  TempDir dir;
-  const ChainResult r = RunCase("grazing", "preprocess_utia.xml", dir);
-  ExpectFiniteEverywhere(r);
-  if (HasFatalFailure()) return;
+TEST_F(HardCases, GrazingLightsOnly) {
+  if (!Completes("grazing", "preprocess_utia.xml")) return;
+  const ChainResult& r = r_;
   ASSERT_EQ(r.tempHeader.lights.size(), 18u);
   for (const auto& l : r.tempHeader.lights) EXPECT_GE(Elevation(l), 80 - 1e-9);
-  // Shadows of the height field: part of the surface is black under every grazing light.
+  // Shadows of the height field: under grazing light some samples are exactly 0.
   EXPECT_EQ(r.tempBtf.min, 0.0);
 }
 
-TEST(HardCases, NearBlack) {
-  TempDir dir;
-  const ChainResult r = RunCase("near_black", "preprocess_utia.xml", dir);
-  ExpectFiniteEverywhere(r);
-  if (HasFatalFailure()) return;
+TEST_F(HardCases, NearBlack) {
+  if (!Completes("near_black", "preprocess_utia.xml")) return;
+  const ChainResult& r = r_;
   // Radiance 1e-7 .. 3e-6 lies below the smallest normal half float (6.1e-5): the f16 tempBTF keeps
   // it as subnormals, steps of 2^-24 = 6e-8. Within half a step (+ the f16 relative 2^-11 above
   // it), nothing is flushed to zero.
   EXPECT_GT(r.tempBtf.min, 0.0);
   EXPECT_LT(r.tempBtf.max, 6.1e-5);
-  EXPECT_LE(WorstExcessOverTruth("near_black", dir.File("m.tempBTF"), 0x1p-25, 0x1p-11), 0.0);
+  EXPECT_LE(WorstExcessOverTruth("near_black", dir_.File("m.tempBTF"), 0x1p-25, 0x1p-11), 0.0);
   // At exposure 0 the tone-mapped compare images are black on both sides (MSSIM 1, PSNR inf, which
   // says nothing); 18 stops up they are ordinary images and the comparison means something again.
-  const nlohmann::json exposed = CompareAtExposure(dir, 18);
+  const nlohmann::json exposed = CompareAtExposure(dir_, 18);
   ASSERT_FALSE(exposed.is_null());
   const double mssim = exposed["compare"]["mssim"], psnr = exposed["compare"]["psnr"];
   std::printf("[ figures ] near_black at exposure +18: MSSIM %.4f, PSNR %.2f dB\n", mssim, psnr);
@@ -72,11 +79,9 @@ TEST(HardCases, NearBlack) {
   EXPECT_TRUE(std::isfinite(psnr));
 }
 
-TEST(HardCases, BlackIn8Bits) {
-  TempDir dir;
-  const ChainResult r = RunCase("black", "preprocess_ubo2003.xml", dir);
-  ExpectFiniteEverywhere(r);
-  if (HasFatalFailure()) return;
+TEST_F(HardCases, BlackIn8Bits) {
+  if (!Completes("black", "preprocess_ubo2003.xml")) return;
+  const ChainResult& r = r_;
   // Exactly zero everywhere, and a perfect reconstruction is reported as such (it was NaN).
   EXPECT_EQ(r.tempBtf.max, 0.0);
   EXPECT_EQ(r.onionBtf.max, 0.0);
@@ -87,27 +92,23 @@ TEST(HardCases, BlackIn8Bits) {
   EXPECT_EQ(r.compare["compare"]["mssim"].get<double>(), 1.0);
 }
 
-TEST(HardCases, HdrOverEightDecades) {
-  TempDir dir;
-  const ChainResult r = RunCase("hdr_range", "preprocess_atrium_hdr.xml", dir);
-  ExpectFiniteEverywhere(r);
-  if (HasFatalFailure()) return;
+TEST_F(HardCases, HdrOverEightDecades) {
+  if (!Completes("hdr_range", "preprocess_atrium_hdr.xml")) return;
+  const ChainResult& r = r_;
   // Both ends survive Radiance RGBE (an 8-bit mantissa with its top bit set: one step is 2^-7
   // relative, the encoder truncates) and the f16 tempBTF (2^-11, subnormal steps of 6e-8 below 6.1e-5).
   EXPECT_LT(r.tempBtf.min, 1e-4);
   EXPECT_GT(r.tempBtf.max, 5e3);
-  EXPECT_LE(WorstExcessOverTruth("hdr_range", dir.File("m.tempBTF"), 0x1p-24, 0x1p-7 + 0x1p-11), 0.0);
+  EXPECT_LE(WorstExcessOverTruth("hdr_range", dir_.File("m.tempBTF"), 0x1p-24, 0x1p-7 + 0x1p-11), 0.0);
 }
 
-TEST(HardCases, OneConstantColour) {
-  TempDir dir;
-  const ChainResult r = RunCase("constant", "preprocess_utia.xml", dir);
-  ExpectFiniteEverywhere(r);
-  if (HasFatalFailure()) return;
+TEST_F(HardCases, OneConstantColour) {
+  if (!Completes("constant", "preprocess_utia.xml")) return;
+  const ChainResult& r = r_;
   // Zero variance everywhere. f16 rounds by up to 2^-11 relative (0.2 -> 0.199951); the RBF's
   // normalized weights reproduce a constant up to their float sum (1e-6); the codeBTF's 8-bit
   // float codebooks add about 1e-4 (measured 1.1e-4).
-  EXPECT_LE(WorstExcessOverTruth("constant", dir.File("m.tempBTF"), 0.0, 0x1p-11), 0.0);
+  EXPECT_LE(WorstExcessOverTruth("constant", dir_.File("m.tempBTF"), 0.0, 0x1p-11), 0.0);
   EXPECT_NEAR(r.onionBtf.min, r.tempBtf.min, 1e-6);
   EXPECT_NEAR(r.onionBtf.max, r.tempBtf.max, 1e-6);
   EXPECT_LT(r.decodedRelativeRmse, 1e-3);
@@ -115,31 +116,25 @@ TEST(HardCases, OneConstantColour) {
   EXPECT_GT(r.compare["compare"]["mssim"].get<double>(), 0.999);
 }
 
-TEST(HardCases, OneTexel) {
-  TempDir dir;
-  const ChainResult r = RunCase("one_texel", "preprocess_utia.xml", dir);
-  ExpectFiniteEverywhere(r);
-  if (HasFatalFailure()) return;
+TEST_F(HardCases, OneTexel) {
+  if (!Completes("one_texel", "preprocess_utia.xml")) return;
+  const ChainResult& r = r_;
   EXPECT_EQ(r.tempHeader.material.TexelCount(), 1u);
-  EXPECT_LE(WorstExcessOverTruth("one_texel", dir.File("m.tempBTF"), 0x1p-25, 0x1p-11), 0.0);
+  EXPECT_LE(WorstExcessOverTruth("one_texel", dir_.File("m.tempBTF"), 0x1p-25, 0x1p-11), 0.0);
 }
 
-TEST(HardCases, PureNoise) {
-  TempDir dir;
-  const ChainResult r = RunCase("noise", "preprocess_utia.xml", dir);
-  ExpectFiniteEverywhere(r);
-  if (HasFatalFailure()) return;
+TEST_F(HardCases, PureNoise) {
+  if (!Completes("noise", "preprocess_utia.xml")) return;
+  const ChainResult& r = r_;
   // The tempBTF holds the synthesized noise: mean 0.5, sigma 0.1 (1452 samples: the standard errors
   // are 0.003 and 0.002, the bounds are 3 and 5 times that; f16 rounding is 1e-4).
   EXPECT_NEAR(r.tempBtf.Mean(), 0.5, 0.01);
   EXPECT_NEAR(r.tempBtf.StdDev(), 0.1, 0.01);
 }
 
-TEST(HardCases, DroppedDirection) {
-  TempDir dir;
-  const ChainResult r = RunCase("dropped_direction", "preprocess_utia.xml", dir);
-  ExpectFiniteEverywhere(r);
-  if (HasFatalFailure()) return;
+TEST_F(HardCases, DroppedDirection) {
+  if (!Completes("dropped_direction", "preprocess_utia.xml")) return;
+  const ChainResult& r = r_;
   // 10 views x 10 lights, no light at the normal: the Resampler filled the hole from the 30-degree ring.
   EXPECT_EQ(r.tempHeader.views.size(), 10u);
   ASSERT_EQ(r.tempHeader.lights.size(), 10u);
@@ -147,16 +142,15 @@ TEST(HardCases, DroppedDirection) {
   EXPECT_GT(r.onionBtf.min, 0.0);
 }
 
-TEST(HardCases, MissingImageStopsThePreprocessor) {
-  TempDir dir;
-  const ChainResult r = RunCase("missing_image", "preprocess_utia.xml", dir);
+TEST_F(HardCases, MissingImageStopsThePreprocessor) {
+  const ChainResult& r = Run("missing_image", "preprocess_utia.xml");
   ASSERT_EQ(r.stages.size(), 2u);
   EXPECT_EQ(r.stages[0].exitCode, 0) << r.stages[0].err;
   EXPECT_EQ(r.stages[1].exitCode, 1);
   // Names the view folder and the light that is missing there; writes nothing.
   EXPECT_NE(r.stages[1].err.find("raw/tv030_pv180: missing image: no file for light tl060 pl030"), std::string::npos)
       << r.stages[1].err;
-  EXPECT_FALSE(std::filesystem::exists(dir.File("m.tempBTF")));
+  EXPECT_FALSE(std::filesystem::exists(dir_.File("m.tempBTF")));
 }
 
 }  // namespace
