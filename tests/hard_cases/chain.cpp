@@ -163,17 +163,28 @@ void ExpectAllFinite(const ValueStats& s, const char* what) {
   EXPECT_EQ(s.nonFinite, 0u) << what << ": " << s.nonFinite << " of " << s.count << " values are not finite";
 }
 
+std::string ConfigPath(const std::string& config) {
+  return config.find('/') == std::string::npos ? DataDir() + "/configs/" + config : config;
+}
+
 }  // namespace
 
-ChainResult RunChain(const std::string& material, const std::string& preprocessConfig, const TempDir& dir) {
+Stage Preprocess(const std::string& preprocessConfig, const TempDir& dir) {
+  ChainResult result;
+  RunStage(result, "preprocessor",
+           Quote(ConfigPath(preprocessConfig)) + " " + Quote(dir.File("raw")) + " " + Quote(dir.File("m.tempBTF")), dir);
+  return result.stages.back();
+}
+
+ChainResult RunChain(const std::string& material, const std::string& preprocessConfig, const TempDir& dir,
+                     bool stopAfterSynthesis) {
   ChainResult result;
   const std::string xml = DataDir() + "/materials/hard/" + material + ".xml";
   const std::string raw = dir.File("raw"), temp = dir.File("m.tempBTF"), onion = dir.File("m.onionBTF"),
                     code = dir.File("m.codeBTF"), compare = dir.File("compare");
-  if (!RunStage(result, "synthesizer", Quote(xml) + " " + Quote(raw), dir)) return result;
-  if (!RunStage(result, "preprocessor",
-                DataDir() + "/configs/" + preprocessConfig + " " + Quote(raw) + " " + Quote(temp), dir))
-    return result;
+  if (!RunStage(result, "synthesizer", Quote(xml) + " " + Quote(raw), dir) || stopAfterSynthesis) return result;
+  result.stages.push_back(Preprocess(preprocessConfig, dir));
+  if (result.stages.back().exitCode != 0) return result;
   if (!RunStage(result, "resampler", DataDir() + "/configs/resample.xml " + Quote(temp) + " " + Quote(onion), dir))
     return result;
   if (!RunStage(result, "compressor",

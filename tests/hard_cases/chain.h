@@ -51,8 +51,12 @@ struct ChainResult {
 };
 
 // Runs data/materials/hard/<material>.xml through the chain in `dir`, preprocessing with
-// data/configs/<preprocessConfig>; stops at the first tool that fails (its Stage says why).
-ChainResult RunChain(const std::string& material, const std::string& preprocessConfig, const TempDir& dir);
+// `preprocessConfig` (a path; a bare name is a bundled config, data/configs/<name>); stops at the
+// first tool that fails (its Stage says why). With `stopAfterSynthesis` only the synthesizer runs.
+ChainResult RunChain(const std::string& material, const std::string& preprocessConfig, const TempDir& dir,
+                     bool stopAfterSynthesis = false);
+// Runs the preprocessor on the chain's raw set (after RunChain(..., true) and any damage done to it).
+Stage Preprocess(const std::string& preprocessConfig, const TempDir& dir);
 
 // What every case must show when the chain completes: every stage exit 0, no non-finite value in
 // any output file or report, qualities in their ranges.

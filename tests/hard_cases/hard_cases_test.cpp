@@ -5,6 +5,7 @@
 // the LogLuv cases, whose quality is reported but not bounded).
 #include "chain.h"
 
+#include "btfcut/image/image_file.h"
 #include "support/run_tool.h"
 #include "synth/directions.h"
 
@@ -12,6 +13,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <span>
 #include <regex>
 
 namespace btf::test::hard {
@@ -150,6 +153,45 @@ TEST_F(HardCases, MissingImageStopsThePreprocessor) {
   // Names the view folder and the light that is missing there; writes nothing.
   EXPECT_NE(r.stages[1].err.find("raw/tv030_pv180: missing image: no file for light tl060 pl030"), std::string::npos)
       << r.stages[1].err;
+  EXPECT_FALSE(std::filesystem::exists(dir_.File("m.tempBTF")));
+}
+
+// Radiance up to 1e6 overflows the default f16 tempBTF (largest half float 65504): the
+// Preprocessor refuses the set, naming the file, the sample and the way out.
+TEST_F(HardCases, BeyondHalfFloatStopsThePreprocessor) {
+  const ChainResult& r = Run("beyond_half", "preprocess_utia.xml");
+  ASSERT_EQ(r.stages.size(), 2u);
+  EXPECT_EQ(r.stages[1].exitCode, 1);
+  EXPECT_NE(r.stages[1].err.find(".exr: field 'pixels': sample at x "), std::string::npos) << r.stages[1].err;
+  EXPECT_NE(r.stages[1].err.find("above the largest half float (65504)"), std::string::npos) << r.stages[1].err;
+  EXPECT_NE(r.stages[1].err.find("sampleType=\"f32\""), std::string::npos) << r.stages[1].err;
+  EXPECT_FALSE(std::filesystem::exists(dir_.File("m.tempBTF")));
+}
+
+// ... and kept as f32, the same set goes through the whole chain.
+TEST_F(HardCases, BeyondHalfFloatAsF32Completes) {
+  std::string xml = Slurp(DataDir() + "/configs/preprocess_utia.xml");
+  xml = std::regex_replace(xml, std::regex("sampleType=\"auto\""), "sampleType=\"f32\"");
+  ASSERT_NE(xml.find("sampleType=\"f32\""), std::string::npos);
+  std::ofstream(dir_.File("preprocess_f32.xml")) << xml;
+  if (!Completes("beyond_half", dir_.File("preprocess_f32.xml"))) return;
+  EXPECT_GT(r_.tempBtf.max, 1e5);
+  EXPECT_LE(WorstExcessOverTruth("beyond_half", dir_.File("m.tempBTF"), 0.0, 0.0), 0.0) << "f32 stores the EXR's floats";
+}
+
+// A NaN in one float image (a broken sensor pixel) stops the Preprocessor at that file.
+TEST_F(HardCases, NonFiniteSampleStopsThePreprocessor) {
+  const ChainResult& r = RunChain("one_texel", "preprocess_utia.xml", dir_, /*stopAfterSynthesis=*/true);
+  ASSERT_EQ(r.stages.size(), 1u);
+  ASSERT_EQ(r.stages[0].exitCode, 0) << r.stages[0].err;
+  const std::string damaged = dir_.File("raw/tv030_pv090/tl030_pl045_tv030_pv090.exr");
+  ASSERT_TRUE(std::filesystem::exists(damaged));
+  const float pixel[3] = {0.1f, std::numeric_limits<float>::quiet_NaN(), 0.1f};
+  image::Write(damaged, 1, 1, 3, image::PixelType::kF32, std::as_bytes(std::span(pixel)), {.jpegQuality = 95, .channelNames = {"R", "G", "B"}});
+  const Stage s = Preprocess("preprocess_utia.xml", dir_);
+  std::printf("[ figures ] non-finite sample: preprocessor exit %d: %s", s.exitCode, s.err.c_str());
+  EXPECT_EQ(s.exitCode, 1);
+  EXPECT_NE(s.err.find(damaged + ": field 'pixels': sample at x 0, y 0, channel 1 is nan"), std::string::npos) << s.err;
   EXPECT_FALSE(std::filesystem::exists(dir_.File("m.tempBTF")));
 }
 

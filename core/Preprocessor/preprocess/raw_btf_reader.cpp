@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <numbers>
 
@@ -127,6 +128,35 @@ const char* Describe(image::PixelType type) {
       return "float";
   }
   return "unknown";
+}
+
+// Float images can hold NaN or infinity (broken sensor pixels, failed merges), and a value above
+// 65504 becomes infinity in half precision: neither may reach the tempBTF. Names the first bad
+// sample; `source` re-reads the image in float to say which of the two it was.
+void CheckFinite(const std::string& path, const ImageGeometry& g, SampleType type, std::span<const std::byte> stored,
+                 const std::function<std::vector<float>()>& source) {
+  const std::size_t samples = stored.size() / g.bytesPerSample;
+  std::size_t bad = samples;
+  if (type == SampleType::kF32) {
+    const auto* f = reinterpret_cast<const float*>(stored.data());
+    for (std::size_t i = 0; i < samples && bad == samples; ++i)
+      if (!std::isfinite(f[i])) bad = i;
+  } else if (type == SampleType::kF16) {
+    const auto* h = reinterpret_cast<const Imath::half*>(stored.data());
+    for (std::size_t i = 0; i < samples && bad == samples; ++i)
+      if (!h[i].isFinite()) bad = i;
+  }
+  if (bad == samples) return;
+  const std::size_t pixel = bad / g.channels;
+  const std::string where = fmt::format("sample at x {}, y {}, channel {}", pixel % g.width, pixel / g.width, bad % g.channels);
+  const float value = source()[bad];
+  if (std::isfinite(value)) {
+    throw DataError(path, "pixels",
+                    fmt::format("{} is {}, above the largest half float (65504); store the set as f32 "
+                                "(<Output sampleType=\"f32\"/>) or scale it down",
+                                where, value));
+  }
+  throw DataError(path, "pixels", fmt::format("{} is {} (NaN or infinity in the image)", where, value));
 }
 
 }  // namespace
@@ -394,10 +424,16 @@ void FolderBtfReader::Decode(std::uint64_t index, std::span<std::byte> out) cons
     checkClass(image::ReadPixelsStrict(path, firstSpec_, image::PixelType::kU8, out));
     return;
   }
+  const auto asFloats = [&] {
+    std::vector<float> values(samples);
+    image::ReadPixelsStrict(path, firstSpec_, image::PixelType::kF32, std::as_writable_bytes(std::span(values)));
+    return values;
+  };
   if (floatImages_ && !xyz) {
     // Straight into the output: OpenImageIO converts to half itself.
     const auto type = encoding_.type == SampleType::kF16 ? image::PixelType::kF16 : image::PixelType::kF32;
     checkClass(image::ReadPixelsStrict(path, firstSpec_, type, out));
+    CheckFinite(path, geometry_, encoding_.type, out, asFloats);
     return;
   }
 
@@ -428,6 +464,7 @@ void FolderBtfReader::Decode(std::uint64_t index, std::span<std::byte> out) cons
     auto* half = reinterpret_cast<Imath::half*>(out.data());
     for (std::size_t i = 0; i < samples; ++i) half[i] = Imath::half(linear[i]);
   }
+  if (floatImages_) CheckFinite(path, geometry_, encoding_.type, out, [&] { return linear; });
 }
 
 }  // namespace btf::preprocess
