@@ -5,6 +5,7 @@
 // the LogLuv cases, whose quality is reported but not bounded).
 #include "chain.h"
 
+#include "btfcut/formats/temp_btf.h"
 #include "btfcut/image/image_file.h"
 #include "support/run_tool.h"
 #include "synth/directions.h"
@@ -50,6 +51,14 @@ nlohmann::json CompareAtExposure(const TempDir& dir, int stops) {
                                dir.Path().string());
   EXPECT_EQ(r.exitCode, 0) << r.err;
   return r.exitCode == 0 ? nlohmann::json::parse(Slurp(dir.File("exposed.json"))) : nlohmann::json();
+}
+
+// The bundled UTIA preprocessor config keeping float samples as f32: <dir>/preprocess_f32.xml.
+void WriteF32Config(const TempDir& dir) {
+  std::string xml = Slurp(DataDir() + "/configs/preprocess_utia.xml");
+  xml = std::regex_replace(xml, std::regex("sampleType=\"auto\""), "sampleType=\"f32\"");
+  ASSERT_NE(xml.find("sampleType=\"f32\""), std::string::npos);
+  std::ofstream(dir.File("preprocess_f32.xml")) << xml;
 }
 
 double Elevation(const SphericalDirection& d) { return synth::Degrees(d.elevation); }
@@ -170,10 +179,7 @@ TEST_F(HardCases, BeyondHalfFloatStopsThePreprocessor) {
 
 // ... and kept as f32, the same set goes through the whole chain.
 TEST_F(HardCases, BeyondHalfFloatAsF32Completes) {
-  std::string xml = Slurp(DataDir() + "/configs/preprocess_utia.xml");
-  xml = std::regex_replace(xml, std::regex("sampleType=\"auto\""), "sampleType=\"f32\"");
-  ASSERT_NE(xml.find("sampleType=\"f32\""), std::string::npos);
-  std::ofstream(dir_.File("preprocess_f32.xml")) << xml;
+  WriteF32Config(dir_);
   if (!Completes("beyond_half", dir_.File("preprocess_f32.xml"))) return;
   EXPECT_GT(r_.tempBtf.max, 1e5);
   EXPECT_LE(WorstExcessOverTruth("beyond_half", dir_.File("m.tempBTF"), 0.0, 0.0), 0.0) << "f32 stores the EXR's floats";
@@ -193,6 +199,33 @@ TEST_F(HardCases, NonFiniteSampleStopsThePreprocessor) {
   EXPECT_EQ(s.exitCode, 1);
   EXPECT_NE(s.err.find(damaged + ": field 'pixels': sample at x 0, y 0, channel 1 is nan"), std::string::npos) << s.err;
   EXPECT_FALSE(std::filesystem::exists(dir_.File("m.tempBTF")));
+}
+
+// A tempBTF that holds a NaN (written by a tool that let it through) stops the Resampler, which
+// names the file and the sample instead of failing later on an onionBTF value.
+TEST_F(HardCases, NonFiniteTempBtfStopsTheResampler) {
+  ASSERT_EQ(RunChain("one_texel", "preprocess_utia.xml", dir_, /*stopAfterSynthesis=*/true).stages[0].exitCode, 0);
+  WriteF32Config(dir_);
+  ASSERT_EQ(Preprocess(dir_.File("preprocess_f32.xml"), dir_).exitCode, 0);
+  format::TempBtfReader reader(dir_.File("m.tempBTF"));
+  format::TempBtfHeader header = reader.Header();
+  std::vector<float> records(header.SamplesPerTexel());
+  reader.ReadLinear(0, 1, records);
+  records[header.SampleIndex(4, 7, 2)] = std::numeric_limits<float>::infinity();
+  format::TempBtfWriter writer(dir_.File("damaged.tempBTF"), header);
+  writer.AppendRaw(std::as_bytes(std::span(records)));
+  writer.Commit();
+  const ToolResult r = RunTool("resampler",
+                               DataDir() + "/configs/resample.xml '" + dir_.File("damaged.tempBTF") + "' '" +
+                                   dir_.File("m.onionBTF") + "' --quiet",
+                               dir_.Path().string());
+  std::printf("[ figures ] non-finite tempBTF: resampler exit %d: %s", r.exitCode, r.err.c_str());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find(dir_.File("damaged.tempBTF") +
+                       ": field 'samples': texel 0 (x 0, y 0), view 4, light 7, channel 2 is inf"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_.File("m.onionBTF")));
 }
 
 }  // namespace

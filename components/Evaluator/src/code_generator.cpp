@@ -50,6 +50,23 @@ std::string Scale(const mlvq::NodeLayout& n) {
          });
 }
 
+// The rotating and mirroring modifiers (CpuDecoder::MapCoords): the node and its subtree read the
+// stored block at the mapped taps.
+std::string MapCoords(const mlvq::NodeLayout& n) {
+  if (!n.HasSymmetry()) return {};
+  std::string code = "  BtfCoords mapped = *c;\n";
+  code += fmt::format("  const uint rotation = {};\n  const uint mirror = {};\n",
+                      n.rotate ? fmt::format("token[{}]", n.RotationWord()) : "0u",
+                      n.mirror ? fmt::format("token[{}]", n.MirrorWord()) : "0u");
+  for (const char* tap : {"i0", "i1"}) {
+    if (n.depth == 0) {
+      code += fmt::format("  mapped.d[0].{0} = BtfAzimuthSource(c->d[0].{0}, BTF_COUNT_0, rotation, mirror);\n", tap);
+    }
+    code += fmt::format("  mapped.d[2].{0} = BtfAlphaSource(c->d[2].{0}, BTF_COUNT_2, mirror);\n", tap);
+  }
+  return code + "  c = &mapped;\n";
+}
+
 class Generator {
  public:
   Generator(const Model& m, int interpolation) : m_(m), interpolation_(interpolation) {
@@ -144,7 +161,7 @@ class Generator {
     }
     const bool interpolate = interpolation_ != BTF_INTERP_NEAREST;
     const std::uint32_t first = n.channelFirst, count = n.channelCount, pc = n.planeChannels;
-    std::string body;
+    std::string body = MapCoords(n);
     const auto child = [&](std::size_t k) { return names_[n.children[k]]; };
     switch (n.type) {
       case NodeType::kMaterials: {

@@ -23,8 +23,10 @@ class CpuDecoder {
     std::uint64_t strides[4] = {};     // FindOrSave: samples per step of each remaining dimension
     std::size_t scratch = 0;           // this node's own scratch floats start here
   };
-  void Eval(std::uint32_t node, const std::uint32_t* token, const Coords& c, int interpolation,
+  void Eval(std::uint32_t node, const std::uint32_t* token, const Coords& query, int interpolation,
             float* out, float* scratch) const;
+  // The taps a node with modifiers reads its stored block at (token: its own token).
+  Coords MapCoords(const Coords& query, const mlvq::NodeLayout& node, const std::uint32_t* token) const;
 
   const Model& model_;
   std::vector<NodeInfo> info_;

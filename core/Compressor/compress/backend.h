@@ -39,13 +39,17 @@ struct CompareInput {
   std::span<const std::uint8_t> skip;
 };
 
-// Job j: target[targetOffset[j] + s * targetStride + c] = factor[j] * source[sourceOffset[j] + s * channels + c].
+// Job j: target[targetOffset[j] + s * targetStride + c] = factor[j] * source[sourceOffset[j] + t * channels + c]
+// with t = s, or t = sampleMap[variant[j] * samples + s] when `variant` is given (the rotating
+// and mirroring modifiers, compress/modifiers.h).
 struct GatherInput {
   std::span<const float> source;
   std::span<const std::uint32_t> sourceOffset;
   std::span<const float> factor;
   std::span<const std::uint32_t> targetOffset;
   std::uint32_t samples = 0, channels = 0, targetStride = 0;
+  std::span<const std::uint32_t> sampleMap;  // variants x samples
+  std::span<const std::uint32_t> variant;    // per job; empty: no map
 };
 
 // Pixel p: target[p * targetStride + targetFirst + 0..2] = T(source[p * sourceStride + sourceFirst + 0..2]).

@@ -20,7 +20,19 @@ struct SsimPrepared final : PreparedBlocks {
   std::vector<float> stats, centre, mean;  // per task: E x 4, E, 1 (window mode)
   std::uint32_t channels = 1;
   std::vector<float> blockStats;           // per task: K x 2 (block mode; centre: x - mu_x)
+  // The modifiers' variants: stats and centre hold task i's variant v at i * variants + v (the
+  // input scattered, compress/modifiers.h); blockStats and mean, invariant, one per task.
+  std::uint32_t variants = 1;
 };
+
+// Scatters the per-sample arrays of `tasks` into every variant.
+void IntoVariants(SsimPrepared& prepared, std::size_t tasks, std::uint32_t channels, const Variants& variants) {
+  prepared.variants = variants.count;
+  if (variants.count == 1) return;
+  prepared.centre = ScatterIntoVariants(prepared.centre, tasks, channels, variants);
+  if (!prepared.stats.empty()) prepared.stats = ScatterIntoVariants(prepared.stats, tasks, 4 * channels, variants);
+}
+
 
 // Block mode: the moments of the centre texel's own block, per channel, in double.
 void PrepareBlocks(const Window& window, const mlvq::NodeLayout& node, std::uint64_t blockSamples,
@@ -60,7 +72,9 @@ SsimCompareUnit::SsimCompareUnit(const CompareUnitConfig& config, bool scaling, 
       c2_(static_cast<float>((config.k2 * config.range) * (config.k2 * config.range))) {}
 
 std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, const mlvq::NodeLayout& node,
-                                                         std::uint64_t blockSamples, std::span<const Task> tasks) {
+                                                         std::uint64_t blockSamples, std::span<const Task> tasks,
+                                                         const Variants& variants) {
+  if (variants.count > 1 && variants.samples != blockSamples) throw InternalError("Prepare: variants of another block size");
   auto prepared = std::make_unique<SsimPrepared>();
   const std::uint32_t k = node.channelCount;
   const auto elements_ = static_cast<std::uint32_t>(blockSamples * k);
@@ -70,6 +84,7 @@ std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, c
   prepared->centreWeight = centreWeight_;
   if (block_) {
     PrepareBlocks(window, node, blockSamples, tasks, *prepared);
+    IntoVariants(*prepared, tasks.size(), k, variants);
     return prepared;
   }
   std::vector<float>& stats_ = prepared->stats;
@@ -118,6 +133,7 @@ std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, c
     }
     mean_[i] = static_cast<float>(sum / elements_);
   }
+  IntoVariants(*prepared, tasks.size(), k, variants);
   return prepared;
 }
 
@@ -131,31 +147,35 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
   const std::vector<float>& stats_ = prepared.stats;
   const std::vector<float>& centre_ = prepared.centre;
   const std::vector<float>& mean_ = prepared.mean;
+  // The backend sees every variant of every task as a task of its own: nv = n x variants.
   const std::size_t n = which.size();
+  const std::uint32_t variants = prepared.variants;
+  const std::size_t nv = n * variants;
   const std::uint32_t k = prepared.channels;
   if (block_) {
-    subStats_.resize(n * k * 2);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::copy_n(prepared.blockStats.begin() + static_cast<std::ptrdiff_t>(which[i] * k * 2), k * 2,
+    subStats_.resize(nv * k * 2);
+    for (std::size_t i = 0; i < nv; ++i) {
+      std::copy_n(prepared.blockStats.begin() + static_cast<std::ptrdiff_t>(which[i / variants] * k * 2), k * 2,
                   subStats_.begin() + static_cast<std::ptrdiff_t>(i * k * 2));
     }
   } else {
-    subStats_.resize(n * elements_ * 4);
+    subStats_.resize(nv * elements_ * 4);
   }
-  subCentre_.resize(n * elements_);
-  subMean_.resize(n);
-  cutoff_.assign(n, terminateEarly ? static_cast<float>(threshold) : -2.0f);
-  for (std::size_t i = 0; i < n; ++i) {
+  subCentre_.resize(nv * elements_);
+  subMean_.resize(nv);
+  cutoff_.assign(nv, terminateEarly ? static_cast<float>(threshold) : -2.0f);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const std::size_t from = std::size_t{which[i / variants]} * variants + i % variants;
     if (!block_) {
-      std::copy_n(stats_.begin() + static_cast<std::ptrdiff_t>(which[i] * elements_ * 4), elements_ * 4,
+      std::copy_n(stats_.begin() + static_cast<std::ptrdiff_t>(from * elements_ * 4), elements_ * 4,
                   subStats_.begin() + static_cast<std::ptrdiff_t>(i * elements_ * 4));
     }
-    std::copy_n(centre_.begin() + static_cast<std::ptrdiff_t>(which[i] * elements_), elements_,
+    std::copy_n(centre_.begin() + static_cast<std::ptrdiff_t>(from * elements_), elements_,
                 subCentre_.begin() + static_cast<std::ptrdiff_t>(i * elements_));
-    subMean_[i] = mean_[which[i]];
+    subMean_[i] = mean_[which[i / variants]];
   }
-  similarity_.resize(n * count);
-  scale_.resize(n * count);
+  similarity_.resize(nv * count);
+  scale_.resize(nv * count);
   CompareInput in;
   if (block_) {
     in.mode = CompareMode::kBlock;
@@ -168,7 +188,7 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
   in.inputMean = subMean_;
   in.cutoff = cutoff_;
   in.candidates = candidates.first(std::uint64_t{count} * elements_);
-  in.tasks = static_cast<std::uint32_t>(n);
+  in.tasks = static_cast<std::uint32_t>(nv);
   in.candidateCount = count;
   in.elements = elements_;
   in.centreWeight = centreWeight_;
@@ -178,6 +198,7 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
   const bool pruning = block_ && prune_ && terminateEarly;
   if (pruning) {
     PruneByBound(prepared, which, candidates, count, threshold);
+    if (variants > 1) SpreadOverVariants(n, count, variants);
     in.skip = skip_;
   }
   backend_.Compare(in, similarity_, scale_);
@@ -186,21 +207,28 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
       if (skip_[p]) similarity_[p] = bound_[p];
     }
   }
-  comparisons_ += n * count;
+  comparisons_ += nv * count;
   for (std::size_t i = 0; i < n; ++i) {
     SearchResult& r = results[which[i]];
+    // Rows in order, each row's variants in order: the first match is the lowest row, in its
+    // lowest variant (the identity first).
     for (std::uint32_t m = 0; m < count; ++m) {
-      const float sim = similarity_[i * count + m];
-      const float scale = scale_[i * count + m];
-      if (r.first == SearchResult::kNone && static_cast<double>(sim) >= threshold) {
-        r.first = firstRow + m;
-        r.firstSimilarity = sim;
-        r.firstScale = scale;
-      }
-      if (sim > r.bestSimilarity) {
-        r.best = firstRow + m;
-        r.bestSimilarity = sim;
-        r.bestScale = scale;
+      for (std::uint32_t v = 0; v < variants; ++v) {
+        const std::size_t pair = (i * variants + v) * count + m;
+        const float sim = similarity_[pair];
+        const float scale = scale_[pair];
+        if (r.first == SearchResult::kNone && static_cast<double>(sim) >= threshold) {
+          r.first = firstRow + m;
+          r.firstSimilarity = sim;
+          r.firstScale = scale;
+          r.firstVariant = v;
+        }
+        if (sim > r.bestSimilarity) {
+          r.best = firstRow + m;
+          r.bestSimilarity = sim;
+          r.bestScale = scale;
+          r.bestVariant = v;
+        }
       }
     }
   }
@@ -259,6 +287,24 @@ void SsimCompareUnit::PruneByBound(const PreparedBlocks& preparedBlocks, std::sp
       }
     }
   }
+}
+
+// The bound depends on means and variances only, which no permutation of samples changes: one
+// check per (task, row) decides every variant of the pair.
+void SsimCompareUnit::SpreadOverVariants(std::size_t tasks, std::uint32_t count, std::uint32_t variants) {
+  std::vector<std::uint8_t> skip(tasks * variants * count);
+  std::vector<float> bound(skip.size());
+  std::uint64_t pruned = 0;
+  for (std::size_t i = 0; i < tasks; ++i) {
+    for (std::uint32_t v = 0; v < variants; ++v) {
+      std::copy_n(&skip_[i * count], count, &skip[(i * variants + v) * count]);
+      std::copy_n(&bound_[i * count], count, &bound[(i * variants + v) * count]);
+    }
+    for (std::uint32_t m = 0; m < count; ++m) pruned += skip_[i * count + m];
+  }
+  pruned_ += pruned * (variants - 1);
+  skip_.swap(skip);
+  bound_.swap(bound);
 }
 
 namespace {

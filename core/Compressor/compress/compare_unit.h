@@ -5,6 +5,7 @@
 
 #include "compress/backend.h"
 #include "compress/compressor_config.h"
+#include "compress/modifiers.h"
 #include "compress/window.h"
 #include "btfcut/mlvq/pipeline_layout.h"
 
@@ -30,6 +31,8 @@ struct SearchResult {
   float firstSimilarity = -2, firstScale = 1;
   std::uint32_t best = kNone;
   float bestSimilarity = -2, bestScale = 1;
+  // The modifiers' variant (compress/modifiers.h) of `first` and `best`: 0 without modifiers.
+  std::uint32_t firstVariant = 0, bestVariant = 0;
 };
 
 // The input side of a batch of tasks as a compare unit precomputed it (6.3.2.2: e.g. the means
@@ -47,9 +50,17 @@ class CompareUnit {
   virtual std::string Type() const = 0;
   // True when the unit implements the scaling modifier: tokens of its nodes carry a coefficient.
   virtual bool Scaling() const = 0;
-  // Precomputes the input side of `tasks` for blocks of `blockSamples` samples in `node`'s region.
+  // Precomputes the input side of `tasks` for blocks of `blockSamples` samples in `node`'s region,
+  // in each of `variants` (the node's modifiers): Compare then searches every variant of every
+  // candidate and reports the variant of each result.
   virtual std::unique_ptr<PreparedBlocks> Prepare(const Window& window, const mlvq::NodeLayout& node,
-                                                  std::uint64_t blockSamples, std::span<const Task> tasks) = 0;
+                                                  std::uint64_t blockSamples, std::span<const Task> tasks,
+                                                  const Variants& variants) = 0;
+  // Without modifiers.
+  std::unique_ptr<PreparedBlocks> Prepare(const Window& window, const mlvq::NodeLayout& node, std::uint64_t blockSamples,
+                                          std::span<const Task> tasks) {
+    return Prepare(window, node, blockSamples, tasks, Variants{});
+  }
   // Compares the prepared tasks `which` with `count` candidates (count x samples x channels,
   // channel fastest) that are rows firstRow.. of the codebook, merging into results[which[i]].
   // With `terminateEarly`, pairs that cannot reach `threshold` may stop early (their similarity
@@ -77,8 +88,10 @@ class SsimCompareUnit final : public CompareUnit {
     return std::string(block_ ? "Block" : "") + (scaling_ ? "SSIMScaling" : "SSIM");
   }
   bool Scaling() const override { return scaling_; }
+  using CompareUnit::Prepare;
   std::unique_ptr<PreparedBlocks> Prepare(const Window& window, const mlvq::NodeLayout& node,
-                                          std::uint64_t blockSamples, std::span<const Task> tasks) override;
+                                          std::uint64_t blockSamples, std::span<const Task> tasks,
+                                          const Variants& variants) override;
   void Compare(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::span<const float> candidates,
                std::uint32_t count, std::uint32_t firstRow, double threshold, bool terminateEarly,
                std::span<SearchResult> results) override;
@@ -86,6 +99,7 @@ class SsimCompareUnit final : public CompareUnit {
  private:
   void PruneByBound(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::span<const float> candidates,
                     std::uint32_t count, double threshold);
+  void SpreadOverVariants(std::size_t tasks, std::uint32_t count, std::uint32_t variants);
   bool scaling_;
   bool block_;
   bool prune_;

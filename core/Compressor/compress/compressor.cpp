@@ -3,6 +3,7 @@
 #include "compress/compressor.h"
 
 #include "compress/cells.h"
+#include "compress/modifier_use.h"
 #include "compress/pipeline.h"
 #include "compress/window.h"
 #include "btfcut/cli/progress.h"
@@ -101,6 +102,7 @@ std::string RunFingerprint(const CompressorConfig& config, const format::OnionBt
   for (const auto& n : config.pipeline.nodes) {
     f += fmt::format("node {} {} {} [{}] [{}] {} {} {}\n", n.id, mlvq::ToString(n.type), n.compare, fmt::join(n.children, ","),
                      fmt::join(n.outputs, ","), n.transform, n.valueBits ? int(*n.valueBits) : -1, settings(n.settings));
+    if (n.rotate || n.mirror) f += fmt::format("modifiers {}{}{}\n", n.id, n.rotate ? " rotate" : "", n.mirror ? " mirror" : "");
   }
   for (const auto& st : config.stages) {
     f += fmt::format("stage {} {} {} {:.17g} {} {} {} {:.17g}\n", st.name, int(st.amount), st.count, st.fraction,
@@ -280,6 +282,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
   log::Info("wrote {} ({} bytes); raw size {} bytes; compression ratio 1:{:.1f}", config.output, result.codeBtfBytes,
             result.rawBytes, result.ratio);
   log::Info("raw size basis: {}", result.rawBasis);
+  LogModifierUse(pipeline);
   if (config.measureQuality) {
     const auto qualityStart = std::chrono::steady_clock::now();
     MeasureQuality(config.output, reader, result);
@@ -301,6 +304,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
                         {"entries", entries}});
     }
     report->Set("stages", stages);
+    report->Set("modifiers", ModifierUseJson(pipeline));
     report->Set("codebooks", SizesJson(result.codebooks));
     report->Set("output.file", config.output);
     report->Set("output.bytes", result.codeBtfBytes);

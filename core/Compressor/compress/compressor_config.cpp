@@ -78,6 +78,8 @@ PipelineConfig ReadPipelineConfig(const config::Node& element) {
     if (compares) {
       c.compare = n.Get<std::string>("compare");
       c.settings = ReadSettings(n, c.settings);
+      c.rotate = n.Get<bool>("rotate", false);
+      c.mirror = n.Get<bool>("mirror", false);
     }
     if (c.type == mlvq::NodeType::kFindOrSave) {
       if (n.Has("bits")) c.valueBits = n.GetInRange<unsigned>("bits", 1, 16);

@@ -39,6 +39,9 @@ struct NodeConfig {
   std::vector<std::uint32_t> outputs; // SplitChannels: channels per output
   std::string transform;              // Transform: ycbcr, logluv, identity, auto (by dynamic range)
   std::optional<std::uint32_t> valueBits;  // FindOrSave: quantization bits of its values
+  // FindOr* nodes: the rotating and mirroring modifiers (docs/compressor.md, "Modifiers").
+  bool rotate = false;
+  bool mirror = false;
   NodeSettings settings;
 };
 

@@ -91,9 +91,10 @@ void CpuBackend::Compare(const CompareInput& in, std::span<float> similarity, st
 void CpuBackend::Gather(const GatherInput& in, std::span<float> target) {
   for (std::size_t j = 0; j < in.sourceOffset.size(); ++j) {
     for (std::uint32_t s = 0; s < in.samples; ++s) {
+      const std::uint64_t from = in.variant.empty() ? s : in.sampleMap[std::uint64_t{in.variant[j]} * in.samples + s];
       for (std::uint32_t c = 0; c < in.channels; ++c) {
         target[in.targetOffset[j] + std::uint64_t{s} * in.targetStride + c] =
-            in.factor[j] * in.source[in.sourceOffset[j] + std::uint64_t{s} * in.channels + c];
+            in.factor[j] * in.source[in.sourceOffset[j] + from * in.channels + c];
       }
     }
   }

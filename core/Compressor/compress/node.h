@@ -6,6 +6,7 @@
 #include "compress/backend.h"
 #include "compress/compare_unit.h"
 #include "compress/compressor_config.h"
+#include "compress/modifiers.h"
 #include "compress/window.h"
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/mlvq/codebook.h"
@@ -54,7 +55,8 @@ struct NodeStats {
   std::uint64_t matched = 0;  // answered by an existing entry
   std::uint64_t created = 0;  // new entries
   std::uint64_t forced = 0;   // locked codebook: best entry used below the threshold
-  std::uint64_t comparisons = 0;  // task x candidate pairs handed to the compare unit
+  std::uint64_t comparisons = 0;  // task x candidate pairs (x variants) handed to the compare unit
+  std::uint64_t modified = 0;     // tokens with a rotated or mirrored variant (modifiers)
 };
 
 class Node {
@@ -134,6 +136,7 @@ class CompareNode : public Node {
   std::uint32_t cachedRows_ = 0;
   std::vector<float> candidates_, scratch_, ordered_;
   std::vector<std::uint32_t> order_;  // every row, most recently used first (kept always)
+  Variants variants_;  // the rotating/mirroring modifiers' variants (one without modifiers)
 };
 
 using NodeMaker = std::unique_ptr<Node> (*)(PipelineState&, std::uint32_t index, const NodeConfig*, CompareUnit*);

@@ -17,7 +17,7 @@ using mlvq::WordToFloat;
 // CompareNode
 
 CompareNode::CompareNode(PipelineState& state, std::uint32_t index, CompareUnit& unit, const NodeSettings& settings)
-    : Node(state, index), unit_(unit), settings_(settings) {
+    : Node(state, index), unit_(unit), settings_(settings), variants_(Variants::For(Layout(), state.counts)) {
   codebook_.columns = static_cast<std::uint32_t>(Layout().entry.size());
 }
 
@@ -100,7 +100,7 @@ std::span<const float> CompareNode::Candidates(std::uint32_t first, std::uint32_
 void CompareNode::Search(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::uint32_t first,
                          std::uint32_t last, bool terminateEarly, std::vector<SearchResult>& results) {
   if (first >= last || which.empty()) return;
-  stats_.comparisons += std::uint64_t{which.size()} * (last - first);
+  stats_.comparisons += std::uint64_t{which.size()} * (last - first) * variants_.count;
   unit_.Compare(prepared, which, Candidates(first, last), last - first, first, settings_.threshold, terminateEarly, results);
 }
 
@@ -141,7 +141,7 @@ void CompareNode::SearchInOrder(const PreparedBlocks& prepared, std::size_t task
   for (std::size_t at = 0; at < order_.size() && !pending.empty(); at += chunk, chunk = std::min<std::size_t>(chunk * 2, 1024)) {
     const std::span<const std::uint32_t> rows = std::span<const std::uint32_t>(order_).subspan(at, std::min(chunk, order_.size() - at));
     std::fill(local.begin(), local.end(), SearchResult{});
-    stats_.comparisons += std::uint64_t{pending.size()} * rows.size();
+    stats_.comparisons += std::uint64_t{pending.size()} * rows.size() * variants_.count;
     unit_.Compare(prepared, pending, CandidateRows(rows), static_cast<std::uint32_t>(rows.size()), 0, settings_.threshold,
                   terminateEarly, local);
     std::vector<std::uint32_t> still;
@@ -152,11 +152,13 @@ void CompareNode::SearchInOrder(const PreparedBlocks& prepared, std::size_t task
         r.first = rows[l.first];  // the first in comparison order, not the lowest row
         r.firstSimilarity = l.firstSimilarity;
         r.firstScale = l.firstScale;
+        r.firstVariant = l.firstVariant;
       }
       if (l.best != SearchResult::kNone && l.bestSimilarity > r.bestSimilarity) {
         r.best = rows[l.best];
         r.bestSimilarity = l.bestSimilarity;
         r.bestScale = l.bestScale;
+        r.bestVariant = l.bestVariant;
       }
       if (r.first == SearchResult::kNone) still.push_back(t);
     }
@@ -185,7 +187,7 @@ void CompareNode::Compress(std::span<const Task> tasks, std::vector<std::uint32_
   const auto rowsAtStart = static_cast<std::uint32_t>(codebook_.Rows());
   std::unique_ptr<PreparedBlocks> prepared;
   if (searching) {
-    prepared = unit_.Prepare(state_.window, node, state_.BlockSamples(node.depth), tasks);
+    prepared = unit_.Prepare(state_.window, node, state_.BlockSamples(node.depth), tasks, variants_);
     if (settings_.orderCache && settings_.search == SearchMode::kFirst && !settings_.lock) {
       SearchInOrder(*prepared, tasks.size(), terminateEarly, results);
     } else {
@@ -203,14 +205,17 @@ void CompareNode::Compress(std::span<const Task> tasks, std::vector<std::uint32_
     }
     std::uint32_t pick = SearchResult::kNone;
     float scale = 1.0f;
+    std::uint32_t variant = 0;
     if (searching) {
       if (settings_.search == SearchMode::kFirst && r.first != SearchResult::kNone) {
         pick = r.first;
         scale = r.firstScale;
+        variant = r.firstVariant;
       } else if (settings_.search == SearchMode::kBest && r.best != SearchResult::kNone &&
                  static_cast<double>(r.bestSimilarity) >= settings_.threshold) {
         pick = r.best;
         scale = r.bestScale;
+        variant = r.bestVariant;
       }
     }
     if (pick == SearchResult::kNone && settings_.lock && codebook_.Rows() > 0) {
@@ -221,6 +226,7 @@ void CompareNode::Compress(std::span<const Task> tasks, std::vector<std::uint32_
       } else {
         pick = r.best;
         scale = r.bestScale;
+        variant = r.bestVariant;
       }
       ++stats_.forced;
     }
@@ -237,6 +243,9 @@ void CompareNode::Compress(std::span<const Task> tasks, std::vector<std::uint32_
     Touch(pick);
     tokens.push_back(pick);
     if (node.scaling) tokens.push_back(FloatToWord(scale));
+    if (node.rotate) tokens.push_back(variants_.symmetries[variant].rotation);
+    if (node.mirror) tokens.push_back(variants_.symmetries[variant].mirror ? 1u : 0u);
+    if (variant != 0) ++stats_.modified;
   }
 }
 
@@ -247,11 +256,13 @@ void CompareNode::Reconstruct(std::span<const ReconTask> tasks, std::span<const 
   const std::uint64_t samples = state_.BlockSamples(node.depth);
   std::vector<std::uint32_t> rows(tasks.size());
   std::vector<float> factors(tasks.size(), 1.0f);
+  std::vector<std::uint32_t> variants(node.HasSymmetry() ? tasks.size() : 0);
   std::uint32_t maxRow = 0;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     rows[i] = tokens[i * width];
     if (rows[i] >= codebook_.Rows()) throw InternalError(fmt::format("node '{}': token row {} out of range", node.id, rows[i]));
     if (node.scaling) factors[i] = WordToFloat(tokens[i * width + 1]);
+    if (node.HasSymmetry()) variants[i] = variants_.IndexOf(mlvq::TokenSymmetry(node, tokens.subspan(i * width, width)));
     maxRow = std::max(maxRow, rows[i] + 1);
   }
   if (settings_.cache) {
@@ -264,11 +275,15 @@ void CompareNode::Reconstruct(std::span<const ReconTask> tasks, std::span<const 
                                                        target.planeChannels + node.channelFirst);
     }
     GatherInput in{cache_, sourceOffset, factors, targetOffset, static_cast<std::uint32_t>(samples), node.channelCount,
-                   target.planeChannels};
+                   target.planeChannels, variants_.source, variants};
     state_.backend->Gather(in, std::span<float>(target.data, std::uint64_t{target.slots} * target.slotSamples * target.planeChannels));
     return;
   }
   ReconstructRows(rows, tasks, target);
+  for (std::size_t i = 0; i < variants.size(); ++i) {  // reconstruction return: the symmetry
+    ApplyVariant(target.At(tasks[i].slot, tasks[i].offset) + node.channelFirst, target.planeChannels, node.channelCount,
+                 variants_, variants[i]);
+  }
   if (!node.scaling) return;
   for (std::size_t i = 0; i < tasks.size(); ++i) {  // reconstruction return: the modifier
     for (std::uint64_t s = 0; s < samples; ++s) {

@@ -122,6 +122,9 @@ class OpenCLBackend final : public Backend {
     gather_.setArg(6, in.samples);
     gather_.setArg(7, in.channels);
     gather_.setArg(8, in.targetStride);
+    gather_.setArg(9, Upload(5, in.sampleMap));
+    gather_.setArg(10, Upload(6, in.variant));
+    gather_.setArg(11, static_cast<cl_uint>(in.variant.empty() ? 0 : 1));
     opencl::Launch1D(q, gather_, items);
     q.enqueueReadBuffer(out, CL_TRUE, 0, target.size_bytes(), target.data());
   }

@@ -3,6 +3,7 @@
 #include "compress/pipeline.h"
 
 #include "btfcut/errors.h"
+#include "btfcut/mlvq/symmetry.h"
 #include "common/color_transforms.h"
 
 #include <map>
@@ -65,6 +66,8 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
       nodeUnits[i + 1] = units_[it->second].get();
       l.scaling = nodeUnits[i + 1]->Scaling();
     }
+    l.rotate = n.rotate;
+    l.mirror = n.mirror;
     if (n.type == mlvq::NodeType::kTransform) {
       const bool hdr = header.material.dynamicRange == DynamicRange::kHdr;
       l.transform = n.transform == "ycbcr"    ? BTF_TRANSFORM_YCBCR
@@ -85,6 +88,10 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
         (*c->elements)[at].Fail(fmt::format("node '{}': {}", c->layout->nodes[at].id, message));
       },
       &context);
+  for (std::size_t i = 0; i < config.nodes.size(); ++i) {
+    const std::string problem = mlvq::SymmetryGridProblem(layout.nodes[i + 1], d.viewAzimuths, d.alphas);
+    if (!problem.empty()) config.nodes[i].where.Fail(fmt::format("node '{}': the input's grid does not allow its modifiers: {}", config.nodes[i].id, problem));
+  }
 
   // Memory and nodes.
   state_.window.planes.resize(layout.planes);
@@ -154,14 +161,18 @@ void Pipeline::LoadState(const std::string& path, const format::StateBtf& state)
     if (!book) continue;
     for (std::size_t c = 0; c < nodes[i].entry.size(); ++c) {
       const mlvq::Field& f = nodes[i].entry[c];
-      if (f.kind != mlvq::FieldKind::kIndex) continue;
+      if (!mlvq::IsIntegerField(f.kind)) continue;
+      // Modifier values index the node's variants: rotations below the view azimuths, mirror 0/1.
       const mlvq::Codebook* target = state_.nodes.at(f.node)->GetCodebook();
-      const std::uint64_t rows = target ? target->Rows() : 0;
+      const std::uint64_t rows = f.kind == mlvq::FieldKind::kRotation ? state_.counts[0]
+                                 : f.kind == mlvq::FieldKind::kMirror ? 2
+                                 : target                             ? target->Rows()
+                                                                      : 0;
       for (std::uint64_t r = 0; r < book->Rows(); ++r) {
         // Materials rows of texels not compressed yet are still 0 and never read.
         if (i == 0 && !materials_->Written(r)) continue;
         if (book->words[r * book->columns + c] >= rows) {
-          throw DataError(path, fmt::format("node '{}' row {}", nodes[i].id, r), "index outside its target codebook");
+          throw DataError(path, fmt::format("node '{}' row {}", nodes[i].id, r), "index (or modifier) outside its target codebook (or range)");
         }
       }
     }

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <future>
 #include <numbers>
 #include <thread>
@@ -177,6 +178,17 @@ ResampleResult RunResampler(const ResamplerConfig& config, cli::Report* report) 
   auto readBatch = [&](std::uint64_t first, int slot) {
     const std::uint64_t count = std::min(batch, texelCount - first);
     reader.ReadLinear(first, count, {inBuffers[slot].data(), count * in.SamplesPerTexel()});
+    // A NaN would spread through every RBF weight it meets; name it here, not as an onionBTF value.
+    const std::vector<float>& values = inBuffers[slot];
+    for (std::uint64_t i = 0; i < count * in.SamplesPerTexel(); ++i) {
+      if (std::isfinite(values[i])) continue;
+      const std::uint64_t texel = first + i / in.SamplesPerTexel(), sample = i % in.SamplesPerTexel();
+      const std::uint64_t channels = in.material.Channels(), perView = in.lights.size() * channels;
+      throw DataError(config.input, "samples",
+                      fmt::format("texel {} (x {}, y {}), view {}, light {}, channel {} is {}: not a finite value",
+                                  texel, texel % in.material.width, texel / in.material.width, sample / perView,
+                                  sample % perView / channels, sample % channels, values[i]));
+    }
   };
   std::future<void> reading, writing;
   if (texelCount > 0) reading = std::async(std::launch::async, readBatch, 0, 0);

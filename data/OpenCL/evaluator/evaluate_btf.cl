@@ -9,6 +9,7 @@
 
 #include "../common/onion_slices.h"
 #include "../common/color_transforms.h"
+#include "../common/azimuth_symmetry.h"
 #include "evaluator_common.h"
 
 /* The taps of one query in the six dimensions: what every node's function indexes with. */

@@ -7,6 +7,7 @@
 #include "btfcut/io/atomic_file.h"
 #include "btfcut/io/byte_codec.h"
 #include "btfcut/io/checksum.h"
+#include "btfcut/mlvq/symmetry.h"
 
 #include <cmath>
 #include <algorithm>
@@ -36,7 +37,7 @@ std::vector<mlvq::Field> GetFields(io::ByteReader& in, const char* field) {
   std::vector<mlvq::Field> fields(count);
   for (auto& f : fields) {
     const std::uint8_t kind = in.Get<std::uint8_t>(field);
-    if (kind > static_cast<std::uint8_t>(mlvq::FieldKind::kValue)) throw DataError(in.File(), field, "unknown field kind");
+    if (kind > mlvq::kLastFieldKind) throw DataError(in.File(), field, "unknown field kind");
     f.kind = static_cast<mlvq::FieldKind>(kind);
     f.node = in.Get<std::uint32_t>(field);
   }
@@ -66,7 +67,7 @@ std::vector<std::byte> EncodeHeader(const CodeBtf& code) {
     }
     out.Put<std::uint32_t>(static_cast<std::uint32_t>(n.outputs.size()));
     for (std::uint32_t c : n.outputs) out.Put<std::uint32_t>(c);
-    out.Put<std::uint8_t>(n.scaling ? 1 : 0);
+    out.Put<std::uint8_t>(static_cast<std::uint8_t>((n.scaling ? 1 : 0) | (n.rotate ? 2 : 0) | (n.mirror ? 4 : 0)));
     PutFields(out, n.token);
     PutFields(out, n.entry);
   }
@@ -216,15 +217,22 @@ CodeBtf ReadCodeBtf(const std::string& path) {
     }
     const std::uint32_t outputs = in.GetU32InRange("node outputs", 0, nodeCount);
     for (std::uint32_t i = 0; i < outputs; ++i) n.outputs.push_back(in.Get<std::uint32_t>("node output"));
-    const std::uint8_t scaling = in.Get<std::uint8_t>("node scaling");
-    if (scaling > 1) throw DataError(path, "node scaling", "must be 0 or 1");
-    n.scaling = scaling == 1;
+    // Modifier bits: 1 scaling, 2 rotation, 4 mirror (a reader without modifiers refuses > 1).
+    const std::uint8_t modifiers = in.Get<std::uint8_t>("node modifiers");
+    if (modifiers > 7) throw DataError(path, "node modifiers", "must combine bits 1 (scaling), 2 (rotation), 4 (mirror)");
+    n.scaling = (modifiers & 1) != 0;
+    n.rotate = (modifiers & 2) != 0;
+    n.mirror = (modifiers & 4) != 0;
     n.token = GetFields(in, "node token");
     n.entry = GetFields(in, "node entry");
   }
   std::uint32_t counts[mlvq::kDimensions];
   code.Counts(counts);
   mlvq::ValidatePipelineLayout(path, p, counts, code.material.Channels());
+  for (const auto& n : p.nodes) {
+    const std::string problem = mlvq::SymmetryGridProblem(n, code.discretization.viewAzimuths, code.discretization.alphas);
+    if (!problem.empty()) throw DataError(path, fmt::format("node '{}' modifiers", n.id), problem);
+  }
 
   // Section table: exactly one per node with a codebook, in node order.
   std::vector<SectionEntry> table;
@@ -274,7 +282,7 @@ CodeBtf ReadCodeBtf(const std::string& path) {
     }
     for (std::size_t c = 0; c < columns; ++c) {
       const auto& g = cb.groups[cb.columnGroup[c]];
-      const bool isIndex = node.entry[c].kind == mlvq::FieldKind::kIndex;
+      const bool isIndex = mlvq::IsIntegerField(node.entry[c].kind);
       if (g.coding != mlvq::GroupCoding::kRaw32 && isIndex != (g.coding == mlvq::GroupCoding::kMinBits)) {
         throw DataError(path, field, "a column's coding does not fit its kind (indices min-bits, floats quantized)");
       }
@@ -350,6 +358,13 @@ std::vector<mlvq::Codebook> UnpackCodebooks(const std::string& path, const CodeB
             throw DataError(path, fmt::format("codebook of node '{}' row {}", node.id, r),
                             fmt::format("index {} outside the {} rows of node {}", row[c],
                                         f.node < nodes.size() ? books[f.node].Rows() : 0, f.node));
+          }
+        } else if (f.kind == mlvq::FieldKind::kRotation || f.kind == mlvq::FieldKind::kMirror) {
+          const bool mirror = f.kind == mlvq::FieldKind::kMirror;
+          const std::uint64_t limit = mirror ? 2 : code.discretization.viewAzimuths.size();
+          if (row[c] >= limit) {
+            throw DataError(path, fmt::format("codebook of node '{}' row {}", node.id, r),
+                            fmt::format("{} {} of node {} is not below {}", mirror ? "mirror" : "rotation", row[c], f.node, limit));
           }
         } else if (!std::isfinite(mlvq::WordToFloat(row[c]))) {
           throw DataError(path, fmt::format("codebook of node '{}' row {}", node.id, r), "value is not finite");

@@ -145,7 +145,7 @@ PackedCodebook Pack(const Codebook& codebook, const NodeLayout& node, const Pack
       channel = node.entry[c].node;
       for (std::uint64_t r = 0; r < packed.rows; ++r) {
         const std::uint32_t w = codebook.words[r * codebook.columns + c];
-        if (kind == FieldKind::kIndex) {
+        if (IsIntegerField(kind)) {
           ilo = std::min(ilo, w);
           ihi = std::max(ihi, w);
         } else {
@@ -155,7 +155,7 @@ PackedCodebook Pack(const Codebook& codebook, const NodeLayout& node, const Pack
       }
     }
     ColumnGroup& group = packed.groups[g];
-    if (kind == FieldKind::kIndex) {
+    if (IsIntegerField(kind)) {
       if (!options.packIndices) continue;
       group.coding = GroupCoding::kMinBits;
       group.minInt = packed.rows == 0 ? 0 : ilo;

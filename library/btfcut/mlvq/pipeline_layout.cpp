@@ -66,6 +66,16 @@ struct Resolver {
     if (index != 0 && node.type == NodeType::kMaterials) Fail(index, "Materials is the automatic root and cannot be used inside the pipeline");
     if (depth > kDimensions) Fail(index, "is below more than 4 splits");
     if (node.scaling && !IsCompareNode(node.type)) Fail(index, fmt::format("a {} node carries no scaling coefficient", ToString(node.type)));
+    if (node.HasSymmetry() && !IsCompareNode(node.type)) {
+      Fail(index, fmt::format("a {} node has no codebook search to rotate or mirror", ToString(node.type)));
+    }
+    if (node.rotate && depth != 0) {
+      Fail(index, fmt::format("rotate needs the view azimuth in the node's block, but the node is below the viewAzimuth "
+                              "split (depth {}; only nodes above the first FindOrSplit can rotate)", depth));
+    }
+    if (node.mirror && depth > 2) {
+      Fail(index, "mirror needs alpha in the node's block, but the node is below the alpha split (its blocks are beta rows)");
+    }
     node.depth = depth;
     node.plane = plane;
     node.planeChannels = planeChannels;
@@ -83,6 +93,8 @@ struct Resolver {
     const auto ownToken = [&] {
       node.token.push_back({FieldKind::kIndex, index});
       if (node.scaling) node.token.push_back({FieldKind::kScale, index});
+      if (node.rotate) node.token.push_back({FieldKind::kRotation, index});
+      if (node.mirror) node.token.push_back({FieldKind::kMirror, index});
     };
 
     switch (node.type) {

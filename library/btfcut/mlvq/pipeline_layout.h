@@ -2,6 +2,7 @@
 // connections, regions, token and codebook-entry layouts. Shared by the Compressor and Evaluator.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,7 +31,14 @@ enum class FieldKind : std::uint8_t {
   kIndex = 0,  // a row of node `node`'s codebook
   kScale = 1,  // a scaling coefficient (f32) produced by node `node`
   kValue = 2,  // a raw data value (f32) of plane channel `node` (FindOrSave entries)
+  kRotation = 3,  // view-azimuth steps of node `node`'s rotating modifier (integer 0..n-1)
+  kMirror = 4,    // node `node`'s mirroring modifier (integer 0 or 1)
 };
+inline constexpr std::uint8_t kLastFieldKind = 4;
+// Integers are packed as minimum-bits integers, the other kinds are floats (quantized).
+inline bool IsIntegerField(FieldKind kind) {
+  return kind == FieldKind::kIndex || kind == FieldKind::kRotation || kind == FieldKind::kMirror;
+}
 
 struct Field {
   FieldKind kind = FieldKind::kIndex;
@@ -52,12 +60,18 @@ struct NodeLayout {
   std::uint32_t outputChannels = 0;     // Transform: channels of that plane
   std::vector<std::uint32_t> outputs;   // SplitChannels: channels of each child, in order
   bool scaling = false;                 // the token carries a scaling coefficient
+  bool rotate = false;                  // ... a view-azimuth rotation (blocks at depth 0)
+  bool mirror = false;                  // ... a mirror flag (blocks that still contain alpha)
   std::vector<Field> token;             // what the node returns to its parent
   std::vector<Field> entry;             // one codebook row (empty: no codebook)
   bool operator==(const NodeLayout&) const = default;
 
   // FindOrSplit splits dimension `depth`; every other node keeps its parent's depth.
   bool Splits() const { return type == NodeType::kFindOrSplit; }
+  // Token words of the modifiers: [index, scale?, rotation?, mirror?].
+  bool HasSymmetry() const { return rotate || mirror; }
+  std::size_t RotationWord() const { return scaling ? 2 : 1; }
+  std::size_t MirrorWord() const { return RotationWord() + (rotate ? 1 : 0); }
 };
 
 struct PipelineLayout {
@@ -77,7 +91,8 @@ using LayoutErrorHandler = void (*)(void* user, std::uint32_t node, const std::s
 // rooted at node 0 (the only Materials node), each node reached exactly once, FindOrSave without
 // children, SplitChannels with one child per output and outputs summing to its channels, other
 // nodes with exactly one child, at most 4 splits, colour transforms on exactly 3 channels,
-// scaling only on FindOr* nodes.
+// modifiers (scaling, rotation, mirror) only on FindOr* nodes, rotation only at depth 0 (the block
+// holds the view azimuth), mirror only at depth <= 2 (the block holds alpha).
 void ResolvePipelineLayout(PipelineLayout& layout, const std::uint32_t (&counts)[kDimensions],
                            std::uint32_t inputChannels, LayoutErrorHandler onError, void* user);
 

@@ -3,6 +3,7 @@
 #include "btfcut/mlvq/texel_decoder.h"
 
 #include "btfcut/errors.h"
+#include "btfcut/mlvq/symmetry.h"
 #include "common/color_transforms.h"
 
 namespace btf::mlvq {
@@ -34,6 +35,13 @@ void TexelDecoder::Decode(std::uint32_t index, std::span<const std::uint32_t> to
     }
   };
   const float scale = node.scaling ? WordToFloat(token[1]) : 1.0f;
+  // The rotating and mirroring modifiers: the block is the stored one read through its symmetry.
+  const auto applySymmetry = [&] {
+    const Symmetry symmetry = TokenSymmetry(node, token);
+    if (symmetry.Identity()) return;
+    ApplySourceSamples(&plane[offset * node.planeChannels + node.channelFirst], node.planeChannels, node.channelCount,
+                       SourceSamples(counts_, node.depth, symmetry));
+  };
   switch (node.type) {
     case NodeType::kMaterials:
       Decode(node.children[0], token, offset);
@@ -41,6 +49,7 @@ void TexelDecoder::Decode(std::uint32_t index, std::span<const std::uint32_t> to
     case NodeType::kFindOrPass:
     case NodeType::kLookup:
       Decode(node.children[0], books_[index].Row(token[0]), offset);
+      applySymmetry();
       scaleBlock(scale);
       break;
     case NodeType::kFindOrSplit: {
@@ -50,6 +59,7 @@ void TexelDecoder::Decode(std::uint32_t index, std::span<const std::uint32_t> to
       for (std::uint32_t i = 0; i < counts_[node.depth]; ++i) {
         Decode(node.children[0], row.subspan(i * width, width), offset + i * sub);
       }
+      applySymmetry();
       scaleBlock(scale);
       break;
     }
@@ -60,6 +70,7 @@ void TexelDecoder::Decode(std::uint32_t index, std::span<const std::uint32_t> to
           plane[(offset + s) * node.planeChannels + node.channelFirst + c] = scale * WordToFloat(row[s * node.channelCount + c]);
         }
       }
+      applySymmetry();
       break;
     }
     case NodeType::kSplitChannels: {

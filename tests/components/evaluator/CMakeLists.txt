@@ -2,7 +2,8 @@
 # link btfcut::compressor; the library may not), frozen golden files, truncation/corruption loops,
 # importance sampling, and an outside project built against an install of the package.
 btfcut_add_gtest(test_evaluator
-  SOURCES fixtures.cpp ${CMAKE_SOURCE_DIR}/tests/core/compressor/test_data.cpp evaluator_test.cpp
+  SOURCES fixtures.cpp ${CMAKE_SOURCE_DIR}/tests/core/compressor/test_data.cpp ${CMAKE_SOURCE_DIR}/tests/core/compressor/rotated_onion.cpp
+          modifiers_test.cpp evaluator_test.cpp
           golden_test.cpp sampling_test.cpp fast_math_test.cpp
   LIBS btfcut::Evaluator btfcut::compressor
   # Golden.Regenerate rewrites golden/ and is run by hand only (see golden_test.cpp)

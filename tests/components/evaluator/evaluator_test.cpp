@@ -41,22 +41,6 @@ eval::Material LoadCpu(const std::string& path) {
   return eval::Material::Load(path, o);
 }
 
-// The query hitting sample (texel tx, ty; thetaV a, phiV e, alpha al, beta b) exactly.
-eval::Query SampleQuery(const format::CodeBtf& code, std::uint32_t tx, std::uint32_t ty, std::uint32_t a,
-                        std::uint32_t e, std::uint32_t al, std::uint32_t b) {
-  const auto& d = code.discretization;
-  const geometry::Spherical light =
-      geometry::OnionSlicesToSpherical(d.viewAzimuths[a], geometry::OnionSlices{d.alphas[al], d.betas[b]});
-  eval::Query q;
-  q.x = (tx + 0.5f) / code.material.width;
-  q.y = (ty + 0.5f) / code.material.height;
-  q.viewAzimuth = static_cast<float>(d.viewAzimuths[a]);
-  q.viewElevation = static_cast<float>(d.viewElevations[e]);
-  q.lightAzimuth = static_cast<float>(light.azimuth);
-  q.lightElevation = static_cast<float>(light.elevation);
-  return q;
-}
-
 TEST(Evaluator, DecodesTheCompressedDataAtEverySample) {
   const auto& c = Hfm10();
   const format::CodeBtf code = format::ReadCodeBtf(c.codePath);
@@ -75,7 +59,7 @@ TEST(Evaluator, DecodesTheCompressedDataAtEverySample) {
         for (std::uint32_t e = 0; e < n[1]; ++e)
           for (std::uint32_t al = 0; al < n[2]; ++al)
             for (std::uint32_t b = 0; b < n[3]; ++b) {
-              queries.push_back(SampleQuery(code, tx, ty, a, e, al, b));
+              queries.push_back(test::SampleQuery(code, tx, ty, a, e, al, b));
               for (std::uint32_t ch = 0; ch < 3; ++ch) {
                 reference.push_back(texel[h.ValueIndex(a, e, al, b, ch)]);
                 original.push_back(input[h.ValueIndex(a, e, al, b, ch)]);
@@ -100,37 +84,16 @@ TEST(Evaluator, DecodesTheCompressedDataAtEverySample) {
   }
 }
 
-// Stated tolerance of the OpenCL path against the C++ path on PoCL: 1e-5 absolute + 1e-4
-// relative (built-in atan2/sin/cos of OpenCL C may differ by a few ulp, LogLuv's exp2 amplifies);
-// nearest may flip at exact ties of a coordinate between two samples: at most 0.1 % of values.
-void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, Interpolation mode,
-                      eval::Wrap wrap, bool cartesian) {
-  std::vector<float> cl(q.size() * m.Channels()), cpu(cl.size());
-  const eval::EvalSettings s{mode, wrap};
-  if (cartesian) {
-    const auto c = test::ToCartesian(q);
-    m.Evaluate(c, cl, s);
-    m.EvaluateCpu(c, cpu, s);
-  } else {
-    m.Evaluate(q, cl, s);
-    m.EvaluateCpu(q, cpu, s);
-  }
-  const auto r = test::Compare(cl, cpu, 1e-5, 1e-4);
-  const std::size_t allowed = mode == Interpolation::kNearest ? cl.size() / 1000 : 0;
-  EXPECT_LE(r.violations, allowed) << "mode " << int(mode) << " wrap " << int(wrap) << " cartesian "
-                                   << cartesian << " worst relative " << r.worst;
-}
-
 TEST(Evaluator, OpenCLEqualsCppInEveryModeWrapAndInputForm) {
   eval::Material& m = SharedOpenCL();
   ASSERT_TRUE(m.UsesOpenCL());
   const auto inside = test::RandomQueries(4000, 1);
   const auto outside = test::RandomQueries(4000, 2, 3.0f);
   for (Interpolation mode : {Interpolation::kNearest, Interpolation::kAngular4D, Interpolation::kFull6D}) {
-    ExpectPathsAgree(m, inside, mode, eval::Wrap::kTile, false);
-    ExpectPathsAgree(m, outside, mode, eval::Wrap::kTile, false);
-    ExpectPathsAgree(m, outside, mode, eval::Wrap::kClamp, false);
-    ExpectPathsAgree(m, inside, mode, eval::Wrap::kClamp, true);
+    test::ExpectPathsAgree(m, inside, mode, eval::Wrap::kTile, false);
+    test::ExpectPathsAgree(m, outside, mode, eval::Wrap::kTile, false);
+    test::ExpectPathsAgree(m, outside, mode, eval::Wrap::kClamp, false);
+    test::ExpectPathsAgree(m, inside, mode, eval::Wrap::kClamp, true);
   }
 }
 
@@ -169,7 +132,7 @@ TEST(Evaluator, EveryPipelineLayoutCompilesAndAgreesOnPoCL) {
     eval::Options o;
     o.backend = eval::Backend::kOpenCL;
     eval::Material m = eval::Material::Load(path, o);
-    ExpectPathsAgree(m, q, Interpolation::kAngular4D, eval::Wrap::kTile, false);
+    test::ExpectPathsAgree(m, q, Interpolation::kAngular4D, eval::Wrap::kTile, false);
   }
 }
 
@@ -226,7 +189,7 @@ TEST(Evaluator, InterpolationWrapsAzimuthClampsElevationAndTilesOrClampsTexels) 
     }
     return true;
   };
-  eval::Query base = SampleQuery(code, 2, 5, 1, 1, 2, 2);
+  eval::Query base = test::SampleQuery(code, 2, 5, 1, 1, 2, 2);
   // Azimuth wraps: +2 pi is the same query; between the last sample and 2 pi the value moves
   // linearly towards sample 0.
   eval::Query shifted = base;
@@ -264,7 +227,7 @@ TEST(Evaluator, InterpolationWrapsAzimuthClampsElevationAndTilesOrClampsTexels) 
                    eval1(edge, Interpolation::kFull6D, eval::Wrap::kClamp)));
   // 6D at a texel's centre is that texel; halfway between two centres their mean.
   EXPECT_TRUE(near(eval1(base, Interpolation::kFull6D), eval1(base, Interpolation::kAngular4D)));
-  eval::Query right = SampleQuery(code, 3, 5, 1, 1, 2, 2), between = base;
+  eval::Query right = test::SampleQuery(code, 3, 5, 1, 1, 2, 2), between = base;
   between.x = 0.5f * (base.x + right.x);
   const auto l = eval1(base, Interpolation::kAngular4D), r = eval1(right, Interpolation::kAngular4D);
   EXPECT_TRUE(near(eval1(between, Interpolation::kFull6D), {0.5f * (l[0] + r[0]), 0.5f * (l[1] + r[1]), 0.5f * (l[2] + r[2])}, 1e-4f));

@@ -4,6 +4,9 @@
 
 #include "compress/backend.h"
 #include "compress/compressor.h"
+#include "btfcut/geometry/onion_slices.h"
+
+#include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
@@ -49,6 +52,39 @@ const Compressed& CompressedFile(const std::string& key, const std::string& pipe
   compress::Compress(config, cpu);
   slot = std::move(c);
   return *slot;
+}
+
+eval::Query SampleQuery(const format::CodeBtf& code, std::uint32_t tx, std::uint32_t ty, std::uint32_t a,
+                        std::uint32_t e, std::uint32_t al, std::uint32_t b) {
+  const auto& d = code.discretization;
+  const geometry::Spherical light =
+      geometry::OnionSlicesToSpherical(d.viewAzimuths[a], geometry::OnionSlices{d.alphas[al], d.betas[b]});
+  eval::Query q;
+  q.x = (tx + 0.5f) / code.material.width;
+  q.y = (ty + 0.5f) / code.material.height;
+  q.viewAzimuth = static_cast<float>(d.viewAzimuths[a]);
+  q.viewElevation = static_cast<float>(d.viewElevations[e]);
+  q.lightAzimuth = static_cast<float>(light.azimuth);
+  q.lightElevation = static_cast<float>(light.elevation);
+  return q;
+}
+
+void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval::Interpolation mode,
+                      eval::Wrap wrap, bool cartesian) {
+  std::vector<float> cl(q.size() * m.Channels()), cpu(cl.size());
+  const eval::EvalSettings s{mode, wrap};
+  if (cartesian) {
+    const auto c = ToCartesian(q);
+    m.Evaluate(c, cl, s);
+    m.EvaluateCpu(c, cpu, s);
+  } else {
+    m.Evaluate(q, cl, s);
+    m.EvaluateCpu(q, cpu, s);
+  }
+  const auto r = Compare(cl, cpu, 1e-5, 1e-4);
+  const std::size_t allowed = mode == eval::Interpolation::kNearest ? cl.size() / 1000 : 0;
+  EXPECT_LE(r.violations, allowed) << "mode " << int(mode) << " wrap " << int(wrap) << " cartesian "
+                                   << cartesian << " worst relative " << r.worst;
 }
 
 std::string SplitLayoutPipeline(int splits) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "btfcut/evaluator.h"
+#include "btfcut/formats/code_btf.h"
 #include "core/compressor/test_data.h"
 
 #include <map>
@@ -29,6 +30,17 @@ const Compressed& CompressedFile(const std::string& key, const std::string& pipe
 // The pipelines of the issue: default/validation (thesis Fig. 7.1) and the four split layouts
 // (luminance and chrominance separated after 0, 1, 2 or 3 FindOrSplit levels).
 std::string SplitLayoutPipeline(int splitsBeforeSeparation);
+
+// The query hitting sample (texel tx, ty; thetaV a, phiV e, alpha al, beta b) exactly.
+eval::Query SampleQuery(const format::CodeBtf& code, std::uint32_t tx, std::uint32_t ty, std::uint32_t a,
+                        std::uint32_t e, std::uint32_t al, std::uint32_t b);
+
+// The OpenCL path against the C++ path on PoCL at `q` (gtest expectations). Stated tolerance:
+// 1e-5 absolute + 1e-4 relative (built-in atan2/sin/cos of OpenCL C may differ by a few ulp,
+// LogLuv's exp2 amplifies); nearest may flip at exact ties of a coordinate between two samples:
+// at most 0.1 % of values.
+void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval::Interpolation mode,
+                      eval::Wrap wrap, bool cartesian);
 
 std::vector<eval::Query> RandomQueries(std::size_t n, std::uint32_t seed, float spread = 1.0f);
 std::vector<eval::CartesianQuery> ToCartesian(const std::vector<eval::Query>& q);
