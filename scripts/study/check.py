@@ -8,7 +8,7 @@ import math
 import os
 import sys
 
-NUMERIC = ["resample_s", "compress_s", "codebtf_bytes", "ratio", "mssim", "psnr", "truth_rmse", "truth_rel_rmse",
+NUMERIC = ["resample_s", "compress_s", "compress_cpu_s", "codebtf_bytes", "ratio", "mssim", "psnr", "truth_rmse", "truth_rel_rmse",
            "truth_rmse_inside", "onion_truth_rmse", "input_rmse", "input_mean_ssim", "decode_evals_per_s",
            "decode_evals_per_cpu_s"]
 

@@ -84,6 +84,9 @@ def write_all(rows, out_dir):
     os.makedirs(out_dir, exist_ok=True)
     written = []
     for name, xcol, xlabel, x_up, logx in AXES:
+        if xcol == "compress_s" and all(r.get("compress_cpu_s") not in (None, "") for r in rows):
+            # CPU seconds of the compressor process: wall-clock times moved 2x with the load
+            xcol, xlabel = "compress_cpu_s", "compression time [CPU s of the compressor process]"
         for qname, ycol, ylabel, y_up in QUALITIES:
             path = os.path.join(out_dir, f"{qname}_vs_{name}.png")
             figure(rows, xcol, xlabel, x_up, logx, ycol, ylabel, y_up, path)

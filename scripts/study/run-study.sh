@@ -6,7 +6,7 @@
 #
 # --quick (default): 6x6 texels, a coarse 8x4x5x5 grid, every knob on one material, then the checks
 # of check.py (the ctest study_quick); --medium: 8x8 texels on the bundled grid, every knob on two
-# materials; --full: 16x16 texels, every knob on all four. Needs the tools built in BUILD_DIR
+# materials; --full: 16x16 texels, every knob on two materials (two workers). Needs the tools built in BUILD_DIR
 # (synthesizer preprocessor resampler compressor previewer bench_evaluator study_truth_rmse; and
 # pca_baseline for the PCA rows). matplotlib comes from PyPI into a venv: BTFCUT_STUDY_VENV, default
 # BUILD_DIR/study-venv. OUT_DIR is replaced. --skip leaves out an optional knob (e.g. a build older

@@ -3,6 +3,7 @@
 import json
 import os
 import subprocess
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
@@ -19,6 +20,7 @@ class Tools:
         os.makedirs(self.logs, exist_ok=True)
         self.env = dict(os.environ)
         self.env.setdefault("BTFCUT_TEMP_DIR", os.path.join(out_dir, "tmp"))
+        self.cpu_seconds = {}  # step name -> CPU seconds of its process
 
     def path(self, tool):
         return os.path.join(self.bin, tool)
@@ -34,9 +36,17 @@ class Tools:
         with open(log, "w") as err:
             out = open(stdout_file, "w") if stdout_file else err
             try:
-                rc = subprocess.run(cmd, stdout=out, stderr=err, env=self.env, timeout=self.timeout).returncode
-            except subprocess.TimeoutExpired:
-                rc = "timeout"
+                process = subprocess.Popen(cmd, stdout=out, stderr=err, env=self.env)
+                timer = threading.Timer(self.timeout, process.kill)
+                timer.start()
+                # wait4: this child's own CPU time (all its threads, PoCL's included), which the
+                # load of the shared machine changes far less than the wall-clock time
+                _, status, usage = os.wait4(process.pid, 0)
+                process.returncode = os.waitstatus_to_exitcode(status)
+                timed_out = not timer.is_alive()
+                timer.cancel()
+                rc = "timeout" if timed_out else process.returncode
+                self.cpu_seconds[name] = usage.ru_utime + usage.ru_stime
             finally:
                 if stdout_file:
                     out.close()

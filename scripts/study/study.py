@@ -13,7 +13,7 @@ import variants
 from runner import StepError, Tools, parallel
 
 COLUMNS = ["material", "knob", "value", "method", "interpolation", "resampler", "config",
-           "resample_s", "compress_s", "codebtf_bytes", "ratio", "mssim", "psnr",
+           "resample_s", "compress_s", "compress_cpu_s", "codebtf_bytes", "ratio", "mssim", "psnr",
            "truth_rmse", "truth_rel_rmse", "truth_rmse_inside", "onion_truth_rmse",
            "input_rmse", "input_mean_ssim", "decode_evals_per_s", "decode_evals_per_cpu_s", "file"]
 
@@ -86,7 +86,8 @@ class Study:
             code = self.p("code", pt.id + ".codeBTF")
             _, r = self.tools.run_report(f"compress-{pt.id}", "compressor", [config, onion, code],
                                          self.report(f"compress-{pt.id}"))
-            self.codes[key] = {"file": code, "compress_s": r["wall_seconds"], "bytes": r["output"]["bytes"],
+            self.codes[key] = {"file": code, "compress_s": r["wall_seconds"],
+                               "compress_cpu_s": self.tools.cpu_seconds[f"compress-{pt.id}"], "bytes": r["output"]["bytes"],
                                "ratio": r["compression_ratio"], "input_rmse": r["quality"]["rmse"],
                                "input_mean_ssim": r["quality"]["mean_ssim"]}
         mlvq = [(k, pt) for k, pt in firsts.items() if pt.method == "mlvq"]
@@ -114,6 +115,7 @@ class Study:
         self.tools.run_report(f"pca-decode-{pt.id}", "pca_baseline", ["decode", pca, decoded],
                               self.report(f"pca-decode-{pt.id}"), options_first=True)
         return {"file": pca, "decoded": decoded, "match": match, "compress_s": r["wall_seconds"],
+                "compress_cpu_s": self.tools.cpu_seconds[f"pca-{pt.id}"],
                 "bytes": r["output"]["bytes"], "ratio": r["compression_ratio"], "input_rmse": r["quality"]["rmse"],
                 "input_mean_ssim": ""}  # pca_baseline reports no SSIM against its input
 
@@ -204,6 +206,7 @@ class Study:
         return {"material": pt.material, "knob": pt.knob, "value": pt.value, "method": pt.method,
                 "interpolation": pt.interpolation, "resampler": "nn" if kind == "nearest" else f"{kind} k={k}",
                 "config": pt.config, "resample_s": self.resample_s[pt.onion], "compress_s": code["compress_s"],
+                "compress_cpu_s": code["compress_cpu_s"],
                 "codebtf_bytes": code["bytes"], "ratio": code["ratio"], "mssim": q["mssim"], "psnr": q["psnr"],
                 "truth_rmse": truth["rmse"], "truth_rel_rmse": truth["relative_rmse"],
                 "truth_rmse_inside": truth["rmse_inside"],

@@ -26,8 +26,10 @@ MODES = {
                    resamplers=[("nearest", 1), ("rbf-cpu", 4), ("rbf-cpu", 16)],
                    modifiers=["rotate", "mirror", "rotate+mirror"],
                    bench=["--queries", "262144", "--cpu-queries", "32768", "--repeats", "3"], timeout=3600),
-    "full": dict(side=16, grid=None, scene=None, knobs=["diffuse", "specular", "hdr", "multispectral"],
-                 workers=1, thresholds=[0.8, 0.9, 0.95, 0.99], float_bits=[4, 6, 12, 16],
+    # every knob on all four materials at 16 x 16 would take about 3 h here (hdr and specular
+    # compressions take minutes each): every knob on two, two workers
+    "full": dict(side=16, grid=None, scene=None, knobs=["diffuse", "specular"],
+                 workers=2, thresholds=[0.8, 0.9, 0.99], float_bits=[4, 6, 12, 16],
                  layouts=["hfm10", "split1d", "split2d", "split3d", "split4d"],
                  resamplers=[("nearest", 1), ("rbf-cpu", 4), ("rbf-cpu", 16)],
                  modifiers=["rotate", "mirror", "rotate+mirror"],
@@ -106,12 +108,12 @@ def points(mode, materials, optional):
             for which in m["modifiers"]:
                 add("modifiers", which, config="compress_modifiers.xml", edits={"modifiers": which})
         else:
-            notes.append(f"{name}: rotating/mirroring modifiers skipped (data/configs/compress_modifiers.xml not there yet)")
+            notes.append(f"{name}: rotating/mirroring modifiers skipped (no data/configs/compress_modifiers.xml, or --skip)")
     # The PCA baseline at the size of each MLVQ default and threshold point (pca_baseline --match).
     for mlvq in [p for p in out if p.knob in ("default", "threshold")]:
         if optional["pca"]:
             value = "= default" if mlvq.knob == "default" else f"= threshold {mlvq.value}"
             out.append(Point(mlvq.material, "pca", value, method="pca", match=mlvq.code_key))
     if not optional["pca"]:
-        notes.append("PCA baseline skipped (pca_baseline not built)")
+        notes.append("PCA baseline skipped (no pca_baseline in the build, or --skip)")
     return out, notes
