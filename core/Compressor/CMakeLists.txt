@@ -5,7 +5,7 @@ add_library(btfcut_compressor STATIC ${compressor_sources})
 add_library(btfcut::compressor ALIAS btfcut_compressor)
 target_include_directories(btfcut_compressor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_compile_definitions(btfcut_compressor PRIVATE BTFCUT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(btfcut_compressor PUBLIC btfcut::common PRIVATE btfcut_warnings)
+target_link_libraries(btfcut_compressor PUBLIC btfcut::common PRIVATE btfcut::imageio btfcut_warnings)
 
 add_executable(compressor main.cpp)
 target_link_libraries(compressor PRIVATE btfcut::compressor btfcut_warnings)

@@ -121,9 +121,21 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
                          {"huffman_groups", huffmanGroups}});
         total += s.codebook.bits.size();
       }
+      // The set of materials sharing the codebooks (3.6); material 0 is "material" above, and its
+      // root is the Materials codebook.
+      nlohmann::json materials = nlohmann::json::array();
+      for (std::size_t i = 0; i < code.MaterialCount(); ++i) {
+        const MaterialInfo& m = code.MaterialAt(i);
+        const std::uint64_t rootBytes = i == 0 ? code.codebooks.at(0).codebook.bits.size() : code.moreMaterials[i - 1].root.bits.size();
+        if (i > 0) total += rootBytes;
+        materials.push_back({{"index", i}, {"name", m.name}, {"width", m.width}, {"height", m.height}, {"root_bytes", rootBytes}});
+      }
+      summary["materials"] = materials;
       summary["codebooks"] = books;
       summary["codebook_bytes"] = total;
-      if (verify) format::UnpackCodebooks(path, code);
+      if (verify) {
+        for (std::size_t i = 0; i < code.MaterialCount(); ++i) format::UnpackCodebooks(path, format::SelectMaterial(code, i));
+      }
       break;
     }
     case format::Kind::kStateBtf: {
@@ -167,6 +179,13 @@ std::string SummaryText(const nlohmann::json& summary) {
                                m["channels"].get<unsigned>(), m["dynamic_range"].get<std::string>()));
     line("discretization", fmt::format("{} x {} x {} x {}", n[0].get<int>(), n[1].get<int>(), n[2].get<int>(), n[3].get<int>()));
     line("compressor", summary["compressor"].get<std::string>());
+    if (summary["materials"].size() > 1) {
+      for (const auto& mat : summary["materials"]) {
+        line(fmt::format("material {}", mat["index"].get<std::size_t>()),
+             fmt::format("{} ({} x {} texels, root codebook {} bytes)", mat["name"].get<std::string>(), mat["width"].get<unsigned>(),
+                         mat["height"].get<unsigned>(), mat["root_bytes"].get<std::uint64_t>()));
+      }
+    }
     line("pipeline nodes", std::to_string(summary["pipeline"].size()));
     for (const auto& b : summary["codebooks"]) {
       line("codebook " + b["node"].get<std::string>(),

@@ -43,7 +43,8 @@ extern "C" {
 
 const char* btfcut_last_error(void) { return lastError.c_str(); }
 
-btfcut_status btfcut_open(const char* path, int backend, btfcut_material** material) {
+btfcut_status btfcut_open_material(const char* path, int backend, const char* name, uint32_t index,
+                                   btfcut_material** material) {
   if (material) *material = nullptr;
   if (!path || !material) return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_open: null argument");
   if (backend < BTFCUT_BACKEND_AUTO || backend > BTFCUT_BACKEND_CPU) {
@@ -52,11 +53,39 @@ btfcut_status btfcut_open(const char* path, int backend, btfcut_material** mater
   return Guard([&] {
     btf::eval::Options options;
     options.backend = static_cast<btf::eval::Backend>(backend);
+    if (name) options.materialName = name;
+    options.materialIndex = index;
+    if (name && options.materialName.empty()) {
+      throw btf::eval::Error(btf::eval::ErrorCode::kInvalidArgument, "btfcut_open_material: empty name");
+    }
     *material = new btfcut_material{btf::eval::Material::Load(path, options)};
   });
 }
 
+btfcut_status btfcut_open(const char* path, int backend, btfcut_material** material) {
+  return btfcut_open_material(path, backend, nullptr, 0, material);
+}
+
 void btfcut_close(btfcut_material* material) { delete material; }
+
+btfcut_status btfcut_get_material_count(const btfcut_material* material, uint32_t* count) {
+  if (!material || !count) return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_get_material_count: null argument");
+  return Guard([&] { *count = static_cast<uint32_t>(material->material.Info().materials.size()); });
+}
+
+btfcut_status btfcut_get_material_name(const btfcut_material* material, uint32_t index, const char** name) {
+  if (!material || !name) return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_get_material_name: null argument");
+  const auto& names = material->material.Info().materials;
+  if (index >= names.size()) return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_get_material_name: index out of range");
+  *name = names[index].c_str();
+  lastError.clear();
+  return BTFCUT_OK;
+}
+
+btfcut_status btfcut_get_material_index(const btfcut_material* material, uint32_t* index) {
+  if (!material || !index) return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_get_material_index: null argument");
+  return Guard([&] { *index = material->material.Info().materialIndex; });
+}
 
 btfcut_status btfcut_get_info(const btfcut_material* material, btfcut_info* info) {
   if (!material || !info) return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_get_info: null argument");

@@ -141,7 +141,7 @@ Material Material::Load(const std::string& path, const Options& options) {
     auto impl = std::make_unique<Impl>();
     impl->options = options;
     const auto start = std::chrono::steady_clock::now();
-    impl->model = LoadModel(path);
+    impl->model = LoadModel(path, options.materialName, options.materialIndex);
     impl->cpu = std::make_unique<CpuDecoder>(impl->model);
     impl->loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Model& m = impl->model;
@@ -154,6 +154,8 @@ Material Material::Load(const std::string& path, const Options& options) {
     for (int k = 0; k < 4; ++k) info.counts[k] = m.counts[k];
     info.nodes = static_cast<std::uint32_t>(m.code.pipeline.nodes.size());
     info.codebookBytes = m.codebookBytes;
+    info.materials = m.materials;
+    info.materialIndex = m.materialIndex;
     impl->luminance = LuminanceWeights(m.code);
     if (options.backend != Backend::kCpu) {
       try {
@@ -166,6 +168,15 @@ Material Material::Load(const std::string& path, const Options& options) {
       }
     }
     return Material(std::move(impl));
+  });
+}
+
+std::vector<std::string> Material::ListMaterials(const std::string& path) {
+  return Translate([&] {
+    const format::CodeBtf code = format::ReadCodeBtf(path);
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < code.MaterialCount(); ++i) names.push_back(code.MaterialAt(i).name);
+    return names;
   });
 }
 

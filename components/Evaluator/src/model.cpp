@@ -1,5 +1,5 @@
-// Loading: everything format::ReadCodeBtf and UnpackCodebooks check, then what the Evaluator adds
-// (float axes still strictly increasing, azimuths within one period, 32-bit word offsets).
+// Loading: the chosen material of the file, everything format::ReadCodeBtf and UnpackCodebooks check,
+// then what the Evaluator adds (float axes strictly increasing, one azimuth period, 32-bit offsets).
 #include "model.h"
 
 #include "btfcut/errors.h"
@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+
+#include <fmt/ranges.h>
 
 namespace btf::eval {
 
@@ -40,10 +42,25 @@ float InverseStep(const std::vector<float>& axis) {
 
 }  // namespace
 
-Model LoadModel(const std::string& path) {
+Model LoadModel(const std::string& path, const std::string& materialName, std::uint32_t materialIndex) {
   Model m;
   m.path = path;
-  m.code = format::ReadCodeBtf(path);
+  {
+    const format::CodeBtf file = format::ReadCodeBtf(path);
+    for (std::size_t i = 0; i < file.MaterialCount(); ++i) m.materials.push_back(file.MaterialAt(i).name);
+    if (!materialName.empty()) {
+      const auto found = format::FindMaterial(file, materialName);
+      if (!found) {
+        throw UsageError(fmt::format("{}: no material '{}' (the file holds {})", path, materialName, fmt::join(m.materials, ", ")));
+      }
+      materialIndex = static_cast<std::uint32_t>(*found);
+    } else if (materialIndex >= file.MaterialCount()) {
+      throw UsageError(fmt::format("{}: no material {} (the file holds {}: 0..{})", path, materialIndex, file.MaterialCount(),
+                                   file.MaterialCount() - 1));
+    }
+    m.materialIndex = materialIndex;
+    m.code = format::SelectMaterial(file, materialIndex);
+  }
   m.books = format::UnpackCodebooks(path, m.code);
   const auto& d = m.code.discretization;
   m.axes[0] = FloatAxis(path, "viewAzimuths", d.viewAzimuths);

@@ -14,7 +14,9 @@ namespace btf::eval {
 
 struct Model {
   std::string path;
-  format::CodeBtf code;
+  format::CodeBtf code;  // the chosen material's view (format::SelectMaterial) of the file
+  std::vector<std::string> materials;  // names of every material of the file, in order
+  std::uint32_t materialIndex = 0;     // the chosen one
   std::vector<mlvq::Codebook> books;  // by node; empty for nodes without a codebook
   std::vector<float> axes[4];         // thetaV, phiV, alpha, beta sample coordinates (float)
   std::uint32_t counts[4] = {};
@@ -24,8 +26,9 @@ struct Model {
   std::uint64_t codebookBytes = 0;
 };
 
-// Throws DataError/IoError (btf::) for anything a decoder cannot trust.
-Model LoadModel(const std::string& path);
+// Throws DataError/IoError (btf::) for anything a decoder cannot trust, UsageError for a material
+// the file does not hold. The material: `materialName` when not empty, else `materialIndex`.
+Model LoadModel(const std::string& path, const std::string& materialName = "", std::uint32_t materialIndex = 0);
 
 // The taps of one query, computed the same way by the C++ path and the generated code.
 struct Coords {

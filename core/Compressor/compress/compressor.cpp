@@ -1,8 +1,10 @@
-// The Compressor run: configuration checks first, then stage by stage over the cell queue, then
-// postprocessing, the codeBTF and the report (ratio convention of the thesis' tables).
+// The Compressor run: configuration checks first, then material by material (a set shares the
+// codebooks) stage by stage over the cell queue, then postprocessing, the codeBTF and the report.
 #include "compress/compressor.h"
 
 #include "compress/cells.h"
+#include "compress/comparison_images.h"
+#include "compress/material_set.h"
 #include "compress/modifier_use.h"
 #include "compress/pipeline.h"
 #include "compress/window.h"
@@ -20,6 +22,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <fmt/ranges.h>
 
@@ -27,9 +30,22 @@ namespace btf::compress {
 
 namespace {
 
-// Decodes the written file texel by texel and compares it with the input (CompressionResult).
-void MeasureQuality(const std::string& codePath, format::OnionBtfReader& reader, CompressionResult& result) {
-  const format::CodeBtf code = format::ReadCodeBtf(codePath);
+// Sums over one material's texels, the written file decoded (mlvq::TexelDecoder) against the input.
+struct QualitySums {
+  double error = 0, energy = 0, ssim = 0;  // squared errors, squared inputs, SSIM per texel and channel
+  double values = 0, ssimTerms = 0;
+  void Add(const QualitySums& o) {
+    error += o.error, energy += o.energy, ssim += o.ssim, values += o.values, ssimTerms += o.ssimTerms;
+  }
+  void Into(double& rmse, double& relativeRmse, double& meanSsim) const {
+    rmse = values > 0 ? std::sqrt(error / values) : 0.0;
+    relativeRmse = energy > 0 ? std::sqrt(error / energy) : 0.0;
+    meanSsim = ssimTerms > 0 ? ssim / ssimTerms : 0.0;
+  }
+};
+
+// `code` is the material's view (format::SelectMaterial) of the file at `codePath`.
+QualitySums MeasureQuality(const format::CodeBtf& code, const std::string& codePath, format::OnionBtfReader& reader) {
   mlvq::TexelDecoder decoder(code, codePath);
   const auto& header = reader.Header();
   const std::uint64_t perTexel = header.ValuesPerTexel();
@@ -46,7 +62,7 @@ void MeasureQuality(const std::string& codePath, format::OnionBtfReader& reader,
   // the report). The nominal LDR range keeps a black reconstruction at SSIM 1.
   if (!(peak > 0)) peak = 1;
   const double c1 = (0.01 * peak) * (0.01 * peak), c2 = (0.03 * peak) * (0.03 * peak);
-  double error = 0, energy = 0, ssim = 0;
+  QualitySums q;
   for (std::uint64_t t = 0; t < header.material.TexelCount(); ++t) {
     reader.ReadLinear(t, 1, input);
     decoder.DecodeTexel(static_cast<std::uint32_t>(t % header.material.width), static_cast<std::uint32_t>(t / header.material.width), decoded);
@@ -64,33 +80,64 @@ void MeasureQuality(const std::string& codePath, format::OnionBtfReader& reader,
         vx += (x - mx) * (x - mx);
         vy += (y - my) * (y - my);
         cxy += (x - mx) * (y - my);
-        error += (x - y) * (x - y);
-        energy += x * x;
+        q.error += (x - y) * (x - y);
+        q.energy += x * x;
       }
       vx /= static_cast<double>(samples);
       vy /= static_cast<double>(samples);
       cxy /= static_cast<double>(samples);
-      ssim += ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2));
+      q.ssim += ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2));
     }
   }
-  const double values = static_cast<double>(perTexel) * static_cast<double>(header.material.TexelCount());
-  result.rmse = std::sqrt(error / values);
-  result.relativeRmse = energy > 0 ? std::sqrt(error / energy) : 0.0;
-  result.meanSsim = ssim / (static_cast<double>(channels) * static_cast<double>(header.material.TexelCount()));
+  q.values = static_cast<double>(perTexel) * static_cast<double>(header.material.TexelCount());
+  q.ssimTerms = static_cast<double>(channels) * static_cast<double>(header.material.TexelCount());
+  return q;
+}
+
+// Raw size convention: views x lights x width x height x channels x (1 byte LDR, 2 bytes HDR).
+struct RawSize {
+  std::uint64_t bytes = 0;
+  std::uint64_t sourceSamples = 0;  // views x lights recorded in the codeBTF (0 = unknown)
+  std::string basis;
+};
+
+RawSize RawSizeOf(const CompressorConfig& config, const format::OnionBtfHeader& header) {
+  RawSize r;
+  std::uint64_t samplesPerTexel = 0;
+  if (config.sourceViews && config.sourceLights) {
+    samplesPerTexel = r.sourceSamples = config.sourceViews * config.sourceLights;
+    r.basis = fmt::format("views x lights = {} x {} from <RawSize>", config.sourceViews, config.sourceLights);
+  } else if (header.sourceViews && header.sourceLights) {
+    samplesPerTexel = r.sourceSamples = std::uint64_t{header.sourceViews} * header.sourceLights;
+    r.basis = fmt::format("views x lights = {} x {} measured (from the onionBTF header)", header.sourceViews,
+                          header.sourceLights);
+  } else {
+    samplesPerTexel = header.discretization.ValuesPerChannel();
+    r.basis = fmt::format(
+        "the onionBTF does not record its source's views x lights: the onion discretization's {} samples per texel "
+        "stand in for them (set <RawSize views=\"..\" lights=\"..\"/> for the thesis' convention)",
+        samplesPerTexel);
+  }
+  const bool hdr = header.material.dynamicRange == DynamicRange::kHdr;
+  r.bytes = samplesPerTexel * header.material.TexelCount() * header.material.Channels() * (hdr ? 2 : 1);
+  return r;
 }
 
 }  // namespace
 
-std::string RunFingerprint(const CompressorConfig& config, const format::OnionBtfHeader& header,
+std::string RunFingerprint(const CompressorConfig& config, const std::vector<format::OnionBtfHeader>& headers,
                            const std::string& backend) {
   // One line per thing that decides the codeBTF, so that a refused resume can name it.
   std::string f;
-  const auto& m = header.material;
-  const auto& d = header.discretization;
-  f += fmt::format("input {} {}x{} channels {} {} counts {}x{}x{}x{} bytes {}\n", m.name, m.width, m.height,
-                   m.Channels(), m.dynamicRange == DynamicRange::kHdr ? "hdr" : "ldr", d.viewAzimuths.size(),
-                   d.viewElevations.size(), d.alphas.size(), d.betas.size(),
-                   std::filesystem::file_size(config.input));
+  for (std::size_t i = 0; i < headers.size(); ++i) {
+    const auto& m = headers[i].material;
+    const auto& d = headers[i].discretization;
+    if (config.batch) f += fmt::format("material {} '{}'\n", i, config.materials.at(i).name);
+    f += fmt::format("input {} {}x{} channels {} {} counts {}x{}x{}x{} bytes {}\n", m.name, m.width, m.height,
+                     m.Channels(), m.dynamicRange == DynamicRange::kHdr ? "hdr" : "ldr", d.viewAzimuths.size(),
+                     d.viewElevations.size(), d.alphas.size(), d.betas.size(),
+                     std::filesystem::file_size(config.materials.at(i).path));
+  }
   f += fmt::format("backend {} minWork {}\n", backend, config.compute.minWork);
   for (const auto& u : config.pipeline.compareUnits) {
     f += fmt::format("unit {} {} {:.17g} {:.17g} {:.17g}\n", u.id, u.type, u.k1, u.k2, u.range);
@@ -132,29 +179,38 @@ std::string FirstDifference(const std::string& a, const std::string& b) {
 }  // namespace
 
 void CheckConfig(const CompressorConfig& config) {
-  format::OnionBtfReader reader(config.input);
+  const std::vector<MaterialInput> inputs = OpenMaterials(config);
   CpuBackend cpu;
-  Pipeline pipeline(config.pipeline, reader.Header(), cpu);
+  Pipeline pipeline(config.pipeline, inputs[0].Header(), cpu);
   for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);
 }
 
 CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli::Report* report,
                            const std::function<void(Pipeline&, std::uint64_t)>& afterTexel) {
-  format::OnionBtfReader reader(config.input);
-  const format::OnionBtfHeader& header = reader.Header();
+  std::vector<MaterialInput> inputs = OpenMaterials(config);  // a set that does not fit fails here
+  const format::OnionBtfHeader& header = inputs[0].Header();
   Pipeline pipeline(config.pipeline, header, backend);
   for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);  // config errors first
+  std::vector<std::uint64_t> texelCounts;
+  std::vector<format::OnionBtfHeader> headers;
+  for (const MaterialInput& in : inputs) {
+    texelCounts.push_back(in.Header().material.TexelCount());
+    headers.push_back(in.Header());
+  }
+  MaterialsNode& root = pipeline.Materials();
+  root.SetMaterials(texelCounts);
 
   CompressionResult result;
-  CellManager cells(header.material.width, header.material.height);
-  CellQueue queue;
-  WindowManager windows(reader, config.window.size, config.window.sigma, config.window.cacheBytes);
-  log::Info("compressing {} ({} x {} texels, {} channels, discretization {} x {} x {} x {}) on the {} backend",
-            header.material.name, header.material.width, header.material.height, header.material.Channels(),
+  log::Info("compressing {} ({} x {} texels, {} channels, discretization {} x {} x {} x {}) on the {} backend{}",
+            inputs[0].name, header.material.width, header.material.height, header.material.Channels(),
             header.discretization.viewAzimuths.size(), header.discretization.viewElevations.size(),
-            header.discretization.alphas.size(), header.discretization.betas.size(), backend.Name());
-  // stateBTF: what a resume continues from, and when the next snapshot is due.
-  const std::string fingerprint = RunFingerprint(config, header, backend.Name());
+            header.discretization.alphas.size(), header.discretization.betas.size(), backend.Name(),
+            inputs.size() > 1 ? fmt::format(", the first of a set of {} materials sharing the codebooks", inputs.size()) : "");
+  // stateBTF: what a resume continues from, and when the next snapshot is due. A set runs its
+  // stages once per material; the snapshot's stage counts these steps, material-major.
+  const std::uint32_t stageCount = static_cast<std::uint32_t>(config.stages.size());
+  const std::uint32_t steps = static_cast<std::uint32_t>(inputs.size()) * stageCount;
+  const std::string fingerprint = RunFingerprint(config, headers, backend.Name());
   format::StateBtf resume;
   const bool resuming = !config.state.resume.empty();
   if (resuming) {
@@ -164,24 +220,24 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
                       "the snapshot belongs to another run (input, pipeline, stages or backend differ): " +
                           FirstDifference(resume.fingerprint, fingerprint));
     }
-    if (resume.stage >= config.stages.size()) throw DataError(config.state.resume, "stage", "past the last stage");
+    if (resume.stage >= steps) throw DataError(config.state.resume, "stage", "past the last stage");
     pipeline.LoadState(config.state.resume, resume);
-    log::Info("resuming from {}: stage '{}', {} texels done", config.state.resume, config.stages[resume.stage].name,
-              resume.texelsDone);
+    log::Info("resuming from {}: material '{}', stage '{}', {} texels done", config.state.resume,
+              inputs[resume.stage / stageCount].name, config.stages[resume.stage % stageCount].name, resume.texelsDone);
   }
   std::uint64_t texelsDone = 0, sinceSnapshot = 0;
   auto lastSnapshot = std::chrono::steady_clock::now();
-  const auto snapshot = [&](std::uint32_t stageIndex, std::uint64_t stageTexels) {
+  const auto snapshot = [&](std::uint32_t step, std::uint64_t stageTexels) {
     format::StateBtf state;
     state.fingerprint = fingerprint;
-    state.stage = stageIndex;
+    state.stage = step;
     state.stageTexels = stageTexels;
     state.texelsDone = texelsDone;
     pipeline.SaveState(state);
     format::WriteStateBtf(config.state.target, state);
     sinceSnapshot = 0;
     lastSnapshot = std::chrono::steady_clock::now();
-    log::Debug("snapshot {}: stage {}, {} texels done", config.state.target, stageIndex, texelsDone);
+    log::Debug("snapshot {}: step {}, {} texels done", config.state.target, step, texelsDone);
   };
   const auto snapshotDue = [&] {
     if (config.state.target.empty()) return false;
@@ -189,104 +245,129 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     return config.state.seconds > 0 &&
            std::chrono::duration<double>(std::chrono::steady_clock::now() - lastSnapshot).count() >= config.state.seconds;
   };
-  for (std::uint32_t stageIndex = 0; stageIndex < config.stages.size(); ++stageIndex) {
-    const StageConfig& stage = config.stages[stageIndex];
-    pipeline.ApplyStage(stage);
-    // The queue is a pure function of the stages, so a resume rebuilds it and skips what the
-    // snapshot already holds.
-    const std::vector<std::uint64_t> texels = queue.Fill(cells, stage);
-    std::uint64_t skip = 0;
-    if (resuming) skip = stageIndex < resume.stage ? texels.size() : stageIndex == resume.stage ? resume.stageTexels : 0;
-    if (skip > texels.size()) throw DataError(config.state.resume, "stage texels", "more than the stage has");
-    for (std::uint64_t i = 0; i < skip; ++i) {
-      if (!pipeline.Materials().Written(texels[i])) throw DataError(config.state.resume, "Materials", "a texel the state counts as done was not written");
-      cells.MarkProcessed(texels[i]);
-    }
-    texelsDone += skip;
-    const auto comparisons = [&] {
-      std::uint64_t total = 0;
-      for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) total += pipeline.GetNode(i).Stats().comparisons;
-      return total;
-    };
-    const std::uint64_t comparisonsBefore = comparisons();
-    const std::uint64_t prunedBefore = pipeline.PrunedPairs();
-    const auto start = std::chrono::steady_clock::now();
-    {
-      cli::Progress progress("stage " + stage.name, texels.size() - skip, "texels");
-      for (std::uint64_t i = skip; i < texels.size(); ++i) {
-        const std::uint64_t texel = texels[i];
-        windows.Load(texel, pipeline.GetWindow());
-        pipeline.CompressTexel(texel);
-        cells.MarkProcessed(texel);
-        ++texelsDone;
-        ++sinceSnapshot;
-        if (snapshotDue()) snapshot(stageIndex, i + 1);
-        if (afterTexel) afterTexel(pipeline, texel);
-        progress.Advance();
+  std::optional<ComparisonImages> images;
+  if (config.comparisonImages.Enabled()) images.emplace(config.comparisonImages, header);
+  std::vector<float> original, reconstructed;
+  for (std::uint32_t m = 0; m < inputs.size(); ++m) {
+    format::OnionBtfReader& reader = *inputs[m].reader;
+    const MaterialInfo& material = reader.Header().material;
+    root.SelectMaterial(m);
+    CellManager cells(material.width, material.height);
+    CellQueue queue;
+    // Block units read the centre texel only: loading and transforming its 11 x 11 neighbours
+    // for them was a fifth of the compression time.
+    WindowManager windows(reader, pipeline.UsesWindow() ? config.window.size : 1, config.window.sigma,
+                          config.window.cacheBytes);
+    if (inputs.size() > 1) log::Info("material {} of {}: {} ({} x {} texels)", m + 1, inputs.size(), inputs[m].name, material.width, material.height);
+    for (std::uint32_t stageIndex = 0; stageIndex < stageCount; ++stageIndex) {
+      const StageConfig& stage = config.stages[stageIndex];
+      const std::uint32_t step = m * stageCount + stageIndex;
+      pipeline.ApplyStage(stage);
+      // The queue is a pure function of the stages, so a resume rebuilds it and skips what the
+      // snapshot already holds.
+      const std::vector<std::uint64_t> texels = queue.Fill(cells, stage);
+      std::uint64_t skip = 0;
+      if (resuming) skip = step < resume.stage ? texels.size() : step == resume.stage ? resume.stageTexels : 0;
+      if (skip > texels.size()) throw DataError(config.state.resume, "stage texels", "more than the stage has");
+      for (std::uint64_t i = 0; i < skip; ++i) {
+        if (!root.Written(root.RowOf(texels[i]))) throw DataError(config.state.resume, "Materials", "a texel the state counts as done was not written");
+        cells.MarkProcessed(texels[i]);
       }
+      texelsDone += skip;
+      const auto comparisons = [&] {
+        std::uint64_t total = 0;
+        for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) total += pipeline.GetNode(i).Stats().comparisons;
+        return total;
+      };
+      const std::uint64_t comparisonsBefore = comparisons();
+      const std::uint64_t prunedBefore = pipeline.PrunedPairs();
+      const auto start = std::chrono::steady_clock::now();
+      {
+        cli::Progress progress("stage " + stage.name, texels.size() - skip, "texels");
+        for (std::uint64_t i = skip; i < texels.size(); ++i) {
+          const std::uint64_t texel = texels[i];
+          windows.Load(texel, pipeline.GetWindow());
+          pipeline.CompressTexel(texel);
+          if (images && config.comparisonImages.Wants(texel)) {
+            original.resize(reader.Header().ValuesPerTexel());
+            reconstructed.resize(original.size());
+            reader.ReadLinear(texel, 1, original);
+            pipeline.ReconstructTexel(texel, reconstructed);
+            images->Write(inputs[m].name, texel, original, reconstructed);
+          }
+          cells.MarkProcessed(texel);
+          ++texelsDone;
+          ++sinceSnapshot;
+          if (snapshotDue()) snapshot(step, i + 1);
+          if (afterTexel) afterTexel(pipeline, texel);
+          progress.Advance();
+        }
+      }
+      StageResult s;
+      s.name = stage.name;
+      s.material = inputs[m].name;
+      s.texels = texels.size() - skip;
+      s.comparisons = comparisons() - comparisonsBefore;
+      s.pruned = pipeline.PrunedPairs() - prunedBefore;
+      s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
+        if (const auto* book = pipeline.GetNode(i).GetCodebook()) s.entries.emplace_back(pipeline.Layout().nodes[i].id, book->Rows());
+      }
+      std::string entries;
+      for (const auto& [id, rows] : s.entries) entries += fmt::format(" {}={}", id, rows);
+      log::Info("stage '{}'{}: {} texels ({} order) in {:.2f} s ({:.4f} s per texel), {} comparisons ({} pruned); entries:{}",
+                s.name, inputs.size() > 1 ? " of " + s.material : std::string(), s.texels, ToString(stage.order), s.seconds,
+                s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0, s.comparisons, s.pruned, entries);
+      if (report) report->AddPhaseSeconds(inputs.size() > 1 ? "stage " + s.name + " of " + s.material : "stage " + s.name, s.seconds);
+      result.stages.push_back(s);
     }
-    StageResult s;
-    s.name = stage.name;
-    s.texels = texels.size() - skip;
-    s.comparisons = comparisons() - comparisonsBefore;
-    s.pruned = pipeline.PrunedPairs() - prunedBefore;
-    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
-      if (const auto* book = pipeline.GetNode(i).GetCodebook()) s.entries.emplace_back(pipeline.Layout().nodes[i].id, book->Rows());
+    if (cells.Processed() != cells.Count()) {
+      throw Error(fmt::format("{} of {} texels{} were not compressed by any stage: end the stages with texels=\"rest\"",
+                              cells.Count() - cells.Processed(), cells.Count(),
+                              inputs.size() > 1 ? " of " + inputs[m].name : std::string()));
     }
-    std::string entries;
-    for (const auto& [id, rows] : s.entries) entries += fmt::format(" {}={}", id, rows);
-    log::Info("stage '{}': {} texels ({} order) in {:.2f} s ({:.4f} s per texel), {} comparisons ({} pruned); entries:{}",
-              s.name, s.texels, ToString(stage.order), s.seconds, s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0,
-              s.comparisons, s.pruned, entries);
-    if (report) report->AddPhaseSeconds("stage " + s.name, s.seconds);
-    result.stages.push_back(s);
-  }
-  if (cells.Processed() != cells.Count()) {
-    throw Error(fmt::format("{} of {} texels were not compressed by any stage: end the stages with texels=\"rest\"",
-                            cells.Count() - cells.Processed(), cells.Count()));
-  }
-  for (std::uint64_t t = 0; t < cells.Count(); ++t) {
-    if (pipeline.Materials().WriteCount(t) != 1) throw InternalError(fmt::format("texel {} was compressed {} times", t, pipeline.Materials().WriteCount(t)));
+    for (std::uint64_t t = 0; t < cells.Count(); ++t) {
+      const std::uint64_t writes = root.WriteCount(root.RowOf(t));
+      if (writes != 1) throw InternalError(fmt::format("texel {} of {} was compressed {} times", t, inputs[m].name, writes));
+    }
   }
 
-  // Raw size convention: views x lights x width x height x channels x (1 byte LDR, 2 bytes HDR).
-  const bool hdr = header.material.dynamicRange == DynamicRange::kHdr;
-  std::uint64_t samplesPerTexel = 0;
-  std::uint64_t sourceViews = config.sourceViews, sourceLights = config.sourceLights;
-  if (config.sourceViews && config.sourceLights) {
-    samplesPerTexel = config.sourceViews * config.sourceLights;
-    result.rawBasis = fmt::format("views x lights = {} x {} from <RawSize>", config.sourceViews, config.sourceLights);
-  } else if (header.sourceViews && header.sourceLights) {
-    sourceViews = header.sourceViews;
-    sourceLights = header.sourceLights;
-    samplesPerTexel = std::uint64_t{header.sourceViews} * header.sourceLights;
-    result.rawBasis = fmt::format("views x lights = {} x {} measured (from the onionBTF header)", header.sourceViews,
-                                  header.sourceLights);
-  } else {
-    samplesPerTexel = header.discretization.ValuesPerChannel();
-    result.rawBasis = fmt::format(
-        "the onionBTF does not record its source's views x lights: the onion discretization's {} samples per texel "
-        "stand in for them (set <RawSize views=\"..\" lights=\"..\"/> for the thesis' convention)",
-        samplesPerTexel);
+  // Raw size: the sum over the materials (docs/compressor.md, ratio convention).
+  std::vector<RawSize> raws;
+  for (const MaterialInput& in : inputs) {
+    raws.push_back(RawSizeOf(config, in.Header()));
+    result.rawBytes += raws.back().bytes;
   }
+  result.rawBasis = raws[0].basis + (inputs.size() > 1 ? fmt::format(" (material 0; summed over the {} materials)", inputs.size()) : "");
   const auto postStart = std::chrono::steady_clock::now();
-  format::CodeBtf code = BuildCodeBtf(pipeline, config.pipeline, header, config.codeBtf,
-                                      sourceViews * sourceLights, result.codebooks);
+  format::CodeBtf code = BuildCodeBtf(pipeline, config.pipeline, header, MaterialInfos(inputs), config.codeBtf,
+                                      raws[0].sourceSamples, result.codebooks);
   format::WriteCodeBtf(config.output, code);
   const double postSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - postStart).count();
   result.codeBtfBytes = format::CodeBtfFileBytes(code);
-  result.rawBytes = samplesPerTexel * header.material.TexelCount() * header.material.Channels() * (hdr ? 2 : 1);
   result.ratio = static_cast<double>(result.rawBytes) / static_cast<double>(result.codeBtfBytes);
   log::Info("codebooks (postprocessing {}):\n{}", config.codeBtf.optimize ? "on" : "off", SizesTable(result.codebooks));
   log::Info("wrote {} ({} bytes); raw size {} bytes; compression ratio 1:{:.1f}", config.output, result.codeBtfBytes,
             result.rawBytes, result.ratio);
   log::Info("raw size basis: {}", result.rawBasis);
   LogModifierUse(pipeline);
+  for (std::size_t m = 0; m < inputs.size(); ++m) result.materials.push_back({inputs[m].name, raws[m].bytes});
   if (config.measureQuality) {
     const auto qualityStart = std::chrono::steady_clock::now();
-    MeasureQuality(config.output, reader, result);
-    log::Info("reconstruction quality (decoded codeBTF vs input, {:.2f} s): mean SSIM {:.5f}, RMSE {:.6g}, relative RMSE {:.5f}",
+    QualitySums all;
+    for (std::size_t m = 0; m < inputs.size(); ++m) {
+      const QualitySums q = MeasureQuality(format::SelectMaterial(code, m), config.output, *inputs[m].reader);
+      MaterialResult& r = result.materials[m];
+      q.Into(r.rmse, r.relativeRmse, r.meanSsim);
+      if (inputs.size() > 1) {
+        log::Info("material {}: mean SSIM {:.5f}, RMSE {:.6g}, relative RMSE {:.5f} (raw size {} bytes)", r.name, r.meanSsim,
+                  r.rmse, r.relativeRmse, r.rawBytes);
+      }
+      all.Add(q);
+    }
+    all.Into(result.rmse, result.relativeRmse, result.meanSsim);
+    log::Info("reconstruction quality (decoded codeBTF vs input{}, {:.2f} s): mean SSIM {:.5f}, RMSE {:.6g}, relative RMSE {:.5f}",
+              inputs.size() > 1 ? ", all materials" : "",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - qualityStart).count(), result.meanSsim,
               result.rmse, result.relativeRmse);
   }
@@ -297,7 +378,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     for (const auto& s : result.stages) {
       nlohmann::json entries = nlohmann::json::object();
       for (const auto& [id, rows] : s.entries) entries[id] = rows;
-      stages.push_back({{"name", s.name}, {"texels", s.texels}, {"seconds", s.seconds},
+      stages.push_back({{"name", s.name}, {"material", s.material}, {"texels", s.texels}, {"seconds", s.seconds},
                         {"seconds_per_texel", s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0},
                         {"comparisons", s.comparisons},
                         {"pruned", s.pruned},
@@ -316,6 +397,13 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
       report->Set("quality.rmse", result.rmse);
       report->Set("quality.relative_rmse", result.relativeRmse);
     }
+    nlohmann::json materials = nlohmann::json::array();
+    for (const auto& r : result.materials) {
+      nlohmann::json entry = {{"name", r.name}, {"raw_bytes", r.rawBytes}};
+      if (config.measureQuality) entry["quality"] = {{"mean_ssim", r.meanSsim}, {"rmse", r.rmse}, {"relative_rmse", r.relativeRmse}};
+      materials.push_back(entry);
+    }
+    report->Set("materials", materials);
     report->Set("backend", backend.Name());
   }
   return result;

@@ -17,6 +17,7 @@ namespace btf::compress {
 
 struct StageResult {
   std::string name;
+  std::string material;  // of a set: stages run once per material
   std::uint64_t texels = 0;
   double seconds = 0;
   std::vector<std::pair<std::string, std::uint64_t>> entries;  // codebook rows after the stage
@@ -24,15 +25,23 @@ struct StageResult {
   std::uint64_t pruned = 0;       // of those, decided by the pruning bound alone
 };
 
+// One material of the run: its raw size and its own reconstruction quality (as below).
+struct MaterialResult {
+  std::string name;
+  std::uint64_t rawBytes = 0;
+  double rmse = 0, relativeRmse = 0, meanSsim = 0;
+};
+
 struct CompressionResult {
   std::vector<StageResult> stages;
+  std::vector<MaterialResult> materials;
   std::vector<CodebookSizes> codebooks;
   std::uint64_t codeBtfBytes = 0;
-  std::uint64_t rawBytes = 0;
+  std::uint64_t rawBytes = 0;  // summed over the materials
   std::string rawBasis;  // how rawBytes was obtained (docs/compressor.md, ratio convention)
   double ratio = 0;      // rawBytes / codeBtfBytes
   // Reconstruction quality: the written codeBTF decoded (mlvq::TexelDecoder) against the input,
-  // over all texels and values. SSIM per texel and channel over its angular samples (Eq. 3.3,
+  // over all texels and values (of every material). SSIM per texel and channel over its angular samples (Eq. 3.3,
   // k1 0.01, k2 0.03, L = the input's maximum), averaged.
   double rmse = 0;
   double relativeRmse = 0;  // rmse / RMS of the input
@@ -46,9 +55,10 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
                            const std::function<void(Pipeline&, std::uint64_t texel)>& afterTexel = {});
 
 // Everything that decides the codeBTF of a run, as text (stateBTF: resumes must match it).
-std::string RunFingerprint(const CompressorConfig& config, const format::OnionBtfHeader& header, const std::string& backend);
+std::string RunFingerprint(const CompressorConfig& config, const std::vector<format::OnionBtfHeader>& headers,
+                           const std::string& backend);
 
-// Builds the pipeline for `config` and the onionBTF header of config.input without compressing:
+// Opens the materials (a set must fit together) and builds the pipeline without compressing:
 // every config error surfaces here (used before FinishConfig so errors precede the work).
 void CheckConfig(const CompressorConfig& config);
 

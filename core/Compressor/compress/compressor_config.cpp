@@ -5,6 +5,7 @@
 #include "btfcut/opencl/options_from_config.h"
 #include "common/color_transforms.h"
 
+#include <algorithm>
 #include <clocale>
 #include <cstdlib>
 
@@ -155,17 +156,99 @@ std::vector<StageConfig> ReadStagesConfig(const config::Node& element) {
   return stages;
 }
 
+bool ComparisonImagesConfig::Wants(std::uint64_t texel) const {
+  switch (select) {
+    case Select::kAll: return true;
+    case Select::kEvery: return texel % every == 0;
+    case Select::kList: return std::find(texels.begin(), texels.end(), texel) != texels.end();
+  }
+  return false;
+}
+
+namespace {
+
+// <Materials>: a set compressed into one codeBTF; names unique (the Evaluator selects by name).
+std::vector<MaterialSource> ReadMaterials(const config::Node& list) {
+  std::vector<MaterialSource> materials;
+  for (const config::Node& m : list.Children("Material")) {
+    MaterialSource s{m, m.Get<std::string>("name", ""), m.Get<std::string>("file")};
+    if (s.path.empty()) m.Fail("attribute 'file' of <Material>: expected an onionBTF path, got \"\"");
+    for (const MaterialSource& other : materials) {
+      if (!s.name.empty() && s.name == other.name) {
+        m.Fail(fmt::format("material name '{}' is used twice (also at line {})", s.name, other.where.Line()));
+      }
+    }
+    materials.push_back(s);
+  }
+  if (materials.empty()) list.Fail("<Materials> lists no <Material name=\"..\" file=\"..\"/>");
+  return materials;
+}
+
+ComparisonImagesConfig ReadComparisonImages(const config::Node& e) {
+  ComparisonImagesConfig c;
+  c.where = e;
+  c.directory = e.Get<std::string>("directory");
+  if (c.directory.empty()) e.Fail("attribute 'directory' of <ComparisonImages>: expected a folder, got \"\"");
+  c.scale = e.GetInRange<double>("scale", 1e-3, 1e6, c.scale);
+  const std::string texels = e.Get<std::string>("texels", "all");
+  const auto bad = [&] {
+    e.Fail("attribute 'texels' of <ComparisonImages>: expected \"all\", \"every N\" (N >= 1) or a list of texel "
+           "indices \"0,5,17\", got \"" + texels + "\"");
+  };
+  const auto number = [&](const std::string& text) {
+    std::size_t used = 0;
+    std::uint64_t v = 0;
+    try {
+      v = std::stoull(text, &used);
+    } catch (const std::exception&) {
+      bad();
+    }
+    if (used != text.size() || text.empty() || text[0] == '-' || text[0] == '+') bad();
+    return v;
+  };
+  if (texels == "all") {
+    c.select = ComparisonImagesConfig::Select::kAll;
+  } else if (texels.rfind("every ", 0) == 0) {
+    c.select = ComparisonImagesConfig::Select::kEvery;
+    c.every = number(texels.substr(6));
+    if (c.every == 0) bad();
+  } else {
+    c.select = ComparisonImagesConfig::Select::kList;
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = texels.find(',', start);
+      c.texels.push_back(number(texels.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
 CompressorConfig ReadCompressorConfig(const config::Node& element, const std::vector<std::string>& args) {
   CompressorConfig c;
   const config::Node onion = element.Child("OnionBTF");
   const config::Node source = onion ? onion.Child("Source") : config::Node();
   const config::Node code = element.Child("CodeBTF");
   const config::Node target = code ? code.Child("Target") : config::Node();
-  c.input = source ? source.Text() : (args.size() >= 1 ? args[0] : std::string());
-  c.output = target ? target.Text() : (args.size() >= 2 ? args[1] : std::string());
-  if (c.input.empty() || c.output.empty()) {
-    element.Fail("the input onionBTF and the output codeBTF are needed: compressor CONFIG.xml IN.onionBTF OUT.codeBTF");
+  if (const config::Node list = element.Child("Materials")) {
+    if (onion) onion.Fail("give the input as <OnionBTF> or as a <Materials> list, not both");
+    c.batch = true;
+    c.materials = ReadMaterials(list);
+    c.input = c.materials[0].path;
+    c.output = target ? target.Text() : (args.size() >= 1 ? args[0] : std::string());
+    if (c.output.empty()) element.Fail("the output codeBTF is needed: <CodeBTF><Target> or compressor CONFIG.xml OUT.codeBTF");
+  } else {
+    c.input = source ? source.Text() : (args.size() >= 1 ? args[0] : std::string());
+    c.output = target ? target.Text() : (args.size() >= 2 ? args[1] : std::string());
+    if (c.input.empty() || c.output.empty()) {
+      element.Fail("the input onionBTF and the output codeBTF are needed: compressor CONFIG.xml IN.onionBTF OUT.codeBTF");
+    }
+    c.materials = {{element, "", c.input}};
   }
+  if (const config::Node images = element.Child("ComparisonImages")) c.comparisonImages = ReadComparisonImages(images);
   c.device = opencl::DeviceOptionsFromConfig(element.Child("OpenCL"));
   if (const config::Node compute = element.Child("Compute")) {
     c.compute.useOpenCL = compute.GetEnum<bool>("backend", {{"opencl", true}, {"cpu", false}}, true);

@@ -118,9 +118,33 @@ struct StateConfig {
   std::string resume;  // --resume STATE: continue the run this snapshot belongs to
 };
 
+// One material of the run: its onionBTF and its name in the codeBTF.
+struct MaterialSource {
+  config::Node where;  // <Material> (a batch) or <Compressor>
+  std::string name;    // "": the onionBTF's own material name
+  std::string path;
+};
+
+// <ComparisonImages> (6.3.9.2): per selected texel, its angular data (views x lights) before and
+// after compression and |difference| x scale as images. Off unless `directory` is set.
+struct ComparisonImagesConfig {
+  config::Node where;
+  std::string directory;
+  enum class Select { kList, kEvery, kAll } select = Select::kAll;
+  std::vector<std::uint64_t> texels;  // kList: texel indices y * width + x
+  std::uint64_t every = 1;            // kEvery: texels 0, N, 2N, ...
+  double scale = 8;                   // of the difference image
+  bool Enabled() const { return !directory.empty(); }
+  bool Wants(std::uint64_t texel) const;
+};
+
 struct CompressorConfig {
-  std::string input;   // onionBTF
+  std::string input;   // onionBTF (of materials[0])
   std::string output;  // codeBTF
+  // Every material compressed into the codebooks (thesis 3.6), one after another through the
+  // same stages: <Materials> in a batch config, else just `input`.
+  std::vector<MaterialSource> materials;
+  bool batch = false;  // <Materials> was given
   opencl::DeviceOptions device;
   ComputeConfig compute;
   PipelineConfig pipeline;
@@ -128,13 +152,16 @@ struct CompressorConfig {
   WindowConfig window;
   OutputConfig codeBtf;
   StateConfig state;
+  ComparisonImagesConfig comparisonImages;
   bool measureQuality = true;  // <Quality measure="..."/>: decode the output and compare (one pass)
   std::uint64_t sourceViews = 0;   // override of the raw-size convention (0: unknown)
   std::uint64_t sourceLights = 0;
 };
 
 // Reads <Compressor>; args are IN.onionBTF OUT.codeBTF unless <OnionBTF><Source> / <CodeBTF><Target>
-// name them. Cross-references (ids, children) are checked by the Pipeline, also at file:line.
+// name them. A batch (<Materials><Material name=".." file=".."/>...</Materials>, instead of
+// <OnionBTF>) takes the codeBTF from <CodeBTF><Target> or else the first argument.
+// Cross-references (ids, children) are checked by the Pipeline, also at file:line.
 CompressorConfig ReadCompressorConfig(const config::Node& element, const std::vector<std::string>& args);
 PipelineConfig ReadPipelineConfig(const config::Node& element);
 std::vector<StageConfig> ReadStagesConfig(const config::Node& element);

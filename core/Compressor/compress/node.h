@@ -143,10 +143,20 @@ using NodeMaker = std::unique_ptr<Node> (*)(PipelineState&, std::uint32_t index,
 // The factory table (nodes.cpp): one line per node type; nullptr when the type has no maker.
 NodeMaker FindNodeType(mlvq::NodeType type);
 
-// The automatic root (6.3.5.5): one token per texel, written when the texel is compressed.
+// The automatic root (6.3.5.5): one token per texel, written when the texel is compressed. A set
+// of materials sharing the codebooks below (3.6) stacks one root codebook per material, material
+// after material; CompressTexel and Reconstruct address texels of the selected material.
 class MaterialsNode final : public Node {
  public:
   MaterialsNode(PipelineState& state, std::uint64_t texels);
+  // Texels of each material of the set (clears every row); material 0 is selected.
+  void SetMaterials(const std::vector<std::uint64_t>& texels);
+  void SelectMaterial(std::size_t material) { current_ = material; }
+  std::size_t MaterialCount() const { return offsets_.size() - 1; }
+  // The row of texel `texel` of the selected material in the stacked codebook.
+  std::uint64_t RowOf(std::uint64_t texel) const { return offsets_.at(current_) + texel; }
+  // Material `material`'s own rows: its root codebook.
+  mlvq::Codebook MaterialCodebook(std::size_t material) const;
   void Compress(std::span<const Task>, std::vector<std::uint32_t>&) override;
   void Reconstruct(std::span<const ReconTask> tasks, std::span<const std::uint32_t> tokens,
                    const ReconTarget& target) override;
@@ -154,11 +164,14 @@ class MaterialsNode final : public Node {
   void SaveState(format::StateBtfNode& state) const override;
   void LoadState(const std::string& path, const format::StateBtfNode& state) override;
   void CompressTexel(std::uint64_t texel);
-  bool Written(std::uint64_t texel) const { return written_.at(texel) != 0; }
-  std::uint64_t WriteCount(std::uint64_t texel) const { return written_.at(texel); }
+  // By stacked row (RowOf).
+  bool Written(std::uint64_t row) const { return written_.at(row) != 0; }
+  std::uint64_t WriteCount(std::uint64_t row) const { return written_.at(row); }
 
  private:
   mlvq::Codebook codebook_;
+  std::vector<std::uint64_t> offsets_;  // first row of each material, then the total
+  std::size_t current_ = 0;
   std::vector<std::uint32_t> written_;  // times each texel's row was written (must end at 1)
 };
 

@@ -512,9 +512,26 @@ std::unique_ptr<Node> MakeCompareNode(PipelineState& state, std::uint32_t index,
 // ---------------------------------------------------------------------------------------------
 // Materials (6.3.5.5)
 
-MaterialsNode::MaterialsNode(PipelineState& state, std::uint64_t texels) : Node(state, 0), written_(texels, 0) {
+MaterialsNode::MaterialsNode(PipelineState& state, std::uint64_t texels) : Node(state, 0) {
   codebook_.columns = static_cast<std::uint32_t>(Layout().entry.size());
-  codebook_.words.assign(texels * codebook_.columns, 0);
+  SetMaterials({texels});
+}
+
+void MaterialsNode::SetMaterials(const std::vector<std::uint64_t>& texels) {
+  offsets_.assign(1, 0);
+  for (std::uint64_t t : texels) offsets_.push_back(offsets_.back() + t);
+  current_ = 0;
+  codebook_.words.assign(offsets_.back() * codebook_.columns, 0);
+  written_.assign(offsets_.back(), 0);
+}
+
+mlvq::Codebook MaterialsNode::MaterialCodebook(std::size_t material) const {
+  mlvq::Codebook book;
+  book.columns = codebook_.columns;
+  const auto first = static_cast<std::ptrdiff_t>(offsets_.at(material) * codebook_.columns);
+  const auto last = static_cast<std::ptrdiff_t>(offsets_.at(material + 1) * codebook_.columns);
+  book.words.assign(codebook_.words.begin() + first, codebook_.words.begin() + last);
+  return book;
 }
 
 void MaterialsNode::Compress(std::span<const Task>, std::vector<std::uint32_t>&) {
@@ -526,8 +543,9 @@ void MaterialsNode::CompressTexel(std::uint64_t texel) {
   const Task whole[1] = {{0}};
   Child(0).Compress(whole, tokens);
   if (tokens.size() != codebook_.columns) throw InternalError("Materials: the child returned a token of the wrong size");
-  std::copy(tokens.begin(), tokens.end(), codebook_.words.begin() + static_cast<std::ptrdiff_t>(texel * codebook_.columns));
-  ++written_.at(texel);
+  const std::uint64_t row = RowOf(texel);
+  std::copy(tokens.begin(), tokens.end(), codebook_.words.begin() + static_cast<std::ptrdiff_t>(row * codebook_.columns));
+  ++written_.at(row);
   ++stats_.tasks;
 }
 
@@ -535,7 +553,7 @@ void MaterialsNode::Reconstruct(std::span<const ReconTask> tasks, std::span<cons
                                 const ReconTarget& target) {
   std::vector<std::uint32_t> childTokens;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
-    const auto row = codebook_.Row(tokens[i]);
+    const auto row = codebook_.Row(RowOf(tokens[i]));
     childTokens.insert(childTokens.end(), row.begin(), row.end());
   }
   Child(0).Reconstruct(tasks, childTokens, target);

@@ -29,28 +29,29 @@ mlvq::PackOptions PackOptionsFor(const mlvq::PipelineLayout& layout, std::uint32
 }
 
 format::CodeBtf BuildCodeBtf(const Pipeline& pipeline, const PipelineConfig& pipelineConfig,
-                             const format::OnionBtfHeader& header, const OutputConfig& output,
-                             std::uint64_t sourceSamplesPerTexel, std::vector<CodebookSizes>& sizes) {
+                             const format::OnionBtfHeader& header, const std::vector<MaterialInfo>& materials,
+                             const OutputConfig& output, std::uint64_t sourceSamplesPerTexel,
+                             std::vector<CodebookSizes>& sizes) {
+  const auto& root = dynamic_cast<const MaterialsNode&>(pipeline.GetNode(0));
+  if (materials.size() != root.MaterialCount()) throw InternalError("BuildCodeBtf: one MaterialInfo per material");
   format::CodeBtf code;
-  code.material = header.material;
+  code.material = materials[0];
   code.discretization = header.discretization;
   code.compressor = "btfcut compressor " BTFCUT_VERSION;
   code.sourceSamplesPerTexel = sourceSamplesPerTexel;
   code.pipeline = pipeline.Layout();
   const bool hdr = header.material.dynamicRange == DynamicRange::kHdr;
   sizes.clear();
-  for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
-    const mlvq::Codebook* book = pipeline.GetNode(i).GetCodebook();
+  // Packs one codebook of node i, measuring each step.
+  const auto pack = [&](const mlvq::Codebook* book, std::uint32_t i, const std::string& name) {
     const mlvq::NodeLayout& node = code.pipeline.nodes[i];
-    if (mlvq::HasCodebook(node.type) != (book != nullptr)) throw InternalError("codebook presence differs from the node type");
-    if (!book) continue;
     std::optional<std::uint32_t> valueBits;
     for (const NodeConfig& n : pipelineConfig.nodes) {
       if (n.id == node.id) valueBits = n.valueBits;
     }
     mlvq::PackOptions options = PackOptionsFor(code.pipeline, i, output, hdr, valueBits);
     CodebookSizes s;
-    s.node = node.id;
+    s.node = name;
     s.type = mlvq::ToString(node.type);
     s.entries = book->Rows();
     s.columns = book->columns;
@@ -77,8 +78,28 @@ format::CodeBtf BuildCodeBtf(const Pipeline& pipeline, const PipelineConfig& pip
       for (const auto& g : optimized.groups) s.huffmanGroups += g.huffman.empty() ? 0 : 1;
     }
     s.storedBytes = optimized.bits.size() + tableBytes(optimized);
-    code.codebooks.push_back({i, std::move(optimized)});
     sizes.push_back(s);
+    return optimized;
+  };
+  for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
+    const mlvq::Codebook* book = pipeline.GetNode(i).GetCodebook();
+    const mlvq::NodeLayout& node = code.pipeline.nodes[i];
+    if (mlvq::HasCodebook(node.type) != (book != nullptr)) throw InternalError("codebook presence differs from the node type");
+    if (!book) continue;
+    if (i != 0) {
+      code.codebooks.push_back({i, pack(book, i, node.id)});
+      continue;
+    }
+    // The Materials root: one codebook per material of the set (3.6).
+    for (std::size_t m = 0; m < materials.size(); ++m) {
+      const mlvq::Codebook own = root.MaterialCodebook(m);
+      mlvq::PackedCodebook packed = pack(&own, 0, materials.size() > 1 ? node.id + "/" + materials[m].name : node.id);
+      if (m == 0) {
+        code.codebooks.push_back({0, std::move(packed)});
+      } else {
+        code.moreMaterials.push_back({materials[m], std::move(packed)});
+      }
+    }
   }
   return code;
 }
@@ -101,18 +122,18 @@ nlohmann::json SizesJson(const std::vector<CodebookSizes>& sizes) {
 }
 
 std::string SizesTable(const std::vector<CodebookSizes>& sizes) {
-  std::string text = fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", "codebook", "type", "entries",
+  std::string text = fmt::format("{:<16} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", "codebook", "type", "entries",
                                  "columns", "basic B", "quantized B", "optimized B", "huffman B");
   std::uint64_t basic = 0, quantized = 0, optimized = 0, huffman = 0;
   for (const auto& s : sizes) {
-    text += fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", s.node, s.type, s.entries, s.columns,
+    text += fmt::format("{:<16} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", s.node, s.type, s.entries, s.columns,
                         s.basicBytes, s.quantizedBytes, s.optimizedBytes, s.huffmanBytes);
     basic += s.basicBytes;
     quantized += s.quantizedBytes;
     optimized += s.optimizedBytes;
     huffman += s.huffmanBytes;
   }
-  text += fmt::format("{:<12} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", "total", "", "", "", basic, quantized,
+  text += fmt::format("{:<16} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", "total", "", "", "", basic, quantized,
                       optimized, huffman);
   return text;
 }

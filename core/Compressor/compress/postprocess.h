@@ -31,9 +31,12 @@ struct CodebookSizes {
 mlvq::PackOptions PackOptionsFor(const mlvq::PipelineLayout& layout, std::uint32_t node, const OutputConfig& output,
                                  bool hdr, std::optional<std::uint32_t> nodeValueBits);
 
+// `materials`: the MaterialInfo of each material of the set in the pipeline's Materials node (one
+// root codebook each; sizes name them "Materials/<name>" when there are several).
 format::CodeBtf BuildCodeBtf(const Pipeline& pipeline, const PipelineConfig& pipelineConfig,
-                             const format::OnionBtfHeader& header, const OutputConfig& output,
-                             std::uint64_t sourceSamplesPerTexel, std::vector<CodebookSizes>& sizes);
+                             const format::OnionBtfHeader& header, const std::vector<MaterialInfo>& materials,
+                             const OutputConfig& output, std::uint64_t sourceSamplesPerTexel,
+                             std::vector<CodebookSizes>& sizes);
 
 nlohmann::json SizesJson(const std::vector<CodebookSizes>& sizes);
 // A fixed-width table for the log.

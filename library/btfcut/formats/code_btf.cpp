@@ -1,5 +1,5 @@
 // codeBTF reading and writing: one checksummed header (material, discretization, pipeline,
-// section table), then the packed codebooks back to back, each with its CRC in the table.
+// section table, further materials), then the packed codebooks back to back, each with its CRC.
 #include "btfcut/formats/code_btf.h"
 
 #include "btfcut/errors.h"
@@ -44,6 +44,29 @@ std::vector<mlvq::Field> GetFields(io::ByteReader& in, const char* field) {
   return fields;
 }
 
+// A packed codebook's descriptor (its bit stream follows the header): rows, column groups with
+// their Huffman tables, the group of each column, stream bytes and CRC.
+void PutPacked(io::ByteWriter& out, const mlvq::PackedCodebook& cb) {
+  out.Put<std::uint64_t>(cb.rows);
+  out.Put<std::uint32_t>(static_cast<std::uint32_t>(cb.groups.size()));
+  for (const auto& g : cb.groups) {
+    out.Put<std::uint8_t>(static_cast<std::uint8_t>(g.coding));
+    out.Put<std::uint8_t>(g.bits);
+    out.Put<float>(g.minimum);
+    out.Put<float>(g.maximum);
+    out.Put<std::uint32_t>(g.minInt);
+    out.Put<std::uint32_t>(static_cast<std::uint32_t>(g.huffman.size()));
+    for (const mlvq::HuffmanCode& h : g.huffman) {
+      out.Put<std::uint32_t>(h.symbol);
+      out.Put<std::uint8_t>(h.length);
+    }
+  }
+  out.Put<std::uint32_t>(static_cast<std::uint32_t>(cb.columnGroup.size()));
+  for (std::uint8_t g : cb.columnGroup) out.Put<std::uint8_t>(g);
+  out.Put<std::uint64_t>(cb.bits.size());
+  out.Put<std::uint32_t>(io::Crc32(cb.bits));
+}
+
 std::vector<std::byte> EncodeHeader(const CodeBtf& code) {
   io::ByteWriter out;
   PutMaterial(out, code.material);
@@ -73,26 +96,13 @@ std::vector<std::byte> EncodeHeader(const CodeBtf& code) {
   }
   out.Put<std::uint32_t>(static_cast<std::uint32_t>(code.codebooks.size()));
   for (const auto& s : code.codebooks) {
-    const auto& cb = s.codebook;
     out.Put<std::uint32_t>(s.node);
-    out.Put<std::uint64_t>(cb.rows);
-    out.Put<std::uint32_t>(static_cast<std::uint32_t>(cb.groups.size()));
-    for (const auto& g : cb.groups) {
-      out.Put<std::uint8_t>(static_cast<std::uint8_t>(g.coding));
-      out.Put<std::uint8_t>(g.bits);
-      out.Put<float>(g.minimum);
-      out.Put<float>(g.maximum);
-      out.Put<std::uint32_t>(g.minInt);
-      out.Put<std::uint32_t>(static_cast<std::uint32_t>(g.huffman.size()));
-      for (const mlvq::HuffmanCode& h : g.huffman) {
-        out.Put<std::uint32_t>(h.symbol);
-        out.Put<std::uint8_t>(h.length);
-      }
-    }
-    out.Put<std::uint32_t>(static_cast<std::uint32_t>(cb.columnGroup.size()));
-    for (std::uint8_t g : cb.columnGroup) out.Put<std::uint8_t>(g);
-    out.Put<std::uint64_t>(cb.bits.size());
-    out.Put<std::uint32_t>(io::Crc32(cb.bits));
+    PutPacked(out, s.codebook);
+  }
+  out.Put<std::uint32_t>(static_cast<std::uint32_t>(code.moreMaterials.size()));
+  for (const auto& m : code.moreMaterials) {
+    PutMaterial(out, m.material);
+    PutPacked(out, m.root);
   }
   return out.Bytes();
 }
@@ -124,6 +134,74 @@ void ValidateGroup(const std::string& path, const mlvq::ColumnGroup& g, const st
   }
 }
 
+// The descriptor PutPacked wrote, checked against the node's entry layout (and, for a Materials
+// root, against its material's texels) and against the `available` bytes left in the file.
+SectionEntry GetPacked(io::ByteReader& in, const std::string& path, const std::string& field, std::uint32_t version,
+                       const mlvq::NodeLayout& node, const MaterialInfo& material, std::uint64_t available,
+                       mlvq::PackedCodebook& cb) {
+  cb.rows = in.Get<std::uint64_t>("section rows");
+  const std::uint32_t groups = in.GetU32InRange("section groups", 0, 255);
+  cb.groups.resize(groups);
+  for (auto& g : cb.groups) {
+    const std::uint8_t coding = in.Get<std::uint8_t>("group coding");
+    if (coding > static_cast<std::uint8_t>(mlvq::GroupCoding::kMinBits)) throw DataError(path, field, "unknown group coding");
+    g.coding = static_cast<mlvq::GroupCoding>(coding);
+    g.bits = in.Get<std::uint8_t>("group bits");
+    g.minimum = in.Get<float>("group minimum");
+    g.maximum = in.Get<float>("group maximum");
+    g.minInt = in.Get<std::uint32_t>("group minimum index");
+    if (version >= 2) {
+      const std::uint32_t symbols = in.GetU32InRange("group Huffman symbols", 0, 1u << mlvq::kMaxHuffmanLength);
+      if (std::uint64_t{symbols} * mlvq::kHuffmanEntryBytes > in.Remaining()) throw DataError(path, field, "Huffman table runs past the header");
+      g.huffman.resize(symbols);
+      for (auto& h : g.huffman) {
+        h.symbol = in.Get<std::uint32_t>("Huffman symbol");
+        h.length = in.Get<std::uint8_t>("Huffman length");
+      }
+    }
+    ValidateGroup(path, g, field);
+  }
+  const std::uint32_t columns = in.GetU32InRange("section columns", 0, kMaxFields);
+  if (columns != node.entry.size()) throw DataError(path, field, fmt::format("has {} columns, the entry layout {}", columns, node.entry.size()));
+  if (columns > in.Remaining()) throw DataError(path, field, "column groups run past the header");
+  cb.columnGroup.resize(columns);
+  for (auto& g : cb.columnGroup) {
+    g = in.Get<std::uint8_t>("column group");
+    if (g >= groups) throw DataError(path, field, "column group out of range");
+  }
+  for (std::size_t c = 0; c < columns; ++c) {
+    const auto& g = cb.groups[cb.columnGroup[c]];
+    const bool isIndex = mlvq::IsIntegerField(node.entry[c].kind);
+    if (g.coding != mlvq::GroupCoding::kRaw32 && isIndex != (g.coding == mlvq::GroupCoding::kMinBits)) {
+      throw DataError(path, field, "a column's coding does not fit its kind (indices min-bits, floats quantized)");
+    }
+  }
+  const std::uint64_t bytes = in.Get<std::uint64_t>("section bytes");
+  const std::uint32_t crc = in.Get<std::uint32_t>("section checksum");
+  const std::uint64_t rowBits = cb.RowBits();
+  if (node.type == mlvq::NodeType::kMaterials && cb.rows != material.TexelCount()) {
+    throw DataError(path, field, fmt::format("Materials has {} rows, the material {} texels", cb.rows, material.TexelCount()));
+  }
+  const std::uint64_t widestRow = std::max(rowBits, cb.MaxRowBits());
+  if (widestRow == 0 ? cb.rows > kMaxZeroBitRows : cb.rows > (std::numeric_limits<std::uint64_t>::max() - 7) / widestRow) {
+    throw DataError(path, field, "too many rows");
+  }
+  if (cb.Variable()) {
+    // Huffman rows vary in length: the stream lies between all-shortest and all-longest rows
+    // (UnpackCodebooks checks that it decodes to exactly its bytes).
+    const std::uint64_t lo = mlvq::PackedBytes(cb.rows, cb.MinRowBits()), hi = mlvq::PackedBytes(cb.rows, cb.MaxRowBits());
+    if (cb.rows == 0 || bytes < lo || bytes > hi) {
+      throw DataError(path, field, fmt::format("{} bytes, {} Huffman-coded rows need {}..{}", bytes, cb.rows, lo, hi));
+    }
+  } else if (bytes != mlvq::PackedBytes(cb.rows, rowBits)) {
+    throw DataError(path, field, fmt::format("{} bytes, {} rows of {} bits need {}", bytes, cb.rows, rowBits, mlvq::PackedBytes(cb.rows, rowBits)));
+  }
+  if (bytes > available) {
+    throw DataError(path, field, "runs past the end of the file: truncated");
+  }
+  return {bytes, crc};
+}
+
 }  // namespace
 
 void CodeBtf::Counts(std::uint32_t (&counts)[mlvq::kDimensions]) const {
@@ -136,7 +214,37 @@ void CodeBtf::Counts(std::uint32_t (&counts)[mlvq::kDimensions]) const {
 std::uint64_t CodeBtfFileBytes(const CodeBtf& code) {
   std::uint64_t bytes = kPreambleBytes + EncodeHeader(code).size();
   for (const auto& s : code.codebooks) bytes += s.codebook.bits.size();
+  for (const auto& m : code.moreMaterials) bytes += m.root.bits.size();
   return bytes;
+}
+
+const MaterialInfo& CodeBtf::MaterialAt(std::size_t index) const {
+  if (index >= MaterialCount()) throw InternalError(fmt::format("material {} of a set of {}", index, MaterialCount()));
+  return index == 0 ? material : moreMaterials[index - 1].material;
+}
+
+CodeBtf SelectMaterial(const CodeBtf& code, std::size_t index) {
+  const MaterialInfo& chosen = code.MaterialAt(index);
+  CodeBtf one;
+  one.material = chosen;
+  one.discretization = code.discretization;
+  one.compressor = code.compressor;
+  one.sourceSamplesPerTexel = code.sourceSamplesPerTexel;
+  one.pipeline = code.pipeline;
+  one.codebooks = code.codebooks;
+  if (index > 0) {
+    for (auto& s : one.codebooks) {
+      if (s.node == 0) s.codebook = code.moreMaterials[index - 1].root;
+    }
+  }
+  return one;
+}
+
+std::optional<std::size_t> FindMaterial(const CodeBtf& code, const std::string& name) {
+  for (std::size_t i = 0; i < code.MaterialCount(); ++i) {
+    if (code.MaterialAt(i).name == name) return i;
+  }
+  return std::nullopt;
 }
 
 void WriteCodeBtf(const std::string& path, const CodeBtf& code) {
@@ -150,6 +258,7 @@ void WriteCodeBtf(const std::string& path, const CodeBtf& code) {
   file.Write(std::span<const std::byte>(preamble, kPreambleBytes));
   file.Write(header);
   for (const auto& s : code.codebooks) file.Write(s.codebook.bits);
+  for (const auto& m : code.moreMaterials) file.Write(m.root.bits);
   file.Commit();
 }
 
@@ -248,86 +357,61 @@ CodeBtf ReadCodeBtf(const std::string& path) {
     }
     ++expectedNode;
     const std::string field = fmt::format("section {} (node '{}')", s, p.nodes[section.node].id);
-    const auto& node = p.nodes[section.node];
-    auto& cb = section.codebook;
-    cb.rows = in.Get<std::uint64_t>("section rows");
-    const std::uint32_t groups = in.GetU32InRange("section groups", 0, 255);
-    cb.groups.resize(groups);
-    for (auto& g : cb.groups) {
-      const std::uint8_t coding = in.Get<std::uint8_t>("group coding");
-      if (coding > static_cast<std::uint8_t>(mlvq::GroupCoding::kMinBits)) throw DataError(path, field, "unknown group coding");
-      g.coding = static_cast<mlvq::GroupCoding>(coding);
-      g.bits = in.Get<std::uint8_t>("group bits");
-      g.minimum = in.Get<float>("group minimum");
-      g.maximum = in.Get<float>("group maximum");
-      g.minInt = in.Get<std::uint32_t>("group minimum index");
-      if (version >= 2) {
-        const std::uint32_t symbols = in.GetU32InRange("group Huffman symbols", 0, 1u << mlvq::kMaxHuffmanLength);
-        if (std::uint64_t{symbols} * mlvq::kHuffmanEntryBytes > in.Remaining()) throw DataError(path, field, "Huffman table runs past the header");
-        g.huffman.resize(symbols);
-        for (auto& h : g.huffman) {
-          h.symbol = in.Get<std::uint32_t>("Huffman symbol");
-          h.length = in.Get<std::uint8_t>("Huffman length");
-        }
-      }
-      ValidateGroup(path, g, field);
-    }
-    const std::uint32_t columns = in.GetU32InRange("section columns", 0, kMaxFields);
-    if (columns != node.entry.size()) throw DataError(path, field, fmt::format("has {} columns, the entry layout {}", columns, node.entry.size()));
-    if (columns > in.Remaining()) throw DataError(path, field, "column groups run past the header");
-    cb.columnGroup.resize(columns);
-    for (auto& g : cb.columnGroup) {
-      g = in.Get<std::uint8_t>("column group");
-      if (g >= groups) throw DataError(path, field, "column group out of range");
-    }
-    for (std::size_t c = 0; c < columns; ++c) {
-      const auto& g = cb.groups[cb.columnGroup[c]];
-      const bool isIndex = mlvq::IsIntegerField(node.entry[c].kind);
-      if (g.coding != mlvq::GroupCoding::kRaw32 && isIndex != (g.coding == mlvq::GroupCoding::kMinBits)) {
-        throw DataError(path, field, "a column's coding does not fit its kind (indices min-bits, floats quantized)");
-      }
-    }
-    const std::uint64_t bytes = in.Get<std::uint64_t>("section bytes");
-    const std::uint32_t crc = in.Get<std::uint32_t>("section checksum");
-    const std::uint64_t rowBits = cb.RowBits();
-    if (node.type == mlvq::NodeType::kMaterials && cb.rows != code.material.TexelCount()) {
-      throw DataError(path, field, fmt::format("Materials has {} rows, the material {} texels", cb.rows, code.material.TexelCount()));
-    }
-    const std::uint64_t widestRow = std::max(rowBits, cb.MaxRowBits());
-    if (widestRow == 0 ? cb.rows > kMaxZeroBitRows : cb.rows > (std::numeric_limits<std::uint64_t>::max() - 7) / widestRow) {
-      throw DataError(path, field, "too many rows");
-    }
-    if (cb.Variable()) {
-      // Huffman rows vary in length: the stream lies between all-shortest and all-longest rows
-      // (UnpackCodebooks checks that it decodes to exactly its bytes).
-      const std::uint64_t lo = mlvq::PackedBytes(cb.rows, cb.MinRowBits()), hi = mlvq::PackedBytes(cb.rows, cb.MaxRowBits());
-      if (cb.rows == 0 || bytes < lo || bytes > hi) {
-        throw DataError(path, field, fmt::format("{} bytes, {} Huffman-coded rows need {}..{}", bytes, cb.rows, lo, hi));
-      }
-    } else if (bytes != mlvq::PackedBytes(cb.rows, rowBits)) {
-      throw DataError(path, field, fmt::format("{} bytes, {} rows of {} bits need {}", bytes, cb.rows, rowBits, mlvq::PackedBytes(cb.rows, rowBits)));
-    }
-    if (bytes > fileSize - kPreambleBytes - payload.size() - dataBytes) {
-      throw DataError(path, field, "runs past the end of the file: truncated");
-    }
-    dataBytes += bytes;
-    table.push_back({bytes, crc});
+    const SectionEntry entry = GetPacked(in, path, field, version, p.nodes[section.node], code.material,
+                                         fileSize - kPreambleBytes - payload.size() - dataBytes, section.codebook);
+    dataBytes += entry.bytes;
+    table.push_back(entry);
     code.codebooks.push_back(std::move(section));
   }
   while (expectedNode < nodeCount && !mlvq::HasCodebook(p.nodes[expectedNode].type)) ++expectedNode;
   if (expectedNode != nodeCount) throw DataError(path, "section count", "a node's codebook section is missing");
+  if (version >= 3) {
+    // Further materials of a set: same discretization and channels, names unique.
+    const std::uint32_t more = in.GetU32InRange("material count", 0, kMaxCodeBtfMaterials - 1);
+    for (std::uint32_t k = 1; k <= more; ++k) {
+      const std::string field = fmt::format("material {}", k);
+      CodeBtfMaterial m;
+      m.material = GetMaterial(in);
+      OnionBtfHeader check;
+      check.material = m.material;
+      check.discretization = code.discretization;
+      check.texelsPerBlock = 1;
+      ValidateOnionBtfHeader(path, check);
+      if (m.material.Channels() != code.material.Channels()) {
+        throw DataError(path, field, fmt::format("has {} channels, material 0 {}: a set shares one pipeline",
+                                                 m.material.Channels(), code.material.Channels()));
+      }
+      if (m.material.dynamicRange != code.material.dynamicRange) {
+        throw DataError(path, field, "dynamic range differs from material 0's: a set shares one pipeline");
+      }
+      if (m.material.name == code.material.name ||
+          std::any_of(code.moreMaterials.begin(), code.moreMaterials.end(),
+                      [&](const CodeBtfMaterial& o) { return o.material.name == m.material.name; })) {
+        throw DataError(path, field, fmt::format("name '{}' is used twice in the set", m.material.name));
+      }
+      const SectionEntry entry = GetPacked(in, path, field + " (Materials)", version, p.nodes[0], m.material,
+                                           fileSize - kPreambleBytes - payload.size() - dataBytes, m.root);
+      dataBytes += entry.bytes;
+      table.push_back(entry);
+      code.moreMaterials.push_back(std::move(m));
+    }
+  }
   in.ExpectEnd();
   const std::uint64_t expected = kPreambleBytes + payload.size() + dataBytes;
   if (expected != fileSize) {
     throw DataError(path, "file size", fmt::format("file is {} bytes, its header implies {}{}", fileSize, expected,
                                                    fileSize < expected ? ": truncated" : ": trailing bytes"));
   }
-  for (std::size_t s = 0; s < code.codebooks.size(); ++s) {
-    auto& bits = code.codebooks[s].codebook.bits;
+  // Bit streams in table order: the sections, then the further materials' roots.
+  for (std::size_t s = 0; s < table.size(); ++s) {
+    const bool section = s < code.codebooks.size();
+    auto& bits = section ? code.codebooks[s].codebook.bits : code.moreMaterials[s - code.codebooks.size()].root.bits;
     bits.resize(table[s].bytes);
     if (std::fread(bits.data(), 1, bits.size(), file) != bits.size()) ThrowErrno(path, "cannot read a codebook");
     if (io::Crc32(bits) != table[s].crc) {
-      throw DataError(path, fmt::format("section {} (node '{}')", s, p.nodes[code.codebooks[s].node].id),
+      throw DataError(path,
+                      section ? fmt::format("section {} (node '{}')", s, p.nodes[code.codebooks[s].node].id)
+                              : fmt::format("material {} (Materials)", s - code.codebooks.size() + 1),
                       "checksum mismatch: the codebook is corrupt");
     }
   }

@@ -8,13 +8,16 @@
 #include "btfcut/mlvq/pipeline_layout.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace btf::format {
 
-// 2: column groups carry a Huffman table (empty for fixed-width groups). 1 still reads.
-inline constexpr std::uint32_t kCodeBtfVersion = 2;
+// 3: a table of further materials sharing the codebooks (thesis 3.6). 2: column groups carry a
+// Huffman table (empty for fixed-width groups). 1 and 2 still read.
+inline constexpr std::uint32_t kCodeBtfVersion = 3;
+inline constexpr std::uint32_t kMaxCodeBtfMaterials = 4096;
 
 struct CodeBtfSection {
   std::uint32_t node = 0;  // the pipeline node whose codebook this is
@@ -22,17 +25,37 @@ struct CodeBtfSection {
   bool operator==(const CodeBtfSection&) const = default;
 };
 
+// A further material of a set compressed into the same codebooks (3.6): only its own Materials
+// (root) codebook, one token per texel, indexing the shared codebook of the root's child.
+struct CodeBtfMaterial {
+  MaterialInfo material;      // material.name tells the materials of a set apart (unique)
+  mlvq::PackedCodebook root;  // what the Materials section holds for material 0
+  bool operator==(const CodeBtfMaterial&) const = default;
+};
+
 struct CodeBtf {
+  // Material 0 of the set: `material`, and its root codebook is the Materials section below.
+  // Decoders see one material at a time: SelectMaterial gives any other in the same places.
   MaterialInfo material;
   OnionDiscretization discretization;
   std::string compressor;                   // provenance: tool version and configuration name
   std::uint64_t sourceSamplesPerTexel = 0;  // views x lights of the measured data; 0 = unknown
   mlvq::PipelineLayout pipeline;
   std::vector<CodeBtfSection> codebooks;    // one per node with a codebook, in node order
+  std::vector<CodeBtfMaterial> moreMaterials;  // materials 1.. of a set (version 3), same discretization
   bool operator==(const CodeBtf&) const = default;
 
   void Counts(std::uint32_t (&counts)[mlvq::kDimensions]) const;
+  std::size_t MaterialCount() const { return 1 + moreMaterials.size(); }
+  const MaterialInfo& MaterialAt(std::size_t index) const;  // InternalError when out of range
 };
+
+// The file as a single-material codeBTF of material `index` (0-based): its MaterialInfo in
+// `material`, its root codebook in the Materials section, no further materials. What decoders
+// (TexelDecoder, the Evaluator) read; UnpackCodebooks of the result checks that material's roots.
+CodeBtf SelectMaterial(const CodeBtf& code, std::size_t index);
+// The index of the material called `name`; nullopt when none is.
+std::optional<std::size_t> FindMaterial(const CodeBtf& code, const std::string& name);
 
 // Writes atomically (io::AtomicFile). Throws InternalError when `code` is inconsistent.
 void WriteCodeBtf(const std::string& path, const CodeBtf& code);
@@ -46,6 +69,7 @@ CodeBtf ReadCodeBtf(const std::string& path);
 
 // Unpacks every codebook (indexed by node; nodes without a codebook get an empty one) and checks
 // what a decoder relies on: indices inside their target codebooks, floats finite. DataError.
+// Material 0's root only: SelectMaterial first for another (btfinfo --verify checks each).
 std::vector<mlvq::Codebook> UnpackCodebooks(const std::string& path, const CodeBtf& code);
 
 }  // namespace btf::format

@@ -18,6 +18,8 @@ eval::Material Load(const CodeBtfSamplerOptions& o) {
   options.backend = o.backend;
   options.platform = o.platform;
   options.device = o.device;
+  options.materialName = o.materialName;
+  options.materialIndex = o.materialIndex;
   try {
     return eval::Material::Load(o.file, options);
   } catch (const eval::Error& e) {
@@ -48,6 +50,7 @@ CodeBtfSampler::CodeBtfSampler(CodeBtfSamplerOptions options)
   info_.texture = {static_cast<int>(m.width), static_cast<int>(m.height)};
   info_.foreshortening = options_.foreshortening;
   info_.fadeAboveElevation = options_.fadeAboveElevation.value_or(kDefaultFadeDeg * geometry::kPi / 180.0);
+  if (m.materials.size() > 1) log::Info("codeBTF {}: material '{}' ({} of {})", options_.file, m.name, m.materialIndex, m.materials.size());
   log::Info("codeBTF {}: {}x{} texels, {} channels, {} nodes, {:.1f} KiB codebooks, {} ({:.3f} s to load)",
             options_.file, m.width, m.height, m.channelNames.size(), m.nodes,
             static_cast<double>(m.codebookBytes) / 1024.0,

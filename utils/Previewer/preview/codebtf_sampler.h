@@ -21,6 +21,9 @@ struct CodeBtfSamplerOptions {
   eval::Backend backend = eval::Backend::kAuto;
   std::string platform;  // OpenCL platform / device as the Evaluator takes them (index or name)
   std::string device;
+  // Which material of a set (eval::Options): by name when not empty, else by index.
+  std::string materialName;
+  std::uint32_t materialIndex = 0;
   Foreshortening foreshortening = Foreshortening::kIncluded;
   std::optional<double> fadeAboveElevation;  // radians; empty: 75 deg, as for onionBTF (data_samplers.h)
 };

@@ -117,6 +117,11 @@ SamplerConfig ParseSampler(const config::Node& n) {
   o.backend = ReadBackend(n);
   o.platform = n.Get<std::string>("platform", "");
   o.device = n.Get<std::string>("device", "");
+  // A material of a set (codeBTF version 3): by name or by index, default the first.
+  o.materialName = n.Get<std::string>("material", "");
+  o.materialIndex = n.GetInRange<std::uint32_t>("materialIndex", 0, 4095, 0);
+  if (n.Has("material") && n.Has("materialIndex")) n.Fail("give the codeBTF's material by name (material) or by materialIndex, not both");
+  if (n.Has("material") && o.materialName.empty()) n.Fail("attribute 'material' of <Sampler>: expected a material name, got \"\"");
   o.foreshortening = n.GetEnum<Foreshortening>(
       "foreshortening", {{"included", Foreshortening::kIncluded}, {"excluded", Foreshortening::kExcluded}}, Foreshortening::kIncluded);
   if (n.Has("fadeAboveDeg")) {

@@ -62,6 +62,11 @@ struct Options {
   std::string dumpDirectory;
   std::string extraBuildOptions;  // appended to the OpenCL build options (e.g. "-cl-mad-enable")
   unsigned cpuThreads = 0;        // C++ path threads; 0: hardware concurrency
+  // Which material of a set (several materials sharing one codeBTF's codebooks, format version 3):
+  // the one called `materialName` when that is not empty, else number `materialIndex` (0-based;
+  // 0, the first, by default). A material the file does not hold is kInvalidArgument.
+  std::string materialName;
+  std::uint32_t materialIndex = 0;
 };
 
 struct EvalSettings {
@@ -119,11 +124,15 @@ struct MaterialInfo {
   std::uint32_t counts[4] = {};  // samples of thetaV, phiV, alpha, beta
   std::uint32_t nodes = 0;
   std::uint64_t codebookBytes = 0;  // unpacked codebooks in memory (and on the device)
+  std::vector<std::string> materials;  // every material of the file, in order (one for most files)
+  std::uint32_t materialIndex = 0;     // which of them this is (`name` is materials[materialIndex])
 };
 
 class BTFCUT_EVAL_API Material {
  public:
   static Material Load(const std::string& path, const Options& options = {});
+  // The names of the materials a codeBTF holds, in order (validates the file like Load).
+  static std::vector<std::string> ListMaterials(const std::string& path);
   Material(Material&&) noexcept;
   Material& operator=(Material&&) noexcept;
   ~Material();

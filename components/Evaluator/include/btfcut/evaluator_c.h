@@ -59,7 +59,18 @@ BTFCUT_C_API const char* btfcut_last_error(void);
 
 /* backend: btfcut_backend. On failure *material is NULL. */
 BTFCUT_C_API btfcut_status btfcut_open(const char* path, int backend, btfcut_material** material);
+/* A material of a set (codeBTF version 3): by name when `name` is not NULL, else by 0-based
+   `index`. btfcut_open opens the first. A material the file does not hold is
+   BTFCUT_ERROR_INVALID_ARGUMENT. */
+BTFCUT_C_API btfcut_status btfcut_open_material(const char* path, int backend, const char* name,
+                                                uint32_t index, btfcut_material** material);
 BTFCUT_C_API void btfcut_close(btfcut_material* material);
+/* The materials of the material's file: their count, and the name of one (valid while the
+   handle is open). btfcut_get_material_index: which of them the handle evaluates. */
+BTFCUT_C_API btfcut_status btfcut_get_material_count(const btfcut_material* material, uint32_t* count);
+BTFCUT_C_API btfcut_status btfcut_get_material_name(const btfcut_material* material, uint32_t index,
+                                                    const char** name);
+BTFCUT_C_API btfcut_status btfcut_get_material_index(const btfcut_material* material, uint32_t* index);
 BTFCUT_C_API btfcut_status btfcut_get_info(const btfcut_material* material, btfcut_info* info);
 
 /* out: count x channels floats. interpolation: btfcut_interpolation; wrap: btfcut_wrap. */
