@@ -33,6 +33,10 @@ class Study:
         for knob in args.skip or []:  # e.g. a build older than the knob's config
             self.optional[knob] = False
         self.points, self.notes = sweep.points(args.mode, args.materials or list(sweep.MATERIALS), self.optional)
+        if args.knobs:  # a partial run: those knobs, the defaults they are read against, and the PCA pairs
+            keep = {p.code_key for p in self.points if p.knob in args.knobs or p.knob == "default"}
+            self.points = [p for p in self.points if p.knob in args.knobs or p.knob == "default"
+                           or (p.method == "pca" and p.match in keep)]
 
     def p(self, *parts):
         return os.path.join(self.out, *parts)
@@ -235,6 +239,7 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--materials", nargs="*", choices=sorted(sweep.MATERIALS))
     ap.add_argument("--workers", type=int, default=0)
+    ap.add_argument("--knobs", nargs="*", help="only these knobs' points (and the defaults)")
     ap.add_argument("--skip", nargs="*", choices=["modifiers", "pca"], help="leave these optional knobs out")
     args = ap.parse_args()
     start = time.monotonic()

@@ -12,14 +12,14 @@ def _fmt(v, digits=3):
 def table(rows):
     default = next(r for r in rows if r["knob"] == "default")
     head = ("| knob | value | resample s | compress s | compress CPU s | codeBTF bytes | ratio | MSSIM | PSNR dB | "
-            "RMSE vs truth | decode M eval/s | time × | size × | ΔMSSIM |")
+            "RMSE vs truth | decode M eval/CPU-s | time × | size × | ΔMSSIM |")
     out = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in rows:
         out.append("| " + " | ".join([
             r["knob"], str(r["value"]), f"{r['resample_s']:.2f}", f"{r['compress_s']:.2f}",
             f"{r['compress_cpu_s']:.2f}" if isinstance(r.get("compress_cpu_s"), float) else "",
             f"{r['codebtf_bytes']:,}", f"1:{r['ratio']:.0f}", f"{r['mssim']:.4f}", f"{r['psnr']:.2f}",
-            f"{r['truth_rmse']:.4g}", f"{r['decode_evals_per_s'] / 1e6:.2f}",
+            f"{r['truth_rmse']:.4g}", f"{r['decode_evals_per_cpu_s'] / 1e6:.2f}",
             f"{r['compress_s'] / default['compress_s']:.2f}", f"{r['codebtf_bytes'] / default['codebtf_bytes']:.2f}",
             f"{r['mssim'] - default['mssim']:+.4f}"]) + " |")
     return "\n".join(out)
