@@ -201,9 +201,9 @@ TEST_F(HardCases, NonFiniteSampleStopsThePreprocessor) {
   EXPECT_FALSE(std::filesystem::exists(dir_.File("m.tempBTF")));
 }
 
-// A tempBTF that holds a NaN (written by a tool that let it through) stops the Resampler, which
-// names the file and the sample instead of failing later on an onionBTF value.
-TEST_F(HardCases, NonFiniteTempBtfStopsTheResampler) {
+// A tempBTF that holds an infinity (written by a tool that let it through) stops the Resampler,
+// which names the file and the sample instead of failing later on an onionBTF value, and the Previewer.
+TEST_F(HardCases, NonFiniteTempBtfStopsTheResamplerAndPreviewer) {
   ASSERT_EQ(RunChain("one_texel", "preprocess_utia.xml", dir_, /*stopAfterSynthesis=*/true).stages[0].exitCode, 0);
   WriteF32Config(dir_);
   ASSERT_EQ(Preprocess(dir_.File("preprocess_f32.xml"), dir_).exitCode, 0);
@@ -226,6 +226,18 @@ TEST_F(HardCases, NonFiniteTempBtfStopsTheResampler) {
             std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir_.File("m.onionBTF")));
+  // The Previewer reads the same file: it too refuses it instead of rendering the infinity.
+  const ToolResult p = RunTool("previewer",
+                               DataDir() + "/configs/previewer_plane.xml '" + dir_.File("damaged.tempBTF") + "' '" +
+                                   dir_.File("preview") + "' --quiet",
+                               dir_.Path().string());
+  EXPECT_EQ(p.exitCode, 1);
+  const std::uint64_t value = header.SampleIndex(4, 7, 2);
+  EXPECT_NE(p.err.find(dir_.File("damaged.tempBTF") + ": field 'samples': value " + std::to_string(value) +
+                       " of texel 0 is inf"),
+            std::string::npos)
+      << p.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_.File("preview.png")));
 }
 
 }  // namespace

@@ -21,13 +21,21 @@ void CheckBudget(const std::string& file, std::uint64_t values, std::uint64_t bu
 }
 
 template <typename Reader>
-std::vector<float> LoadAll(Reader& reader, std::uint64_t texels, std::uint64_t valuesPerTexel) {
+std::vector<float> LoadAll(const std::string& file, Reader& reader, std::uint64_t texels, std::uint64_t valuesPerTexel) {
   std::vector<float> data(texels * valuesPerTexel);
   // In slices, so a huge file does not need a second full-size buffer inside the reader.
   const std::uint64_t step = std::max<std::uint64_t>(1, (std::uint64_t{64} << 20) / (valuesPerTexel * 4));
   for (std::uint64_t t = 0; t < texels; t += step) {
     const std::uint64_t n = std::min(step, texels - t);
     reader.ReadLinear(t, n, std::span<float>(data.data() + t * valuesPerTexel, n * valuesPerTexel));
+  }
+  // A NaN or infinity would reach the images (and MSSIM) through every filter tap that meets it.
+  const auto bad = std::find_if(data.begin(), data.end(), [](float v) { return !std::isfinite(v); });
+  if (bad != data.end()) {
+    const auto index = static_cast<std::uint64_t>(bad - data.begin());
+    throw DataError(file, "samples",
+                    fmt::format("value {} of texel {} is {}: not a finite value", index % valuesPerTexel,
+                                index / valuesPerTexel, *bad));
   }
   return data;
 }
@@ -43,7 +51,7 @@ TempBtfSampler::TempBtfSampler(TempBtfSamplerOptions options)
       lights_(header_.lights) {
   format::TempBtfReader reader(options_.file);
   CheckBudget(options_.file, header_.material.TexelCount() * header_.SamplesPerTexel(), options_.memoryBudget);
-  data_ = LoadAll(reader, header_.material.TexelCount(), header_.SamplesPerTexel());
+  data_ = LoadAll(options_.file, reader, header_.material.TexelCount(), header_.SamplesPerTexel());
   info_.name = "tempBTF";
   info_.channelNames = header_.material.channelNames;
   info_.texture = {static_cast<int>(header_.material.width), static_cast<int>(header_.material.height)};
@@ -95,7 +103,7 @@ OnionBtfSampler::OnionBtfSampler(OnionBtfSamplerOptions options)
     throw DataError(options_.file, "discretization", "the grid coordinates must increase strictly along each axis");
   if (d.viewAzimuths.front() < 0 || d.viewAzimuths.back() >= geometry::kTwoPi)
     throw DataError(options_.file, "discretization.viewAzimuths", "view azimuths must lie in [0, 2 pi)");
-  data_ = LoadAll(reader, header_.material.TexelCount(), header_.ValuesPerTexel());
+  data_ = LoadAll(options_.file, reader, header_.material.TexelCount(), header_.ValuesPerTexel());
   info_.name = "onionBTF";
   info_.channelNames = header_.material.channelNames;
   info_.texture = {static_cast<int>(header_.material.width), static_cast<int>(header_.material.height)};
