@@ -71,9 +71,11 @@ void CheckConsistent(const PcaBtf& pca) {
 }
 
 void ValidateTransform(const std::string& path, std::uint32_t transform, std::uint32_t channels) {
-  if (transform > kMaxTransform) throw DataError(path, "transform", fmt::format("unknown transform {} (0 identity, 1 YCbCr, 2 LogLuv)", transform));
+  if (transform > kMaxTransform)
+    throw DataError(path, "transform", fmt::format("unknown transform {} (0 identity, 1 YCbCr, 2 LogLuv)", transform));
   if (transform != 0 && channels != 3) {
-    throw DataError(path, "transform", fmt::format("colour transform {} needs 3 channels, the material has {}", transform, channels));
+    throw DataError(path, "transform",
+                    fmt::format("colour transform {} needs 3 channels, the material has {}", transform, channels));
   }
 }
 
@@ -128,7 +130,8 @@ PcaBtf ReadPcaBtf(const std::string& path) {
   } closer{file};
   const std::uint64_t fileSize = std::filesystem::file_size(path);
   if (fileSize < kPreambleBytes) {
-    throw DataError(path, "preamble", fmt::format("file is {} bytes, shorter than the {}-byte preamble", fileSize, kPreambleBytes));
+    throw DataError(path, "preamble",
+                    fmt::format("file is {} bytes, shorter than the {}-byte preamble", fileSize, kPreambleBytes));
   }
   std::byte preamble[kPreambleBytes];
   if (std::fread(preamble, 1, kPreambleBytes, file) != kPreambleBytes) ThrowErrno(path, "cannot read");
@@ -136,10 +139,12 @@ PcaBtf ReadPcaBtf(const std::string& path) {
   std::uint32_t words[4];
   std::memcpy(words, preamble + 8, sizeof(words));
   if (words[0] != kPcaBtfVersion) {
-    throw DataError(path, "version", fmt::format("pcaBTF version {} is not supported (this build reads {})", words[0], kPcaBtfVersion));
+    throw DataError(path, "version",
+                    fmt::format("pcaBTF version {} is not supported (this build reads {})", words[0], kPcaBtfVersion));
   }
   if (words[1] > kMaxHeaderBytes || words[1] > fileSize - kPreambleBytes) {
-    throw DataError(path, "header size", fmt::format("header of {} bytes does not fit the {}-byte file", words[1], fileSize));
+    throw DataError(path, "header size",
+                    fmt::format("header of {} bytes does not fit the {}-byte file", words[1], fileSize));
   }
   if (words[3] != 0) throw DataError(path, "reserved", "must be 0");
   std::vector<std::byte> payload(words[1]);
@@ -166,8 +171,10 @@ PcaBtf ReadPcaBtf(const std::string& path) {
   pca.transform = in.Get<std::uint8_t>("transform");
   ValidateTransform(path, pca.transform, pca.material.Channels());
   pca.bits = in.Get<std::uint8_t>("bits");
-  if (pca.bits != 8 && pca.bits != 16) throw DataError(path, "bits", fmt::format("{} bits per code, expected 8 or 16", pca.bits));
-  const std::uint32_t channelCount = in.GetU32InRange("channel count", pca.material.Channels(), pca.material.Channels());
+  if (pca.bits != 8 && pca.bits != 16)
+    throw DataError(path, "bits", fmt::format("{} bits per code, expected 8 or 16", pca.bits));
+  const std::uint32_t channelCount =
+      in.GetU32InRange("channel count", pca.material.Channels(), pca.material.Channels());
   const std::uint64_t maxComponents = std::min(pca.Samples(), pca.Texels());
   std::vector<std::pair<std::uint64_t, std::uint32_t>> table;  // bytes, crc
   std::uint64_t dataBytes = 0;
@@ -177,7 +184,9 @@ PcaBtf ReadPcaBtf(const std::string& path) {
     const std::string field = fmt::format("channel {} ('{}')", c, pca.material.channelNames[c]);
     channel.components = in.Get<std::uint32_t>("components");
     if (channel.components > maxComponents) {
-      throw DataError(path, field, fmt::format("{} components, at most min(samples, texels) = {}", channel.components, maxComponents));
+      throw DataError(
+          path, field,
+          fmt::format("{} components, at most min(samples, texels) = {}", channel.components, maxComponents));
     }
     const std::uint64_t ranges = 1 + 2 * std::uint64_t{channel.components};
     if (ranges * kRangeBytes > in.Remaining()) throw DataError(path, field, "value ranges run past the header");
@@ -191,8 +200,9 @@ PcaBtf ReadPcaBtf(const std::string& path) {
     const std::uint32_t crc = in.Get<std::uint32_t>("section checksum");
     const std::uint64_t expected = pca.ChannelCodes(channel.components) * BytesPerCode(pca.bits);
     if (bytes != expected) {
-      throw DataError(path, field, fmt::format("section of {} bytes, {} components of {}-bit codes need {}", bytes,
-                                               channel.components, pca.bits, expected));
+      throw DataError(path, field,
+                      fmt::format("section of {} bytes, {} components of {}-bit codes need {}", bytes,
+                                  channel.components, pca.bits, expected));
     }
     if (bytes > fileSize - kPreambleBytes - payload.size() - dataBytes) {
       throw DataError(path, field, "section runs past the end of the file: truncated");
@@ -203,8 +213,9 @@ PcaBtf ReadPcaBtf(const std::string& path) {
   in.ExpectEnd();
   const std::uint64_t expected = kPreambleBytes + payload.size() + dataBytes;
   if (expected != fileSize) {
-    throw DataError(path, "file size", fmt::format("file is {} bytes, its header implies {}{}", fileSize, expected,
-                                                   fileSize < expected ? ": truncated" : ": trailing bytes"));
+    throw DataError(path, "file size",
+                    fmt::format("file is {} bytes, its header implies {}{}", fileSize, expected,
+                                fileSize < expected ? ": truncated" : ": trailing bytes"));
   }
   std::vector<std::byte> bytes;
   for (std::uint32_t c = 0; c < channelCount; ++c) {

@@ -36,11 +36,11 @@ struct PcaChannel {
 struct PcaBtf {
   MaterialInfo material;
   OnionDiscretization discretization;
-  std::string compressor;  // provenance: tool, version and settings
-  std::uint32_t sourceViews = 0;   // the measured directions of the source (0 = unknown), for the
-  std::uint32_t sourceLights = 0;  // compression ratio's raw size (the Compressor's convention)
-  std::uint32_t transform = 0;     // BTF_TRANSFORM_* (common/color_transforms.h) applied before the SVD
-  std::uint8_t bits = 8;           // 8 or 16 bits per code
+  std::string compressor;            // provenance: tool, version and settings
+  std::uint32_t sourceViews = 0;     // the measured directions of the source (0 = unknown), for the
+  std::uint32_t sourceLights = 0;    // compression ratio's raw size (the Compressor's convention)
+  std::uint32_t transform = 0;       // BTF_TRANSFORM_* (common/color_transforms.h) applied before the SVD
+  std::uint8_t bits = 8;             // 8 or 16 bits per code
   std::vector<PcaChannel> channels;  // one per material channel (transformed channels when transform != 0)
   bool operator==(const PcaBtf&) const = default;
 

@@ -43,13 +43,11 @@ TEST(PcaDecode, FullRankIsNearLossless) {
 
 TEST(PcaDecode, EightBitErrorStaysInsideTheBoundOfTheRanges) {
   test::TempDir dir;
-  const format::OnionBtfHeader h = test::TinyOnionHeader(6, 5, kCounts);
-  const std::vector<float> values = test::LowRankValues(h, 3, 0.05f, 0.9f);
-  test::WriteOnion(dir.File("m.onionBTF"), h, values);
   pca::CompressOptions o;
   o.components = {3};
   o.transform = "none";
-  test::CompressFile(dir.File("m.onionBTF"), dir.File("m.pcaBTF"), o);
+  const std::vector<float> values =
+      test::WriteAndCompress(dir.Path(), test::TinyOnionHeader(6, 5, kCounts), 3, 0.05f, 0.9f, o);
   const format::PcaBtf pca = format::ReadPcaBtf(dir.File("m.pcaBTF"));
   // The data have rank 3, so the only error is quantization. With half steps d(.) of each range
   // and magnitudes |.| of the stored vectors, first order per value:
@@ -58,11 +56,14 @@ TEST(PcaDecode, EightBitErrorStaysInsideTheBoundOfTheRanges) {
   double bound = 0;
   for (const format::PcaChannel& c : pca.channels) {
     const auto half = [](format::QuantizedRange r) { return (double{r.maximum} - double{r.minimum}) / (2.0 * 255.0); };
-    const auto magnitude = [](format::QuantizedRange r) { return static_cast<double>(std::max(std::abs(r.minimum), std::abs(r.maximum))); };
+    const auto magnitude = [](format::QuantizedRange r) {
+      return static_cast<double>(std::max(std::abs(r.minimum), std::abs(r.maximum)));
+    };
     double b = half(c.ranges[0]);
     for (std::uint32_t k = 0; k < c.components; ++k) {
       const auto basis = c.ranges[1 + k], coefficient = c.ranges[1 + c.components + k];
-      b += magnitude(coefficient) * half(basis) + magnitude(basis) * half(coefficient) + half(basis) * half(coefficient);
+      b +=
+          magnitude(coefficient) * half(basis) + magnitude(basis) * half(coefficient) + half(basis) * half(coefficient);
     }
     bound = std::max(bound, b);
   }
@@ -95,11 +96,9 @@ void GridQuery(const pca::PcaDecoder& d, std::uint32_t texel, std::uint32_t samp
 
 TEST(PcaDecode, QueriesAtGridPointsGiveTheSamples) {
   test::TempDir dir;
-  const format::OnionBtfHeader h = test::TinyOnionHeader(3, 2, kCounts);
-  test::WriteOnion(dir.File("m.onionBTF"), h, test::LowRankValues(h, 2, 0.1f, 0.8f));
   pca::CompressOptions o;
   o.components = {2};
-  test::CompressFile(dir.File("m.onionBTF"), dir.File("m.pcaBTF"), o);
+  test::WriteAndCompress(dir.Path(), test::TinyOnionHeader(3, 2, kCounts), 2, 0.1f, 0.8f, o);
   const format::PcaBtf pca = format::ReadPcaBtf(dir.File("m.pcaBTF"));
   const pca::PcaDecoder d(pca);
   std::vector<std::uint32_t> texels, samples;
@@ -112,7 +111,8 @@ TEST(PcaDecode, QueriesAtGridPointsGiveTheSamples) {
       GridQuery(d, t, s, queries.data() + queries.size() - pca::kQueryFloats);
     }
   }
-  std::vector<float> expected(texels.size() * 3), nearest(expected.size()), angular(expected.size()), full(expected.size());
+  std::vector<float> expected(texels.size() * 3), nearest(expected.size()), angular(expected.size()),
+      full(expected.size());
   d.DecodeSamples(texels, samples, expected);
   d.Evaluate(queries, pca::Interpolation::kNearest, pca::Wrap::kTile, nearest);
   d.Evaluate(queries, pca::Interpolation::kAngular4D, pca::Wrap::kTile, angular);
@@ -157,12 +157,10 @@ TEST_F(PcaOpenCLTest, KernelsAgreeWithTheCppPathForEveryTransformAndMode) {
                         {"logluv", 3, true, 1e-3f, 50.0f, {4}},
                         {"none", 4, false, 0.0f, 1.0f, {2}}};
   for (const Case& c : cases) {
-    const format::OnionBtfHeader h = test::TinyOnionHeader(5, 4, kCounts, c.channels, c.hdr);
-    test::WriteOnion(dir.File("m.onionBTF"), h, test::LowRankValues(h, 4, c.lo, c.hi));
     pca::CompressOptions o;
     o.components = c.components;
     o.transform = c.transform;
-    test::CompressFile(dir.File("m.onionBTF"), dir.File("m.pcaBTF"), o);
+    test::WriteAndCompress(dir.Path(), test::TinyOnionHeader(5, 4, kCounts, c.channels, c.hdr), 4, c.lo, c.hi, o);
     const format::PcaBtf pca = format::ReadPcaBtf(dir.File("m.pcaBTF"));
     const pca::PcaDecoder d(pca);
     pca::PcaOpenCL gpu(d, *context_);
@@ -180,7 +178,8 @@ TEST_F(PcaOpenCLTest, KernelsAgreeWithTheCppPathForEveryTransformAndMode) {
         d.Evaluate(queries, mode, wrap, cpp);
         gpu.Evaluate(queries, mode, wrap, cl);
         for (float v : cl) ASSERT_TRUE(std::isfinite(v));
-        EXPECT_LT(test::MaxAbs(cpp, cl), kOpenCLTolerance * scale) << c.transform << " mode " << int(mode) << " wrap " << int(wrap);
+        EXPECT_LT(test::MaxAbs(cpp, cl), kOpenCLTolerance * scale)
+            << c.transform << " mode " << int(mode) << " wrap " << int(wrap);
       }
     }
   }
@@ -188,11 +187,9 @@ TEST_F(PcaOpenCLTest, KernelsAgreeWithTheCppPathForEveryTransformAndMode) {
 
 TEST_F(PcaOpenCLTest, OutOfRangeLookupsAreRefusedOnBothPaths) {
   test::TempDir dir;
-  const format::OnionBtfHeader h = test::TinyOnionHeader(2, 2, kCounts);
-  test::WriteOnion(dir.File("m.onionBTF"), h, test::LowRankValues(h, 1, 0.0f, 1.0f));
   pca::CompressOptions o;
   o.components = {1};
-  test::CompressFile(dir.File("m.onionBTF"), dir.File("m.pcaBTF"), o);
+  test::WriteAndCompress(dir.Path(), test::TinyOnionHeader(2, 2, kCounts), 1, 0.0f, 1.0f, o);
   const format::PcaBtf pca = format::ReadPcaBtf(dir.File("m.pcaBTF"));
   const pca::PcaDecoder d(pca);
   pca::PcaOpenCL gpu(d, *context_);

@@ -32,7 +32,8 @@ format::PcaBtf SmallPca(std::uint8_t bits) {
   for (std::uint32_t c = 0; c < 3; ++c) {
     format::PcaChannel ch;
     ch.components = c;  // 0, 1, 2: an empty channel too
-    for (std::uint32_t r = 0; r < 1 + 2 * c; ++r) ch.ranges.push_back({-0.5f * static_cast<float>(r), 0.25f + static_cast<float>(r)});
+    for (std::uint32_t r = 0; r < 1 + 2 * c; ++r)
+      ch.ranges.push_back({-0.5f * static_cast<float>(r), 0.25f + static_cast<float>(r)});
     ch.codes.resize(pca.ChannelCodes(c));
     for (auto& code : ch.codes) code = static_cast<std::uint16_t>(rng() % (top + 1));
     pca.channels.push_back(ch);
@@ -43,7 +44,8 @@ format::PcaBtf SmallPca(std::uint8_t bits) {
 std::string Slurp(const std::string& path) { return test::Slurp(path); }
 
 void Spit(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 TEST(PcaBtfFormat, RoundTripAndExactSize) {
@@ -70,10 +72,12 @@ TEST(PcaBtfFormat, QuantizationStaysWithinHalfAStep) {
     format::Quantize(values, range, bits, codes);
     // The stated bound: half a step, (max - min) / (2 (2^bits - 1)), plus float rounding of the
     // decode (a few ulp of the range's magnitude, 7).
-    const double bound = (double{range.maximum} - double{range.minimum}) / (2.0 * ((1u << bits) - 1u)) + 8 * 7.0 * 1.2e-7;
+    const double bound =
+        (double{range.maximum} - double{range.minimum}) / (2.0 * ((1u << bits) - 1u)) + 8 * 7.0 * 1.2e-7;
     double worst = 0;
     for (std::size_t i = 0; i < values.size(); ++i) {
-      worst = std::max(worst, std::abs(static_cast<double>(format::Dequantize(codes[i], range, bits)) - static_cast<double>(values[i])));
+      worst = std::max(worst, std::abs(static_cast<double>(format::Dequantize(codes[i], range, bits)) -
+                                       static_cast<double>(values[i])));
     }
     EXPECT_LE(worst, bound) << bits;
     EXPECT_GT(worst, 0.5 * bound) << "the bound should be tight on uniform data";

@@ -57,19 +57,17 @@ TEST(PcaHardCases, BlackMaterialStaysBlackAndFinite) {
 
 TEST(PcaHardCases, OneTexel) {
   test::TempDir dir;
-  const format::OnionBtfHeader h = test::TinyOnionHeader(1, 1, kCounts);
-  const std::vector<float> values = test::LowRankValues(h, 1, 0.0f, 1.0f);
-  test::WriteOnion(dir.File("one.onionBTF"), h, values);
   pca::CompressOptions o;
   o.components = {1};  // min(texels, samples) = 1; the centred 1-row matrix is 0
   o.bits = 16;
-  test::CompressFile(dir.File("one.onionBTF"), dir.File("one.pcaBTF"), o);
-  const std::vector<float> decoded = test::DecodeAll(dir.File("one.pcaBTF"));
+  const std::vector<float> values =
+      test::WriteAndCompress(dir.Path(), test::TinyOnionHeader(1, 1, kCounts), 1, 0.0f, 1.0f, o);
+  const std::vector<float> decoded = test::DecodeAll(dir.File("m.pcaBTF"));
   ExpectFinite(decoded);
   EXPECT_LT(test::MaxAbs(decoded, values), 1e-4);  // the 16-bit mean alone
   o.components = {2};
   try {
-    test::CompressFile(dir.File("one.onionBTF"), dir.File("two.pcaBTF"), o);
+    test::CompressFile(dir.File("m.onionBTF"), dir.File("two.pcaBTF"), o);
     ADD_FAILURE() << "K = 2 on one texel was accepted";
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("min(texels, samples)"), std::string::npos) << e.what();
@@ -79,20 +77,18 @@ TEST(PcaHardCases, OneTexel) {
 
 TEST(PcaHardCases, KAboveTheRankIsExactAndFinite) {
   test::TempDir dir;
-  const format::OnionBtfHeader h = test::TinyOnionHeader(5, 4, kCounts);
-  const std::vector<float> values = test::LowRankValues(h, 2, 0.0f, 1.0f);
-  test::WriteOnion(dir.File("r.onionBTF"), h, values);
   pca::CompressOptions o;
   o.components = {9};
   o.bits = 16;
   o.transform = "none";
-  test::CompressFile(dir.File("r.onionBTF"), dir.File("r.pcaBTF"), o);
-  const format::PcaBtf pca = format::ReadPcaBtf(dir.File("r.pcaBTF"));
+  const std::vector<float> values =
+      test::WriteAndCompress(dir.Path(), test::TinyOnionHeader(5, 4, kCounts), 2, 0.0f, 1.0f, o);
+  const format::PcaBtf pca = format::ReadPcaBtf(dir.File("m.pcaBTF"));
   for (const auto& c : pca.channels) {
     EXPECT_EQ(c.components, 9u);
     for (const auto& range : c.ranges) EXPECT_TRUE(std::isfinite(range.minimum) && std::isfinite(range.maximum));
   }
-  const std::vector<float> decoded = test::DecodeAll(dir.File("r.pcaBTF"));
+  const std::vector<float> decoded = test::DecodeAll(dir.File("m.pcaBTF"));
   ExpectFinite(decoded);
   EXPECT_LT(test::Rmse(decoded, values), 1e-4);
 }
@@ -110,7 +106,8 @@ TEST(PcaHardCases, HdrOverEightDecadesStaysFiniteAndRelativelyAccurate) {
   std::vector<float> values(h.ValuesPerTexel() * h.material.TexelCount());
   for (std::uint64_t t = 0; t < perTexel.size(); ++t) {
     for (std::uint64_t s = 0; s < samples; ++s) {
-      for (int c = 0; c < 3; ++c) values[(t * samples + s) * 3 + c] = static_cast<float>(std::pow(10.0, perSample[s] + perTexel[t]));
+      for (int c = 0; c < 3; ++c)
+        values[(t * samples + s) * 3 + c] = static_cast<float>(std::pow(10.0, perSample[s] + perTexel[t]));
     }
   }
   test::WriteOnion(dir.File("h.onionBTF"), h, values);
@@ -123,7 +120,8 @@ TEST(PcaHardCases, HdrOverEightDecadesStaysFiniteAndRelativelyAccurate) {
   // LogLuv's L spans ~27 stops in 1/256 per stop: a 16-bit step of L's range is 1e-4 stops;
   // with the refit, relative errors stay below 1 % (measured ~0.1 %).
   double worst = 0;
-  for (std::size_t i = 0; i < values.size(); ++i) worst = std::max(worst, std::abs(static_cast<double>(decoded[i] / values[i]) - 1.0));
+  for (std::size_t i = 0; i < values.size(); ++i)
+    worst = std::max(worst, std::abs(static_cast<double>(decoded[i] / values[i]) - 1.0));
   EXPECT_LT(worst, 1e-2);
 }
 

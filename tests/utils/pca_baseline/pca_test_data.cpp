@@ -46,7 +46,8 @@ format::OnionBtfHeader TinyOnionHeader(std::uint32_t width, std::uint32_t height
   return h;
 }
 
-std::vector<float> LowRankValues(const format::OnionBtfHeader& h, std::uint32_t rank, float lo, float hi, unsigned seed) {
+std::vector<float> LowRankValues(const format::OnionBtfHeader& h, std::uint32_t rank, float lo, float hi,
+                                 unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const std::uint64_t texels = h.material.TexelCount(), samples = h.discretization.ValuesPerChannel();
@@ -61,7 +62,8 @@ std::vector<float> LowRankValues(const format::OnionBtfHeader& h, std::uint32_t 
     for (std::uint64_t i = 0; i < samples * channels; ++i) {
       double v = base[i];
       for (std::uint32_t r = 0; r < rank; ++r) v += a[t * rank + r] * f[r * samples * channels + i];
-      values[t * samples * channels + i] = static_cast<float>(double{lo} + (double{hi} - double{lo}) * v / (1.0 + rank));
+      values[t * samples * channels + i] =
+          static_cast<float>(double{lo} + (double{hi} - double{lo}) * v / (1.0 + rank));
     }
   }
   return values;
@@ -79,12 +81,21 @@ pca::CompressResult CompressFile(const std::string& onion, const std::string& pc
   return pca::Compress(options);
 }
 
+std::vector<float> WriteAndCompress(const std::string& dir, const format::OnionBtfHeader& header, std::uint32_t rank,
+                                    float lo, float hi, const pca::CompressOptions& options) {
+  std::vector<float> values = LowRankValues(header, rank, lo, hi);
+  WriteOnion(dir + "/m.onionBTF", header, values);
+  CompressFile(dir + "/m.onionBTF", dir + "/m.pcaBTF", options);
+  return values;
+}
+
 std::vector<float> DecodeAll(const std::string& pcaPath) {
   const format::PcaBtf pca = format::ReadPcaBtf(pcaPath);
   const pca::PcaDecoder decoder(pca);
   const std::uint64_t perTexel = decoder.Samples() * decoder.Channels();
   std::vector<float> out(decoder.Texels() * perTexel);
-  for (std::uint32_t t = 0; t < decoder.Texels(); ++t) decoder.DecodeTexel(t, std::span(out).subspan(t * perTexel, perTexel));
+  for (std::uint32_t t = 0; t < decoder.Texels(); ++t)
+    decoder.DecodeTexel(t, std::span(out).subspan(t * perTexel, perTexel));
   return out;
 }
 
@@ -99,7 +110,8 @@ double Rmse(const std::vector<float>& a, const std::vector<float>& b) {
 
 double MaxAbs(const std::vector<float>& a, const std::vector<float>& b) {
   double m = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(static_cast<double>(a[i]) - static_cast<double>(b[i])));
+  for (std::size_t i = 0; i < a.size(); ++i)
+    m = std::max(m, std::abs(static_cast<double>(a[i]) - static_cast<double>(b[i])));
   return m;
 }
 

@@ -26,6 +26,11 @@ void WriteOnion(const std::string& path, const format::OnionBtfHeader& header, c
 // Compress `onion` into `pca` with these options (input/output filled in).
 pca::CompressResult CompressFile(const std::string& onion, const std::string& pca, pca::CompressOptions options);
 
+// LowRankValues(header, rank, lo, hi) written as <dir>/m.onionBTF and compressed with `options`
+// into <dir>/m.pcaBTF; returns the values.
+std::vector<float> WriteAndCompress(const std::string& dir, const format::OnionBtfHeader& header, std::uint32_t rank,
+                                    float lo, float hi, const pca::CompressOptions& options);
+
 // Decodes every texel of a pcaBTF; texel-major like the onionBTF's values.
 std::vector<float> DecodeAll(const std::string& pcaPath);
 

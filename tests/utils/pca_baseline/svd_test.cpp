@@ -59,7 +59,8 @@ TEST(TruncatedSvd, MethodsAgreeOnSingularValuesAndTheTruncationIsOptimal) {
   }
   // Optimal rank-6 error (Eckart-Young): sqrt(sum of the remaining squared singular values).
   double tail = 0;
-  for (Eigen::Index k = 6; k < reference.singularValues().size(); ++k) tail += std::pow(reference.singularValues()[k], 2);
+  for (Eigen::Index k = 6; k < reference.singularValues().size(); ++k)
+    tail += std::pow(reference.singularValues()[k], 2);
   const double optimal = std::sqrt(tail) / x.cast<double>().norm();
   EXPECT_NEAR(ProjectionError(x, gram.basis), optimal, 1e-4);
   EXPECT_LT(ProjectionError(x, randomized.basis), optimal * 1.05);

@@ -33,14 +33,16 @@ class PcaTool : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new test::TempDir();
     std::string material = test::Slurp(DataDir() + "/materials/default.xml");
-    material = std::regex_replace(material, std::regex("width=\"[0-9]+\" height=\"[0-9]+\""), "width=\"4\" height=\"4\"");
+    material =
+        std::regex_replace(material, std::regex("width=\"[0-9]+\" height=\"[0-9]+\""), "width=\"4\" height=\"4\"");
     std::ofstream(dir_->File("material.xml")) << material;
     const auto run = [](const char* tool, const std::string& arguments) {
       const test::ToolResult r = test::RunTool(tool, arguments + " --quiet", dir_->Path().string());
       ASSERT_EQ(r.exitCode, 0) << tool << ": " << r.err;
     };
     run("synthesizer", fmt::format("'{}' '{}'", dir_->File("material.xml"), dir_->File("raw")));
-    run("preprocessor", fmt::format("{}/configs/preprocess_ubo2003.xml '{}' '{}'", DataDir(), dir_->File("raw"), dir_->File("m.tempBTF")));
+    run("preprocessor", fmt::format("{}/configs/preprocess_ubo2003.xml '{}' '{}'", DataDir(), dir_->File("raw"),
+                                    dir_->File("m.tempBTF")));
     run("resampler", fmt::format("{}/configs/resample.xml '{}' '{}'", DataDir(), dir_->File("m.tempBTF"), Onion()));
   }
   static void TearDownTestSuite() {
@@ -69,9 +71,11 @@ TEST_F(PcaTool, CompressReportsSizesRatioTimeAndQualityThatMatchTheFiles) {
   const format::OnionBtfReader onion(Onion());
   const auto& h = onion.Header();
   // The Compressor's convention: views x lights x texels x channels x 1 byte (LDR).
-  const std::uint64_t raw = std::uint64_t{h.sourceViews} * h.sourceLights * h.material.TexelCount() * h.material.Channels();
+  const std::uint64_t raw =
+      std::uint64_t{h.sourceViews} * h.sourceLights * h.material.TexelCount() * h.material.Channels();
   EXPECT_EQ(j["raw"]["bytes"].get<std::uint64_t>(), raw);
-  EXPECT_DOUBLE_EQ(j["compression_ratio"].get<double>(), static_cast<double>(raw) / static_cast<double>(std::filesystem::file_size(out)));
+  EXPECT_DOUBLE_EQ(j["compression_ratio"].get<double>(),
+                   static_cast<double>(raw) / static_cast<double>(std::filesystem::file_size(out)));
   EXPECT_EQ(j["components"], nlohmann::json({3, 3, 3}));
   EXPECT_EQ(j["transform"], "ycbcr");
   EXPECT_GT(j["compress_seconds"].get<double>(), 0.0);
@@ -101,7 +105,8 @@ TEST_F(PcaTool, MoreBytesBuyQualityAndTheBudgetHolds) {
   double previous = 1e9;
   for (std::uint64_t budget : {60000u, 120000u, 240000u}) {
     const std::string out = dir_->File("b.pcaBTF"), report = dir_->File("b.json");
-    const test::ToolResult r = Pca(fmt::format("compress '{}' '{}' --bytes {} --report '{}'", Onion(), out, budget, report));
+    const test::ToolResult r =
+        Pca(fmt::format("compress '{}' '{}' --bytes {} --report '{}'", Onion(), out, budget, report));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const nlohmann::json j = Report(report);
     EXPECT_LE(j["output"]["bytes"].get<std::uint64_t>(), budget);
@@ -111,8 +116,10 @@ TEST_F(PcaTool, MoreBytesBuyQualityAndTheBudgetHolds) {
   }
   // --match takes a file's size as the budget.
   const std::string report = dir_->File("m.json");
-  ASSERT_EQ(Pca(fmt::format("compress '{}' '{}' --match '{}' --no-quality --report '{}'", Onion(), dir_->File("m.pcaBTF"),
-                            dir_->File("b.pcaBTF"), report)).exitCode, 0);
+  ASSERT_EQ(Pca(fmt::format("compress '{}' '{}' --match '{}' --no-quality --report '{}'", Onion(),
+                            dir_->File("m.pcaBTF"), dir_->File("b.pcaBTF"), report))
+                .exitCode,
+            0);
   EXPECT_EQ(Report(report)["output"]["bytes"], std::filesystem::file_size(dir_->File("b.pcaBTF")));
 }
 
@@ -136,11 +143,14 @@ TEST_F(PcaTool, UsageAndBadInputFailWithTheRightStatus) {
   EXPECT_EQ(help.exitCode, 0);
   EXPECT_NE(help.out.find("compress"), std::string::npos);
   EXPECT_EQ(Pca("").exitCode, 2) << "a subcommand is required";
-  EXPECT_EQ(Pca(fmt::format("compress '{}' '{}'", Onion(), dir_->File("x.pcaBTF"))).exitCode, 2) << "neither K nor bytes";
-  EXPECT_EQ(Pca(fmt::format("compress '{}' '{}' --components 2 --bytes 9", Onion(), dir_->File("x.pcaBTF"))).exitCode, 2);
+  EXPECT_EQ(Pca(fmt::format("compress '{}' '{}'", Onion(), dir_->File("x.pcaBTF"))).exitCode, 2)
+      << "neither K nor bytes";
+  EXPECT_EQ(Pca(fmt::format("compress '{}' '{}' --components 2 --bytes 9", Onion(), dir_->File("x.pcaBTF"))).exitCode,
+            2);
   EXPECT_EQ(Pca(fmt::format("compress '{}' '{}' --components 17", Onion(), dir_->File("x.pcaBTF"))).exitCode, 2)
       << "K above min(16 texels, samples)";
-  EXPECT_EQ(Pca(fmt::format("compress '{}' '{}' --components 2 --bits 12", Onion(), dir_->File("x.pcaBTF"))).exitCode, 2);
+  EXPECT_EQ(Pca(fmt::format("compress '{}' '{}' --components 2 --bits 12", Onion(), dir_->File("x.pcaBTF"))).exitCode,
+            2);
   // A corrupt pcaBTF: exit 1, the message names the file and the field.
   const std::string good = dir_->File("good.pcaBTF"), bad = dir_->File("bad.pcaBTF");
   ASSERT_EQ(Pca(fmt::format("compress '{}' '{}' --components 1 --no-quality", Onion(), good)).exitCode, 0);

@@ -54,27 +54,31 @@ int Main(int argc, char** argv) {
   CLI::App* compressCommand = app.add_subcommand("compress", "onionBTF -> pcaBTF (report: sizes, ratio, time, RMSE)");
   compressCommand->add_option("input", compress.input, "IN.onionBTF")->required()->check(CLI::ExistingFile);
   compressCommand->add_option("output", compress.output, "OUT.pcaBTF")->required();
-  auto* rank = compressCommand->add_option("--components", compress.components,
-                                           "K for every channel, or K1,K2,... one per (transformed) channel")
+  auto* rank = compressCommand
+                   ->add_option("--components", compress.components,
+                                "K for every channel, or K1,K2,... one per (transformed) channel")
                    ->delimiter(',');
   auto* bytes = compressCommand->add_option("--bytes", compress.targetBytes,
                                             "choose K per channel for the largest pcaBTF of at most N bytes");
-  auto* matchOption = compressCommand->add_option("--match", match,
-                                                  "like --bytes with the size of this file (e.g. the codeBTF to compare with)")
-                          ->check(CLI::ExistingFile);
+  auto* matchOption =
+      compressCommand
+          ->add_option("--match", match, "like --bytes with the size of this file (e.g. the codeBTF to compare with)")
+          ->check(CLI::ExistingFile);
   rank->excludes(bytes)->excludes(matchOption);
   bytes->excludes(matchOption);
   compressCommand->add_option("--bits", compress.bits, "bits per code: 8 or 16")->capture_default_str();
-  compressCommand->add_option("--transform", compress.transform,
-                              "colour transform before the SVD: auto (YCbCr for LDR RGB, LogLuv for HDR RGB, "
-                              "else none), none, ycbcr, logluv")
+  compressCommand
+      ->add_option("--transform", compress.transform,
+                   "colour transform before the SVD: auto (YCbCr for LDR RGB, LogLuv for HDR RGB, "
+                   "else none), none, ycbcr, logluv")
       ->capture_default_str();
   compressCommand->add_option("--svd", svd, "SVD method: auto, gram, randomized")->capture_default_str();
   compressCommand->add_option("--seed", compress.seed, "seed of the randomized SVD")->capture_default_str();
   compressCommand->add_flag("--no-quality", noQuality, "skip the RMSE against the input");
 
   std::string decodeIn, decodeOut;
-  CLI::App* decodeCommand = app.add_subcommand("decode", "pcaBTF -> onionBTF (f32) for the Previewer and quality tools");
+  CLI::App* decodeCommand =
+      app.add_subcommand("decode", "pcaBTF -> onionBTF (f32) for the Previewer and quality tools");
   decodeCommand->add_option("input", decodeIn, "IN.pcaBTF")->required()->check(CLI::ExistingFile);
   decodeCommand->add_option("output", decodeOut, "OUT.onionBTF")->required();
 
@@ -87,10 +91,17 @@ int Main(int argc, char** argv) {
   BenchOptions bench;
   CLI::App* benchCommand = app.add_subcommand("bench", "random-access decode rates, C++ and OpenCL (medians)");
   benchCommand->add_option("input", benchIn, "IN.pcaBTF")->required()->check(CLI::ExistingFile);
-  benchCommand->add_option("--queries", bench.queries, "queries per timed run")->check(CLI::Range(1, 1 << 26))->capture_default_str();
-  benchCommand->add_option("--repeats", bench.repeats, "timed runs per case")->check(CLI::Range(1, 1000))->capture_default_str();
-  benchCommand->add_option("--threads", bench.cpuThreads, "C++ path threads (0: hardware concurrency)")->capture_default_str();
-  benchCommand->add_option("--backend", backend, "both, cpp or opencl")->check(CLI::IsMember({"both", "cpp", "opencl"}))->capture_default_str();
+  benchCommand->add_option("--queries", bench.queries, "queries per timed run")
+      ->check(CLI::Range(1, 1 << 26))
+      ->capture_default_str();
+  benchCommand->add_option("--repeats", bench.repeats, "timed runs per case")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  benchCommand->add_option("--threads", bench.cpuThreads, "C++ path threads (0: hardware concurrency)")
+      ->capture_default_str();
+  benchCommand->add_option("--backend", backend, "both, cpp or opencl")
+      ->check(CLI::IsMember({"both", "cpp", "opencl"}))
+      ->capture_default_str();
 
   return tool.Run(argc, argv, [&](cli::RunContext& ctx) {
     cli::Report& report = ctx.GetReport();
@@ -133,7 +144,8 @@ int Main(int argc, char** argv) {
         const auto start = std::chrono::steady_clock::now();
         const PcaDecoder decoder(pca);
         ReportQuality(report, CompareWithOnion(decoder, pca, compress.input));
-        report.AddPhaseSeconds("quality", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        report.AddPhaseSeconds("quality",
+                               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       }
     } else if (decodeCommand->parsed()) {
       report.Set("command", "decode");

@@ -49,7 +49,8 @@ RowMatrix LoadChannel(format::OnionBtfReader& reader, const std::string& path, s
           value = channel == 0 ? y.c0 : channel == 1 ? y.c1 : y.c2;
         }
         if (!std::isfinite(value)) {
-          throw DataError(path, "values", fmt::format("texel {} sample {} channel {} is not finite", first + i, s, channel));
+          throw DataError(path, "values",
+                          fmt::format("texel {} sample {} channel {} is not finite", first + i, s, channel));
         }
         x(static_cast<Eigen::Index>(first + i), static_cast<Eigen::Index>(s)) = value;
       }
@@ -103,7 +104,9 @@ std::uint32_t ChooseTransform(const std::string& option, const MaterialInfo& mat
   if (option != "ycbcr" && option != "logluv") {
     throw UsageError(fmt::format("--transform {}: expected auto, none, ycbcr or logluv", option));
   }
-  if (!rgb) throw UsageError(fmt::format("--transform {} needs 3 channels (RGB), the material has {}", option, material.Channels()));
+  if (!rgb)
+    throw UsageError(
+        fmt::format("--transform {} needs 3 channels (RGB), the material has {}", option, material.Channels()));
   return option == "ycbcr" ? BTF_TRANSFORM_YCBCR : BTF_TRANSFORM_LOGLUV;
 }
 
@@ -112,8 +115,8 @@ std::vector<std::uint32_t> AllocateComponents(const format::PcaBtf& skeleton,
                                               std::uint32_t maxPerChannel, std::uint64_t targetBytes) {
   const auto [base, perComponent] = BudgetCosts(skeleton);
   if (base > targetBytes) {
-    throw UsageError(fmt::format("--bytes {}: the smallest pcaBTF of this material (the means alone, K = 0) has {} bytes",
-                                 targetBytes, base));
+    throw UsageError(fmt::format(
+        "--bytes {}: the smallest pcaBTF of this material (the means alone, K = 0) has {} bytes", targetBytes, base));
   }
   std::vector<std::uint32_t> k(skeleton.channels.size(), 0);
   std::uint64_t bytes = base;
@@ -134,7 +137,8 @@ std::vector<std::uint32_t> AllocateComponents(const format::PcaBtf& skeleton,
 }
 
 CompressResult Compress(const CompressOptions& options) {
-  if (options.bits != 8 && options.bits != 16) throw UsageError(fmt::format("--bits {}: expected 8 or 16", options.bits));
+  if (options.bits != 8 && options.bits != 16)
+    throw UsageError(fmt::format("--bits {}: expected 8 or 16", options.bits));
   format::OnionBtfReader reader(options.input);
   const format::OnionBtfHeader& h = reader.Header();
   const std::uint32_t channels = h.material.Channels();
@@ -161,13 +165,14 @@ CompressResult Compress(const CompressOptions& options) {
     target.assign(channels, static_cast<std::uint32_t>(std::min(side, most)));
   } else {
     if (options.components.size() != 1 && options.components.size() != channels) {
-      throw UsageError(fmt::format("--components: give one K or one per channel ({}), not {}", channels, options.components.size()));
+      throw UsageError(
+          fmt::format("--components: give one K or one per channel ({}), not {}", channels, options.components.size()));
     }
     for (std::uint32_t c = 0; c < channels; ++c) {
       target[c] = options.components.size() == 1 ? options.components[0] : options.components[c];
       if (target[c] > side) {
-        throw UsageError(fmt::format("--components {} for channel {}: at most min(texels, samples) = min({}, {}) = {}", target[c], c,
-                                     h.material.TexelCount(), h.discretization.ValuesPerChannel(), side));
+        throw UsageError(fmt::format("--components {} for channel {}: at most min(texels, samples) = min({}, {}) = {}",
+                                     target[c], c, h.material.TexelCount(), h.discretization.ValuesPerChannel(), side));
       }
     }
   }
@@ -187,9 +192,10 @@ CompressResult Compress(const CompressOptions& options) {
                target[c], singularValues[c].size() ? singularValues[c][0] : 0.0);
   }
   result.svdSeconds = SecondsSince(start);
-  result.components = byBudget ? AllocateComponents(pca, singularValues, *std::max_element(target.begin(), target.end()),
-                                                    options.targetBytes)
-                               : target;
+  result.components = byBudget
+                          ? AllocateComponents(pca, singularValues, *std::max_element(target.begin(), target.end()),
+                                               options.targetBytes)
+                          : target;
 
   // Pass 2: quantize mean and basis, refit the coefficients to them (least squares), quantize those.
   start = std::chrono::steady_clock::now();
@@ -228,8 +234,9 @@ CompressResult Compress(const CompressOptions& options) {
 
   std::string ks;
   for (std::uint32_t k : result.components) ks += (ks.empty() ? "" : ",") + std::to_string(k);
-  pca.compressor = fmt::format("pca_baseline {}: components={} bits={} transform={} svd={}", BTFCUT_VERSION, ks,
-                               options.bits, TransformName(result.transform), result.svdMethods.empty() ? "-" : result.svdMethods[0]);
+  pca.compressor =
+      fmt::format("pca_baseline {}: components={} bits={} transform={} svd={}", BTFCUT_VERSION, ks, options.bits,
+                  TransformName(result.transform), result.svdMethods.empty() ? "-" : result.svdMethods[0]);
   start = std::chrono::steady_clock::now();
   format::WritePcaBtf(options.output, pca);
   result.writeSeconds = SecondsSince(start);

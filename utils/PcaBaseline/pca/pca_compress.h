@@ -18,8 +18,8 @@ struct CompressOptions {
   std::string output;  // pcaBTF
   // K for every channel (one value) or per channel; empty: choose by targetBytes.
   std::vector<std::uint32_t> components;
-  std::uint64_t targetBytes = 0;  // with components empty: the largest file <= this many bytes
-  unsigned bits = 8;              // 8 or 16 bits per code
+  std::uint64_t targetBytes = 0;   // with components empty: the largest file <= this many bytes
+  unsigned bits = 8;               // 8 or 16 bits per code
   std::string transform = "auto";  // auto (YCbCr for LDR RGB, LogLuv for HDR RGB, else none), none, ycbcr, logluv
   SvdMethod svd = SvdMethod::kAuto;
   std::uint64_t seed = 1;  // randomized SVD

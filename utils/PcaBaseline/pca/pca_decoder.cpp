@@ -49,11 +49,13 @@ PcaDecoder::PcaDecoder(const format::PcaBtf& pca)
     const format::PcaChannel& ch = pca.channels[c];
     const std::uint32_t count = ch.components;
     const std::uint16_t* codes = ch.codes.data();
-    for (std::uint64_t s = 0; s < samples_; ++s) mean_[c * samples_ + s] = format::Dequantize(codes[s], ch.ranges[0], bits);
+    for (std::uint64_t s = 0; s < samples_; ++s)
+      mean_[c * samples_ + s] = format::Dequantize(codes[s], ch.ranges[0], bits);
     codes += samples_;
     float* basis = basis_.data() + samples_ * prefix_[c];
     for (std::uint32_t k = 0; k < count; ++k, codes += samples_) {
-      for (std::uint64_t s = 0; s < samples_; ++s) basis[s * count + k] = format::Dequantize(codes[s], ch.ranges[1 + k], bits);
+      for (std::uint64_t s = 0; s < samples_; ++s)
+        basis[s * count + k] = format::Dequantize(codes[s], ch.ranges[1 + k], bits);
     }
     float* coefficients = coefficients_.data() + texels_ * prefix_[c];
     for (std::uint32_t k = 0; k < count; ++k, codes += texels_) {
@@ -91,10 +93,12 @@ void PcaDecoder::DecodeSamples(std::span<const std::uint32_t> texels, std::span<
 }
 
 void PcaDecoder::DecodeTexel(std::uint32_t texel, std::span<float> out) const {
-  if (texel >= texels_ || out.size() != samples_ * channels_) throw UsageError("DecodeTexel: texel or out size out of range");
+  if (texel >= texels_ || out.size() != samples_ * channels_)
+    throw UsageError("DecodeTexel: texel or out size out of range");
   const shared::BtfPcaView m = ViewOf(*this);
   const float weight = 1.0f;
-  for (std::uint32_t s = 0; s < samples_; ++s) shared::BtfPcaTexelValues(m, texel, &s, &weight, 1, out.data() + s * channels_);
+  for (std::uint32_t s = 0; s < samples_; ++s)
+    shared::BtfPcaTexelValues(m, texel, &s, &weight, 1, out.data() + s * channels_);
 }
 
 void PcaDecoder::Evaluate(std::span<const float> queries, Interpolation interpolation, Wrap wrap, std::span<float> out,

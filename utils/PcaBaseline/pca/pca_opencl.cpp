@@ -19,7 +19,8 @@ cl::Buffer Upload(const cl::Context& context, const std::vector<T>& values) {
 
 template <typename T>
 cl::Buffer UploadSpan(const cl::Context& context, std::span<const T> values) {
-  return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, std::max<std::size_t>(1, values.size()) * sizeof(T),
+  return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                    std::max<std::size_t>(1, values.size()) * sizeof(T),
                     const_cast<T*>(values.empty() ? nullptr : values.data()));
 }
 
@@ -27,7 +28,8 @@ cl::Buffer UploadSpan(const cl::Context& context, std::span<const T> values) {
 
 PcaOpenCL::PcaOpenCL(const PcaDecoder& decoder, const opencl::Context& context) : decoder_(decoder), context_(context) {
   try {
-    program_ = context_.Programs().Build("pca/pca_decode.cl", fmt::format("#define BTF_PCA_CHANNELS {}\n", decoder_.Channels()));
+    program_ = context_.Programs().Build("pca/pca_decode.cl",
+                                         fmt::format("#define BTF_PCA_CHANNELS {}\n", decoder_.Channels()));
     const cl::Context& c = context_.ClContext();
     mean_ = Upload(c, decoder_.Mean());
     basis_ = Upload(c, decoder_.Basis());
@@ -49,13 +51,17 @@ void PcaOpenCL::SetFactorArguments(cl::Kernel& kernel) const {
   kernel.setArg(6, static_cast<cl_uint>(decoder_.Transform()));
 }
 
-void PcaOpenCL::Finish(const cl::Event& event) {
+void PcaOpenCL::LaunchAndRead(const cl::Kernel& kernel, std::size_t count, const cl::Buffer& outBuffer,
+                              std::span<float> out) {
+  const cl::Event event = opencl::Launch1D(context_.Queue(), kernel, count);
   event.wait();
   lastKernelSeconds_ = 0;
   if (context_.Profiling()) {
     lastKernelSeconds_ = static_cast<double>(event.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
-                                             event.getProfilingInfo<CL_PROFILING_COMMAND_START>()) * 1e-9;
+                                             event.getProfilingInfo<CL_PROFILING_COMMAND_START>()) *
+                         1e-9;
   }
+  context_.Queue().enqueueReadBuffer(outBuffer, CL_TRUE, 0, out.size() * sizeof(float), out.data());
 }
 
 void PcaOpenCL::DecodeSamples(std::span<const std::uint32_t> texels, std::span<const std::uint32_t> samples,
@@ -81,8 +87,7 @@ void PcaOpenCL::DecodeSamples(std::span<const std::uint32_t> texels, std::span<c
     kernel.setArg(8, sampleBuffer);
     kernel.setArg(9, static_cast<cl_uint>(count));
     kernel.setArg(10, outBuffer);
-    Finish(opencl::Launch1D(context_.Queue(), kernel, count));
-    context_.Queue().enqueueReadBuffer(outBuffer, CL_TRUE, 0, out.size() * sizeof(float), out.data());
+    LaunchAndRead(kernel, count, outBuffer, out);
   } catch (const cl::Error& e) {
     opencl::ThrowOpenCLError(e, "PcaDecodeSamples");
   }
@@ -109,8 +114,7 @@ void PcaOpenCL::Evaluate(std::span<const float> queries, Interpolation interpola
     kernel.setArg(13, static_cast<cl_int>(interpolation));
     kernel.setArg(14, static_cast<cl_int>(wrap));
     kernel.setArg(15, outBuffer);
-    Finish(opencl::Launch1D(context_.Queue(), kernel, count));
-    context_.Queue().enqueueReadBuffer(outBuffer, CL_TRUE, 0, out.size() * sizeof(float), out.data());
+    LaunchAndRead(kernel, count, outBuffer, out);
   } catch (const cl::Error& e) {
     opencl::ThrowOpenCLError(e, "PcaEvaluate");
   }

@@ -27,7 +27,8 @@ class PcaOpenCL {
 
  private:
   void SetFactorArguments(cl::Kernel& kernel) const;
-  void Finish(const cl::Event& event);
+  // Runs `kernel` over `count` items, records its device time, reads `outBuffer` into `out`.
+  void LaunchAndRead(const cl::Kernel& kernel, std::size_t count, const cl::Buffer& outBuffer, std::span<float> out);
   const PcaDecoder& decoder_;
   const opencl::Context& context_;
   cl::Program program_;

@@ -16,11 +16,14 @@ RawSize RawBytes(const format::PcaBtf& pca) {
   std::uint64_t directions = 0;
   if (pca.sourceViews && pca.sourceLights) {
     directions = std::uint64_t{pca.sourceViews} * pca.sourceLights;
-    raw.basis = fmt::format("views x lights = {} x {} measured (from the onionBTF header)", pca.sourceViews, pca.sourceLights);
+    raw.basis =
+        fmt::format("views x lights = {} x {} measured (from the onionBTF header)", pca.sourceViews, pca.sourceLights);
   } else {
     directions = pca.Samples();
-    raw.basis = fmt::format("the onionBTF did not record its source's views x lights: the onion discretization's {} samples "
-                            "per texel stand in for them", directions);
+    raw.basis = fmt::format(
+        "the onionBTF did not record its source's views x lights: the onion discretization's {} samples "
+        "per texel stand in for them",
+        directions);
   }
   raw.bytes = directions * pca.Texels() * pca.material.Channels() * perSample;
   return raw;
@@ -31,9 +34,10 @@ Quality CompareWithOnion(const PcaDecoder& decoder, const format::PcaBtf& pca, c
   const format::OnionBtfHeader& h = reader.Header();
   if (h.material.width != pca.material.width || h.material.height != pca.material.height ||
       h.material.Channels() != pca.material.Channels()) {
-    throw DataError(onionPath, "material", fmt::format("{} x {} texels of {} channels, the pcaBTF has {} x {} of {}",
-                                                       h.material.width, h.material.height, h.material.Channels(),
-                                                       pca.material.width, pca.material.height, pca.material.Channels()));
+    throw DataError(
+        onionPath, "material",
+        fmt::format("{} x {} texels of {} channels, the pcaBTF has {} x {} of {}", h.material.width, h.material.height,
+                    h.material.Channels(), pca.material.width, pca.material.height, pca.material.Channels()));
   }
   if (!(h.discretization == pca.discretization)) {
     throw DataError(onionPath, "discretization", "differs from the pcaBTF's: not the onionBTF it was compressed from");

@@ -24,7 +24,7 @@ struct Quality {
   double rmse = 0;          // over every value of every texel, linear channels
   double relativeRmse = 0;  // rmse / RMS of the onionBTF (the Compressor's figure)
   double maxAbsError = 0;
-  double psnrDb = 0;        // 20 log10(peak / rmse), peak = the onionBTF's largest value; inf if exact
+  double psnrDb = 0;  // 20 log10(peak / rmse), peak = the onionBTF's largest value; inf if exact
   std::uint64_t values = 0;
 };
 

@@ -36,11 +36,13 @@ void DescendingEigen(const Eigen::MatrixXd& gram, Eigen::VectorXd& values, Eigen
 
 // basis = a^T u diag(1 / sigma) for the first `components` columns: right singular vectors from
 // left ones (a = u sigma v^T), zero where sigma is negligible.
-Eigen::MatrixXf RightFromLeft(const Eigen::MatrixXd& aTransposeU, const Eigen::VectorXd& sigma, std::uint32_t components) {
+Eigen::MatrixXf RightFromLeft(const Eigen::MatrixXd& aTransposeU, const Eigen::VectorXd& sigma,
+                              std::uint32_t components) {
   Eigen::MatrixXf basis = Eigen::MatrixXf::Zero(aTransposeU.rows(), components);
   const double largest = sigma.size() ? sigma[0] : 0.0;
   for (std::uint32_t k = 0; k < components; ++k) {
-    if (sigma[k] > kRelativeZero * largest && sigma[k] > 0) basis.col(k) = (aTransposeU.col(k) / sigma[k]).cast<float>();
+    if (sigma[k] > kRelativeZero * largest && sigma[k] > 0)
+      basis.col(k) = (aTransposeU.col(k) / sigma[k]).cast<float>();
   }
   return basis;
 }
@@ -102,9 +104,12 @@ SvdResult Randomized(const RowMatrix& x, std::uint32_t components, std::uint64_t
 
 const char* ToString(SvdMethod method) {
   switch (method) {
-    case SvdMethod::kAuto: return "auto";
-    case SvdMethod::kGram: return "gram";
-    case SvdMethod::kRandomized: return "randomized";
+    case SvdMethod::kAuto:
+      return "auto";
+    case SvdMethod::kGram:
+      return "gram";
+    case SvdMethod::kRandomized:
+      return "randomized";
   }
   return "?";
 }
