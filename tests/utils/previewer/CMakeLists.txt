@@ -3,7 +3,7 @@
 # file, the executable on the bundled configs, and MSSIM against scikit-image.
 btfcut_add_gtest(test_previewer
   SOURCES quality_test.cpp sampler_test.cpp scene_test.cpp raster_file_test.cpp tool_test.cpp codebtf_test.cpp
-          compare_test.cpp orientation_test.cpp
+          compare_test.cpp orientation_test.cpp codebtf_material_test.cpp
   LIBS btfcut::previewer btfcut::synth
   # run only by previewer_mssim_vs_skimage below, which provides the venv
   FILTER "-MssimReference.*")
