@@ -8,6 +8,7 @@
 #include "btfcut/io/atomic_file.h"
 #include "btfcut/io/byte_codec.h"
 #include "btfcut/io/checksum.h"
+#include "common/color_transforms.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +19,7 @@ namespace btf::format {
 namespace {
 
 constexpr std::uint32_t kMaxSteps = 4096;
-constexpr std::uint32_t kMaxTransform = 2;  // BTF_TRANSFORM_LOGLUV
+constexpr std::uint32_t kMaxTransform = BTF_TRANSFORM_LOGLUV;
 constexpr std::uint32_t kRangeBytes = 8;
 
 std::uint64_t BytesPerCode(std::uint8_t bits) { return bits / 8u; }

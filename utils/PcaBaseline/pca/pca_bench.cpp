@@ -95,7 +95,8 @@ nlohmann::json RunBench(const PcaDecoder& decoder, const opencl::Context* contex
   }
   nlohmann::json result;
   for (const Case& c : cases) {
-    std::vector<std::pair<const char*, const std::function<void()>*>> paths = {{"cpp", &c.cpp}};
+    std::vector<std::pair<const char*, const std::function<void()>*>> paths;
+    if (options.cpp) paths.push_back({"cpp", &c.cpp});
     if (gpu) paths.push_back({"opencl", &c.opencl});
     std::vector<std::vector<double>> walls(paths.size()), cpu(paths.size()), kernel(paths.size());
     for (const auto& p : paths) (*p.second)();  // warm-up

@@ -16,9 +16,10 @@ struct BenchOptions {
   std::uint64_t queries = 1u << 18;  // per timed run
   unsigned repeats = 5;              // timed runs per case; the median counts
   unsigned cpuThreads = 0;           // C++ path threads; 0: hardware concurrency (as the Evaluator)
+  bool cpp = true;                   // time the C++ path (the OpenCL one runs when a context is given)
 };
 
-// `context` null: the C++ path only. Returns {"cpp"|"opencl": {"samples"|"nearest"|"4d"|"6d":
+// `context` null: no OpenCL figures. Returns {"cpp"|"opencl": {"samples"|"nearest"|"4d"|"6d":
 // {evaluations_per_second (median wall, transfers included), best_..., evaluations_per_cpu_second,
 // kernel_evaluations_per_second (OpenCL), queries, repeats}}}.
 nlohmann::json RunBench(const PcaDecoder& decoder, const opencl::Context* context, const BenchOptions& options);

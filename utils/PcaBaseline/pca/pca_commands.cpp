@@ -179,11 +179,8 @@ int Main(int argc, char** argv) {
       }
       report.Set("input", benchIn);
       report.Set("factor_bytes", decoder.FactorBytes());
+      bench.cpp = backend != "opencl";
       report.Set("bench", RunBench(decoder, context.get(), bench));
-      if (backend == "opencl") {
-        // Only the OpenCL figures were asked for: drop the C++ ones measured alongside.
-        report.Json()["bench"].erase("cpp");
-      }
     }
   });
 }
