@@ -17,7 +17,8 @@ AXES = [("compress_time", "compress_s", "compression time [s]", False, True),
         ("decode_rate", "decode_evals_per_cpu_s", "decode rate [evaluations per CPU-second, random queries]", True, True)]
 # (name suffix, column, label, larger is better)
 QUALITIES = [("mssim", "mssim", "MSSIM of the rendered images", True),
-             ("truth", "truth_rmse", "RMSE vs. ground truth (onion grid)", False)]
+             # inside the measured elevations: beyond them clamping, not the knobs, decides the value
+             ("truth", "truth_rmse_inside", "RMSE vs. ground truth (onion grid, measured range)", False)]
 MARKERS = "osD^v<>pXh*P"
 COLORS = matplotlib.colormaps["tab20"]
 
@@ -60,7 +61,7 @@ def figure(rows, xcol, xlabel, x_up, logx, ycol, ylabel, y_up, path):
         xs = [x for x, _ in xy]
         if logx and min(xs) > 0 and max(xs) / min(xs) > 3:  # a log axis over less spreads no ticks
             ax.set_xscale("log")
-        if ycol == "truth_rmse":
+        if ycol.startswith("truth_rmse"):
             ax.set_yscale("log")
         ax.set_title(material)
         ax.set_xlabel(xlabel)

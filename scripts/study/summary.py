@@ -1,6 +1,9 @@
 # summary.md of the accuracy-vs-time study: one Markdown table per material (every point, and each
 # point's time, size, quality and decode rate relative to the material's default point).
+# Also `python summary.py study.csv`: the tables of an earlier run, on stdout.
+import csv
 import os
+import sys
 
 
 def _fmt(v, digits=3):
@@ -12,14 +15,17 @@ def _fmt(v, digits=3):
 def table(rows):
     default = next(r for r in rows if r["knob"] == "default")
     head = ("| knob | value | resample s | compress s | compress CPU s | codeBTF bytes | ratio | MSSIM | PSNR dB | "
-            "RMSE vs truth | decode M eval/CPU-s | time × | size × | ΔMSSIM |")
+            "RMSE vs truth (inside) | decode M eval/CPU-s | time × | size × | ΔMSSIM |")
+    cpu = any(isinstance(r.get("compress_cpu_s"), float) for r in rows)
+    if not cpu:  # runs before the study recorded CPU seconds
+        head = head.replace(" compress CPU s |", "")
     out = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in rows:
         out.append("| " + " | ".join([
             r["knob"], str(r["value"]), f"{r['resample_s']:.2f}", f"{r['compress_s']:.2f}",
-            f"{r['compress_cpu_s']:.2f}" if isinstance(r.get("compress_cpu_s"), float) else "",
+            *([f"{r['compress_cpu_s']:.2f}"] if cpu else []),
             f"{r['codebtf_bytes']:,}", f"1:{r['ratio']:.0f}", f"{r['mssim']:.4f}", f"{r['psnr']:.2f}",
-            f"{r['truth_rmse']:.4g}", f"{r['decode_evals_per_cpu_s'] / 1e6:.2f}",
+            f"{r['truth_rmse']:.4g} ({r['truth_rmse_inside']:.4g})", f"{r['decode_evals_per_cpu_s'] / 1e6:.2f}",
             f"{r['compress_s'] / default['compress_s']:.2f}", f"{r['codebtf_bytes'] / default['codebtf_bytes']:.2f}",
             f"{r['mssim'] - default['mssim']:+.4f}"]) + " |")
     return "\n".join(out)
@@ -55,3 +61,25 @@ def write(rows, notes, path, mode, seconds):
     with open(tmp, "w") as f:
         f.write("\n".join(parts))
     os.replace(tmp, path)
+
+
+def read_csv(path):
+    """study.csv back into rows of numbers (the inverse of Study.write_csv)."""
+    rows = []
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            for k, v in r.items():
+                if k not in ("value", "material", "knob", "method", "interpolation", "resampler", "config", "file"):
+                    r[k] = float(v) if v not in ("", None) else ""
+            r["codebtf_bytes"] = int(r["codebtf_bytes"])
+            rows.append(r)
+    return rows
+
+
+if __name__ == "__main__":
+    rows = read_csv(sys.argv[1])
+    for material in dict.fromkeys(r["material"] for r in rows):
+        print(f"#### {material}\n\n{table([r for r in rows if r['material'] == material])}\n")
+    pairs = pca_pairs(rows)
+    if pairs:
+        print(pairs)

@@ -26,14 +26,14 @@ MODES = {
                    resamplers=[("nearest", 1), ("rbf-cpu", 4), ("rbf-cpu", 16)],
                    modifiers=["rotate", "mirror", "rotate+mirror"],
                    bench=["--queries", "262144", "--cpu-queries", "32768", "--repeats", "3"], timeout=3600),
-    # every knob on all four materials at 16 x 16 would take about 3 h here (hdr and specular
-    # compressions take minutes each): every knob on two, two workers
+    # every knob on all four materials at 16 x 16 would take hours here (an hdr compression took
+    # over 15 min under load): every knob on two, two workers
     "full": dict(side=16, grid=None, scene=None, knobs=["diffuse", "specular"],
                  workers=2, thresholds=[0.8, 0.9, 0.99], float_bits=[4, 6, 12, 16],
                  layouts=["hfm10", "split1d", "split2d", "split3d", "split4d"],
                  resamplers=[("nearest", 1), ("rbf-cpu", 4), ("rbf-cpu", 16)],
                  modifiers=["rotate", "mirror", "rotate+mirror"],
-                 bench=["--queries", "1048576", "--cpu-queries", "131072", "--repeats", "5"], timeout=7200),
+                 bench=["--queries", "262144", "--cpu-queries", "32768", "--repeats", "3"], timeout=7200),
 }
 
 DEFAULT_RESAMPLER = ("rbf-cpu", 8)

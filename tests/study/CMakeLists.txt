@@ -14,11 +14,12 @@ if(NOT "Synthesizer" IN_LIST BTFCUT_SKIP_COMPONENTS)
   # Quick mode: synthesize, resample, compress, compare, bench every sweep point, then
   # scripts/study/check.py asserts the CSV is complete and finite, the plots exist and sizes and
   # qualities behave (stricter thresholds never smaller, ratios and MSSIM in plausible ranges).
+  # About 40 s of CPU (100-200 s wall on this shared 2-core machine); the timeout leaves room for load.
   add_test(NAME study_quick
            COMMAND ${CMAKE_SOURCE_DIR}/scripts/study/run-study.sh --quick ${CMAKE_BINARY_DIR}
                    ${CMAKE_BINARY_DIR}/test-tmp/study-quick)
   set_tests_properties(study_quick PROPERTIES
-    FIXTURES_REQUIRED study_venv TIMEOUT 300
+    FIXTURES_REQUIRED study_venv TIMEOUT 900
     ENVIRONMENT "BTFCUT_STUDY_VENV=${study_venv};POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache"
     PASS_REGULAR_EXPRESSION "study check: passed"
     FAIL_REGULAR_EXPRESSION "study check: FAILED")
