@@ -14,13 +14,18 @@
 #include "btfcut/mlvq/texel_decoder.h"
 #include "btfcut/opencl/context.h"
 #include "rotated_onion.h"
+#include "support/run_tool.h"
 #include "support/temp_dir.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <numbers>
 #include <random>
@@ -255,11 +260,12 @@ std::string ModifierPipeline(bool cache) {
 }
 
 TEST(Modifiers, TokensRecordTheVariantAndEveryDecoderAppliesIt) {
-  for (bool cache : {true, false}) {
-    SCOPED_TRACE(cache ? "cache" : "no cache");
+  for (int run = 0; run < 4; ++run) {
+    const bool cache = run % 2 == 0, pairs = run >= 2;
+    SCOPED_TRACE(fmt::format("{}, {}", cache ? "cache" : "no cache", pairs ? "mirrored sub-blocks" : "plain sub-blocks"));
     test::TempDir dir;
     const std::vector<std::string> args = {dir.File("in.onionBTF"), dir.File("out.codeBTF")};
-    const test::RotatedOnion in = test::WriteRotatedOnion(args[0], 6, 2, kCounts, 2);
+    const test::RotatedOnion in = test::WriteRotatedOnion(args[0], 6, 2, kCounts, 2, 0, pairs);
     const auto doc = test::CompressorDocument(ModifierPipeline(cache), args);
     const std::uint64_t perTexel = in.onion.header.ValuesPerTexel();
     std::map<std::uint64_t, std::vector<float>> rebuilt;
@@ -274,12 +280,20 @@ TEST(Modifiers, TokensRecordTheVariantAndEveryDecoderAppliesIt) {
     const mlvq::NodeLayout& p4 = code.pipeline.nodes[1];
     ASSERT_TRUE(p4.rotate && p4.mirror);
     ASSERT_EQ(books[1].Rows(), 2u);  // one row per base function: every other texel is a variant
+    if (pairs) {
+      // Odd view azimuths are P3 variants of the even ones (2 x 2 rows), odd elevations P2
+      // variants (4 x 2 rows): the rows above are rebuilt through mirrored sub-blocks.
+      EXPECT_EQ(books[2].Rows(), 4u);
+      EXPECT_EQ(books[3].Rows(), 8u);
+    }
     mlvq::TexelDecoder decoder(code, args[1]);
     std::vector<float> decoded(perTexel);
     for (std::uint32_t t = 0; t < 12; ++t) {
       const auto token = books[0].Row(t);
       EXPECT_EQ(token[0], in.kinds[t]) << t;
-      EXPECT_EQ(mlvq::TokenSymmetry(p4, token), in.symmetries[t]) << t;
+      // (Mirrored sub-blocks give the base functions symmetries of their own: another variant of
+      // the same row may then be the first to match exactly.)
+      if (!pairs) EXPECT_EQ(mlvq::TokenSymmetry(p4, token), in.symmetries[t]) << t;
       decoder.DecodeTexel(t % 6, t / 6, decoded);
       // Raw codebooks and a permutation: bit for bit, and equal to the compressor's own.
       const std::vector<float> input(in.onion.values.begin() + t * perTexel, in.onion.values.begin() + (t + 1) * perTexel);
@@ -300,6 +314,30 @@ TEST(Modifiers, TokensRecordTheVariantAndEveryDecoderAppliesIt) {
       EXPECT_NE(std::string(e.what()).find("rotation 4"), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(Modifiers, BundledConfigFindsTheVariantsThroughTheExecutable) {
+  test::TempDir dir;
+  const std::string in = dir.File("in.onionBTF"), out = dir.File("out.codeBTF"), report = dir.File("r.json");
+  const test::RotatedOnion input = test::WriteRotatedOnion(in, 6, 6, kCounts, 3);
+  const char* data = std::getenv("BTFCUT_DATA_DIR");
+  const test::ToolResult r = test::RunTool(
+      "compressor", fmt::format("{}/configs/compress_modifiers.xml '{}' '{}' --report '{}' --quiet", data ? data : "data", in,
+                                out, report),
+      dir.Path().string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  std::ifstream file(report);
+  const auto json = nlohmann::json::parse(file);
+  ASSERT_EQ(json["modifiers"][0]["node"], "P4");
+  // 33 of the 36 texels are variants of the first three; a few are the identity by construction.
+  EXPECT_GE(json["modifiers"][0]["modified"].get<int>(), 24);
+  const format::CodeBtf code = format::ReadCodeBtf(out);
+  EXPECT_EQ(format::UnpackCodebooks(out, code)[1].Rows(), 3u);
+  // Everything below P4 is random and mostly stored: the error is the 8-bit quantization and the
+  // 0.97 threshold of the few lower-level matches (measured 0.012; deterministic).
+  EXPECT_LT(json["quality"]["relative_rmse"].get<double>(), 0.02);
+  std::printf("bundled modifiers config: relative RMSE %.5f, P4 %d of 36 tokens a variant\n",
+              json["quality"]["relative_rmse"].get<double>(), json["modifiers"][0]["modified"].get<int>());
 }
 
 void ExpectConfigError(const std::string& pipeline, int line, const std::string& fragment, double azimuthJitter = 0) {

@@ -4,12 +4,14 @@
 
 #include "btfcut/formats/onion_btf.h"
 
+#include <algorithm>
 #include <random>
 
 namespace btf::test {
 
 RotatedOnion WriteRotatedOnion(const std::string& path, std::uint32_t width, std::uint32_t height,
-                               const std::uint32_t (&counts)[4], std::uint32_t kinds, double azimuthJitter) {
+                               const std::uint32_t (&counts)[4], std::uint32_t kinds, double azimuthJitter,
+                               bool mirrorPairs) {
   RotatedOnion r;
   r.onion = WriteSyntheticOnion(path, width, height, counts);  // the header; the values follow
   format::OnionBtfHeader header = r.onion.header;
@@ -21,6 +23,19 @@ RotatedOnion WriteRotatedOnion(const std::string& path, std::uint32_t width, std
   std::vector<std::vector<float>> base(kinds, std::vector<float>(samples * channels));
   for (auto& b : base) {
     for (auto& v : b) v = unit(random);
+    if (!mirrorPairs) continue;
+    // Sample index ((a * nE + e) * nAlpha + j) * nBeta + k; mirrors copy from lower indices.
+    const auto at = [&](std::uint32_t a, std::uint32_t e, std::uint32_t j, std::uint32_t k) {
+      return (((std::uint64_t{a} * counts[1] + e) * counts[2] + j) * counts[3] + k) * channels;
+    };
+    for (std::uint32_t a = 0; a < counts[0]; ++a)
+      for (std::uint32_t e = 0; e < counts[1]; ++e)
+        for (std::uint32_t j = 0; j < counts[2]; ++j)
+          for (std::uint32_t k = 0; k < counts[3]; ++k) {
+            if (a % 2 == 0 && e % 2 == 0) continue;
+            const std::uint64_t from = a % 2 ? at(a - 1, e, counts[2] - 1 - j, k) : at(a, e - 1, counts[2] - 1 - j, k);
+            std::copy_n(&b[from], channels, &b[at(a, e, j, k)]);
+          }
   }
   const std::uint64_t texels = std::uint64_t{width} * height;
   r.onion.values.assign(texels * samples * channels, 0.0f);
