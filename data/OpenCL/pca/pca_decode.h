@@ -42,6 +42,7 @@ typedef struct BtfPcaView {
   BTF_PCA_GLOBAL const float* basis;
   BTF_PCA_GLOBAL const float* coefficients;
   BTF_PCA_GLOBAL const unsigned int* prefix;
+  BTF_PCA_GLOBAL const float* limits; /* [channel][min, max] of the input: values are clamped */
   unsigned int samples;
   unsigned int texels;
   unsigned int channels;
@@ -69,11 +70,13 @@ BTF_PCA_FUNCTION float BtfPcaChannelValue(BtfPcaView m, unsigned int c, unsigned
   return value;
 }
 
-/* Every channel at one texel (out: m.channels floats), inverse colour transform applied. */
+/* Every channel at one texel (out: m.channels floats), clamped to the input's range, inverse
+   colour transform applied. */
 BTF_PCA_FUNCTION void BtfPcaTexelValues(BtfPcaView m, unsigned int texel, const unsigned int* samples,
                                         const float* weights, unsigned int corners, float* out) {
   for (unsigned int c = 0u; c < m.channels; ++c) {
-    out[c] = BtfPcaChannelValue(m, c, texel, samples, weights, corners);
+    const float v = BtfPcaChannelValue(m, c, texel, samples, weights, corners);
+    out[c] = fmin(fmax(v, m.limits[2u * c]), m.limits[2u * c + 1u]);
   }
   if (m.transform != BTF_TRANSFORM_IDENTITY) {
     const BtfColor3 v = BtfApplyTransform(m.transform, 1, BtfMakeColor3(out[0], out[1], out[2]));

@@ -50,6 +50,8 @@ std::vector<std::byte> EncodeHeader(const PcaBtf& pca, bool withSections) {
   out.Put<std::uint32_t>(static_cast<std::uint32_t>(pca.channels.size()));
   for (const PcaChannel& c : pca.channels) {
     out.Put<std::uint32_t>(c.components);
+    out.Put<float>(c.values.minimum);
+    out.Put<float>(c.values.maximum);
     BTF_CHECK_EQ(c.ranges.size(), 1 + 2 * std::size_t{c.components});
     for (const QuantizedRange& r : c.ranges) {
       out.Put<float>(r.minimum);
@@ -189,6 +191,10 @@ PcaBtf ReadPcaBtf(const std::string& path) {
           path, field,
           fmt::format("{} components, at most min(samples, texels) = {}", channel.components, maxComponents));
     }
+    channel.values.minimum = in.Get<float>("value minimum");
+    channel.values.maximum = in.Get<float>("value maximum");
+    if (!(channel.values.minimum <= channel.values.maximum))
+      throw DataError(path, field, "the value range is inverted");
     const std::uint64_t ranges = 1 + 2 * std::uint64_t{channel.components};
     if (ranges * kRangeBytes > in.Remaining()) throw DataError(path, field, "value ranges run past the header");
     channel.ranges.resize(ranges);

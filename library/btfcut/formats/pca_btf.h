@@ -26,6 +26,9 @@ struct QuantizedRange {
 // One channel's factorization of the texel x sample matrix X ~ 1 mean^T + C B.
 struct PcaChannel {
   std::uint32_t components = 0;  // K
+  // The channel's input range (after the colour transform): decoders clamp to it, since a value
+  // outside is reconstruction error, and LogLuv's exp2 would turn a large one into a huge one.
+  QuantizedRange values;
   // 1 + 2K ranges: the mean, then the K basis vectors, then the K coefficient vectors.
   std::vector<QuantizedRange> ranges;
   // Codes in the same order: mean[samples], basis[K][samples], coefficients[K][texels].

@@ -32,6 +32,7 @@ format::PcaBtf SmallPca(std::uint8_t bits) {
   for (std::uint32_t c = 0; c < 3; ++c) {
     format::PcaChannel ch;
     ch.components = c;  // 0, 1, 2: an empty channel too
+    ch.values = {-1.0f, 2.0f};
     for (std::uint32_t r = 0; r < 1 + 2 * c; ++r)
       ch.ranges.push_back({-0.5f * static_cast<float>(r), 0.25f + static_cast<float>(r)});
     ch.codes.resize(pca.ChannelCodes(c));

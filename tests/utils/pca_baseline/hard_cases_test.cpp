@@ -125,6 +125,39 @@ TEST(PcaHardCases, HdrOverEightDecadesStaysFiniteAndRelativelyAccurate) {
   EXPECT_LT(worst, 1e-2);
 }
 
+TEST(PcaHardCases, SparseHdrLightUnderLogLuvStaysInsideTheInputRange) {
+  test::TempDir dir;
+  const format::OnionBtfHeader h = test::TinyOnionHeader(4, 4, kCounts, 3, true);
+  // Light at 30 % of the samples, black elsewhere, whose log luminance (2^-64) is far below the
+  // lit values': a rank-1 fit in log space over- and undershoots by stops, and exp2 turns that
+  // into values above the brightest input (here +10 % without the clamp to the input's range; on
+  // the synthesized grazing material, data/materials/hard/grazing.xml, 1e4 x).
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<float> u(0.5f, 20.0f);
+  std::bernoulli_distribution lit(0.3);
+  const std::uint64_t samples = h.discretization.ValuesPerChannel();
+  std::vector<float> values(h.ValuesPerTexel() * h.material.TexelCount(), 0.0f);
+  float brightest = 0;
+  for (std::uint64_t t = 0; t < h.material.TexelCount(); ++t) {
+    for (std::uint64_t s = 0; s < samples; ++s) {
+      if (!lit(rng)) continue;
+      const float v = u(rng);
+      brightest = std::max(brightest, v);
+      for (int c = 0; c < 3; ++c) values[(t * samples + s) * 3 + c] = v;
+    }
+  }
+  test::WriteOnion(dir.File("s.onionBTF"), h, values);
+  pca::CompressOptions o;
+  o.components = {1};
+  o.transform = "logluv";
+  test::CompressFile(dir.File("s.onionBTF"), dir.File("s.pcaBTF"), o);
+  const std::vector<float> decoded = test::DecodeAll(dir.File("s.pcaBTF"));
+  ExpectFinite(decoded);
+  // Luminance clamped to the input's: grey stays grey, so every channel <= the brightest value
+  // up to the LogLuv round trip and the 8-bit range (1 %).
+  for (std::size_t i = 0; i < decoded.size(); ++i) ASSERT_LE(decoded[i], 1.01f * brightest) << i;
+}
+
 TEST(PcaHardCases, ByteBudgetsAreMetOrRefused) {
   test::TempDir dir;
   const format::OnionBtfHeader h = test::TinyOnionHeader(6, 6, kCounts);

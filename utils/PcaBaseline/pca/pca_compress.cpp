@@ -73,6 +73,7 @@ Eigen::VectorXf QuantizeVector(const Eigen::VectorXf& values, unsigned bits, for
 }
 
 struct ChannelFactors {
+  format::QuantizedRange values;  // of the (transformed) input
   Eigen::RowVectorXf mean;
   SvdResult svd;
   double energy = 0;  // squared Frobenius norm of the centred matrix
@@ -183,6 +184,7 @@ CompressResult Compress(const CompressOptions& options) {
   std::vector<Eigen::VectorXd> singularValues(channels);
   for (std::uint32_t c = 0; c < channels; ++c) {
     RowMatrix x = LoadChannel(reader, options.input, c, result.transform);
+    factors[c].values = {x.minCoeff(), x.maxCoeff()};
     factors[c].mean = x.colwise().mean();
     x.rowwise() -= factors[c].mean;
     factors[c].energy = x.cast<double>().squaredNorm();
@@ -192,6 +194,15 @@ CompressResult Compress(const CompressOptions& options) {
                target[c], singularValues[c].size() ? singularValues[c][0] : 0.0);
   }
   result.svdSeconds = SecondsSince(start);
+  // Provenance without the components (the header has them): known before the allocation, which
+  // needs the header's exact size.
+  std::string methods;
+  for (const ChannelFactors& f : factors) {
+    result.svdMethods.push_back(ToString(f.svd.method));
+    methods += (methods.empty() ? "" : ",") + result.svdMethods.back();
+  }
+  pca.compressor = fmt::format("pca_baseline {}: bits={} transform={} svd={}", BTFCUT_VERSION, options.bits,
+                               TransformName(result.transform), methods);
   result.components = byBudget
                           ? AllocateComponents(pca, singularValues, *std::max_element(target.begin(), target.end()),
                                                options.targetBytes)
@@ -203,6 +214,7 @@ CompressResult Compress(const CompressOptions& options) {
     const std::uint32_t k = result.components[c];
     format::PcaChannel& channel = pca.channels[c];
     channel.components = k;
+    channel.values = factors[c].values;
     channel.ranges.assign(1 + 2 * std::size_t{k}, {});
     channel.codes.assign(pca.ChannelCodes(k), 0);
     const std::size_t samples = pca.Samples(), texels = pca.Texels();
@@ -228,15 +240,10 @@ CompressResult Compress(const CompressOptions& options) {
       kept += factors[c].svd.singularValues[j] * factors[c].svd.singularValues[j];
     }
     result.retainedEnergy.push_back(factors[c].energy > 0 ? std::min(1.0, kept / factors[c].energy) : 1.0);
-    result.svdMethods.push_back(ToString(factors[c].svd.method));
   }
   result.fitSeconds = SecondsSince(start);
 
-  std::string ks;
-  for (std::uint32_t k : result.components) ks += (ks.empty() ? "" : ",") + std::to_string(k);
-  pca.compressor =
-      fmt::format("pca_baseline {}: components={} bits={} transform={} svd={}", BTFCUT_VERSION, ks, options.bits,
-                  TransformName(result.transform), result.svdMethods.empty() ? "-" : result.svdMethods[0]);
+  if (byBudget) BTF_CHECK(format::PcaBtfFileBytes(pca) <= options.targetBytes);
   start = std::chrono::steady_clock::now();
   format::WritePcaBtf(options.output, pca);
   result.writeSeconds = SecondsSince(start);

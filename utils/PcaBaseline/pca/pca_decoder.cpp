@@ -17,6 +17,7 @@ shared::BtfPcaView ViewOf(const PcaDecoder& d) {
   m.basis = d.Basis().data();
   m.coefficients = d.Coefficients().data();
   m.prefix = d.Prefix().data();
+  m.limits = d.Limits().data();
   m.samples = static_cast<unsigned>(d.Samples());
   m.texels = static_cast<unsigned>(d.Texels());
   m.channels = d.Channels();
@@ -47,6 +48,8 @@ PcaDecoder::PcaDecoder(const format::PcaBtf& pca)
   const unsigned bits = pca.bits;
   for (std::uint32_t c = 0; c < channels_; ++c) {
     const format::PcaChannel& ch = pca.channels[c];
+    limits_.push_back(ch.values.minimum);
+    limits_.push_back(ch.values.maximum);
     const std::uint32_t count = ch.components;
     const std::uint16_t* codes = ch.codes.data();
     for (std::uint64_t s = 0; s < samples_; ++s)
@@ -73,7 +76,8 @@ PcaDecoder::PcaDecoder(const format::PcaBtf& pca)
 }
 
 std::uint64_t PcaDecoder::FactorBytes() const {
-  return sizeof(float) * (mean_.size() + basis_.size() + coefficients_.size()) + sizeof(std::uint32_t) * prefix_.size();
+  return sizeof(float) * (mean_.size() + basis_.size() + coefficients_.size() + limits_.size()) +
+         sizeof(std::uint32_t) * prefix_.size();
 }
 
 void PcaDecoder::DecodeSamples(std::span<const std::uint32_t> texels, std::span<const std::uint32_t> samples,

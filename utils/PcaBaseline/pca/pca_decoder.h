@@ -44,6 +44,7 @@ class PcaDecoder {
   const std::vector<float>& Basis() const { return basis_; }
   const std::vector<float>& Coefficients() const { return coefficients_; }
   const std::vector<std::uint32_t>& Prefix() const { return prefix_; }
+  const std::vector<float>& Limits() const { return limits_; }  // per channel: min, max
   const std::vector<float>& Axes() const { return axes_; }
   const std::uint32_t* AxisCounts() const { return counts_; }
   // Bytes of the dequantized factors in memory (and on the device).
@@ -52,7 +53,7 @@ class PcaDecoder {
  private:
   std::uint32_t channels_ = 0, width_ = 0, height_ = 0, transform_ = 0;
   std::uint64_t samples_ = 0, texels_ = 0;
-  std::vector<float> mean_, basis_, coefficients_, axes_;
+  std::vector<float> mean_, basis_, coefficients_, axes_, limits_;
   std::vector<std::uint32_t> prefix_;
   std::uint32_t counts_[4] = {};
 };

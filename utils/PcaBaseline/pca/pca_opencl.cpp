@@ -35,20 +35,23 @@ PcaOpenCL::PcaOpenCL(const PcaDecoder& decoder, const opencl::Context& context) 
     basis_ = Upload(c, decoder_.Basis());
     coefficients_ = Upload(c, decoder_.Coefficients());
     prefix_ = Upload(c, decoder_.Prefix());
+    limits_ = Upload(c, decoder_.Limits());
     axes_ = Upload(c, decoder_.Axes());
   } catch (const cl::Error& e) {
     opencl::ThrowOpenCLError(e, "uploading the pcaBTF factors");
   }
 }
 
-void PcaOpenCL::SetFactorArguments(cl::Kernel& kernel) const {
+cl_uint PcaOpenCL::SetFactorArguments(cl::Kernel& kernel) const {
   kernel.setArg(0, mean_);
   kernel.setArg(1, basis_);
   kernel.setArg(2, coefficients_);
   kernel.setArg(3, prefix_);
-  kernel.setArg(4, static_cast<cl_uint>(decoder_.Samples()));
-  kernel.setArg(5, static_cast<cl_uint>(decoder_.Texels()));
-  kernel.setArg(6, static_cast<cl_uint>(decoder_.Transform()));
+  kernel.setArg(4, limits_);
+  kernel.setArg(5, static_cast<cl_uint>(decoder_.Samples()));
+  kernel.setArg(6, static_cast<cl_uint>(decoder_.Texels()));
+  kernel.setArg(7, static_cast<cl_uint>(decoder_.Transform()));
+  return 8;
 }
 
 void PcaOpenCL::LaunchAndRead(const cl::Kernel& kernel, std::size_t count, const cl::Buffer& outBuffer,
@@ -82,11 +85,11 @@ void PcaOpenCL::DecodeSamples(std::span<const std::uint32_t> texels, std::span<c
     cl::Buffer texelBuffer = UploadSpan(c, texels), sampleBuffer = UploadSpan(c, samples);
     cl::Buffer outBuffer(c, CL_MEM_WRITE_ONLY, out.size() * sizeof(float));
     cl::Kernel kernel = opencl::MakeKernel(program_, "PcaDecodeSamples");
-    SetFactorArguments(kernel);
-    kernel.setArg(7, texelBuffer);
-    kernel.setArg(8, sampleBuffer);
-    kernel.setArg(9, static_cast<cl_uint>(count));
-    kernel.setArg(10, outBuffer);
+    cl_uint next = SetFactorArguments(kernel);
+    kernel.setArg(next++, texelBuffer);
+    kernel.setArg(next++, sampleBuffer);
+    kernel.setArg(next++, static_cast<cl_uint>(count));
+    kernel.setArg(next, outBuffer);
     LaunchAndRead(kernel, count, outBuffer, out);
   } catch (const cl::Error& e) {
     opencl::ThrowOpenCLError(e, "PcaDecodeSamples");
@@ -103,17 +106,17 @@ void PcaOpenCL::Evaluate(std::span<const float> queries, Interpolation interpola
     cl::Buffer queryBuffer = UploadSpan(c, queries);
     cl::Buffer outBuffer(c, CL_MEM_WRITE_ONLY, out.size() * sizeof(float));
     cl::Kernel kernel = opencl::MakeKernel(program_, "PcaEvaluate");
-    SetFactorArguments(kernel);
+    cl_uint next = SetFactorArguments(kernel);
     const std::uint32_t* n = decoder_.AxisCounts();
-    kernel.setArg(7, axes_);
-    kernel.setArg(8, cl_uint4{{n[0], n[1], n[2], n[3]}});
-    kernel.setArg(9, static_cast<cl_uint>(decoder_.Width()));
-    kernel.setArg(10, static_cast<cl_uint>(decoder_.Height()));
-    kernel.setArg(11, queryBuffer);
-    kernel.setArg(12, static_cast<cl_uint>(count));
-    kernel.setArg(13, static_cast<cl_int>(interpolation));
-    kernel.setArg(14, static_cast<cl_int>(wrap));
-    kernel.setArg(15, outBuffer);
+    kernel.setArg(next++, axes_);
+    kernel.setArg(next++, cl_uint4{{n[0], n[1], n[2], n[3]}});
+    kernel.setArg(next++, static_cast<cl_uint>(decoder_.Width()));
+    kernel.setArg(next++, static_cast<cl_uint>(decoder_.Height()));
+    kernel.setArg(next++, queryBuffer);
+    kernel.setArg(next++, static_cast<cl_uint>(count));
+    kernel.setArg(next++, static_cast<cl_int>(interpolation));
+    kernel.setArg(next++, static_cast<cl_int>(wrap));
+    kernel.setArg(next, outBuffer);
     LaunchAndRead(kernel, count, outBuffer, out);
   } catch (const cl::Error& e) {
     opencl::ThrowOpenCLError(e, "PcaEvaluate");

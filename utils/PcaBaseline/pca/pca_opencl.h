@@ -26,13 +26,14 @@ class PcaOpenCL {
   double LastKernelSeconds() const { return lastKernelSeconds_; }
 
  private:
-  void SetFactorArguments(cl::Kernel& kernel) const;
+  // Sets the arguments every kernel starts with; returns the index of the next one.
+  cl_uint SetFactorArguments(cl::Kernel& kernel) const;
   // Runs `kernel` over `count` items, records its device time, reads `outBuffer` into `out`.
   void LaunchAndRead(const cl::Kernel& kernel, std::size_t count, const cl::Buffer& outBuffer, std::span<float> out);
   const PcaDecoder& decoder_;
   const opencl::Context& context_;
   cl::Program program_;
-  cl::Buffer mean_, basis_, coefficients_, prefix_, axes_;
+  cl::Buffer mean_, basis_, coefficients_, prefix_, limits_, axes_;
   double lastKernelSeconds_ = 0;
 };
 
