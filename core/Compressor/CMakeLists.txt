@@ -5,7 +5,10 @@ add_library(btfcut_compressor STATIC ${compressor_sources})
 add_library(btfcut::compressor ALIAS btfcut_compressor)
 target_include_directories(btfcut_compressor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_compile_definitions(btfcut_compressor PRIVATE BTFCUT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(btfcut_compressor PUBLIC btfcut::common PRIVATE btfcut::imageio btfcut_warnings)
+find_package(flann REQUIRED)  # libflann-dev: the candidate index (compress/candidate_index.h)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)  # FLANN's C++ headers include lz4.h
+target_link_libraries(btfcut_compressor PUBLIC btfcut::common PRIVATE btfcut::imageio flann::flann_cpp PkgConfig::LZ4 btfcut_warnings)
 
 add_executable(compressor main.cpp)
 target_link_libraries(compressor PRIVATE btfcut::compressor btfcut_warnings)

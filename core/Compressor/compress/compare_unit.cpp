@@ -33,7 +33,6 @@ void IntoVariants(SsimPrepared& prepared, std::size_t tasks, std::uint32_t chann
   if (!prepared.stats.empty()) prepared.stats = ScatterIntoVariants(prepared.stats, tasks, 4 * channels, variants);
 }
 
-
 // Block mode: the moments of the centre texel's own block, per channel, in double.
 void PrepareBlocks(const Window& window, const mlvq::NodeLayout& node, std::uint64_t blockSamples,
                    std::span<const Task> tasks, SsimPrepared& prepared) {
@@ -67,9 +66,16 @@ void PrepareBlocks(const Window& window, const mlvq::NodeLayout& node, std::uint
 }  // namespace
 
 SsimCompareUnit::SsimCompareUnit(const CompareUnitConfig& config, bool scaling, bool block, Backend& backend)
-    : scaling_(scaling), block_(block), prune_(config.prune), backend_(backend),
+    : scaling_(scaling), block_(block), prune_(config.prune), index_(config.index), backend_(backend),
       c1_(static_cast<float>((config.k1 * config.range) * (config.k1 * config.range))),
       c2_(static_cast<float>((config.k2 * config.range) * (config.k2 * config.range))) {}
+
+std::unique_ptr<CandidateIndex> SsimCompareUnit::MakeIndex(std::uint64_t samples, std::uint32_t channels,
+                                                           std::uint64_t seed) const {
+  // The descriptors approximate the block SSIM; the window SSIM is another metric.
+  if (!block_ || !index_.enabled) return nullptr;
+  return std::make_unique<CandidateIndex>(samples, channels, scaling_, c1_, c2_, index_, seed);
+}
 
 std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, const mlvq::NodeLayout& node,
                                                          std::uint64_t blockSamples, std::span<const Task> tasks,
@@ -195,7 +201,9 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
   in.c1 = c1_;
   in.c2 = c2_;
   in.scaling = scaling_;
-  const bool pruning = block_ && prune_ && terminateEarly;
+  // With an index the candidates are the nearest rows: the bound (two passes over each candidate)
+  // would cost more than the comparisons it saves.
+  const bool pruning = block_ && prune_ && !index_.enabled && terminateEarly;
   if (pruning) {
     PruneByBound(prepared, which, candidates, count, threshold);
     if (variants > 1) SpreadOverVariants(n, count, variants);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "compress/backend.h"
+#include "compress/candidate_index.h"
 #include "compress/compressor_config.h"
 #include "compress/modifiers.h"
 #include "compress/window.h"
@@ -50,6 +51,8 @@ class CompareUnit {
   virtual std::string Type() const = 0;
   // True when the unit implements the scaling modifier: tokens of its nodes carry a coefficient.
   virtual bool Scaling() const = 0;
+  // True when the unit reads the window texels around the centre (false: the centre only).
+  virtual bool UsesWindow() const { return true; }
   // Precomputes the input side of `tasks` for blocks of `blockSamples` samples in `node`'s region,
   // in each of `variants` (the node's modifiers): Compare then searches every variant of every
   // candidate and reports the variant of each result.
@@ -68,6 +71,12 @@ class CompareUnit {
   virtual void Compare(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
                        std::span<const float> candidates, std::uint32_t count, std::uint32_t firstRow, double threshold,
                        bool terminateEarly, std::span<SearchResult> results) = 0;
+  // The candidate index for a node's codebook of blocks of `samples` x `channels` values, when
+  // the unit is configured with one (block units only); null means exhaustive search.
+  virtual std::unique_ptr<CandidateIndex> MakeIndex(std::uint64_t /*samples*/, std::uint32_t /*channels*/,
+                                                    std::uint64_t /*seed*/) const {
+    return nullptr;
+  }
   std::uint64_t Comparisons() const { return comparisons_; }
   // Pairs of Comparisons() that candidate pruning decided without the full comparison.
   std::uint64_t Pruned() const { return pruned_; }
@@ -88,6 +97,9 @@ class SsimCompareUnit final : public CompareUnit {
     return std::string(block_ ? "Block" : "") + (scaling_ ? "SSIMScaling" : "SSIM");
   }
   bool Scaling() const override { return scaling_; }
+  bool UsesWindow() const override { return !block_; }
+  std::unique_ptr<CandidateIndex> MakeIndex(std::uint64_t samples, std::uint32_t channels,
+                                            std::uint64_t seed) const override;
   using CompareUnit::Prepare;
   std::unique_ptr<PreparedBlocks> Prepare(const Window& window, const mlvq::NodeLayout& node,
                                           std::uint64_t blockSamples, std::span<const Task> tasks,
@@ -103,6 +115,7 @@ class SsimCompareUnit final : public CompareUnit {
   bool scaling_;
   bool block_;
   bool prune_;
+  CandidateIndexConfig index_;
   Backend& backend_;
   std::vector<double> candidateStats_;
   std::vector<std::uint8_t> skip_;

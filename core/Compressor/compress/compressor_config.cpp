@@ -64,6 +64,10 @@ PipelineConfig ReadPipelineConfig(const config::Node& element) {
     c.k2 = u.GetInRange<double>("k2", 0.0, 1.0, c.k2);
     c.range = u.GetInRange<double>("range", 1e-9, 1e9, c.range);
     c.prune = u.Get<bool>("prune", c.prune);
+    c.index.enabled = u.Get<bool>("index", c.index.enabled);
+    c.index.candidates = u.GetInRange<std::uint32_t>("candidates", 1, 4096, c.index.candidates);
+    c.index.dimensions = u.GetInRange<std::uint32_t>("indexDimensions", 1, 1024, c.index.dimensions);
+    c.index.checks = u.GetInRange<std::uint32_t>("indexChecks", 1, 1u << 20, c.index.checks);
     p.compareUnits.push_back(c);
   }
   for (const config::Node& n : element.Children("Node")) {

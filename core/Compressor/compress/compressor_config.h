@@ -2,6 +2,7 @@
 // included <Pipeline> and <Stages> files, Appendix E); every error names the config's file:line.
 #pragma once
 
+#include "compress/candidate_index.h"
 #include "btfcut/config/config.h"
 #include "btfcut/mlvq/codebook.h"
 #include "btfcut/mlvq/pipeline_layout.h"
@@ -55,6 +56,9 @@ struct CompareUnitConfig {
   // Block units: skip pairs whose SSIM bound from block means and variances (compare_unit.cpp)
   // cannot reach the threshold. Exact up to float rounding (a 1e-4 margin); off = exhaustive.
   bool prune = true;
+  // Block units: search a FLANN index of row descriptors and compare the nearest rows only
+  // (compress/candidate_index.h); off = every row.
+  CandidateIndexConfig index;
 };
 
 struct PipelineConfig {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "compress/backend.h"
+#include "compress/candidate_index.h"
 #include "compress/compare_unit.h"
 #include "compress/compressor_config.h"
 #include "compress/modifiers.h"
@@ -130,6 +131,10 @@ class CompareNode : public Node {
   // Candidate blocks of arbitrary rows, back to back (into ordered_).
   std::span<const float> CandidateRows(std::span<const std::uint32_t> rows);
   void Touch(std::uint32_t row);  // `row` was just used: it goes to the front of order_
+  // Task i's search through the candidate index: the rows created since the last query join it,
+  // then the exact comparison runs on the nearest rows only (compress/candidate_index.h).
+  void SearchIndexed(const PreparedBlocks& prepared, Task task, std::uint32_t i, bool terminateEarly,
+                     std::vector<SearchResult>& results);
   CompareUnit& unit_;
   NodeSettings settings_;
   std::vector<float> cache_;  // reconstructed rows (6.3.6.2), while the stage enables it
@@ -137,6 +142,10 @@ class CompareNode : public Node {
   std::vector<float> candidates_, scratch_, ordered_;
   std::vector<std::uint32_t> order_;  // every row, most recently used first (kept always)
   Variants variants_;  // the rotating/mirroring modifiers' variants (one without modifiers)
+  std::unique_ptr<CandidateIndex> candidateIndex_;  // null: exhaustive search
+  std::vector<float> query_;
+  std::vector<std::uint32_t> nearest_;
+  std::vector<SearchResult> local_;
 };
 
 using NodeMaker = std::unique_ptr<Node> (*)(PipelineState&, std::uint32_t index, const NodeConfig*, CompareUnit*);

@@ -19,6 +19,7 @@ using mlvq::WordToFloat;
 CompareNode::CompareNode(PipelineState& state, std::uint32_t index, CompareUnit& unit, const NodeSettings& settings)
     : Node(state, index), unit_(unit), settings_(settings), variants_(Variants::For(Layout(), state.counts)) {
   codebook_.columns = static_cast<std::uint32_t>(Layout().entry.size());
+  candidateIndex_ = unit_.MakeIndex(state_.BlockSamples(Layout().depth), Layout().channelCount, index);
 }
 
 namespace {
@@ -51,9 +52,11 @@ void CompareNode::LoadState(const std::string& path, const format::StateBtfNode&
   }
   if (state.extra.size() != seen.size()) throw DataError(path, fmt::format("node '{}'", Layout().id), "comparison order misses rows");
   order_ = state.extra;
-  // Reconstructed rows depend only on the (append-only) codebooks: rebuilt on demand.
+  // Reconstructed rows depend only on the (append-only) codebooks: rebuilt on demand, and so is
+  // the candidate index (it depends only on the rows).
   cache_.clear();
   cachedRows_ = 0;
+  candidateIndex_ = unit_.MakeIndex(state_.BlockSamples(Layout().depth), Layout().channelCount, index_);
 }
 
 void CompareNode::ApplySettings(const NodeSettings& settings) {
@@ -166,7 +169,54 @@ void CompareNode::SearchInOrder(const PreparedBlocks& prepared, std::size_t task
   }
 }
 
+void CompareNode::SearchIndexed(const PreparedBlocks& prepared, Task task, std::uint32_t i, bool terminateEarly,
+                                std::vector<SearchResult>& results) {
+  const mlvq::NodeLayout& node = Layout();
+  const std::uint64_t samples = state_.BlockSamples(node.depth);
+  const auto rows = static_cast<std::uint32_t>(codebook_.Rows());
+  for (std::uint32_t from = candidateIndex_->Rows(); from < rows;) {
+    const std::uint32_t to = std::min(rows, from + 256);
+    candidateIndex_->Add(Candidates(from, to), to - from);
+    from = to;
+  }
+  query_.resize(samples * node.channelCount);
+  const float* x = state_.window.At(node.plane, state_.window.centre, task.offset);
+  for (std::uint64_t s = 0; s < samples; ++s) {
+    std::copy_n(x + s * node.planeChannels + node.channelFirst, node.channelCount, &query_[s * node.channelCount]);
+  }
+  candidateIndex_->Nearest(query_, candidateIndex_->Config().candidates, nearest_);
+  if (nearest_.empty()) return;
+  if (local_.size() < results.size()) local_.resize(results.size());
+  local_[i] = SearchResult{};
+  const std::uint32_t one[1] = {i};
+  stats_.comparisons += std::uint64_t{nearest_.size()} * variants_.count;
+  unit_.Compare(prepared, one, CandidateRows(nearest_), static_cast<std::uint32_t>(nearest_.size()), 0,
+                settings_.threshold, terminateEarly, local_);
+  // Positions in nearest_ (nearest first) back to rows: the first match is the nearest row
+  // reaching the threshold.
+  SearchResult& r = results[i];
+  const SearchResult& l = local_[i];
+  if (l.first != SearchResult::kNone) {
+    r.first = nearest_[l.first];
+    r.firstSimilarity = l.firstSimilarity;
+    r.firstScale = l.firstScale;
+    r.firstVariant = l.firstVariant;
+  }
+  if (l.best != SearchResult::kNone) {
+    r.best = nearest_[l.best];
+    r.bestSimilarity = l.bestSimilarity;
+    r.bestScale = l.bestScale;
+    r.bestVariant = l.bestVariant;
+  }
+}
+
 void CompareNode::Touch(std::uint32_t row) {
+  if (candidateIndex_) {
+    // The index replaces the comparison order; keeping it would cost O(rows) per task. order_
+    // stays a permutation of the rows (stateBTF) in creation order.
+    if (row == order_.size()) order_.push_back(row);
+    return;
+  }
   const auto it = std::find(order_.begin(), order_.end(), row);
   if (it == order_.end()) {
     order_.insert(order_.begin(), row);
@@ -186,9 +236,12 @@ void CompareNode::Compress(std::span<const Task> tasks, std::vector<std::uint32_
   std::vector<SearchResult> results(tasks.size());
   const auto rowsAtStart = static_cast<std::uint32_t>(codebook_.Rows());
   std::unique_ptr<PreparedBlocks> prepared;
+  const bool indexed = searching && candidateIndex_ != nullptr;
   if (searching) {
     prepared = unit_.Prepare(state_.window, node, state_.BlockSamples(node.depth), tasks, variants_);
-    if (settings_.orderCache && settings_.search == SearchMode::kFirst && !settings_.lock) {
+    if (indexed) {
+      // Task by task in the loop below, each over the rows existing when its turn comes.
+    } else if (settings_.orderCache && settings_.search == SearchMode::kFirst && !settings_.lock) {
       SearchInOrder(*prepared, tasks.size(), terminateEarly, results);
     } else {
       std::vector<std::uint32_t> all(tasks.size());
@@ -199,7 +252,9 @@ void CompareNode::Compress(std::span<const Task> tasks, std::vector<std::uint32_
   for (std::uint32_t i = 0; i < tasks.size(); ++i) {
     SearchResult& r = results[i];
     const auto rowsNow = static_cast<std::uint32_t>(codebook_.Rows());
-    if (searching && rowsNow > rowsAtStart) {
+    if (indexed) {
+      SearchIndexed(*prepared, tasks[i], i, terminateEarly, results);
+    } else if (searching && rowsNow > rowsAtStart) {
       const std::uint32_t one[1] = {i};
       Search(*prepared, one, rowsAtStart, rowsNow, terminateEarly, results);
     }

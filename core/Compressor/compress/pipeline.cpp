@@ -65,6 +65,7 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
       if (it == unitIndex.end()) n.where.Fail(fmt::format("compare unit '{}' is not defined in the pipeline", n.compare));
       nodeUnits[i + 1] = units_[it->second].get();
       l.scaling = nodeUnits[i + 1]->Scaling();
+      usesWindow_ = usesWindow_ || nodeUnits[i + 1]->UsesWindow();
     }
     l.rotate = n.rotate;
     l.mirror = n.mirror;

@@ -32,6 +32,9 @@ class Pipeline {
   void ReconstructTexel(std::uint64_t texel, std::span<float> out);
 
   Window& GetWindow() { return state_.window; }
+  // Whether a node compares with a unit that reads the spatial window (SSIM over the window);
+  // without one, only the centre texel needs loading (the block units).
+  bool UsesWindow() const { return usesWindow_; }
   const mlvq::PipelineLayout& Layout() const { return state_.layout; }
   const Node& GetNode(std::uint32_t index) const { return *state_.nodes.at(index); }
   MaterialsNode& Materials() { return *materials_; }
@@ -56,6 +59,7 @@ class Pipeline {
   std::vector<NodeSettings> defaults_;       // by node index
   std::vector<config::Node> elements_;       // config element of each node (errors)
   MaterialsNode* materials_ = nullptr;
+  bool usesWindow_ = false;
   std::vector<float> scratch_;
 };
 

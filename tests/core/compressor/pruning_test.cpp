@@ -17,13 +17,7 @@ namespace btf {
 namespace {
 
 std::string BlockPipeline(double threshold, bool prune) {
-  std::string p = test::Hfm10Pipeline(threshold);
-  for (const std::string from : {"type=\"SSIMScaling\"", "type=\"SSIM\""}) {
-    const std::string to = (from == "type=\"SSIM\"" ? "type=\"BlockSSIM\"" : "type=\"BlockSSIMScaling\"") +
-                           std::string(prune ? "" : " prune=\"false\"");
-    for (std::size_t at = p.find(from); at != std::string::npos; at = p.find(from, at + to.size())) p.replace(at, from.size(), to);
-  }
-  return p;
+  return test::BlockHfm10Pipeline(threshold, prune ? "" : " prune=\"false\"");
 }
 
 std::string Bytes(const std::string& path) {

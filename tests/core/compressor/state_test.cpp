@@ -27,8 +27,9 @@ std::string Bytes(const std::string& path) { return test::Slurp(path); }
 
 // Three stages exercising every order, strict and relaxed thresholds, locking and the
 // comparison-order cache (its order decides later matches, so the snapshot must hold it).
-std::string StagedBody(const std::string& state, std::uint64_t interval = 1) {
-  return test::Hfm10Pipeline(0.97) + R"(<Stages>
+std::string StagedBody(const std::string& state, std::uint64_t interval = 1,
+                       const std::string& pipeline = test::Hfm10Pipeline(0.97)) {
+  return pipeline + R"(<Stages>
   <Stage name="strict" texels="10%" order="halton"><Node id="M" threshold="0.99"/></Stage>
   <Stage name="random" texels="20" order="random" seed="5"><Node id="P3" orderCache="true"/><Node id="I1" orderCache="true"/></Stage>
   <Stage name="locked" texels="rest" order="sequential" lock="true"><Node id="I1" lock="false"/></Stage>
@@ -41,11 +42,11 @@ struct Stop {};
 // Compresses `in` into `out`; a non-zero `stopAfter` stops (as a kill would) after that many
 // texels, when the snapshot of the last one is already written.
 void CompressRun(const std::string& in, const std::string& out, const std::string& state, const std::string& resume,
-         std::uint64_t stopAfter) {
+         std::uint64_t stopAfter, const std::string& pipeline = test::Hfm10Pipeline(0.97)) {
   const std::vector<std::string> args = {in, out};
   // A run that will stop snapshots after every texel, so its last snapshot is exactly at the
   // stop; a run to the end snapshots rarely (each snapshot is an fsync).
-  const auto doc = test::CompressorDocument(StagedBody(state, stopAfter ? 1 : 1000), args);
+  const auto doc = test::CompressorDocument(StagedBody(state, stopAfter ? 1 : 1000, pipeline), args);
   compress::CompressorConfig config = test::ParseCompressorConfig(doc, args);
   config.state.resume = resume;
   compress::CpuBackend cpu;
@@ -105,6 +106,25 @@ TEST(StateBtf, ResumingAfterAnyTexelGivesTheSameCodeBtf) {
   EXPECT_EQ(format::ReadStateBtf(state).texelsDone, 55u);
   CompressRun(in, dir.File("twice.codeBTF"), state, state, 0);
   EXPECT_EQ(Bytes(dir.File("twice.codeBTF")), whole);
+}
+
+TEST(StateBtf, ResumingWithTheCandidateIndexGivesTheSameCodeBtf) {
+  // The index is rebuilt from the snapshot's rows at once; the run it continues grew it texel by
+  // texel. Few candidates, so that the index (not the codebook size) decides the matches.
+  const std::string pipeline = test::BlockHfm10Pipeline(0.97, " index=\"true\" candidates=\"2\"");
+  test::TempDir dir;
+  const std::string in = dir.File("in.onionBTF");
+  test::WriteSyntheticOnion(in, 10, 10, kCounts);
+  CompressRun(in, dir.File("whole.codeBTF"), "", "", 0, pipeline);
+  const std::string whole = Bytes(dir.File("whole.codeBTF"));
+  ASSERT_FALSE(whole.empty());
+  for (std::uint64_t stopAfter : {3, 10, 31, 64}) {
+    const std::string state = dir.File(fmt::format("s{}.stateBTF", stopAfter));
+    const std::string out = dir.File(fmt::format("r{}.codeBTF", stopAfter));
+    EXPECT_THROW(CompressRun(in, out, state, "", stopAfter, pipeline), Stop);
+    CompressRun(in, out, state, state, 0, pipeline);
+    EXPECT_EQ(Bytes(out), whole) << "stopped after " << stopAfter << " texels";
+  }
 }
 
 TEST(StateBtf, AResumeOfAnotherRunIsRefused) {

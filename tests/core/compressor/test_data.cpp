@@ -90,4 +90,13 @@ std::string Hfm10Pipeline(double threshold, double luminanceRange) {
                      threshold, luminanceRange);
 }
 
+std::string BlockHfm10Pipeline(double threshold, const std::string& attributes) {
+  std::string p = Hfm10Pipeline(threshold);
+  for (const std::string from : {"type=\"SSIMScaling\"", "type=\"SSIM\""}) {
+    const std::string to = (from == "type=\"SSIM\"" ? "type=\"BlockSSIM\"" : "type=\"BlockSSIMScaling\"") + attributes;
+    for (std::size_t at = p.find(from); at != std::string::npos; at = p.find(from, at + to.size())) p.replace(at, from.size(), to);
+  }
+  return p;
+}
+
 }  // namespace btf::test

@@ -30,5 +30,8 @@ compress::CompressorConfig ParseCompressorConfig(const config::Document& documen
 // The hfm10 pipeline inline, with every threshold set to `threshold`; the luminance branch
 // compares with SSIM range `luminanceRange` (HDR: LogLuv's L moves 1/256 per stop).
 std::string Hfm10Pipeline(double threshold, double luminanceRange = 1.0);
+// The same pipeline with the block units ("BlockSSIM", "BlockSSIMScaling"), `attributes` added to
+// each compare unit (e.g. ` prune="false"`, ` index="true"`).
+std::string BlockHfm10Pipeline(double threshold, const std::string& attributes = "");
 
 }  // namespace btf::test

@@ -1,0 +1,150 @@
+// The candidate index: descriptors whose squared distance approximates 1 - block SSIM, a
+// seeded random projection, and a FLANN k-means tree grown row by row.
+#include "compress/candidate_index.h"
+
+#include "btfcut/errors.h"
+
+#include <flann/flann.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace btf::compress {
+namespace {
+
+constexpr std::uint32_t kChunkRows = 1024;
+
+// N(0, 1) by Box-Muller on mt19937_64 (std::normal_distribution is not the same on every standard
+// library; the projection must be, or a stateBTF would resume with another index).
+double Gaussian(std::mt19937_64& random) {
+  const double u1 = (static_cast<double>(random() >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
+  const double u2 = static_cast<double>(random() >> 11) * 0x1.0p-53;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+// SplitMix64: a well-mixed seed for the rebuild that follows row `row`.
+unsigned int RebuildSeed(std::uint64_t seed, std::uint64_t row) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (row + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return static_cast<unsigned int>((z ^ (z >> 31)) & 0x7fffffffu);
+}
+
+}  // namespace
+
+CandidateIndex::CandidateIndex(std::uint64_t samples, std::uint32_t channels, bool scaling, double c1, double c2,
+                               const CandidateIndexConfig& config, std::uint64_t seed)
+    : samples_(samples), channels_(channels), scaling_(scaling), c1_(c1), c2_(c2), config_(config), seed_(seed) {
+  if (samples_ == 0 || channels_ == 0 || config_.candidates == 0 || config_.dimensions == 0) {
+    throw InternalError("CandidateIndex: empty blocks or zero candidates/dimensions");
+  }
+  const std::uint64_t elements = samples_ * channels_;
+  // Short blocks (e.g. the beta rows of the leaves) are used as they are; longer ones projected.
+  if (elements <= config_.dimensions) {
+    dimensions_ = static_cast<std::uint32_t>(elements) + channels_;
+  } else {
+    dimensions_ = config_.dimensions + channels_;
+    std::mt19937_64 random(seed_);
+    projection_.resize(std::uint64_t{config_.dimensions} * elements);
+    const double sd = 1.0 / std::sqrt(static_cast<double>(config_.dimensions));
+    for (float& p : projection_) p = static_cast<float>(sd * Gaussian(random));
+  }
+  query_.resize(dimensions_);
+}
+
+CandidateIndex::~CandidateIndex() = default;
+
+// Per channel c with mean mu_c and variance s_c^2 (after division by the block mean when
+// scaling, with C1, C2 divided by its square: SSIM(a x, a y; a^2 C) = SSIM(x, y; C)):
+//   structure u_s = (x_s - mu_c) / sqrt(n (2 s_c^2 + C2) k): |u_x - u_y|^2 = 1 - cs when the two
+//   variances are equal;
+//   mean g = asinh(mu_c sqrt(2 / C1)) / sqrt(2 k): (g_x - g_y)^2 ~ (mu_x - mu_y)^2 / (2 mu^2 + C1)
+//   = 1 - l near mu_x = mu_y.
+// So the squared distance is about the mean over channels of (1 - l) + (1 - cs) ~ 1 - SSIM.
+void CandidateIndex::Describe(const float* block, float* descriptor) const {
+  const std::uint64_t n = samples_;
+  const std::uint32_t k = channels_;
+  double scale = 1.0;
+  if (scaling_) {
+    double sum = 0;
+    for (std::uint64_t i = 0; i < n * k; ++i) sum += block[i];
+    const double mean = sum / static_cast<double>(n * k);
+    if (mean > 1e-12) scale = 1.0 / mean;
+  }
+  const double c1 = std::max(c1_ * scale * scale, 1e-30), c2 = c2_ * scale * scale;
+  std::vector<float> structure(n * k);
+  const std::uint32_t structureDims = dimensions_ - k;
+  for (std::uint32_t c = 0; c < k; ++c) {
+    double sum = 0;
+    for (std::uint64_t s = 0; s < n; ++s) sum += block[s * k + c];
+    const double mu = scale * sum / static_cast<double>(n);
+    double var = 0;
+    for (std::uint64_t s = 0; s < n; ++s) var += (scale * block[s * k + c] - mu) * (scale * block[s * k + c] - mu);
+    var /= static_cast<double>(n);
+    const double norm = std::sqrt(static_cast<double>(n) * (2 * var + c2) * k);
+    for (std::uint64_t s = 0; s < n; ++s) {
+      structure[s * k + c] = norm > 0 ? static_cast<float>((scale * block[s * k + c] - mu) / norm) : 0.0f;
+    }
+    descriptor[structureDims + c] = static_cast<float>(std::asinh(mu * std::sqrt(2.0 / c1)) / std::sqrt(2.0 * k));
+  }
+  if (projection_.empty()) {
+    std::copy(structure.begin(), structure.end(), descriptor);
+    return;
+  }
+  // Element-major projection: the inner loop runs over the output dimensions, contiguous, so it
+  // vectorises without reassociating a reduction (a fifth of the run time before).
+  std::fill(descriptor, descriptor + structureDims, 0.0f);
+  for (std::uint64_t i = 0; i < n * k; ++i) {
+    const float u = structure[i];
+    if (u == 0.0f) continue;
+    const float* p = &projection_[i * structureDims];
+    for (std::uint32_t d = 0; d < structureDims; ++d) descriptor[d] += p[d] * u;
+  }
+}
+
+float* CandidateIndex::NewRow() {
+  if (rows_ % kChunkRows == 0) chunks_.push_back(std::make_unique<float[]>(std::size_t{kChunkRows} * dimensions_));
+  return chunks_.back().get() + std::size_t{rows_ % kChunkRows} * dimensions_;
+}
+
+void CandidateIndex::Add(std::span<const float> blocks, std::uint32_t count) {
+  const std::uint64_t elements = samples_ * channels_;
+  if (blocks.size() < count * elements) throw InternalError("CandidateIndex::Add: fewer values than blocks");
+  for (std::uint32_t b = 0; b < count; ++b) {
+    float* row = NewRow();
+    Describe(blocks.data() + b * elements, row);
+    const flann::Matrix<float> point(row, 1, dimensions_);
+    // One row per call and a seed per row count: the k-means tree (rebuilt when it doubles)
+    // depends only on the rows so far.
+    flann::seed_random(RebuildSeed(seed_, rows_));
+    if (!index_) {
+      index_ = std::make_unique<FlannIndex>(point, flann::KMeansIndexParams(16, 7, flann::FLANN_CENTERS_KMEANSPP, 0.2f));
+      index_->buildIndex();
+    } else {
+      index_->addPoints(point, 2.0f);
+    }
+    ++rows_;
+  }
+}
+
+void CandidateIndex::Nearest(std::span<const float> block, std::uint32_t k, std::vector<std::uint32_t>& rows) {
+  rows.clear();
+  if (rows_ == 0 || k == 0) return;
+  k = std::min(k, rows_);
+  Describe(block.data(), query_.data());
+  found_.assign(k, 0);
+  distances_.assign(k, 0.0f);
+  flann::Matrix<float> query(query_.data(), 1, dimensions_);
+  flann::Matrix<std::size_t> found(found_.data(), 1, k);
+  flann::Matrix<float> distances(distances_.data(), 1, k);
+  flann::SearchParams params(static_cast<int>(std::max(config_.checks, 2 * k)));
+  params.sorted = true;
+  const int n = index_->knnSearch(query, found, distances, k, params);
+  for (int i = 0; i < std::min<int>(n, static_cast<int>(k)); ++i) {
+    if (found_[i] < rows_ && std::isfinite(distances_[i])) rows.push_back(static_cast<std::uint32_t>(found_[i]));
+  }
+}
+
+}  // namespace btf::compress
