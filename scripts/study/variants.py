@@ -178,20 +178,11 @@ def compare_config(configs_dir, scenes_dir, path, interpolation, scene_side):
     return path
 
 
-def material_variant(path, out_path, side, views=None, lights=None):
+def material_variant(path, out_path, side):
     """A Synthesizer material at side x side texels (the bundled ones are 32 x 32)."""
     tree = _parse(path)
     m = tree.getroot().find("Material")
     m.set("width", str(side))
     m.set("height", str(side))
-    for tag, rings in (("Views", views), ("Lights", lights)):
-        if rings is None:
-            continue
-        old = m.find(tag)
-        if old is not None:
-            m.remove(old)
-        e = ET.SubElement(m, tag)
-        for elevation, count in rings:
-            ET.SubElement(e, "Ring", elevation=str(elevation), count=str(count))
     _write(tree, out_path)
     return out_path
