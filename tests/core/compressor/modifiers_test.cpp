@@ -293,7 +293,9 @@ TEST(Modifiers, TokensRecordTheVariantAndEveryDecoderAppliesIt) {
       EXPECT_EQ(token[0], in.kinds[t]) << t;
       // (Mirrored sub-blocks give the base functions symmetries of their own: another variant of
       // the same row may then be the first to match exactly.)
-      if (!pairs) EXPECT_EQ(mlvq::TokenSymmetry(p4, token), in.symmetries[t]) << t;
+      if (!pairs) {
+        EXPECT_EQ(mlvq::TokenSymmetry(p4, token), in.symmetries[t]) << t;
+      }
       decoder.DecodeTexel(t % 6, t / 6, decoded);
       // Raw codebooks and a permutation: bit for bit, and equal to the compressor's own.
       const std::vector<float> input(in.onion.values.begin() + t * perTexel, in.onion.values.begin() + (t + 1) * perTexel);
