@@ -144,7 +144,7 @@ class CompareNode : public Node {
   Variants variants_;  // the rotating/mirroring modifiers' variants (one without modifiers)
   std::unique_ptr<CandidateIndex> candidateIndex_;  // null: exhaustive search
   std::vector<float> query_;
-  std::vector<std::uint32_t> nearest_;
+  std::vector<std::uint32_t> nearest_, variantNearest_;
   std::vector<SearchResult> local_;
 };
 

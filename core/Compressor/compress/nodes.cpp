@@ -184,7 +184,22 @@ void CompareNode::SearchIndexed(const PreparedBlocks& prepared, Task task, std::
   for (std::uint64_t s = 0; s < samples; ++s) {
     std::copy_n(x + s * node.planeChannels + node.channelFirst, node.channelCount, &query_[s * node.channelCount]);
   }
-  candidateIndex_->Nearest(query_, candidateIndex_->Config().candidates, nearest_);
+  const std::uint32_t k = candidateIndex_->Config().candidates;
+  if (variants_.count == 1) {
+    candidateIndex_->Nearest(query_, k, nearest_);
+  } else {
+    // A row matching in variant v is near the input scattered into v (modifiers.h): query each
+    // variant for its share of the k candidates (at least 2), the union nearest first per variant.
+    const std::uint32_t share = std::max(2u, (k + variants_.count - 1) / variants_.count);
+    const std::vector<float> scattered = ScatterIntoVariants(query_, 1, node.channelCount, variants_);
+    nearest_.clear();
+    for (std::uint32_t v = 0; v < variants_.count; ++v) {
+      candidateIndex_->Nearest(std::span<const float>(scattered).subspan(v * query_.size(), query_.size()), share, variantNearest_);
+      for (const std::uint32_t row : variantNearest_) {
+        if (std::find(nearest_.begin(), nearest_.end(), row) == nearest_.end()) nearest_.push_back(row);
+      }
+    }
+  }
   if (nearest_.empty()) return;
   if (local_.size() < results.size()) local_.resize(results.size());
   local_[i] = SearchResult{};

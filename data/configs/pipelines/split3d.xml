@@ -7,9 +7,10 @@
   <!-- Block units (SSIM over the block's own angular samples) by default; the thesis' window
        units (the candidate replaces the centre texel of the Gaussian window) stay available as
        windowSsim / windowSsimScaling. Why and the measured trade-off: docs/compressor.md,
-       "Choosing the compare unit and thresholds". prune: bound-based candidate pruning (exact). -->
-  <CompareUnit id="ssim" type="BlockSSIM" k1="0.01" k2="0.03" range="1" prune="true"/>
-  <CompareUnit id="ssimScaling" type="BlockSSIMScaling" k1="0.01" k2="0.03" range="1" prune="true"/>
+       "Choosing the compare unit and thresholds". prune: bound-based candidate pruning (exact); index: the candidate index
+       (compress/candidate_index.h; index="false" = exhaustive search, used to measure it). -->
+  <CompareUnit id="ssim" type="BlockSSIM" k1="0.01" k2="0.03" range="1" prune="true" index="true"/>
+  <CompareUnit id="ssimScaling" type="BlockSSIMScaling" k1="0.01" k2="0.03" range="1" prune="true" index="true"/>
   <CompareUnit id="windowSsim" type="SSIM" k1="0.01" k2="0.03" range="1"/>
   <CompareUnit id="windowSsimScaling" type="SSIMScaling" k1="0.01" k2="0.03" range="1"/>
   <Node id="P4" type="FindOrSplit" compare="ssimScaling" child="M" threshold="0.97"/>
