@@ -5,6 +5,8 @@
 #
 #   core/Compressor/bench/material_set_bench.sh BUILD_DIR [SIZE=12] [OUT_DIR] [MATERIALS="default diffuse specular_shadowed"]
 #
+# A material is a data/materials/NAME.xml, or NAME:SEED for that material with another seed (the
+# same kind of surface, another texture; named NAME-sSEED).
 # Prints bytes, ratio, mean SSIM per material and seconds of each run. Not a test (minutes).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
@@ -15,15 +17,23 @@ materials=${4:-default diffuse specular_shadowed}
 bin=$build/bin
 cfg=$root/data/configs
 mkdir -p "$out"
-for m in $materials; do
+names=""
+for item in $materials; do
+  base=${item%%:*}
+  m=$base
+  seed=""
+  if [ "$item" != "$base" ]; then seed=${item#*:}; m=$base-s$seed; fi
+  names="$names $m"
   if [ ! -f "$out/$m.onionBTF" ]; then
-    sed -E "s/width=\"[0-9]+\" height=\"[0-9]+\"/width=\"$size\" height=\"$size\"/" "$root/data/materials/$m.xml" > "$out/$m.xml"
+    sed -E "s/width=\"[0-9]+\" height=\"[0-9]+\"/width=\"$size\" height=\"$size\"/" "$root/data/materials/$base.xml" > "$out/$m.xml"
+    if [ -n "$seed" ]; then sed -i -E "s/seed=\"[0-9]+\"/seed=\"$seed\"/; s/name=\"$base\"/name=\"$m\"/" "$out/$m.xml"; fi
     "$bin/synthesizer" "$out/$m.xml" "$out/$m-raw" --quiet
     "$bin/preprocessor" "$cfg/preprocess_ubo2003.xml" "$out/$m-raw" "$out/$m.tempBTF" --quiet
     "$bin/resampler" "$cfg/resample.xml" "$out/$m.tempBTF" "$out/$m.onionBTF" --quiet
     rm -rf "$out/$m-raw" "$out/$m.tempBTF"
   fi
 done
+materials=$names
 # The batch config: compress.xml with <Materials> instead of <OnionBTF>, beside the bundled
 # pipelines and stages so that their relative src= paths resolve.
 list=""
