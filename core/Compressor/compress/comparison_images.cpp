@@ -26,6 +26,16 @@ std::string SafeName(const std::string& name) {
 
 }  // namespace
 
+void CheckComparisonTexels(const ComparisonImagesConfig& config, std::uint64_t largestTexelCount) {
+  if (!config.Enabled() || config.select != ComparisonImagesConfig::Select::kList) return;
+  for (std::uint64_t t : config.texels) {
+    if (t >= largestTexelCount) {
+      config.where.Fail(fmt::format("attribute 'texels' of <ComparisonImages>: texel {} does not exist (the material{} {} texels)",
+                                    t, largestTexelCount == 1 ? " has" : "s have at most", largestTexelCount));
+    }
+  }
+}
+
 ComparisonImages::ComparisonImages(const ComparisonImagesConfig& config, const format::OnionBtfHeader& header)
     : config_(config) {
   const auto& d = header.discretization;

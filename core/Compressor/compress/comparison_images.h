@@ -16,6 +16,9 @@ namespace btf::compress {
 // then beta): the onionBTF's sample order, so pixel (row, column) is sample row * width + column.
 // Three channels give one RGB image, any other count one grey image per channel (suffix _cK).
 // LDR: 8-bit PNG of the values clamped to 0..1 (difference clamped too); HDR: float EXR.
+// A listed texel that no material has is a config error at the element (before any work).
+void CheckComparisonTexels(const ComparisonImagesConfig& config, std::uint64_t largestTexelCount);
+
 class ComparisonImages {
  public:
   // Creates the directory. `header` fixes the discretization, channels and dynamic range.

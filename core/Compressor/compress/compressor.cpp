@@ -178,8 +178,20 @@ std::string FirstDifference(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+namespace {
+
+// What the inputs decide about the config: listed comparison texels must exist.
+void CheckAgainstInputs(const CompressorConfig& config, const std::vector<MaterialInput>& inputs) {
+  std::uint64_t largest = 0;
+  for (const MaterialInput& in : inputs) largest = std::max(largest, in.Header().material.TexelCount());
+  CheckComparisonTexels(config.comparisonImages, largest);
+}
+
+}  // namespace
+
 void CheckConfig(const CompressorConfig& config) {
   const std::vector<MaterialInput> inputs = OpenMaterials(config);
+  CheckAgainstInputs(config, inputs);
   CpuBackend cpu;
   Pipeline pipeline(config.pipeline, inputs[0].Header(), cpu);
   for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);
@@ -188,6 +200,7 @@ void CheckConfig(const CompressorConfig& config) {
 CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli::Report* report,
                            const std::function<void(Pipeline&, std::uint64_t)>& afterTexel) {
   std::vector<MaterialInput> inputs = OpenMaterials(config);  // a set that does not fit fails here
+  CheckAgainstInputs(config, inputs);
   const format::OnionBtfHeader& header = inputs[0].Header();
   Pipeline pipeline(config.pipeline, header, backend);
   for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);  // config errors first

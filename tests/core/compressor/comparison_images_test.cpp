@@ -126,6 +126,18 @@ TEST(ComparisonImages, NothingIsWrittenWhenOffAndBadSelectionsFailAtTheirLine) {
       EXPECT_NE(std::string(e.what()).find("test.xml:2"), std::string::npos) << e.what();
     }
   }
+  // A texel the material does not have (2 x 2 texels: 0..3) fails before any work.
+  const auto doc = test::CompressorDocument("<ComparisonImages directory=\"d\" texels=\"1,4\"/>" + kBody, args);
+  const compress::CompressorConfig config = test::ParseCompressorConfig(doc, args);
+  try {
+    compress::CheckConfig(config);
+    ADD_FAILURE() << "accepted texel 4 of 4";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("test.xml:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("texel 4"), std::string::npos) << e.what();
+  }
+  compress::CpuBackend cpu;
+  EXPECT_THROW(compress::Compress(config, cpu), ConfigError);
 }
 
 }  // namespace
