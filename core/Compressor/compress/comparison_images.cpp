@@ -30,8 +30,9 @@ void CheckComparisonTexels(const ComparisonImagesConfig& config, std::uint64_t l
   if (!config.Enabled() || config.select != ComparisonImagesConfig::Select::kList) return;
   for (std::uint64_t t : config.texels) {
     if (t >= largestTexelCount) {
-      config.where.Fail(fmt::format("attribute 'texels' of <ComparisonImages>: texel {} does not exist (the material{} {} texels)",
-                                    t, largestTexelCount == 1 ? " has" : "s have at most", largestTexelCount));
+      config.where.Fail(
+          fmt::format("attribute 'texels' of <ComparisonImages>: texel {} does not exist (the material{} {} texels)", t,
+                      largestTexelCount == 1 ? " has" : "s have at most", largestTexelCount));
     }
   }
 }
@@ -51,7 +52,8 @@ ComparisonImages::ComparisonImages(const ComparisonImagesConfig& config, const f
 void ComparisonImages::Write(const std::string& material, std::uint64_t texel, std::span<const float> original,
                              std::span<const float> compressed) const {
   const std::uint64_t values = std::uint64_t{width_} * height_ * channels_;
-  if (original.size() != values || compressed.size() != values) throw InternalError("comparison images: texel size mismatch");
+  if (original.size() != values || compressed.size() != values)
+    throw InternalError("comparison images: texel size mismatch");
   std::vector<float> difference(values);
   for (std::uint64_t i = 0; i < values; ++i) {
     difference[i] = static_cast<float>(std::abs(double(original[i]) - double(compressed[i])) * config_.scale);
@@ -74,7 +76,8 @@ void ComparisonImages::WriteImage(const std::string& stem, std::span<const float
       for (std::uint64_t p = 0; p < pixels; ++p) {
         for (std::uint32_t c = 0; c < perImage; ++c) out[p * perImage + c] = values[p * channels_ + first + c];
       }
-      image::Write(path, int(width_), int(height_), int(perImage), image::PixelType::kF32, std::as_bytes(std::span(out)));
+      image::Write(path, int(width_), int(height_), int(perImage), image::PixelType::kF32,
+                   std::as_bytes(std::span(out)));
     } else {
       std::vector<std::uint8_t> out(pixels * perImage);
       for (std::uint64_t p = 0; p < pixels; ++p) {
@@ -83,7 +86,8 @@ void ComparisonImages::WriteImage(const std::string& stem, std::span<const float
           out[p * perImage + c] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
         }
       }
-      image::Write(path, int(width_), int(height_), int(perImage), image::PixelType::kU8, std::as_bytes(std::span(out)));
+      image::Write(path, int(width_), int(height_), int(perImage), image::PixelType::kU8,
+                   std::as_bytes(std::span(out)));
     }
   }
 }

@@ -2,8 +2,8 @@
 // compression and their absolute difference x scale, for a quick look at new settings.
 #pragma once
 
-#include "compress/compressor_config.h"
 #include "btfcut/formats/onion_btf.h"
+#include "compress/compressor_config.h"
 
 #include <cstdint>
 #include <span>

@@ -31,7 +31,8 @@ void CheckFits(const MaterialInput& first, const MaterialInput& other) {
       differs(field, fmt::format("{} samples", mine.size()), fmt::format("{} samples", ref.size()));
     }
     for (std::size_t i = 0; i < mine.size(); ++i) {
-      if (mine[i] != ref[i]) differs(field, fmt::format("sample {} = {:.17g}", i, mine[i]), fmt::format("{:.17g}", ref[i]));
+      if (mine[i] != ref[i])
+        differs(field, fmt::format("sample {} = {:.17g}", i, mine[i]), fmt::format("{:.17g}", ref[i]));
     }
   }
   if (b.material.Channels() != a.material.Channels()) {
@@ -55,8 +56,9 @@ std::vector<MaterialInput> OpenMaterials(const CompressorConfig& config) {
     if (!inputs.empty()) CheckFits(inputs.front(), in);
     for (const MaterialInput& other : inputs) {
       if (other.name == in.name) {
-        throw DataError(in.path, "material name",
-                        fmt::format("'{}' is also the name of {}: name them in <Material name=\"..\">", in.name, other.path));
+        throw DataError(
+            in.path, "material name",
+            fmt::format("'{}' is also the name of {}: name them in <Material name=\"..\">", in.name, other.path));
       }
     }
     inputs.push_back(std::move(in));

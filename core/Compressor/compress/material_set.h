@@ -2,8 +2,8 @@
 // share what one pipeline and one set of codebooks need (discretization, channels, dynamic range).
 #pragma once
 
-#include "compress/compressor_config.h"
 #include "btfcut/formats/onion_btf.h"
+#include "compress/compressor_config.h"
 
 #include <memory>
 #include <string>

@@ -3,12 +3,12 @@
 // the generated OpenCL code, and clear errors for a material the file does not hold.
 #include "fixtures.h"
 
-#include "compress/compressor.h"
 #include "btfcut/evaluator.h"
 #include "btfcut/evaluator_c.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/geometry/onion_slices.h"
 #include "btfcut/mlvq/texel_decoder.h"
+#include "compress/compressor.h"
 #include "support/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -30,7 +30,8 @@ struct SetFile {
     const std::string body =
         fmt::format(R"(<Materials><Material name="wool" file="{}"/><Material name="silk" file="{}"/></Materials>)",
                     dir.File("a.onionBTF"), dir.File("b.onionBTF")) +
-        test::Hfm10Pipeline(0.95) + "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>";
+        test::Hfm10Pipeline(0.95) +
+        "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>";
     const auto doc = test::CompressorDocument(body, {path});
     compress::CpuBackend cpu;
     compress::Compress(test::ParseCompressorConfig(doc, {path}), cpu);
@@ -44,7 +45,8 @@ const SetFile& Set() {
 
 // Queries at every texel centre and every sample direction of material `index`, and what the
 // reference decoder gives there.
-void SampleQueries(const std::string& path, std::size_t index, std::vector<eval::Query>& queries, std::vector<float>& reference) {
+void SampleQueries(const std::string& path, std::size_t index, std::vector<eval::Query>& queries,
+                   std::vector<float>& reference) {
   const format::CodeBtf code = format::SelectMaterial(format::ReadCodeBtf(path), index);
   mlvq::TexelDecoder decoder(code, path);
   const auto& d = code.discretization;
@@ -132,7 +134,8 @@ TEST(EvaluatorMaterials, AMaterialTheFileDoesNotHoldIsTheCallersError) {
 TEST(EvaluatorMaterials, CApiOpensAMaterialByNameOrIndexAndListsThem) {
   const SetFile& set = Set();
   btfcut_material* handle = nullptr;
-  ASSERT_EQ(btfcut_open_material(set.path.c_str(), BTFCUT_BACKEND_CPU, "silk", 0, &handle), BTFCUT_OK) << btfcut_last_error();
+  ASSERT_EQ(btfcut_open_material(set.path.c_str(), BTFCUT_BACKEND_CPU, "silk", 0, &handle), BTFCUT_OK)
+      << btfcut_last_error();
   btfcut_info info{};
   ASSERT_EQ(btfcut_get_info(handle, &info), BTFCUT_OK);
   EXPECT_EQ(info.width, 6u);
@@ -150,9 +153,11 @@ TEST(EvaluatorMaterials, CApiOpensAMaterialByNameOrIndexAndListsThem) {
   ASSERT_EQ(btfcut_get_info(handle, &info), BTFCUT_OK);
   EXPECT_EQ(info.width, 4u);
   btfcut_close(handle);
-  EXPECT_EQ(btfcut_open_material(set.path.c_str(), BTFCUT_BACKEND_CPU, "linen", 0, &handle), BTFCUT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(btfcut_open_material(set.path.c_str(), BTFCUT_BACKEND_CPU, "linen", 0, &handle),
+            BTFCUT_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(handle, nullptr);
-  EXPECT_EQ(btfcut_open_material(set.path.c_str(), BTFCUT_BACKEND_CPU, nullptr, 5, &handle), BTFCUT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(btfcut_open_material(set.path.c_str(), BTFCUT_BACKEND_CPU, nullptr, 5, &handle),
+            BTFCUT_ERROR_INVALID_ARGUMENT);
   // A version-2 golden file (one material) lists just its own material.
   const std::string golden = std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF";
   ASSERT_EQ(btfcut_open(golden.c_str(), BTFCUT_BACKEND_CPU, &handle), BTFCUT_OK) << btfcut_last_error();

@@ -25,7 +25,8 @@ const std::string kBody = test::Hfm10Pipeline(0.95) +
                           "<CodeBTF><Options optimizeCodebooks=\"false\"/></CodeBTF>";
 
 std::size_t FilesIn(const std::filesystem::path& dir) {
-  return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()));
+  return static_cast<std::size_t>(
+      std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()));
 }
 
 void Compress(const std::string& body, const std::vector<std::string>& args) {
@@ -119,7 +120,8 @@ TEST(ComparisonImages, NothingIsWrittenWhenOffAndBadSelectionsFailAtTheirLine) {
   EXPECT_EQ(FilesIn(dir.Path()), 2u);  // the input and the codeBTF, nothing else
   for (const char* texels : {"every 0", "1,,2", "-1", "some", "every", "3,x"}) {
     try {
-      const auto doc = test::CompressorDocument(fmt::format("<ComparisonImages directory=\"d\" texels=\"{}\"/>", texels) + kBody, args);
+      const auto doc = test::CompressorDocument(
+          fmt::format("<ComparisonImages directory=\"d\" texels=\"{}\"/>", texels) + kBody, args);
       test::ParseCompressorConfig(doc, args);
       ADD_FAILURE() << "accepted texels=\"" << texels << "\"";
     } catch (const ConfigError& e) {

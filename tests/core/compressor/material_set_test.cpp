@@ -4,10 +4,10 @@
 // resumes from a stateBTF to the bytes of an uninterrupted run.
 #include "compress/compressor.h"
 
-#include "compress/pipeline.h"
 #include "btfcut/errors.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/mlvq/texel_decoder.h"
+#include "compress/pipeline.h"
 #include "support/run_tool.h"
 #include "support/temp_dir.h"
 #include "test_data.h"
@@ -22,7 +22,8 @@ namespace btf {
 namespace {
 
 constexpr std::uint32_t kCounts[4] = {4, 3, 5, 5};
-const std::string kOneStage = "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>";
+const std::string kOneStage =
+    "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>";
 const std::string kRaw = "<CodeBTF><Options optimizeCodebooks=\"false\"/></CodeBTF>";
 
 // Two materials of the synthetic kind (same discretization) but of different sizes, so the
@@ -42,12 +43,13 @@ Set WriteSet(const test::TempDir& dir) {
 }
 
 std::string Batch(const Set& s) {
-  return fmt::format(R"(<Materials><Material name="first" file="{}"/><Material name="second" file="{}"/></Materials>)", s.pathA,
-                     s.pathB);
+  return fmt::format(R"(<Materials><Material name="first" file="{}"/><Material name="second" file="{}"/></Materials>)",
+                     s.pathA, s.pathB);
 }
 
-compress::CompressionResult CompressSet(const std::string& body, const std::vector<std::string>& args,
-                                const std::function<void(compress::Pipeline&, std::uint64_t)>& afterTexel = {}) {
+compress::CompressionResult CompressSet(
+    const std::string& body, const std::vector<std::string>& args,
+    const std::function<void(compress::Pipeline&, std::uint64_t)>& afterTexel = {}) {
   const auto doc = test::CompressorDocument(body, args);
   compress::CpuBackend cpu;
   return compress::Compress(test::ParseCompressorConfig(doc, args), cpu, nullptr, afterTexel);
@@ -60,8 +62,10 @@ std::vector<float> Decode(const std::string& path, std::size_t index) {
   std::vector<float> out(code.material.TexelCount() * decoder.ValuesPerTexel());
   for (std::uint32_t y = 0; y < code.material.height; ++y)
     for (std::uint32_t x = 0; x < code.material.width; ++x)
-      decoder.DecodeTexel(x, y, std::span<float>(out).subspan((std::uint64_t{y} * code.material.width + x) * decoder.ValuesPerTexel(),
-                                                             decoder.ValuesPerTexel()));
+      decoder.DecodeTexel(
+          x, y,
+          std::span<float>(out).subspan((std::uint64_t{y} * code.material.width + x) * decoder.ValuesPerTexel(),
+                                        decoder.ValuesPerTexel()));
   return out;
 }
 
@@ -164,8 +168,9 @@ TEST(MaterialSet, AMaterialThatDoesNotFitFailsBeforeAnyWorkNamingBothFilesAndThe
     const std::string b = dir.File(c.name + ".onionBTF");
     c.write(b);
     const std::string out = dir.File(c.name + ".codeBTF");
-    const std::string body = fmt::format(R"(<Materials><Material name="a" file="{}"/><Material name="b" file="{}"/></Materials>)", a, b) +
-                             test::Hfm10Pipeline(0.95) + kOneStage;
+    const std::string body =
+        fmt::format(R"(<Materials><Material name="a" file="{}"/><Material name="b" file="{}"/></Materials>)", a, b) +
+        test::Hfm10Pipeline(0.95) + kOneStage;
     const auto doc = test::CompressorDocument(body, {out});
     const compress::CompressorConfig config = test::ParseCompressorConfig(doc, {out});
     try {
@@ -183,10 +188,11 @@ TEST(MaterialSet, AMaterialThatDoesNotFitFailsBeforeAnyWorkNamingBothFilesAndThe
   }
   // Two materials that both call themselves "synthetic" need names from the config.
   const std::string out = dir.File("names.codeBTF");
-  const auto doc = test::CompressorDocument(
-      fmt::format(R"(<Materials><Material file="{}"/><Material file="{}"/></Materials>)", a, dir.File("betas.onionBTF")) +
-          test::Hfm10Pipeline(0.95) + kOneStage,
-      {out});
+  const auto doc =
+      test::CompressorDocument(fmt::format(R"(<Materials><Material file="{}"/><Material file="{}"/></Materials>)", a,
+                                           dir.File("betas.onionBTF")) +
+                                   test::Hfm10Pipeline(0.95) + kOneStage,
+                               {out});
   test::WriteSyntheticOnion(dir.File("betas.onionBTF"), 2, 2, kCounts);
   try {
     compress::CheckConfig(test::ParseCompressorConfig(doc, {out}));
@@ -227,7 +233,8 @@ TEST(MaterialSet, VersionThreeFilesSurviveEveryTruncationAndFlippedByte) {
   test::WriteSyntheticOnion(s.pathA, 4, 4, counts);
   test::WriteSyntheticOnion(s.pathB, 2, 3, counts);
   const std::string path = dir.File("set.codeBTF");
-  CompressSet(Batch(s) + test::Hfm10Pipeline(0.95) + kOneStage + "<CodeBTF><Options huffman=\"always\"/></CodeBTF>", {path});
+  CompressSet(Batch(s) + test::Hfm10Pipeline(0.95) + kOneStage + "<CodeBTF><Options huffman=\"always\"/></CodeBTF>",
+              {path});
   const format::CodeBtf code = format::ReadCodeBtf(path);
   ASSERT_EQ(code.MaterialCount(), 2u);
   // Round trip, and a selected material written alone is a valid single-material file.
@@ -268,7 +275,8 @@ TEST(MaterialSet, VersionThreeFilesSurviveEveryTruncationAndFlippedByte) {
     if (!covered(i)) continue;
     std::string flipped = bytes;
     flipped[i] = static_cast<char>(flipped[i] ^ 0x5a);
-    std::ofstream(bad, std::ios::binary | std::ios::trunc).write(flipped.data(), static_cast<std::streamsize>(flipped.size()));
+    std::ofstream(bad, std::ios::binary | std::ios::trunc)
+        .write(flipped.data(), static_cast<std::streamsize>(flipped.size()));
     EXPECT_THROW(format::ReadCodeBtf(bad), Error) << "byte " << i;
   }
   // Consistent but wrong sets are refused by the reader too.
@@ -281,7 +289,8 @@ TEST(MaterialSet, VersionThreeFilesSurviveEveryTruncationAndFlippedByte) {
   refused("a duplicate name", [](format::CodeBtf& c) { c.moreMaterials[0].material.name = c.material.name; });
   refused("other channels", [](format::CodeBtf& c) { c.moreMaterials[0].material.channelNames.push_back("X"); });
   refused("a root of the wrong size", [](format::CodeBtf& c) { c.moreMaterials[0].material.width = 3; });
-  refused("another dynamic range", [](format::CodeBtf& c) { c.moreMaterials[0].material.dynamicRange = DynamicRange::kHdr; });
+  refused("another dynamic range",
+          [](format::CodeBtf& c) { c.moreMaterials[0].material.dynamicRange = DynamicRange::kHdr; });
 }
 
 TEST(MaterialSet, ABatchResumesToTheBytesOfAnUninterruptedRun) {
@@ -299,9 +308,10 @@ TEST(MaterialSet, ABatchResumesToTheBytesOfAnUninterruptedRun) {
     const std::string out = dir.File(fmt::format("r{}.codeBTF", stopAfter));
     const std::string withState = body + fmt::format("<StateBTF target=\"{}\" texels=\"1\" seconds=\"0\"/>", state);
     std::uint64_t done = 0;
-    EXPECT_THROW(CompressSet(withState, {out}, [&](compress::Pipeline&, std::uint64_t) {
-                   if (++done == stopAfter) throw Stop{};
-                 }),
+    EXPECT_THROW(CompressSet(withState, {out},
+                             [&](compress::Pipeline&, std::uint64_t) {
+                               if (++done == stopAfter) throw Stop{};
+                             }),
                  Stop);
     EXPECT_EQ(format::ReadStateBtf(state).texelsDone, stopAfter);
     const auto doc = test::CompressorDocument(withState, {out});
@@ -318,12 +328,14 @@ TEST(MaterialSet, TheExecutableCompressesABatchAndBtfinfoListsItsMaterials) {
   const Set s = WriteSet(dir);
   const std::string config = dir.File("batch.xml");
   std::ofstream(config) << "<BTFCut version=\"1.0\"><Compressor><Compute backend=\"cpu\"/>"
-                        << "<Materials><Material name=\"first\" file=\"BTFCUT_ARG1\"/><Material name=\"second\" file=\"BTFCUT_ARG2\"/></Materials>"
+                        << "<Materials><Material name=\"first\" file=\"BTFCUT_ARG1\"/><Material name=\"second\" "
+                           "file=\"BTFCUT_ARG2\"/></Materials>"
                         << test::Hfm10Pipeline(0.95) << kOneStage
                         << "<CodeBTF><Target>BTFCUT_ARG3</Target></CodeBTF></Compressor></BTFCut>\n";
   const std::string out = dir.File("set.codeBTF");
   const test::ToolResult r = test::RunTool(
-      "compressor", fmt::format("'{}' '{}' '{}' '{}' --quiet --report '{}'", config, s.pathA, s.pathB, out, dir.File("r.json")),
+      "compressor",
+      fmt::format("'{}' '{}' '{}' '{}' --quiet --report '{}'", config, s.pathA, s.pathB, out, dir.File("r.json")),
       dir.Path().string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto report = nlohmann::json::parse(test::Slurp(dir.File("r.json")));

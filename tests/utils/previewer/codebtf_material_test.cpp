@@ -21,23 +21,31 @@ struct TwoMaterials {
   std::string a = dir.File("a.onionBTF"), b = dir.File("b.onionBTF"), code = dir.File("set.codeBTF");
   TwoMaterials() {
     const format::OnionDiscretization grid{{0.0, 2.0, 4.0}, {0.0, 0.7, 1.3}, {-1.2, 0.0, 1.2}, {-1.2, 0.0, 1.2}};
-    test::WriteOnionBtf(a, 4, 4, 3, grid, [](std::size_t t, std::size_t az, std::size_t e, std::size_t al, std::size_t be, std::uint32_t c) {
-      return 0.1f + 0.05f * static_cast<float>(t % 5) + 0.02f * static_cast<float>(az + e + al + be) + 0.03f * static_cast<float>(c);
-    });
-    test::WriteOnionBtf(b, 2, 2, 3, grid, [](std::size_t t, std::size_t az, std::size_t e, std::size_t al, std::size_t be, std::uint32_t c) {
-      return 0.9f - 0.1f * static_cast<float>(t) - 0.03f * static_cast<float>(az + 2 * e + al * be) - 0.05f * static_cast<float>(c);
-    });
+    test::WriteOnionBtf(
+        a, 4, 4, 3, grid,
+        [](std::size_t t, std::size_t az, std::size_t e, std::size_t al, std::size_t be, std::uint32_t c) {
+          return 0.1f + 0.05f * static_cast<float>(t % 5) + 0.02f * static_cast<float>(az + e + al + be) +
+                 0.03f * static_cast<float>(c);
+        });
+    test::WriteOnionBtf(
+        b, 2, 2, 3, grid,
+        [](std::size_t t, std::size_t az, std::size_t e, std::size_t al, std::size_t be, std::uint32_t c) {
+          return 0.9f - 0.1f * static_cast<float>(t) - 0.03f * static_cast<float>(az + 2 * e + al * be) -
+                 0.05f * static_cast<float>(c);
+        });
     // The lossless config of test_data.h with the two materials instead of one onionBTF.
     test::WriteLosslessConfig(dir.File("lossless.xml"));
     std::string xml = btf::test::Slurp(dir.File("lossless.xml"));
     const std::string one = "<OnionBTF><Source>BTFCUT_ARG1</Source></OnionBTF>";
     xml.replace(xml.find(one), one.size(),
-                "<Materials><Material name=\"first\" file=\"BTFCUT_ARG1\"/><Material name=\"second\" file=\"BTFCUT_ARG2\"/></Materials>");
+                "<Materials><Material name=\"first\" file=\"BTFCUT_ARG1\"/><Material name=\"second\" "
+                "file=\"BTFCUT_ARG2\"/></Materials>");
     const std::string target = "BTFCUT_ARG2</Target>";
     xml.replace(xml.find(target), target.size(), "BTFCUT_ARG3</Target>");
     std::ofstream(dir.File("set.xml")) << xml;
-    const auto r = btf::test::RunTool("compressor", "'" + dir.File("set.xml") + "' '" + a + "' '" + b + "' '" + code + "' --quiet",
-                                      dir.Path().string());
+    const auto r =
+        btf::test::RunTool("compressor", "'" + dir.File("set.xml") + "' '" + a + "' '" + b + "' '" + code + "' --quiet",
+                           dir.Path().string());
     EXPECT_EQ(r.exitCode, 0) << r.err;
   }
 };
@@ -71,7 +79,8 @@ TEST(CodeBtfSamplerMaterials, EachChoiceShowsItsOwnMaterial) {
     onion.Evaluate(coords, expected);
     code.Evaluate(coords, got);
     // codebtf_test.cpp's tolerance for the lossless codeBTF against the onionBTF sampler.
-    for (std::size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], expected[i], 1e-5 + 1e-4 * std::abs(expected[i])) << which << " " << i;
+    for (std::size_t i = 0; i < got.size(); ++i)
+      EXPECT_NEAR(got[i], expected[i], 1e-5 + 1e-4 * std::abs(expected[i])) << which << " " << i;
   }
   CodeBtfSamplerOptions byIndex;
   byIndex.file = f.code;
@@ -85,8 +94,8 @@ TEST(CodeBtfSamplerMaterials, AMissingMaterialOrBothAttributesFail) {
   if (HasFailure()) return;
   const std::string d = f.dir.Path().string();
   const auto config = [&](const std::string& attributes) {
-    std::ofstream(f.dir.File("p.xml")) << "<BTFCut version=\"1.0\"><Previewer>\n<Sampler type=\"codeBTF\" file=\"" << f.code
-                                       << "\" backend=\"cpu\" " << attributes
+    std::ofstream(f.dir.File("p.xml")) << "<BTFCut version=\"1.0\"><Previewer>\n<Sampler type=\"codeBTF\" file=\""
+                                       << f.code << "\" backend=\"cpu\" " << attributes
                                        << "/>\n<Rasterizer type=\"pattern\" kind=\"texels\"><Directions view=\"0 0\" "
                                           "light=\"30 0\"/></Rasterizer>\n<Output png=\""
                                        << f.dir.File("u.png") << "\"/>\n</Previewer></BTFCut>\n";
