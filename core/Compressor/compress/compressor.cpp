@@ -140,7 +140,8 @@ std::string RunFingerprint(const CompressorConfig& config, const std::vector<for
   }
   f += fmt::format("backend {} minWork {}\n", backend, config.compute.minWork);
   for (const auto& u : config.pipeline.compareUnits) {
-    f += fmt::format("unit {} {} {:.17g} {:.17g} {:.17g}\n", u.id, u.type, u.k1, u.k2, u.range);
+    f += fmt::format("unit {} {} {:.17g} {:.17g} {}\n", u.id, u.type, u.k1, u.k2,
+                     u.range ? fmt::format("{:.17g}", *u.range) : std::string("auto"));
   }
   const auto settings = [](const NodeSettings& s) {
     return fmt::format("{:.17g} {} {} {} {}", s.threshold, ToString(s.search), s.lock, s.cache, s.orderCache);

@@ -62,7 +62,8 @@ PipelineConfig ReadPipelineConfig(const config::Node& element) {
     c.type = u.Get<std::string>("type");
     c.k1 = u.GetInRange<double>("k1", 0.0, 1.0, c.k1);
     c.k2 = u.GetInRange<double>("k2", 0.0, 1.0, c.k2);
-    c.range = u.GetInRange<double>("range", 1e-9, 1e9, c.range);
+    // "auto" (or no attribute) leaves the range to the pipeline; anything else must be a number.
+    if (u.Has("range") && u.Get<std::string>("range") != "auto") c.range = u.GetInRange<double>("range", 1e-9, 1e9);
     c.prune = u.Get<bool>("prune", c.prune);
     c.index.enabled = u.Get<bool>("index", c.index.enabled);
     c.index.candidates = u.GetInRange<std::uint32_t>("candidates", 1, 4096, c.index.candidates);

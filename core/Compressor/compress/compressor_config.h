@@ -52,7 +52,12 @@ struct CompareUnitConfig {
   std::string type;      // a registered compare unit type ("SSIM", "SSIMScaling")
   double k1 = 0.01;      // SSIM constants C1 = (k1 L)^2, C2 = (k2 L)^2 [WBSS04]
   double k2 = 0.03;
-  double range = 1.0;    // L, the dynamic range of the compared values
+  // L, the dynamic range of the compared values; unset ("auto", the default): derived per node
+  // from the transform in front of it (compress/compare_range.h; docs/compressor.md, "HDR").
+  std::optional<double> range;
+  // Set by the pipeline for range="auto" on LogLuv's L, not configurable: compare it as linear
+  // luminance, scaling coefficient 1 (compress/compare_range.h).
+  bool linearLuminance = false;
   // Block units: skip pairs whose SSIM bound from block means and variances (compare_unit.cpp)
   // cannot reach the threshold. Exact up to float rounding (a 1e-4 margin); off = exhaustive.
   bool prune = true;

@@ -2,12 +2,15 @@
 // file:line, node creation through the factory tables.
 #include "compress/pipeline.h"
 
+#include "compress/compare_range.h"
+
 #include "btfcut/errors.h"
 #include "btfcut/mlvq/symmetry.h"
 #include "common/color_transforms.h"
 
 #include <map>
 #include <set>
+#include <tuple>
 
 namespace btf::compress {
 
@@ -52,6 +55,7 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
   layout.nodes[0].id = "Materials";
   layout.nodes[0].children = {resolve(config.root, config.where, "the root")};
   std::vector<CompareUnit*> nodeUnits(layout.nodes.size(), nullptr);
+  std::vector<const CompareUnitConfig*> nodeUnitConfigs(layout.nodes.size(), nullptr);
   for (std::size_t i = 0; i < config.nodes.size(); ++i) {
     const NodeConfig& n = config.nodes[i];
     mlvq::NodeLayout& l = layout.nodes[i + 1];
@@ -64,6 +68,7 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
       const auto it = unitIndex.find(n.compare);
       if (it == unitIndex.end()) n.where.Fail(fmt::format("compare unit '{}' is not defined in the pipeline", n.compare));
       nodeUnits[i + 1] = units_[it->second].get();
+      nodeUnitConfigs[i + 1] = &config.compareUnits[it->second];
       l.scaling = nodeUnits[i + 1]->Scaling();
       usesWindow_ = usesWindow_ || nodeUnits[i + 1]->UsesWindow();
     }
@@ -92,6 +97,26 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
   for (std::size_t i = 0; i < config.nodes.size(); ++i) {
     const std::string problem = mlvq::SymmetryGridProblem(layout.nodes[i + 1], d.viewAzimuths, d.alphas);
     if (!problem.empty()) config.nodes[i].where.Fail(fmt::format("node '{}': the input's grid does not allow its modifiers: {}", config.nodes[i].id, problem));
+  }
+
+  // range="auto" (compare_range.h): a node whose values need another range than the configured
+  // unit's 1 gets its own unit of that type and range, one per (unit, range). Every other node
+  // keeps the unit as configured, shared as before, so LDR compressions are unchanged.
+  std::map<std::tuple<const CompareUnitConfig*, double, bool>, CompareUnit*> autoUnits;
+  for (std::size_t i = 1; i < layout.nodes.size(); ++i) {
+    const CompareUnitConfig* u = nodeUnitConfigs[i];
+    if (!u || u->range) continue;
+    const CompareRange r = AutoCompareRange(layout, static_cast<std::uint32_t>(i));
+    if (r == CompareRange{}) continue;
+    CompareUnit*& unit = autoUnits[{u, r.range, r.linearLuminance}];
+    if (!unit) {
+      CompareUnitConfig resolved = *u;
+      resolved.range = r.range;
+      resolved.linearLuminance = r.linearLuminance;
+      units_.push_back((*FindCompareUnitType(u->type))(resolved, backend));
+      unit = units_.back().get();
+    }
+    nodeUnits[i] = unit;
   }
 
   // Memory and nodes.

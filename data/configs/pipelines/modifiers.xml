@@ -5,10 +5,10 @@
      every entry plain and mirrored across the view's plane. Rotation needs the view azimuth in
      the block (only above the first FindOrSplit), mirror needs alpha (not on beta rows). -->
 <Pipeline root="P4">
-  <CompareUnit id="ssim" type="BlockSSIM" k1="0.01" k2="0.03" range="1" prune="true" index="true"/>
-  <CompareUnit id="ssimScaling" type="BlockSSIMScaling" k1="0.01" k2="0.03" range="1" prune="true" index="true"/>
-  <CompareUnit id="windowSsim" type="SSIM" k1="0.01" k2="0.03" range="1"/>
-  <CompareUnit id="windowSsimScaling" type="SSIMScaling" k1="0.01" k2="0.03" range="1"/>
+  <CompareUnit id="ssim" type="BlockSSIM" k1="0.01" k2="0.03" range="auto" prune="true" index="true"/>
+  <CompareUnit id="ssimScaling" type="BlockSSIMScaling" k1="0.01" k2="0.03" range="auto" prune="true" index="true"/>
+  <CompareUnit id="windowSsim" type="SSIM" k1="0.01" k2="0.03" range="auto"/>
+  <CompareUnit id="windowSsimScaling" type="SSIMScaling" k1="0.01" k2="0.03" range="auto"/>
   <Node id="P4" type="FindOrSplit" compare="ssimScaling" child="P3" threshold="0.97" rotate="true" mirror="true"/>
   <Node id="P3" type="FindOrSplit" compare="ssimScaling" child="M" threshold="0.97" mirror="true"/>
   <Node id="M" type="FindOrPass" compare="ssimScaling" child="YCC" threshold="0.97" mirror="true"/>

@@ -9,10 +9,10 @@
        windowSsim / windowSsimScaling. Why and the measured trade-off: docs/compressor.md,
        "Choosing the compare unit and thresholds". prune: bound-based candidate pruning (exact); index: the candidate index
        (compress/candidate_index.h; index="false" = exhaustive search, used to measure it). -->
-  <CompareUnit id="ssim" type="BlockSSIM" k1="0.01" k2="0.03" range="1" prune="true" index="true"/>
-  <CompareUnit id="ssimScaling" type="BlockSSIMScaling" k1="0.01" k2="0.03" range="1" prune="true" index="true"/>
-  <CompareUnit id="windowSsim" type="SSIM" k1="0.01" k2="0.03" range="1"/>
-  <CompareUnit id="windowSsimScaling" type="SSIMScaling" k1="0.01" k2="0.03" range="1"/>
+  <CompareUnit id="ssim" type="BlockSSIM" k1="0.01" k2="0.03" range="auto" prune="true" index="true"/>
+  <CompareUnit id="ssimScaling" type="BlockSSIMScaling" k1="0.01" k2="0.03" range="auto" prune="true" index="true"/>
+  <CompareUnit id="windowSsim" type="SSIM" k1="0.01" k2="0.03" range="auto"/>
+  <CompareUnit id="windowSsimScaling" type="SSIMScaling" k1="0.01" k2="0.03" range="auto"/>
   <Node id="P4" type="FindOrSplit" compare="ssimScaling" child="M" threshold="0.97"/>
   <Node id="M" type="FindOrPass" compare="ssimScaling" child="YCC" threshold="0.97"/>
   <!-- auto: YCbCr for LDR materials, LogLuv for HDR ones (3.5) -->
