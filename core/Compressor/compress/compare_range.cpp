@@ -15,8 +15,11 @@ CompareRange AutoCompareRange(const mlvq::PipelineLayout& layout, std::uint32_t 
   // Plane 0 (the input), identity and YCbCr: values of order 1, unchanged from the thesis. (Linear
   // HDR RGB has no fixed span; the bundled pipelines send HDR data through LogLuv.)
   if (transform != BTF_TRANSFORM_LOGLUV) return {};
-  // Chroma only: u'v' are bounded chromaticities, not log values.
-  if (n.channelFirst >= 1) return {kLogLuvChromaRange, false};
+  // Chroma only. The same luminance term cannot see offsets from a mean far from 0 (u' ~ 0.2,
+  // v' ~ 0.47: 0.97 allowed about 0.05 in u'v', ten times a visible step), so chroma is compared
+  // as its offset from the white point, where 0 is neutral (measured on the synthetic HDR test
+  // onion: relative RMSE 0.17 -> 0.02; docs/compressor.md, "HDR"). Its span: the gamut's.
+  if (n.channelFirst >= 1) return {kLogLuvChromaRange, CompareDomain::kChromaOffset};
   // L = (log2 Y + 64) / 256 has an arbitrary zero (Y = 2^-64), so SSIM's luminance term
   // (2 mu_x mu_y + C1) / (mu_x^2 + mu_y^2 + C1), which assumes a physical zero, cannot see mean
   // offsets on L: at mu = 0.25 (Y = 1) two blocks 15 stops apart still reach 0.97, whatever the
@@ -28,8 +31,8 @@ CompareRange AutoCompareRange(const mlvq::PipelineLayout& layout, std::uint32_t 
   // kept relative RMSE at 0.86 on the grazing case and 0.94 on hdr_atrium; docs/compressor.md).
   // A node holding L and chroma together cannot be linearised channel by channel: it compares L
   // with a range of kLogLuvRangeStops (the offset blindness stays; split L from chroma for HDR).
-  if (n.channelCount > 1) return {kLogLuvRangeStops / 256.0, false};
-  return {kLinearLuminanceRange, true};
+  if (n.channelCount > 1) return {kLogLuvRangeStops / 256.0, CompareDomain::kStored};
+  return {kLinearLuminanceRange, CompareDomain::kLuminance};
 }
 
 }  // namespace btf::compress

@@ -2,6 +2,7 @@
 // the colour transform in front of the node and the channels it compares (docs/compressor.md, "HDR").
 #pragma once
 
+#include "compress/compressor_config.h"
 #include "btfcut/mlvq/pipeline_layout.h"
 
 #include <cstdint>
@@ -13,20 +14,19 @@ namespace btf::compress {
 inline constexpr double kLogLuvRangeStops = 8;
 // The u'v' extent of the Rec.709 gamut (v' 0.158 .. 0.563): the range of LogLuv's chroma.
 inline constexpr double kLogLuvChromaRange = 0.4;
-// Linear-luminance mode: the black level below which blocks count as flat (2^-24, the smallest
-// half float the tempBTF holds); above it SSIM is a relative measure (constants negligible).
+// Luminance domain: the black level below which blocks count as flat (2^-24, the smallest half
+// float the tempBTF holds); above it SSIM is a relative measure (constants negligible).
 inline constexpr double kLinearLuminanceRange = 0x1p-24;
 
 struct CompareRange {
   double range = 1.0;
-  // Compare exp2(256 L - 64), the luminance, instead of L; a scaling unit's coefficient stays 1.
-  bool linearLuminance = false;
+  CompareDomain domain = CompareDomain::kStored;
   bool operator==(const CompareRange&) const = default;
 };
 
 // What `node` of a resolved `layout` compares: {1, false} above any transform and after YCbCr
-// or identity (the thesis' setting, LDR unchanged); after LogLuv chroma {kLogLuvChromaRange},
-// L alone {kLinearLuminanceRange, linear}, L with chroma {kLogLuvRangeStops / 256}.
+// or identity (the thesis' setting, LDR unchanged); after LogLuv chroma {kLogLuvChromaRange,
+// chroma offset}, L alone {kLinearLuminanceRange, luminance}, L with chroma {kLogLuvRangeStops / 256}.
 CompareRange AutoCompareRange(const mlvq::PipelineLayout& layout, std::uint32_t node);
 
 }  // namespace btf::compress

@@ -24,6 +24,7 @@ struct SsimPrepared final : PreparedBlocks {
   // The modifiers' variants: stats and centre hold task i's variant v at i * variants + v (the
   // input scattered, compress/modifiers.h); blockStats and mean, invariant, one per task.
   std::uint32_t variants = 1;
+  std::uint32_t channelFirst = 0, channelCount = 1;  // the node's channels of its plane
 };
 
 // Scatters the per-sample arrays of `tasks` into every variant.
@@ -34,16 +35,19 @@ void IntoVariants(SsimPrepared& prepared, std::size_t tasks, std::uint32_t chann
   if (!prepared.stats.empty()) prepared.stats = ScatterIntoVariants(prepared.stats, tasks, 4 * channels, variants);
 }
 
-// The value a unit compares: the stored one, or in linear-luminance mode (compare_range.h) the
-// luminance of LogLuv's L (color_transforms.h). L is capped at 2^40 (1e12) so that the squares
-// the SSIM sums stay finite in float.
-double Compared(float value, bool linear) {
-  return linear ? std::exp2(256.0 * std::min(static_cast<double>(value), (40.0 + 64.0) / 256.0) - 64.0) : static_cast<double>(value);
+// The value a unit compares of channel `channel` of its plane (compare_range.h): the stored one,
+// the luminance of LogLuv's L (color_transforms.h; L capped at 2^40 = 1e12 so that the squares
+// the SSIM sums stay finite in float), or u'v' less the white point LogLuv gives black.
+double Compared(float value, CompareDomain domain, std::uint32_t channel) {
+  const double v = value;
+  if (domain == CompareDomain::kLuminance) return std::exp2(256.0 * std::min(v, (40.0 + 64.0) / 256.0) - 64.0);
+  if (domain == CompareDomain::kChromaOffset) return v - (channel == 1 ? 4.0 / 19.0 : 9.0 / 19.0);
+  return v;
 }
 
 // Block mode: the moments of the centre texel's own block, per channel, in double.
 void PrepareBlocks(const Window& window, const mlvq::NodeLayout& node, std::uint64_t blockSamples,
-                   std::span<const Task> tasks, bool linear, SsimPrepared& prepared) {
+                   std::span<const Task> tasks, CompareDomain domain, SsimPrepared& prepared) {
   const std::uint32_t k = node.channelCount;
   const std::uint32_t e = prepared.elements;
   prepared.channels = k;
@@ -55,11 +59,12 @@ void PrepareBlocks(const Window& window, const mlvq::NodeLayout& node, std::uint
     double total = 0;
     for (std::uint32_t c = 0; c < k; ++c) {
       double sum = 0;
-      for (std::uint64_t s = 0; s < blockSamples; ++s) sum += Compared(x[s * node.planeChannels + node.channelFirst + c], linear);
+      const std::uint32_t channel = node.channelFirst + c;
+      for (std::uint64_t s = 0; s < blockSamples; ++s) sum += Compared(x[s * node.planeChannels + channel], domain, channel);
       const double mu = sum / static_cast<double>(blockSamples);
       double var = 0;
       for (std::uint64_t s = 0; s < blockSamples; ++s) {
-        const double d = Compared(x[s * node.planeChannels + node.channelFirst + c], linear) - mu;
+        const double d = Compared(x[s * node.planeChannels + channel], domain, channel) - mu;
         var += d * d;
         prepared.centre[i * e + s * k + c] = static_cast<float>(d);
       }
@@ -80,7 +85,7 @@ float SsimConstant(double k, std::optional<double> range) {
 }  // namespace
 
 SsimCompareUnit::SsimCompareUnit(const CompareUnitConfig& config, bool scaling, bool block, Backend& backend)
-    : scaling_(scaling), block_(block), prune_(config.prune), linear_(config.linearLuminance), index_(config.index),
+    : scaling_(scaling), block_(block), prune_(config.prune), domain_(config.domain), index_(config.index),
       backend_(backend),
       c1_(SsimConstant(config.k1, config.range)), c2_(SsimConstant(config.k2, config.range)) {}
 
@@ -88,12 +93,12 @@ std::unique_ptr<CandidateIndex> SsimCompareUnit::MakeIndex(std::uint64_t samples
                                                            std::uint64_t seed) const {
   // The descriptors approximate the block SSIM; the window SSIM is another metric.
   if (!block_ || !index_.enabled) return nullptr;
-  if (linear_) {
-    // The index describes the stored rows, L. Relative SSIM on luminance depends on differences
-    // of L, not on their ratios, so the rows are described by their plain L values: constants of
-    // 1, above every mean and variance of L (< 0.5 for any half float; asinh then within 4 % of
-    // linear), make the descriptor distance about the mean squared difference of L. No scaling:
-    // the coefficient stays 1 in this mode.
+  if (domain_ != CompareDomain::kStored) {
+    // The index describes the stored rows. Relative SSIM on luminance depends on differences of
+    // L, SSIM on chroma offsets on differences of u'v' (near neutral), not on their ratios, so the
+    // rows are described by their plain values: constants of 1, above every mean and variance of
+    // L and u'v' (< 0.65; asinh then within 7 % of linear), make the descriptor distance about the
+    // mean squared difference. No scaling: the coefficient stays 1 in these domains.
     constexpr double kEuclidean = 1.0;
     return std::make_unique<CandidateIndex>(samples, channels, false, kEuclidean, kEuclidean, index_, seed);
   }
@@ -111,8 +116,10 @@ std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, c
   const double wc = centreWeight_;
   prepared->elements = elements_;
   prepared->centreWeight = centreWeight_;
+  prepared->channelFirst = node.channelFirst;
+  prepared->channelCount = k;
   if (block_) {
-    PrepareBlocks(window, node, blockSamples, tasks, linear_, *prepared);
+    PrepareBlocks(window, node, blockSamples, tasks, domain_, *prepared);
     IntoVariants(*prepared, tasks.size(), k, variants);
     return prepared;
   }
@@ -130,7 +137,9 @@ std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, c
       const double w = window.weights[t];
       const float* x = window.At(node.plane, t, tasks[i].offset);
       for (std::uint64_t s = 0; s < blockSamples; ++s) {
-        for (std::uint32_t c = 0; c < k; ++c) mu[s * k + c] += w * Compared(x[s * node.planeChannels + node.channelFirst + c], linear_);
+        for (std::uint32_t c = 0; c < k; ++c) {
+          mu[s * k + c] += w * Compared(x[s * node.planeChannels + node.channelFirst + c], domain_, node.channelFirst + c);
+        }
       }
     }
     const float* xc = window.At(node.plane, window.centre, tasks[i].offset);
@@ -140,7 +149,7 @@ std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, c
       const float* x = window.At(node.plane, t, tasks[i].offset);
       for (std::uint64_t s = 0; s < blockSamples; ++s) {
         for (std::uint32_t c = 0; c < k; ++c) {
-          const double d = Compared(x[s * node.planeChannels + node.channelFirst + c], linear_) - mu[s * k + c];
+          const double d = Compared(x[s * node.planeChannels + node.channelFirst + c], domain_, node.channelFirst + c) - mu[s * k + c];
           b[s * k + c] += w * d * d;
         }
       }
@@ -149,7 +158,7 @@ std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, c
     for (std::uint64_t s = 0; s < blockSamples; ++s) {
       for (std::uint32_t c = 0; c < k; ++c) {
         const std::uint64_t j = s * k + c;
-        const double value = Compared(xc[s * node.planeChannels + node.channelFirst + c], linear_);
+        const double value = Compared(xc[s * node.planeChannels + node.channelFirst + c], domain_, node.channelFirst + c);
         const double e = value - mu[j];
         float* st = &stats_[(i * elements_ + j) * 4];
         st[0] = static_cast<float>(mu[j]);
@@ -171,11 +180,14 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
                               double threshold, bool terminateEarly, std::span<SearchResult> results) {
   if (which.empty() || count == 0) return;
   const auto& prepared = dynamic_cast<const SsimPrepared&>(preparedBlocks);
-  if (linear_) {
-    // The candidates in the domain Prepare put the input in.
-    linearCandidates_.resize(std::size_t{count} * prepared.elements);
-    for (std::size_t i = 0; i < linearCandidates_.size(); ++i) linearCandidates_[i] = static_cast<float>(Compared(candidates[i], true));
-    candidates = linearCandidates_;
+  if (domain_ != CompareDomain::kStored) {
+    // The candidates in the domain Prepare put the input in (channel fastest).
+    domainCandidates_.resize(std::size_t{count} * prepared.elements);
+    for (std::size_t i = 0; i < domainCandidates_.size(); ++i) {
+      const auto channel = prepared.channelFirst + static_cast<std::uint32_t>(i % prepared.channelCount);
+      domainCandidates_[i] = static_cast<float>(Compared(candidates[i], domain_, channel));
+    }
+    candidates = domainCandidates_;
   }
   const std::uint32_t elements_ = prepared.elements;
   const float centreWeight_ = prepared.centreWeight;
@@ -229,8 +241,8 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
   in.centreWeight = centreWeight_;
   in.c1 = c1_;
   in.c2 = c2_;
-  // In linear-luminance mode the coefficient stays 1 (compare_range.h: it would multiply L).
-  in.scaling = scaling_ && !linear_;
+  // Outside the stored domain the coefficient stays 1 (compare_range.h: it multiplies stored values).
+  in.scaling = scaling_ && domain_ == CompareDomain::kStored;
   // With an index the candidates are the nearest rows: the bound (two passes over each candidate)
   // would cost more than the comparisons it saves.
   const bool pruning = block_ && prune_ && !index_.enabled && terminateEarly;
@@ -308,7 +320,7 @@ void SsimCompareUnit::PruneByBound(const PreparedBlocks& preparedBlocks, std::sp
     const float inputMean = prepared.mean[which[i]];
     for (std::uint32_t m = 0; m < count; ++m) {
       const double* st = &candidateStats_[std::size_t{m} * (k * 2 + 1)];
-      const double f = scaling_ && !linear_ ? shared::BtfScalingCoefficient(inputMean, static_cast<float>(st[2 * k])) : 1.0;
+      const double f = scaling_ && domain_ == CompareDomain::kStored ? shared::BtfScalingCoefficient(inputMean, static_cast<float>(st[2 * k])) : 1.0;
       double bound = 0;
       for (std::uint32_t c = 0; c < k; ++c) {
         const double muX = bs[2 * c], varX = std::max(0.0f, bs[2 * c + 1]), sdX = std::sqrt(varX);

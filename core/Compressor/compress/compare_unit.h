@@ -115,14 +115,14 @@ class SsimCompareUnit final : public CompareUnit {
   bool scaling_;
   bool block_;
   bool prune_;
-  bool linear_;  // LogLuv's L compared as luminance (compress/compare_range.h)
+  CompareDomain domain_;  // what is compared (compress/compare_range.h)
   CandidateIndexConfig index_;
   Backend& backend_;
   std::vector<double> candidateStats_;
   std::vector<std::uint8_t> skip_;
   std::vector<float> bound_;
   float c1_, c2_;
-  std::vector<float> subStats_, subCentre_, subMean_, cutoff_, similarity_, scale_, linearCandidates_;
+  std::vector<float> subStats_, subCentre_, subMean_, cutoff_, similarity_, scale_, domainCandidates_;
 };
 
 using CompareUnitMaker = std::function<std::unique_ptr<CompareUnit>(const CompareUnitConfig&, Backend&)>;

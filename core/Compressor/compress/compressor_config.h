@@ -46,6 +46,14 @@ struct NodeConfig {
   NodeSettings settings;
 };
 
+// What a compare unit compares: set by the pipeline for range="auto", not configurable
+// (compress/compare_range.h). Outside kStored the scaling coefficient stays 1.
+enum class CompareDomain : std::uint8_t {
+  kStored,       // the stored values
+  kLuminance,    // LogLuv's L as luminance, exp2(256 L - 64)
+  kChromaOffset  // LogLuv's u'v' less the white point (4/19, 9/19): 0 is neutral
+};
+
 struct CompareUnitConfig {
   config::Node where;
   std::string id;
@@ -55,9 +63,7 @@ struct CompareUnitConfig {
   // L, the dynamic range of the compared values; unset ("auto", the default): derived per node
   // from the transform in front of it (compress/compare_range.h; docs/compressor.md, "HDR").
   std::optional<double> range;
-  // Set by the pipeline for range="auto" on LogLuv's L, not configurable: compare it as linear
-  // luminance, scaling coefficient 1 (compress/compare_range.h).
-  bool linearLuminance = false;
+  CompareDomain domain = CompareDomain::kStored;
   // Block units: skip pairs whose SSIM bound from block means and variances (compare_unit.cpp)
   // cannot reach the threshold. Exact up to float rounding (a 1e-4 margin); off = exhaustive.
   bool prune = true;

@@ -102,17 +102,17 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
   // range="auto" (compare_range.h): a node whose values need another range than the configured
   // unit's 1 gets its own unit of that type and range, one per (unit, range). Every other node
   // keeps the unit as configured, shared as before, so LDR compressions are unchanged.
-  std::map<std::tuple<const CompareUnitConfig*, double, bool>, CompareUnit*> autoUnits;
+  std::map<std::tuple<const CompareUnitConfig*, double, CompareDomain>, CompareUnit*> autoUnits;
   for (std::size_t i = 1; i < layout.nodes.size(); ++i) {
     const CompareUnitConfig* u = nodeUnitConfigs[i];
     if (!u || u->range) continue;
     const CompareRange r = AutoCompareRange(layout, static_cast<std::uint32_t>(i));
     if (r == CompareRange{}) continue;
-    CompareUnit*& unit = autoUnits[{u, r.range, r.linearLuminance}];
+    CompareUnit*& unit = autoUnits[{u, r.range, r.domain}];
     if (!unit) {
       CompareUnitConfig resolved = *u;
       resolved.range = r.range;
-      resolved.linearLuminance = r.linearLuminance;
+      resolved.domain = r.domain;
       units_.push_back((*FindCompareUnitType(u->type))(resolved, backend));
       unit = units_.back().get();
     }
