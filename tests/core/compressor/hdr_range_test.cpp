@@ -1,0 +1,112 @@
+// range="auto" on HDR data (docs/compressor.md, "HDR"): a tiny synthetic onionBTF over 1e-4 .. 1e4
+// through the bundled compress.xml keeps its quality where the former fixed range="1" lost it,
+// LDR codeBTFs are byte-identical with auto and with 1, and a range is a number or "auto".
+#include "compress/compressor.h"
+#include "support/run_tool.h"
+#include "support/temp_dir.h"
+#include "test_data.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+
+namespace btf {
+namespace {
+
+constexpr std::uint32_t kCounts[4] = {4, 3, 5, 5};
+
+// Measured on this 8 x 8 input (OpenCL on PoCL): relative RMSE 0.015 and mean SSIM 0.9998 with
+// range="auto", 0.51 and 0.89 with the former range="1". The bounds leave a factor 3 (1 - SSIM:
+// 50) for other backends' float rounding and first-match order, and fail with the old behaviour.
+constexpr double kMaxHdrRelativeRmse = 0.05;
+constexpr double kMinHdrSsim = 0.99;
+
+std::string DataDir() {
+  const char* dir = std::getenv("BTFCUT_DATA_DIR");
+  return dir ? dir : "data";
+}
+
+// data/configs/compress.xml with its pipeline file's ranges replaced by `range` ("" keeps them),
+// written into `dir`; returns the config's path.
+std::string CompressConfig(const test::TempDir& dir, const std::string& range) {
+  std::string config = test::Slurp(DataDir() + "/configs/compress.xml");
+  config = std::regex_replace(config, std::regex("src=\"(pipelines|stages)/"), "src=\"" + DataDir() + "/configs/$1/");
+  if (!range.empty()) {
+    std::string pipeline = test::Slurp(DataDir() + "/configs/pipelines/hfm10.xml");
+    pipeline = std::regex_replace(pipeline, std::regex("range=\"auto\""), "range=\"" + range + "\"");
+    EXPECT_NE(pipeline.find("range=\"" + range + "\""), std::string::npos);
+    std::ofstream(dir.File("pipeline.xml")) << pipeline;
+    config = std::regex_replace(config, std::regex("src=\"[^\"]*pipelines/hfm10.xml\""), "src=\"" + dir.File("pipeline.xml") + "\"");
+  }
+  const std::string path = dir.File("compress" + range + ".xml");
+  std::ofstream(path) << config;
+  return path;
+}
+
+// Compresses `input` with `config` into `output`; the report's quality.
+nlohmann::json Compress(const test::TempDir& dir, const std::string& config, const std::string& input,
+                        const std::string& output) {
+  const std::string report = output + ".json";
+  const test::ToolResult r =
+      test::RunTool("compressor", fmt::format("'{}' '{}' '{}' --quiet --report '{}'", config, input, output, report),
+                    dir.Path().string());
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  return r.exitCode == 0 ? nlohmann::json::parse(test::Slurp(report))["quality"] : nlohmann::json();
+}
+
+TEST(HdrRange, AutoRangeKeepsTheQualityOfHdrData) {
+  test::TempDir dir;
+  const std::string input = dir.File("hdr.onionBTF");
+  test::WriteSyntheticOnion(input, 8, 8, kCounts, 3, true);
+  const nlohmann::json automatic = Compress(dir, CompressConfig(dir, ""), input, dir.File("auto.codeBTF"));
+  const nlohmann::json fixed = Compress(dir, CompressConfig(dir, "1"), input, dir.File("fixed.codeBTF"));
+  ASSERT_FALSE(automatic.is_null());
+  ASSERT_FALSE(fixed.is_null());
+  const double a = automatic["relative_rmse"], f = fixed["relative_rmse"];
+  std::printf("[ figures ] synthetic HDR 8x8: relative RMSE %.4f (auto), %.4f (range=\"1\"); mean SSIM %.4f, %.4f\n", a, f,
+              automatic["mean_ssim"].get<double>(), fixed["mean_ssim"].get<double>());
+  EXPECT_LT(a, kMaxHdrRelativeRmse);
+  EXPECT_GT(automatic["mean_ssim"].get<double>(), kMinHdrSsim);
+  // The old behaviour (an explicit numeric range still works) is what the bounds catch.
+  EXPECT_GT(f, kMaxHdrRelativeRmse);
+  EXPECT_LT(fixed["mean_ssim"].get<double>(), kMinHdrSsim);
+}
+
+TEST(HdrRange, LdrCodeBtfIsTheSameWithAutoAndWithOne) {
+  test::TempDir dir;
+  const std::string input = dir.File("ldr.onionBTF");
+  test::WriteSyntheticOnion(input, 8, 8, kCounts);
+  Compress(dir, CompressConfig(dir, ""), input, dir.File("auto.codeBTF"));
+  Compress(dir, CompressConfig(dir, "1"), input, dir.File("one.codeBTF"));
+  const std::string a = test::Slurp(dir.File("auto.codeBTF")), b = test::Slurp(dir.File("one.codeBTF"));
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << "codeBTF sizes " << a.size() << ", " << b.size();
+}
+
+TEST(HdrRange, RangeIsANumberOrAuto) {
+  test::TempDir dir;
+  const std::vector<std::string> args = {dir.File("in.onionBTF"), dir.File("out.codeBTF")};
+  const auto parse = [&](const std::string& range) {
+    const std::string body = "<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"BlockSSIM\" range=\"" + range +
+                             "\"/><Node id=\"A\" type=\"FindOrSave\" compare=\"s\"/></Pipeline><Stages><Stage/></Stages>";
+    return test::ParseCompressorConfig(test::CompressorDocument(body, args), args);
+  };
+  EXPECT_FALSE(parse("auto").pipeline.compareUnits.at(0).range.has_value());
+  EXPECT_EQ(parse("0.25").pipeline.compareUnits.at(0).range.value_or(-1), 0.25);
+  for (const std::string bad : {"wide", "0", "-1"}) {
+    try {
+      parse(bad);
+      ADD_FAILURE() << "no error for range=\"" << bad << "\"";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("test.xml:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("range"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace btf
