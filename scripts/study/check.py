@@ -58,10 +58,12 @@ def check(out):
         for a, b in zip(ladder, ladder[1:]):
             expect(int(b["codebtf_bytes"]) >= int(a["codebtf_bytes"]),
                    f"{material}: threshold {b['value']} gives {b['codebtf_bytes']} bytes < {a['codebtf_bytes']} at {a['value']}")
-        # Pruning is exact (docs/compressor.md): the same bytes, only faster.
+        # Pruning is exact (docs/compressor.md): the exhaustive search writes the same bytes with and
+        # without it, only faster.
         for r in by("prune"):
-            expect(filecmp.cmp(os.path.join(out, r["file"]), os.path.join(out, default["file"]), shallow=False),
-                   f"{material}: prune=off codeBTF differs from the pruned one")
+            for e in by("index"):
+                expect(filecmp.cmp(os.path.join(out, r["file"]), os.path.join(out, e["file"]), shallow=False),
+                       f"{material}: prune=off codeBTF differs from the pruned exhaustive one")
         # Huffman is used only where smaller; packing to minimum bits never grows a codebook.
         for knob in ("huffman", "optimize"):
             for r in by(knob):

@@ -19,7 +19,8 @@ AXES = [("compress_time", "compress_s", "compression time [s]", False, True),
 QUALITIES = [("mssim", "mssim", "MSSIM of the rendered images", True),
              # inside the measured elevations: beyond them clamping, not the knobs, decides the value
              ("truth", "truth_rmse_inside", "RMSE vs. ground truth (onion grid, measured range)", False)]
-MARKERS = "osD^v<>pXh*P"
+# one marker per knob of scripts/study/sweep.py (14 with default and pca)
+MARKERS = "osD^v<>pXh*Pd8"
 COLORS = matplotlib.colormaps["tab20"]
 
 

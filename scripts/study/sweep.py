@@ -92,7 +92,10 @@ def points(mode, materials, optional):
             continue
         add("search", "best", edits={"search": "best"})
         add("scaling", "off", edits={"scaling": False})
-        add("prune", "off", edits={"prune": False})
+        # The bundled search is the candidate index; "index off" is the exhaustive search with the
+        # exact pruning bound, "prune off" the exhaustive search without it (the thesis' search).
+        add("index", "off", edits={"index": False})
+        add("prune", "off", edits={"index": False, "prune": False})
         add("huffman", "off", edits={"huffman": "off"})
         add("optimize", "off", edits={"optimize": False})
         for bits in m["float_bits"]:

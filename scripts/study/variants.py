@@ -47,6 +47,14 @@ def set_prune(pipeline, on):
             u.set("prune", "true" if on else "false")
 
 
+def set_index(pipeline, on):
+    """The candidate index of the block units (docs/compressor.md, "Candidate index"); off is the
+    exhaustive search."""
+    for u in pipeline.getroot().findall("CompareUnit"):
+        if u.get("type", "").startswith("Block"):
+            u.set("index", "true" if on else "false")
+
+
 def drop_scaling(pipeline):
     """Every node compares with the plain unit: the scaling modifier (4.4.5) off."""
     for n in _nodes(pipeline):
@@ -91,6 +99,7 @@ PIPELINE_EDITS = {
     "threshold": set_threshold,
     "search": set_search,
     "prune": set_prune,
+    "index": set_index,
     "scaling": lambda p, on: None if on else drop_scaling(p),
     "spectral": lambda p, on: make_spectral(p) if on else None,
 }
