@@ -1,8 +1,8 @@
 // The hard-case suite (docs/hard-cases.md): synthesized materials that stress the numerics go
 // through the whole chain at 4 x 4 texels (2 x 2, 1 x 1) and 11 x 11 directions; every stage must
 // finish with finite outputs and a reported quality, or stop with a clear error where the input is
-// invalid. Quality bounds are asserted only where the chain is known to be right (see the docs for
-// the LogLuv cases, whose quality is reported but not bounded).
+// invalid. Quality bounds are asserted where the chain is known to be right, the float (LogLuv)
+// cases included since compare units take their range from the transform (docs/hard-cases.md).
 #include "chain.h"
 
 #include "btfcut/formats/temp_btf.h"
@@ -63,6 +63,16 @@ void WriteF32Config(const TempDir& dir) {
 
 double Elevation(const SphericalDirection& d) { return synth::Degrees(d.elevation); }
 
+// The float cases go through LogLuv (transform="auto"). Their codeBTF's relative RMSE, measured
+// with range="auto" on OpenCL/PoCL, is bounded at 1.5 times that (other backends' float rounding
+// and first-match order; measured with range="1" before, each bound is far exceeded):
+//   grazing 0.127 (was 1.11), hdr_range 0.043 (0.99), one_texel 0.062 (0.21),
+//   dropped_direction 0.099 (0.27), beyond_half as f32 0.042 (1.00).
+void ExpectLogLuvQuality(const ChainResult& r, double measuredRelativeRmse) {
+  EXPECT_LT(r.decodedRelativeRmse, 1.5 * measuredRelativeRmse);
+  EXPECT_LT(r.compress["quality"]["relative_rmse"].get<double>(), 1.5 * measuredRelativeRmse);
+}
+
 TEST_F(HardCases, GrazingLightsOnly) {
   if (!Completes("grazing", "preprocess_utia.xml")) return;
   const ChainResult& r = r_;
@@ -70,6 +80,9 @@ TEST_F(HardCases, GrazingLightsOnly) {
   for (const auto& l : r.tempHeader.lights) EXPECT_GE(Elevation(l), 80 - 1e-9);
   // Shadows of the height field: under grazing light some samples are exactly 0.
   EXPECT_EQ(r.tempBtf.min, 0.0);
+  ExpectLogLuvQuality(r, 0.127);
+  // Measured 0.991 (0.48 before): black (L = 0) no longer swamps the luminance branch.
+  EXPECT_GT(r.compress["quality"]["mean_ssim"].get<double>(), 0.97);
 }
 
 TEST_F(HardCases, NearBlack) {
@@ -112,6 +125,10 @@ TEST_F(HardCases, HdrOverEightDecades) {
   EXPECT_LT(r.tempBtf.min, 1e-4);
   EXPECT_GT(r.tempBtf.max, 5e3);
   EXPECT_LE(WorstExcessOverTruth("hdr_range", dir_.File("m.tempBTF"), 0x1p-24, 0x1p-7 + 0x1p-11), 0.0);
+  ExpectLogLuvQuality(r, 0.043);
+  // The codeBTF keeps the range: decoded up to 9330 of 9980 (63 before).
+  EXPECT_GT(r.decoded.max, 0.5 * r.onionBtf.max);
+  EXPECT_GT(r.compress["quality"]["mean_ssim"].get<double>(), 0.99);  // measured 0.998 (0.857 before)
 }
 
 TEST_F(HardCases, OneConstantColour) {
@@ -133,6 +150,7 @@ TEST_F(HardCases, OneTexel) {
   const ChainResult& r = r_;
   EXPECT_EQ(r.tempHeader.material.TexelCount(), 1u);
   EXPECT_LE(WorstExcessOverTruth("one_texel", dir_.File("m.tempBTF"), 0x1p-25, 0x1p-11), 0.0);
+  ExpectLogLuvQuality(r, 0.062);
 }
 
 TEST_F(HardCases, PureNoise) {
@@ -152,6 +170,7 @@ TEST_F(HardCases, DroppedDirection) {
   ASSERT_EQ(r.tempHeader.lights.size(), 10u);
   for (const auto& l : r.tempHeader.lights) EXPECT_GE(Elevation(l), 30 - 1e-9);
   EXPECT_GT(r.onionBtf.min, 0.0);
+  ExpectLogLuvQuality(r, 0.099);
 }
 
 TEST_F(HardCases, MissingImageStopsThePreprocessor) {
@@ -183,6 +202,7 @@ TEST_F(HardCases, BeyondHalfFloatAsF32Completes) {
   if (!Completes("beyond_half", dir_.File("preprocess_f32.xml"))) return;
   EXPECT_GT(r_.tempBtf.max, 1e5);
   EXPECT_LE(WorstExcessOverTruth("beyond_half", dir_.File("m.tempBTF"), 0.0, 0.0), 0.0) << "f32 stores the EXR's floats";
+  ExpectLogLuvQuality(r_, 0.042);
 }
 
 // A NaN in one float image (a broken sensor pixel) stops the Preprocessor at that file.
