@@ -3,6 +3,7 @@
 #include "btfcut/formats/code_btf.h"
 
 #include "btfcut/errors.h"
+#include "btfcut/formats/checked_header.h"
 #include "btfcut/formats/material_codec.h"
 #include "btfcut/io/atomic_file.h"
 #include "btfcut/io/byte_codec.h"
@@ -20,7 +21,6 @@ namespace {
 
 constexpr std::uint32_t kMaxNodes = 4096;
 constexpr std::uint32_t kMaxFields = 1u << 24;
-constexpr std::uint32_t kMaxSteps = 4096;
 constexpr std::uint64_t kMaxZeroBitRows = 1ull << 24;
 
 void PutFields(io::ByteWriter& out, const std::vector<mlvq::Field>& fields) {
@@ -251,61 +251,20 @@ void WriteCodeBtf(const std::string& path, const CodeBtf& code) {
   const std::vector<std::byte> header = EncodeHeader(code);
   if (header.size() > kMaxHeaderBytes) throw InternalError("codeBTF header exceeds 64 MiB");
   io::AtomicFile file(path);
-  std::byte preamble[kPreambleBytes] = {};
-  std::memcpy(preamble, Magic(Kind::kCodeBtf), 8);
-  const std::uint32_t words[4] = {kCodeBtfVersion, static_cast<std::uint32_t>(header.size()), io::Crc32(header), 0};
-  std::memcpy(preamble + 8, words, sizeof(words));
-  file.Write(std::span<const std::byte>(preamble, kPreambleBytes));
-  file.Write(header);
+  WriteCheckedHeader(file, Magic(Kind::kCodeBtf), kCodeBtfVersion, header);
   for (const auto& s : code.codebooks) file.Write(s.codebook.bits);
   for (const auto& m : code.moreMaterials) file.Write(m.root.bits);
   file.Commit();
 }
 
 CodeBtf ReadCodeBtf(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path, "is a folder, expected a file");
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) ThrowErrno(path, "cannot open");
-  struct Closer {
-    std::FILE* f;
-    ~Closer() { std::fclose(f); }
-  } closer{file};
-  const std::uint64_t fileSize = std::filesystem::file_size(path);
-  if (fileSize < kPreambleBytes) {
-    throw DataError(path, "preamble", fmt::format("file is {} bytes, shorter than the {}-byte preamble", fileSize, kPreambleBytes));
-  }
-  std::byte preamble[kPreambleBytes];
-  if (std::fread(preamble, 1, kPreambleBytes, file) != kPreambleBytes) ThrowErrno(path, "cannot read");
-  if (std::memcmp(preamble, Magic(Kind::kCodeBtf), 8) != 0) throw DataError(path, "magic", "not a codeBTF file (bad magic)");
-  std::uint32_t words[4];
-  std::memcpy(words, preamble + 8, sizeof(words));
-  if (words[0] == 0 || words[0] > kCodeBtfVersion) {
-    throw DataError(path, "version", fmt::format("codeBTF version {} is not supported (this build reads 1..{})", words[0], kCodeBtfVersion));
-  }
-  if (words[1] > kMaxHeaderBytes || words[1] > fileSize - kPreambleBytes) {
-    throw DataError(path, "header size", fmt::format("header of {} bytes does not fit the {}-byte file", words[1], fileSize));
-  }
-  if (words[3] != 0) throw DataError(path, "reserved", "must be 0");
-  std::vector<std::byte> payload(words[1]);
-  if (std::fread(payload.data(), 1, payload.size(), file) != payload.size()) ThrowErrno(path, "cannot read the header");
-  if (io::Crc32(payload) != words[2]) throw DataError(path, "header checksum", "mismatch: the header is corrupt");
-
+  CheckedFile file(path, Magic(Kind::kCodeBtf), "codeBTF", 1, kCodeBtfVersion);
+  const std::vector<std::byte>& payload = file.Header();
+  const std::uint64_t fileSize = file.FileSize();
   io::ByteReader in(payload, path);
-  const std::uint32_t version = words[0];
+  const std::uint32_t version = file.Version();
   CodeBtf code;
-  code.material = GetMaterial(in);
-  code.discretization.viewAzimuths = GetDoubles(in, "view azimuths", kMaxSteps);
-  code.discretization.viewElevations = GetDoubles(in, "view elevations", kMaxSteps);
-  code.discretization.alphas = GetDoubles(in, "alphas", kMaxSteps);
-  code.discretization.betas = GetDoubles(in, "betas", kMaxSteps);
-  {
-    OnionBtfHeader check;  // the same discretization and material rules as the onionBTF
-    check.material = code.material;
-    check.discretization = code.discretization;
-    check.texelsPerBlock = 1;
-    ValidateOnionBtfHeader(path, check);
-  }
+  GetMaterialAndDiscretization(in, path, code.material, code.discretization);
   code.compressor = in.GetString("compressor");
   code.sourceSamplesPerTexel = in.Get<std::uint64_t>("source samples per texel");
 
@@ -407,7 +366,7 @@ CodeBtf ReadCodeBtf(const std::string& path) {
     const bool section = s < code.codebooks.size();
     auto& bits = section ? code.codebooks[s].codebook.bits : code.moreMaterials[s - code.codebooks.size()].root.bits;
     bits.resize(table[s].bytes);
-    if (std::fread(bits.data(), 1, bits.size(), file) != bits.size()) ThrowErrno(path, "cannot read a codebook");
+    file.Read(bits, "a codebook");
     if (io::Crc32(bits) != table[s].crc) {
       throw DataError(path,
                       section ? fmt::format("section {} (node '{}')", s, p.nodes[code.codebooks[s].node].id)

@@ -3,6 +3,7 @@
 #include "btfcut/formats/pca_btf.h"
 
 #include "btfcut/errors.h"
+#include "btfcut/formats/checked_header.h"
 #include "btfcut/formats/material_codec.h"
 #include "btfcut/formats/texel_file.h"
 #include "btfcut/io/atomic_file.h"
@@ -18,7 +19,6 @@
 namespace btf::format {
 namespace {
 
-constexpr std::uint32_t kMaxSteps = 4096;
 constexpr std::uint32_t kMaxTransform = BTF_TRANSFORM_LOGLUV;
 constexpr std::uint32_t kRangeBytes = 8;
 
@@ -112,62 +112,18 @@ void WritePcaBtf(const std::string& path, const PcaBtf& pca) {
   const std::vector<std::byte> header = EncodeHeader(pca, true);
   if (header.size() > kMaxHeaderBytes) throw InternalError("pcaBTF header exceeds 64 MiB");
   io::AtomicFile file(path);
-  std::byte preamble[kPreambleBytes] = {};
-  std::memcpy(preamble, kPcaBtfMagic, 8);
-  const std::uint32_t words[4] = {kPcaBtfVersion, static_cast<std::uint32_t>(header.size()), io::Crc32(header), 0};
-  std::memcpy(preamble + 8, words, sizeof(words));
-  file.Write(std::span<const std::byte>(preamble, kPreambleBytes));
-  file.Write(header);
+  WriteCheckedHeader(file, kPcaBtfMagic, kPcaBtfVersion, header);
   for (const PcaChannel& c : pca.channels) file.Write(SectionBytes(pca, c));
   file.Commit();
 }
 
 PcaBtf ReadPcaBtf(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path, "is a folder, expected a file");
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) ThrowErrno(path, "cannot open");
-  struct Closer {
-    std::FILE* f;
-    ~Closer() { std::fclose(f); }
-  } closer{file};
-  const std::uint64_t fileSize = std::filesystem::file_size(path);
-  if (fileSize < kPreambleBytes) {
-    throw DataError(path, "preamble",
-                    fmt::format("file is {} bytes, shorter than the {}-byte preamble", fileSize, kPreambleBytes));
-  }
-  std::byte preamble[kPreambleBytes];
-  if (std::fread(preamble, 1, kPreambleBytes, file) != kPreambleBytes) ThrowErrno(path, "cannot read");
-  if (std::memcmp(preamble, kPcaBtfMagic, 8) != 0) throw DataError(path, "magic", "not a pcaBTF file (bad magic)");
-  std::uint32_t words[4];
-  std::memcpy(words, preamble + 8, sizeof(words));
-  if (words[0] != kPcaBtfVersion) {
-    throw DataError(path, "version",
-                    fmt::format("pcaBTF version {} is not supported (this build reads {})", words[0], kPcaBtfVersion));
-  }
-  if (words[1] > kMaxHeaderBytes || words[1] > fileSize - kPreambleBytes) {
-    throw DataError(path, "header size",
-                    fmt::format("header of {} bytes does not fit the {}-byte file", words[1], fileSize));
-  }
-  if (words[3] != 0) throw DataError(path, "reserved", "must be 0");
-  std::vector<std::byte> payload(words[1]);
-  if (std::fread(payload.data(), 1, payload.size(), file) != payload.size()) ThrowErrno(path, "cannot read the header");
-  if (io::Crc32(payload) != words[2]) throw DataError(path, "header checksum", "mismatch: the header is corrupt");
-
+  CheckedFile file(path, kPcaBtfMagic, "pcaBTF", kPcaBtfVersion, kPcaBtfVersion);
+  const std::vector<std::byte>& payload = file.Header();
+  const std::uint64_t fileSize = file.FileSize();
   io::ByteReader in(payload, path);
   PcaBtf pca;
-  pca.material = GetMaterial(in);
-  pca.discretization.viewAzimuths = GetDoubles(in, "view azimuths", kMaxSteps);
-  pca.discretization.viewElevations = GetDoubles(in, "view elevations", kMaxSteps);
-  pca.discretization.alphas = GetDoubles(in, "alphas", kMaxSteps);
-  pca.discretization.betas = GetDoubles(in, "betas", kMaxSteps);
-  {
-    OnionBtfHeader check;  // the same discretization and material rules as the onionBTF
-    check.material = pca.material;
-    check.discretization = pca.discretization;
-    check.texelsPerBlock = 1;
-    ValidateOnionBtfHeader(path, check);
-  }
+  GetMaterialAndDiscretization(in, path, pca.material, pca.discretization);
   pca.compressor = in.GetString("compressor");
   pca.sourceViews = in.GetU32InRange("source views", 0, kMaxDirections);
   pca.sourceLights = in.GetU32InRange("source lights", 0, kMaxDirections);
@@ -227,7 +183,7 @@ PcaBtf ReadPcaBtf(const std::string& path) {
   std::vector<std::byte> bytes;
   for (std::uint32_t c = 0; c < channelCount; ++c) {
     bytes.resize(table[c].first);
-    if (std::fread(bytes.data(), 1, bytes.size(), file) != bytes.size()) ThrowErrno(path, "cannot read a section");
+    file.Read(bytes, "a section");
     if (io::Crc32(bytes) != table[c].second) {
       throw DataError(path, fmt::format("channel {} section", c), "checksum mismatch: the codes are corrupt");
     }
