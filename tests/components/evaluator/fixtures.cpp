@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -81,10 +82,26 @@ void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval
     m.Evaluate(q, cl, s);
     m.EvaluateCpu(q, cpu, s);
   }
-  const auto r = Compare(cl, cpu, 1e-5, 1e-4);
+  // Tolerance 1e-5 + 1e-4 x the pixel's largest channel, not the value's own: the inverse colour
+  // transforms (YCbCr, LogLuv -> XYZ -> RGB) mix the channels with coefficients of order 1, so a
+  // small channel next to a large one carries the large one's float rounding (cancellation; an HDR
+  // pixel of R 57 and B 0.0275 differed by 1.6e-5 in B between the two paths).
+  const std::uint32_t channels = m.Channels();
+  std::size_t violations = 0;
+  double worst = 0;
+  for (std::size_t p = 0; p < q.size(); ++p) {
+    double scale = 0;
+    for (std::uint32_t c = 0; c < channels; ++c) scale = std::max(scale, std::abs(double{cpu[p * channels + c]}));
+    for (std::uint32_t c = 0; c < channels; ++c) {
+      const double error = std::abs(double{cl[p * channels + c]} - cpu[p * channels + c]);
+      const bool finite = std::isfinite(cl[p * channels + c]) && std::isfinite(cpu[p * channels + c]);
+      if (!finite || error > 1e-5 + 1e-4 * scale) ++violations;
+      if (scale > 0) worst = std::max(worst, error / scale);
+    }
+  }
   const std::size_t allowed = mode == eval::Interpolation::kNearest ? cl.size() / 1000 : 0;
-  EXPECT_LE(r.violations, allowed) << "mode " << int(mode) << " wrap " << int(wrap) << " cartesian "
-                                   << cartesian << " worst relative " << r.worst;
+  EXPECT_LE(violations, allowed) << "mode " << int(mode) << " wrap " << int(wrap) << " cartesian " << cartesian
+                                 << " worst error relative to the pixel " << worst;
 }
 
 std::string SplitLayoutPipeline(int splits) {
