@@ -33,11 +33,19 @@ CheckedFile::CheckedFile(const std::string& path, const char* magic, const char*
     fileSize_ = std::filesystem::file_size(path);
     if (fileSize_ < kPreambleBytes) {
       throw DataError(path, "preamble",
-                      fmt::format("file is {} bytes, shorter than the {}-byte preamble", fileSize_, kPreambleBytes));
+                      fmt::format("file is {} bytes, shorter than the {}-byte preamble of a {}", fileSize_,
+                                  kPreambleBytes, kind));
     }
     std::byte preamble[kPreambleBytes];
     Read(preamble, "the preamble");
-    if (std::memcmp(preamble, magic, 8) != 0) throw DataError(path, "magic", fmt::format("not a {} file (bad magic)", kind));
+    if (std::memcmp(preamble, magic, 8) != 0) {
+      for (Kind other : {Kind::kTempBtf, Kind::kOnionBtf, Kind::kCodeBtf, Kind::kStateBtf}) {
+        if (std::memcmp(preamble, Magic(other), 8) == 0) {
+          throw DataError(path, "magic", fmt::format("is a {} file, expected a {}", KindName(other), kind));
+        }
+      }
+      throw DataError(path, "magic", fmt::format("not a {} file (bad magic)", kind));
+    }
     std::uint32_t words[4];
     std::memcpy(words, preamble + 8, sizeof(words));
     if (words[0] < minVersion || words[0] > maxVersion) {
@@ -63,8 +71,13 @@ CheckedFile::CheckedFile(const std::string& path, const char* magic, const char*
 
 CheckedFile::~CheckedFile() { std::fclose(file_); }
 
-void CheckedFile::Read(std::span<std::byte> out, const char* what) {
+void CheckedFile::Read(std::span<std::byte> out, const std::string& what) {
   if (std::fread(out.data(), 1, out.size(), file_) != out.size()) ThrowErrno(path_, fmt::format("cannot read {}", what));
+}
+
+void CheckedFile::ReadAt(std::uint64_t offset, std::span<std::byte> out, const std::string& what) {
+  if (fseeko(file_, static_cast<off_t>(offset), SEEK_SET) != 0) ThrowErrno(path_, fmt::format("cannot read {}", what));
+  Read(out, what);
 }
 
 void GetMaterialAndDiscretization(io::ByteReader& in, const std::string& path, MaterialInfo& material,

@@ -1,5 +1,5 @@
-// The opening shared by the btfcut files without texel blocks (codeBTF, pcaBTF): a 24-byte
-// preamble (8-byte magic, version, header size, header CRC-32, reserved 0), then the header.
+// The opening every btfcut file shares (tempBTF, onionBTF, codeBTF, pcaBTF): a 24-byte preamble
+// (8-byte magic, version, header size, header CRC-32, reserved 0), then the checksummed header.
 #pragma once
 
 #include "btfcut/btf/material_info.h"
@@ -34,7 +34,9 @@ class CheckedFile {
   std::uint64_t FileSize() const { return fileSize_; }
   const std::vector<std::byte>& Header() const { return header_; }
   // Reads the next `out.size()` bytes after the header (IoError naming `what` on failure).
-  void Read(std::span<std::byte> out, const char* what);
+  void Read(std::span<std::byte> out, const std::string& what);
+  // Reads `out.size()` bytes at byte `offset` of the file.
+  void ReadAt(std::uint64_t offset, std::span<std::byte> out, const std::string& what);
 
  private:
   std::string path_;

@@ -2,6 +2,8 @@
 // The reader trusts nothing: every size is checked against the real file size before allocating.
 #include "btfcut/formats/texel_file.h"
 
+#include "btfcut/formats/checked_header.h"
+
 #include "btfcut/errors.h"
 #include "btfcut/io/byte_codec.h"
 #include "btfcut/io/checksum.h"
@@ -136,72 +138,32 @@ void TexelFileWriter::Commit() {
 
 TexelFileReader::TexelFileReader(const std::string& path, Kind kind, std::uint32_t supportedVersion,
                                  const HeaderParser& parseHeader)
-    : path_(path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path, "is a folder, expected a file");
-  file_ = std::fopen(path.c_str(), "rb");
-  if (!file_) ThrowErrno(path, "cannot open");
-  try {
-    fileSize_ = std::filesystem::file_size(path);
-    if (fileSize_ < kPreambleBytes) {
-      throw DataError(path, "preamble", fmt::format("file is {} bytes, shorter than the {}-byte preamble of a {}",
-                                                    fileSize_, kPreambleBytes, KindName(kind)));
-    }
-    std::byte preamble[kPreambleBytes];
-    if (std::fread(preamble, 1, kPreambleBytes, file_) != kPreambleBytes) ThrowErrno(path, "cannot read");
-    if (std::memcmp(preamble, Magic(kind), 8) != 0) {
-      for (Kind other : kAllKinds) {
-        if (std::memcmp(preamble, Magic(other), 8) == 0) {
-          throw DataError(path, "magic", fmt::format("is a {} file, expected a {}", KindName(other), KindName(kind)));
-        }
-      }
-      throw DataError(path, "magic", fmt::format("not a {} file (bad magic)", KindName(kind)));
-    }
-    version_ = GetU32(preamble + 8);
-    if (version_ == 0 || version_ > supportedVersion) {
-      throw DataError(path, "version", fmt::format("{} version {} is not supported (this build reads 1..{})",
-                                                   KindName(kind), version_, supportedVersion));
-    }
-    const std::uint32_t headerBytes = GetU32(preamble + 12);
-    if (headerBytes > kMaxHeaderBytes || headerBytes > fileSize_ - kPreambleBytes) {
-      throw DataError(path, "header size", fmt::format("header of {} bytes does not fit the {}-byte file",
-                                                       headerBytes, fileSize_));
-    }
-    if (GetU32(preamble + 20) != 0) throw DataError(path, "reserved", "must be 0");
-    std::vector<std::byte> payload(headerBytes);
-    if (std::fread(payload.data(), 1, headerBytes, file_) != headerBytes) ThrowErrno(path, "cannot read the header");
-    if (io::Crc32(payload) != GetU32(preamble + 16)) {
-      throw DataError(path, "header checksum", "mismatch: the header is corrupt");
-    }
-    layout_ = parseHeader(payload);
-    if (layout_.texelBytes == 0 || layout_.texelsPerBlock == 0) {
-      throw DataError(path, "layout", "texel size and block size must be positive");
-    }
-    const std::uint64_t blockBytes = CheckedMul(layout_.texelsPerBlock, layout_.texelBytes, path, "block size");
-    if (blockBytes > kMaxBlockBytes) {
-      throw DataError(path, "texels per block", fmt::format("blocks of {} bytes exceed the limit of {}", blockBytes, kMaxBlockBytes));
-    }
-    dataOffset_ = kPreambleBytes + headerBytes;
-    const std::uint64_t dataBytes = CheckedMul(layout_.texelCount, layout_.texelBytes, path, "data size");
-    const std::uint64_t expected = CheckedAdd(
-        CheckedAdd(dataOffset_, dataBytes, path, "file size"), CheckedMul(layout_.BlockCount(), 4, path, "file size"),
-        path, "file size");
-    if (expected != fileSize_) {
-      throw DataError(path, "file size",
-                      fmt::format("file is {} bytes, its header implies {} ({} texels of {} bytes){}", fileSize_,
-                                  expected, layout_.texelCount, layout_.texelBytes,
-                                  fileSize_ < expected ? ": truncated" : ": trailing bytes"));
-    }
-  } catch (...) {
-    std::fclose(file_);
-    file_ = nullptr;
-    throw;
+    : path_(path), file_(std::make_unique<CheckedFile>(path, Magic(kind), KindName(kind), 1, supportedVersion)) {
+  version_ = file_->Version();
+  fileSize_ = file_->FileSize();
+  const std::vector<std::byte>& payload = file_->Header();
+  layout_ = parseHeader(payload);
+  if (layout_.texelBytes == 0 || layout_.texelsPerBlock == 0) {
+    throw DataError(path, "layout", "texel size and block size must be positive");
+  }
+  const std::uint64_t blockBytes = CheckedMul(layout_.texelsPerBlock, layout_.texelBytes, path, "block size");
+  if (blockBytes > kMaxBlockBytes) {
+    throw DataError(path, "texels per block", fmt::format("blocks of {} bytes exceed the limit of {}", blockBytes, kMaxBlockBytes));
+  }
+  dataOffset_ = kPreambleBytes + payload.size();
+  const std::uint64_t dataBytes = CheckedMul(layout_.texelCount, layout_.texelBytes, path, "data size");
+  const std::uint64_t expected = CheckedAdd(
+      CheckedAdd(dataOffset_, dataBytes, path, "file size"), CheckedMul(layout_.BlockCount(), 4, path, "file size"),
+      path, "file size");
+  if (expected != fileSize_) {
+    throw DataError(path, "file size",
+                    fmt::format("file is {} bytes, its header implies {} ({} texels of {} bytes){}", fileSize_,
+                                expected, layout_.texelCount, layout_.texelBytes,
+                                fileSize_ < expected ? ": truncated" : ": trailing bytes"));
   }
 }
 
-TexelFileReader::~TexelFileReader() {
-  if (file_) std::fclose(file_);
-}
+TexelFileReader::~TexelFileReader() = default;
 
 void TexelFileReader::LoadBlock(std::uint64_t block) {
   if (block == cachedBlock_) return;
@@ -211,11 +173,8 @@ void TexelFileReader::LoadBlock(std::uint64_t block) {
   const std::uint64_t bytes = texels * layout_.texelBytes;
   block_.resize(bytes + 4);
   const std::uint64_t offset = dataOffset_ + block * (fullBytes + 4);
-  if (fseeko(file_, static_cast<off_t>(offset), SEEK_SET) != 0 ||
-      std::fread(block_.data(), 1, block_.size(), file_) != block_.size()) {
-    cachedBlock_ = ~std::uint64_t{0};
-    ThrowErrno(path_, fmt::format("cannot read block {}", block));
-  }
+  cachedBlock_ = ~std::uint64_t{0};
+  file_->ReadAt(offset, block_, fmt::format("block {}", block));
   if (io::Crc32(std::span(block_.data(), bytes)) != GetU32(block_.data() + bytes)) {
     cachedBlock_ = ~std::uint64_t{0};
     throw DataError(path_, fmt::format("block {}", block), "checksum mismatch: the data are corrupt");

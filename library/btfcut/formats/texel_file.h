@@ -15,6 +15,8 @@
 
 namespace btf::format {
 
+class CheckedFile;
+
 // The 8-byte magic of each of our formats (the first 8 bytes of the file).
 enum class Kind : std::uint8_t { kTempBtf, kOnionBtf, kCodeBtf, kStateBtf };
 const char* Magic(Kind kind);        // "BTFCUTTB", "BTFCUTOB", "BTFCUTCB", "BTFCUTSB"
@@ -79,7 +81,7 @@ class TexelFileReader {
  private:
   void LoadBlock(std::uint64_t block);
   std::string path_;
-  std::FILE* file_ = nullptr;
+  std::unique_ptr<CheckedFile> file_;
   std::uint32_t version_ = 0;
   std::uint64_t fileSize_ = 0;
   std::uint64_t dataOffset_ = 0;
