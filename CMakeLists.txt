@@ -24,6 +24,8 @@ include(BtfcutWarnings)
 include(BtfcutSanitize)
 include(BtfcutEmbed)
 include(BtfcutSubdirs)
+include(BtfcutInstallLayout)
+include(BtfcutRevision)
 
 find_package(OpenCL REQUIRED)
 find_package(pugixml REQUIRED)
@@ -47,15 +49,18 @@ add_subdirectory(components)
 add_subdirectory(core)
 add_subdirectory(utils)
 
-# Install and export: the renderer-facing Evaluator (components/Evaluator installs its target).
+# Install and export: the renderer-facing Evaluator (components/Evaluator installs its target),
+# the tools and their data (cmake/BtfcutInstall.cmake), the Debian packages (cmake/BtfcutPackaging.cmake).
 include(CMakePackageConfigHelpers)
-install(EXPORT btfcutTargets NAMESPACE btfcut:: DESTINATION lib/cmake/btfcut COMPONENT evaluator)
+install(EXPORT btfcutTargets NAMESPACE btfcut:: DESTINATION ${BTFCUT_INSTALL_CMAKEDIR} COMPONENT evaluator_dev)
 configure_package_config_file(cmake/btfcutConfig.cmake.in ${CMAKE_BINARY_DIR}/btfcutConfig.cmake
-                              INSTALL_DESTINATION lib/cmake/btfcut)
+                              INSTALL_DESTINATION ${BTFCUT_INSTALL_CMAKEDIR})
 write_basic_package_version_file(${CMAKE_BINARY_DIR}/btfcutConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_BINARY_DIR}/btfcutConfig.cmake ${CMAKE_BINARY_DIR}/btfcutConfigVersion.cmake
-        DESTINATION lib/cmake/btfcut COMPONENT evaluator)
+        DESTINATION ${BTFCUT_INSTALL_CMAKEDIR} COMPONENT evaluator_dev)
+include(BtfcutInstall)
+include(BtfcutPackaging)
 if(BTFCUT_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

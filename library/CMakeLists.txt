@@ -12,11 +12,12 @@ target_include_directories(btfcut_common PUBLIC
   $<BUILD_INTERFACE:${BTFCUT_DATA_DIR}/OpenCL>)
 target_compile_definitions(btfcut_common PUBLIC
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS
-  PRIVATE BTFCUT_SOURCE_DATA_DIR="${BTFCUT_DATA_DIR}" BTFCUT_VERSION="${PROJECT_VERSION}")
+  PRIVATE BTFCUT_SOURCE_DATA_DIR="${BTFCUT_DATA_DIR}" BTFCUT_DATA_DIR_FROM_BIN="${BTFCUT_DATA_DIR_FROM_BIN}")
 target_link_libraries(btfcut_common
   PUBLIC fmt::fmt OpenCL::OpenCL pugixml::pugixml nlohmann_json::nlohmann_json CLI11::CLI11
          ZLIB::ZLIB Threads::Threads glm::glm
   PRIVATE Imath::Imath btfcut_warnings)
+btfcut_add_revision(TARGET btfcut_common)  # btf::Version(), btf::GitRevision() (btfcut/version.h)
 btfcut_embed_directory(TARGET btfcut_common NAME OpenclSources DIR ${BTFCUT_DATA_DIR}/OpenCL
                        GLOB *.cl *.h)
 

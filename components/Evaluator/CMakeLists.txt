@@ -22,11 +22,12 @@ target_link_options(btfcut_evaluator PRIVATE "LINKER:--exclude-libs,ALL")
 # A renderer links the C API from C as well as C++: nothing beyond the standard library.
 target_compile_features(btfcut_evaluator INTERFACE cxx_std_20)
 
-install(TARGETS btfcut_evaluator EXPORT btfcutTargets COMPONENT evaluator
-  LIBRARY DESTINATION lib
-  ARCHIVE DESTINATION lib
-  RUNTIME DESTINATION bin
-  PUBLIC_HEADER DESTINATION include/btfcut)
+# Two install components, as Debian splits a library: "evaluator" is the versioned shared library
+# a renderer needs at run time (libbtfcut-evaluator0), "evaluator_dev" the headers, the unversioned
+# .so link and the CMake config to build against it (libbtfcut-evaluator-dev).
+install(TARGETS btfcut_evaluator EXPORT btfcutTargets
+  LIBRARY DESTINATION ${BTFCUT_INSTALL_LIBDIR} COMPONENT evaluator NAMELINK_COMPONENT evaluator_dev
+  PUBLIC_HEADER DESTINATION ${BTFCUT_INSTALL_INCLUDEDIR}/btfcut COMPONENT evaluator_dev)
 
 if(BTFCUT_BUILD_BENCHMARKS)
   add_executable(bench_evaluator bench/bench_evaluator.cpp)

@@ -6,15 +6,12 @@
 #include "btfcut/io/atomic_file.h"
 #include "btfcut/log.h"
 #include "btfcut/util/memory.h"
+#include "btfcut/version.h"
 
 #include <chrono>
 #include <clocale>
 #include <cstdio>
 #include <filesystem>
-
-#ifndef BTFCUT_VERSION
-#define BTFCUT_VERSION "unknown"
-#endif
 
 namespace btf::cli {
 
@@ -33,7 +30,7 @@ void RunContext::FinishConfig() {
 }
 
 Tool::Tool(ToolSpec spec) : spec_(std::move(spec)), app_(spec_.summary, spec_.name) {
-  app_.set_version_flag("--version", std::string(BTFCUT_VERSION));
+  app_.set_version_flag("--version", VersionLine(spec_.name), "print the version and the git revision, and exit");
   if (!spec_.configElement.empty()) {
     app_.add_option("config", configPath_, "XML configuration (see data/configs/)")->required();
     app_.add_option("args", args_, "arguments filling BTFCUT_ARG1.. in the config: " + spec_.arguments);
@@ -81,7 +78,8 @@ int Tool::Run(int argc, char** argv, const std::function<void(RunContext&)>& bod
   context.markers_ = config::Markers::FromEnvironment(args_);
   Report& report = context.report_;
   report.Set("tool", spec_.name);
-  report.Set("version", BTFCUT_VERSION);
+  report.Set("version", std::string(Version()));
+  report.Set("revision", std::string(GitRevision()));
   report.Set("args", args_);
   if (!configPath_.empty()) report.Set("config", configPath_);
 
@@ -97,7 +95,7 @@ int Tool::Run(int argc, char** argv, const std::function<void(RunContext&)>& bod
     }
     log::Configure(logOptions);
     Progress::SetEnabled(!options_.quiet && !options_.noProgress);
-    log::Debug("{} {} started; log file {}", spec_.name, BTFCUT_VERSION,
+    log::Debug("{} started; log file {}", VersionLine(spec_.name),
                logOptions.filePath.empty() ? "(none)" : logOptions.filePath);
 
     if (!spec_.configElement.empty()) {

@@ -32,7 +32,8 @@ struct Markers {
   std::string workingDir;
   std::vector<std::string> args;
 
-  // dataDir: $BTFCUT_DATA_DIR, else the source tree's data/ (compiled in), else <exe>/../share/btfcut.
+  // dataDir: $BTFCUT_DATA_DIR, else <exe>/../share/btfcut when it exists (an installed tool), else
+  // the source tree's data/ (compiled in; a tool in the build tree).
   // tempDir: $BTFCUT_TEMP_DIR, else $TMPDIR/btfcut, else /tmp/btfcut. workingDir: current directory.
   static Markers FromEnvironment(std::vector<std::string> args);
 };

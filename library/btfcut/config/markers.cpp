@@ -16,11 +16,13 @@ std::string EnvironmentOrEmpty(const char* name) {
   return value != nullptr ? std::string(value) : std::string();
 }
 
+// <exe dir>/../share/btfcut: where `cmake --install` and the btfcut package put data/ relative to
+// the tools (BTFCUT_DATA_DIR_FROM_BIN comes from the install layout, cmake/BtfcutInstallLayout.cmake).
 std::string InstalledDataDir() {
   std::error_code error;
   const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (error) return "share/btfcut";  // relative to the working directory: the best we can say
-  return (exe.parent_path().parent_path() / "share" / "btfcut").lexically_normal().string();
+  if (error) return "";  // no /proc: only $BTFCUT_DATA_DIR or the source tree can say
+  return (exe.parent_path() / BTFCUT_DATA_DIR_FROM_BIN).lexically_normal().string();
 }
 
 }  // namespace
@@ -31,11 +33,21 @@ Markers Markers::FromEnvironment(std::vector<std::string> args) {
 
   markers.dataDir = EnvironmentOrEmpty("BTFCUT_DATA_DIR");
   if (markers.dataDir.empty()) {
-    // The compiled-in source tree only counts while it still exists (an installed binary may
-    // outlive the checkout it was built from).
+    // An installed tool uses the data installed with it, even where the checkout it was built from
+    // still exists (that one may have moved on); a tool in the build tree has no share/btfcut next
+    // to it and uses the source tree's data/ (compiled in).
     std::error_code error;
+    const std::string installed = InstalledDataDir();
     const std::string sourceData = BTFCUT_SOURCE_DATA_DIR;
-    markers.dataDir = fs::is_directory(sourceData, error) ? sourceData : InstalledDataDir();
+    if (!installed.empty() && fs::is_directory(installed, error)) {
+      markers.dataDir = installed;
+    } else if (fs::is_directory(sourceData, error)) {
+      markers.dataDir = sourceData;
+    } else {
+      // Neither exists: keep the installed location, so that a config using BTFCUT_DATA_DIR
+      // fails naming the folder where the data was expected.
+      markers.dataDir = installed.empty() ? std::string("share/btfcut") : installed;
+    }
   }
 
   markers.tempDir = EnvironmentOrEmpty("BTFCUT_TEMP_DIR");

@@ -1,5 +1,6 @@
-# Installs the evaluator component of BUILD_DIR into BUILD_DIR/test-install, then configures,
-# builds and runs examples/ as an outside project that only knows find_package(btfcut).
+# Installs the evaluator components of BUILD_DIR (the library, then the headers and CMake config,
+# as the two Debian packages do) into BUILD_DIR/test-install, then configures, builds and runs
+# examples/ as an outside project that only knows find_package(btfcut).
 set(prefix ${BUILD_DIR}/test-install)
 set(exampleBuild ${BUILD_DIR}/test-example-build)
 file(REMOVE_RECURSE ${prefix} ${exampleBuild})
@@ -11,7 +12,11 @@ function(run)
   message(STATUS "${out}")
 endfunction()
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --component evaluator --prefix ${prefix})
-if(EXISTS ${prefix}/include/btfcut/code_btf.h OR EXISTS ${prefix}/lib/libbtfcut_compressor.a)
+if(EXISTS ${prefix}/include/btfcut/evaluator.h OR EXISTS ${prefix}/lib/cmake/btfcut)
+  message(FATAL_ERROR "the run-time component contains development files")
+endif()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --component evaluator_dev --prefix ${prefix})
+if(EXISTS ${prefix}/include/btfcut/code_btf.h OR EXISTS ${prefix}/lib/libbtfcut_compressor.a OR EXISTS ${prefix}/bin)
   message(FATAL_ERROR "the install contains more than the Evaluator")
 endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples -B ${exampleBuild} -G ${GENERATOR}

@@ -1,0 +1,35 @@
+# Install rules of the tools and their data (the Evaluator installs itself, components/Evaluator).
+# A tool is every executable defined directly in a core/ or utils/ component folder; benchmarks and
+# helpers live in bench/ subfolders and stay in the build tree. Deriving the list from the tree
+# means a new tool is installed (and its --version tested) without anyone remembering to list it.
+# Components: "tools" = bin/ + share/btfcut (the btfcut package).
+function(btfcut_collect_tools out)
+  set(tools)
+  foreach(area core utils)
+    get_property(folders DIRECTORY ${CMAKE_SOURCE_DIR}/${area} PROPERTY SUBDIRECTORIES)
+    foreach(folder IN LISTS folders)
+      get_property(targets DIRECTORY ${folder} PROPERTY BUILDSYSTEM_TARGETS)
+      foreach(target IN LISTS targets)
+        get_target_property(type ${target} TYPE)
+        if(type STREQUAL "EXECUTABLE")
+          list(APPEND tools ${target})
+        endif()
+      endforeach()
+    endforeach()
+  endforeach()
+  list(SORT tools)
+  set(${out} ${tools} PARENT_SCOPE)
+endfunction()
+
+btfcut_collect_tools(BTFCUT_TOOLS)
+message(STATUS "btfcut tools to install: ${BTFCUT_TOOLS}")
+# Tools that link the Evaluator (previewer, previewer_int) find it next to them in any prefix.
+set_target_properties(${BTFCUT_TOOLS} PROPERTIES INSTALL_RPATH "$ORIGIN/${BTFCUT_LIB_DIR_FROM_BIN}")
+install(TARGETS ${BTFCUT_TOOLS} RUNTIME DESTINATION ${BTFCUT_INSTALL_BINDIR} COMPONENT tools)
+
+# data/ as the tools read it at run time: configs (with pipelines/, stages/), scenes, materials.
+# The GLSL shaders ship too (4 small files a user can copy and point $BTFCUT_SHADER_DIR at). The
+# OpenCL sources do not: they are compiled into the binaries, and $BTFCUT_OPENCL_DIR (kernel
+# development) belongs with a checkout whose host code matches them.
+install(DIRECTORY ${BTFCUT_DATA_DIR}/ DESTINATION ${BTFCUT_INSTALL_DATADIR} COMPONENT tools
+        PATTERN OpenCL EXCLUDE)
