@@ -7,6 +7,7 @@
 #include "compress/material_set.h"
 #include "compress/modifier_use.h"
 #include "compress/pipeline.h"
+#include "compress/run_fingerprint.h"
 #include "compress/window.h"
 #include "btfcut/cli/progress.h"
 #include "btfcut/cli/tool.h"
@@ -123,64 +124,6 @@ RawSize RawSizeOf(const CompressorConfig& config, const format::OnionBtfHeader& 
   return r;
 }
 
-}  // namespace
-
-std::string RunFingerprint(const CompressorConfig& config, const std::vector<format::OnionBtfHeader>& headers,
-                           const std::string& backend) {
-  // One line per thing that decides the codeBTF, so that a refused resume can name it.
-  std::string f;
-  for (std::size_t i = 0; i < headers.size(); ++i) {
-    const auto& m = headers[i].material;
-    const auto& d = headers[i].discretization;
-    if (config.batch) f += fmt::format("material {} '{}'\n", i, config.materials.at(i).name);
-    f += fmt::format("input {} {}x{} channels {} {} counts {}x{}x{}x{} bytes {}\n", m.name, m.width, m.height,
-                     m.Channels(), m.dynamicRange == DynamicRange::kHdr ? "hdr" : "ldr", d.viewAzimuths.size(),
-                     d.viewElevations.size(), d.alphas.size(), d.betas.size(),
-                     std::filesystem::file_size(config.materials.at(i).path));
-  }
-  f += fmt::format("backend {} minWork {}\n", backend, config.compute.minWork);
-  for (const auto& u : config.pipeline.compareUnits) {
-    f += fmt::format("unit {} {} {:.17g} {:.17g} {}\n", u.id, u.type, u.k1, u.k2,
-                     u.range ? fmt::format("{:.17g}", *u.range) : std::string("auto"));
-  }
-  const auto settings = [](const NodeSettings& s) {
-    return fmt::format("{:.17g} {} {} {} {}", s.threshold, ToString(s.search), s.lock, s.cache, s.orderCache);
-  };
-  f += fmt::format("root {}\n", config.pipeline.root);
-  for (const auto& n : config.pipeline.nodes) {
-    f += fmt::format("node {} {} {} [{}] [{}] {} {} {}\n", n.id, mlvq::ToString(n.type), n.compare, fmt::join(n.children, ","),
-                     fmt::join(n.outputs, ","), n.transform, n.valueBits ? int(*n.valueBits) : -1, settings(n.settings));
-    if (n.rotate || n.mirror) f += fmt::format("modifiers {}{}{}\n", n.id, n.rotate ? " rotate" : "", n.mirror ? " mirror" : "");
-  }
-  for (const auto& st : config.stages) {
-    f += fmt::format("stage {} {} {} {:.17g} {} {} {} {:.17g}\n", st.name, int(st.amount), st.count, st.fraction,
-                     ToString(st.order), st.seed, st.lock ? int(*st.lock) : -1, st.threshold.value_or(-9));
-    for (const auto& o : st.nodes) {
-      f += fmt::format("  {} {:.17g} {} {} {} {}\n", o.id, o.threshold.value_or(-9), o.search ? ToString(*o.search) : "-",
-                       o.lock ? int(*o.lock) : -1, o.cache ? int(*o.cache) : -1, o.orderCache ? int(*o.orderCache) : -1);
-    }
-  }
-  f += fmt::format("window {} {:.17g}\n", config.window.size, config.window.sigma);
-  return f;
-}
-
-namespace {
-
-// The first line in which two fingerprints differ (for the refusal message).
-std::string FirstDifference(const std::string& a, const std::string& b) {
-  std::size_t i = 0;
-  for (;;) {
-    const std::size_t ea = a.find('\n', i), eb = b.find('\n', i);
-    const std::string la = a.substr(i, ea - i), lb = b.substr(i, eb - i);
-    if (la != lb || ea == std::string::npos || eb == std::string::npos) return fmt::format("'{}' (state) vs '{}' (now)", la, lb);
-    i = ea + 1;
-  }
-}
-
-}  // namespace
-
-namespace {
-
 // What the inputs decide about the config: listed comparison texels must exist.
 void CheckAgainstInputs(const CompressorConfig& config, const std::vector<MaterialInput>& inputs) {
   std::uint64_t largest = 0;
@@ -206,11 +149,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
   Pipeline pipeline(config.pipeline, header, backend);
   for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);  // config errors first
   std::vector<std::uint64_t> texelCounts;
-  std::vector<format::OnionBtfHeader> headers;
-  for (const MaterialInput& in : inputs) {
-    texelCounts.push_back(in.Header().material.TexelCount());
-    headers.push_back(in.Header());
-  }
+  for (const MaterialInput& in : inputs) texelCounts.push_back(in.Header().material.TexelCount());
   MaterialsNode& root = pipeline.Materials();
   root.SetMaterials(texelCounts);
 
@@ -224,15 +163,17 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
   // stages once per material; the snapshot's stage counts these steps, material-major.
   const std::uint32_t stageCount = static_cast<std::uint32_t>(config.stages.size());
   const std::uint32_t steps = static_cast<std::uint32_t>(inputs.size()) * stageCount;
-  const std::string fingerprint = RunFingerprint(config, headers, backend.Name());
-  format::StateBtf resume;
   const bool resuming = !config.state.resume.empty();
+  // Reads every input once, so only for runs that snapshot or resume.
+  const std::string fingerprint =
+      resuming || !config.state.target.empty() ? RunFingerprint(config, backend.Name()) : std::string();
+  format::StateBtf resume;
   if (resuming) {
     resume = format::ReadStateBtf(config.state.resume);
-    if (resume.fingerprint != fingerprint) {
+    if (const std::string difference = FingerprintDifference(resume.fingerprint, fingerprint); !difference.empty()) {
       throw DataError(config.state.resume, "fingerprint",
-                      "the snapshot belongs to another run (input, pipeline, stages or backend differ): " +
-                          FirstDifference(resume.fingerprint, fingerprint));
+                      "the snapshot belongs to another run (its configuration, input, backend or format differ): " +
+                          difference);
     }
     if (resume.stage >= steps) throw DataError(config.state.resume, "stage", "past the last stage");
     pipeline.LoadState(config.state.resume, resume);

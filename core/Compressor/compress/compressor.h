@@ -54,10 +54,6 @@ class Pipeline;
 CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli::Report* report = nullptr,
                            const std::function<void(Pipeline&, std::uint64_t texel)>& afterTexel = {});
 
-// Everything that decides the codeBTF of a run, as text (stateBTF: resumes must match it).
-std::string RunFingerprint(const CompressorConfig& config, const std::vector<format::OnionBtfHeader>& headers,
-                           const std::string& backend);
-
 // Opens the materials (a set must fit together) and builds the pipeline without compressing:
 // every config error surfaces here (used before FinishConfig so errors precede the work).
 void CheckConfig(const CompressorConfig& config);

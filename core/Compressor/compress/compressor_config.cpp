@@ -234,6 +234,7 @@ ComparisonImagesConfig ReadComparisonImages(const config::Node& e) {
 
 CompressorConfig ReadCompressorConfig(const config::Node& element, const std::vector<std::string>& args) {
   CompressorConfig c;
+  c.where = element;
   const config::Node onion = element.Child("OnionBTF");
   const config::Node source = onion ? onion.Child("Source") : config::Node();
   const config::Node code = element.Child("CodeBTF");

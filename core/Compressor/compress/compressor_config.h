@@ -154,6 +154,7 @@ struct ComparisonImagesConfig {
 };
 
 struct CompressorConfig {
+  config::Node where;  // <Compressor>: the resume fingerprint is derived from it (run_fingerprint.h)
   std::string input;   // onionBTF (of materials[0])
   std::string output;  // codeBTF
   // Every material compressed into the codebooks (thesis 3.6), one after another through the

@@ -49,6 +49,16 @@ struct ByteSize {
 class Document;
 struct DocumentState;
 
+// One attribute or text of a merged tree (Node::Flatten). The key is a path from the flattened
+// element, each step named by its `id` or `name` attribute when it has one, else by its position
+// among same-named siblings when there are several: "Compressor/Pipeline/CompareUnit[id=ssim]@index",
+// "Compressor/Stages/Stage[name=strict]/Node[id=M]@threshold", "Compressor/CodeBTF/Target#text".
+struct Setting {
+  std::string key;
+  std::string value;
+  std::string where;  // file:line it was written at
+};
+
 // A handle to one element of a loaded Document. Cheap to copy. Every accessor that reads an
 // attribute or a child marks it as used, so that CheckAllUsed() can reject what nobody read
 // (typos in configs). Missing required values and bad values throw ConfigError naming file:line.
@@ -98,6 +108,11 @@ class Node {
   // predicates ("Stage[@name='x']") are not marked. A malformed query is a ConfigError here.
   std::vector<Node> Select(std::string_view xpath) const;
   Node SelectOne(std::string_view xpath) const;  // invalid Node when nothing matches
+
+  // Every attribute and text of this element and all below it, in document order, as one Setting
+  // each (derived fingerprints, e.g. the Compressor's resume check). Marks nothing used, so that
+  // CheckAllUsed() still sees typos.
+  std::vector<Setting> Flatten() const;
 
   // Throws a ConfigError located at this element.
   [[noreturn]] void Fail(const std::string& message) const;

@@ -72,6 +72,11 @@ StateBtf ReadStateBtf(const std::string& path) {
   std::uint64_t size = 0;
   std::memcpy(words, preamble + 8, sizeof(words));
   std::memcpy(&size, preamble + 16, sizeof(size));
+  if (words[0] == 1) {
+    throw DataError(path, "version",
+                    "stateBTF version 1 (an older build, whose run fingerprint left out settings that change the "
+                    "output) cannot be resumed safely: start the run again");
+  }
   if (words[0] != kStateBtfVersion) {
     throw DataError(path, "version", fmt::format("stateBTF version {} is not supported (this build reads {})", words[0], kStateBtfVersion));
   }

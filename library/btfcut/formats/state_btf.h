@@ -8,7 +8,9 @@
 
 namespace btf::format {
 
-inline constexpr std::uint32_t kStateBtfVersion = 1;
+// 2: the fingerprint is derived from the whole effective configuration ("key = value" lines);
+// version 1's hand-kept fingerprint missed settings, so its snapshots are refused, not trusted.
+inline constexpr std::uint32_t kStateBtfVersion = 2;
 
 // One pipeline node's mutable state: its codebook words and whatever else decides later results
 // (Materials: how often each texel was written; compare nodes: the comparison-order cache).
@@ -20,8 +22,8 @@ struct StateBtfNode {
 };
 
 struct StateBtf {
-  // Everything that decides the codeBTF (input, pipeline, stages, options) as text: a resume
-  // with anything else is refused, naming the first difference.
+  // Everything that decides the codeBTF (compress/run_fingerprint.h) as text: a resume with
+  // anything else is refused, naming the first setting that differs.
   std::string fingerprint;
   std::uint32_t stage = 0;           // the stage in progress
   std::uint64_t stageTexels = 0;     // texels of that stage already compressed

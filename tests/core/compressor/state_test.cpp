@@ -133,7 +133,7 @@ TEST(StateBtf, AResumeOfAnotherRunIsRefused) {
   test::WriteSyntheticOnion(in, 8, 8, kCounts);
   const std::string state = dir.File("s.stateBTF");
   EXPECT_THROW(CompressRun(in, dir.File("a.codeBTF"), state, "", 5), Stop);
-  // Another threshold: the fingerprint names the node line that differs.
+  // Another threshold: the refusal names the setting and both values.
   const std::vector<std::string> args = {in, dir.File("b.codeBTF")};
   const auto doc = test::CompressorDocument(
       test::Hfm10Pipeline(0.9) + "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>", args);
@@ -145,6 +145,9 @@ TEST(StateBtf, AResumeOfAnotherRunIsRefused) {
     ADD_FAILURE() << "resumed a foreign state";
   } catch (const DataError& e) {
     EXPECT_NE(std::string(e.what()).find("another run"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Compressor/Pipeline/Node[id=P4]@threshold: '0.97' in the snapshot, '0.9' now"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(dir.File("b.codeBTF")));
 }
