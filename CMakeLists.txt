@@ -22,6 +22,7 @@ option(BTFCUT_BUILD_EXAMPLES "Build examples/ in this tree (they also build alon
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BtfcutWarnings)
 include(BtfcutSanitize)
+include(BtfcutFuzzing)
 include(BtfcutEmbed)
 include(BtfcutSubdirs)
 include(BtfcutInstallLayout)

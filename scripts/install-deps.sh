@@ -14,6 +14,8 @@ packages=(
   libeigen3-dev  # the PCA/SVD baseline's dense linear algebra (utils/PcaBaseline), header-only
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # fuzzing (scripts/fuzz.sh, tests/fuzz): clang with libFuzzer and the sanitizer runtimes, llvm-symbolizer
+  clang libclang-rt-14-dev llvm
   # scripts (benchmark and study drivers)
   python3
   # previewer MSSIM test: a venv with scikit-image from PyPI (tests/utils/previewer/setup_skimage_venv.sh)

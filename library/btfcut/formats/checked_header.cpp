@@ -62,7 +62,7 @@ CheckedFile::CheckedFile(const std::string& path, const char* magic, const char*
     if (words[3] != 0) throw DataError(path, "reserved", "must be 0");
     header_.resize(words[1]);
     Read(header_, "the header");
-    if (io::Crc32(header_) != words[2]) throw DataError(path, "header checksum", "mismatch: the header is corrupt");
+    if (io::ChecksumMismatch(io::Crc32(header_), words[2])) throw DataError(path, "header checksum", "mismatch: the header is corrupt");
   } catch (...) {
     std::fclose(file_);
     throw;

@@ -367,7 +367,7 @@ CodeBtf ReadCodeBtf(const std::string& path) {
     auto& bits = section ? code.codebooks[s].codebook.bits : code.moreMaterials[s - code.codebooks.size()].root.bits;
     bits.resize(table[s].bytes);
     file.Read(bits, "a codebook");
-    if (io::Crc32(bits) != table[s].crc) {
+    if (io::ChecksumMismatch(io::Crc32(bits), table[s].crc)) {
       throw DataError(path,
                       section ? fmt::format("section {} (node '{}')", s, p.nodes[code.codebooks[s].node].id)
                               : fmt::format("material {} (Materials)", s - code.codebooks.size() + 1),

@@ -184,7 +184,7 @@ PcaBtf ReadPcaBtf(const std::string& path) {
   for (std::uint32_t c = 0; c < channelCount; ++c) {
     bytes.resize(table[c].first);
     file.Read(bytes, "a section");
-    if (io::Crc32(bytes) != table[c].second) {
+    if (io::ChecksumMismatch(io::Crc32(bytes), table[c].second)) {
       throw DataError(path, fmt::format("channel {} section", c), "checksum mismatch: the codes are corrupt");
     }
     std::vector<std::uint16_t>& codes = pca.channels[c].codes;

@@ -86,7 +86,7 @@ StateBtf ReadStateBtf(const std::string& path) {
   std::vector<std::byte> payload(size);
   file.read(reinterpret_cast<char*>(payload.data()), static_cast<std::streamsize>(size));
   if (!file) ThrowErrno(path, "cannot read");
-  if (io::Crc32(payload) != words[1]) throw DataError(path, "checksum", "mismatch: the state is corrupt");
+  if (io::ChecksumMismatch(io::Crc32(payload), words[1])) throw DataError(path, "checksum", "mismatch: the state is corrupt");
   io::ByteReader in(payload, path);
   StateBtf state;
   state.fingerprint = in.GetString("fingerprint", 1u << 20);

@@ -175,7 +175,7 @@ void TexelFileReader::LoadBlock(std::uint64_t block) {
   const std::uint64_t offset = dataOffset_ + block * (fullBytes + 4);
   cachedBlock_ = ~std::uint64_t{0};
   file_->ReadAt(offset, block_, fmt::format("block {}", block));
-  if (io::Crc32(std::span(block_.data(), bytes)) != GetU32(block_.data() + bytes)) {
+  if (io::ChecksumMismatch(io::Crc32(std::span(block_.data(), bytes)), GetU32(block_.data() + bytes))) {
     cachedBlock_ = ~std::uint64_t{0};
     throw DataError(path_, fmt::format("block {}", block), "checksum mismatch: the data are corrupt");
   }

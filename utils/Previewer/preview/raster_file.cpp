@@ -107,7 +107,7 @@ RasterFileReader::RasterFileReader(std::string path) : path_(std::move(path)) {
   }
   const std::size_t headerBytes = head.size() - 8 - r.Remaining();
   const std::uint32_t crc = r.Get<std::uint32_t>("headerCrc");
-  if (crc != io::Crc32(std::span<const std::byte>(head).subspan(8, headerBytes)))
+  if (io::ChecksumMismatch(io::Crc32(std::span<const std::byte>(head).subspan(8, headerBytes)), crc))
     throw DataError(path_, "headerCrc", "the header checksum does not match (corrupt file)");
   // Walk the blocks by their label lengths so that the total size is known before any pixel data
   // is read: a truncated or padded file fails here, not halfway through a render.
@@ -144,7 +144,7 @@ LightPass RasterFileReader::ReadPass(int subImage, int pass) {
   if (!in_) throw IoError(path_, "cannot read a pass");
   std::uint32_t crc;
   std::memcpy(&crc, block.data() + block.size() - 4, 4);
-  if (crc != io::Crc32(std::span<const std::byte>(block).first(block.size() - 4)))
+  if (io::ChecksumMismatch(io::Crc32(std::span<const std::byte>(block).first(block.size() - 4)), crc))
     throw DataError(path_, "passCrc", fmt::format("pass {} of sub-image {}: checksum mismatch (corrupt file)", pass, subImage));
   io::ByteReader r(std::span<const std::byte>(block).first(block.size() - 4), path_);
   LightPass out;
