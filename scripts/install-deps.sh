@@ -18,6 +18,9 @@ packages=(
   clang libclang-rt-14-dev llvm
   # scripts (benchmark and study drivers)
   python3
+  # Debian packages (scripts/package.sh: CPack runs dpkg-shlibdeps and file) and their test in a
+  # fresh Debian root (scripts/test-packages.sh)
+  dpkg-dev file debootstrap
   # previewer MSSIM test: a venv with scikit-image from PyPI (tests/utils/previewer/setup_skimage_venv.sh)
   python3-venv
   # OpenGL rasterizer and previewer_int: libepoxy (GL loader), Mesa's llvmpipe under Xvfb for tests

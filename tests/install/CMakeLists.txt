@@ -3,7 +3,10 @@
 #                       from there on the default material at 4x4 texels, data found next to bin/
 #   debian_packages     builds the three .deb files with CPack and checks their contents and the
 #                       dependencies dpkg-shlibdeps computed
-# scripts/test-packages.sh goes further: it installs the packages into a fresh Debian root.
+#   debian_packages_fresh_root  scripts/test-packages.sh on those .debs: a fresh Debian 12 root
+#                       (debootstrap from the Debian mirror), apt-get install, the chain, examples/
+#                       against the dev package; 4-6 minutes, mostly downloads (label "packages",
+#                       `ctest -LE packages` leaves it out); only where it can run: as root, with debootstrap
 add_test(NAME install_tree_chain
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} "-DTOOLS=${BTFCUT_TOOLS}"
           -DDATA_DIR=${BTFCUT_INSTALL_DATADIR} -DBIN_DIR=${BTFCUT_INSTALL_BINDIR}
@@ -17,7 +20,17 @@ if(BTFCUT_DPKG_DEB AND BTFCUT_DPKG_SHLIBDEPS)
   add_test(NAME debian_packages
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} "-DTOOLS=${BTFCUT_TOOLS}"
             -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/debian_packages.cmake)
-  set_tests_properties(debian_packages PROPERTIES TIMEOUT 900)
+  set_tests_properties(debian_packages PROPERTIES TIMEOUT 900 FIXTURES_SETUP btfcut_debs LABELS packages)
+  find_program(BTFCUT_DEBOOTSTRAP debootstrap)
+  execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(BTFCUT_DEBOOTSTRAP AND uid STREQUAL "0")
+    add_test(NAME debian_packages_fresh_root
+      COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test-packages.sh ${CMAKE_BINARY_DIR}/test-packages)
+    set_tests_properties(debian_packages_fresh_root PROPERTIES TIMEOUT 1500 FIXTURES_REQUIRED btfcut_debs
+                         LABELS packages)
+  else()
+    message(STATUS "not root or no debootstrap: test debian_packages_fresh_root not added (run scripts/test-packages.sh)")
+  endif()
 else()
   message(WARNING "dpkg-deb or dpkg-shlibdeps missing (scripts/install-deps.sh installs dpkg-dev): test debian_packages not added")
 endif()

@@ -30,7 +30,7 @@ void RunContext::FinishConfig() {
 }
 
 Tool::Tool(ToolSpec spec) : spec_(std::move(spec)), app_(spec_.summary, spec_.name) {
-  app_.set_version_flag("--version", VersionLine(spec_.name), "print the version and the git revision, and exit");
+  app_.set_version_flag("--version", VersionLine(spec_.name));
   if (!spec_.configElement.empty()) {
     app_.add_option("config", configPath_, "XML configuration (see data/configs/)")->required();
     app_.add_option("args", args_, "arguments filling BTFCUT_ARG1.. in the config: " + spec_.arguments);
