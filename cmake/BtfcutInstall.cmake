@@ -26,6 +26,10 @@ message(STATUS "btfcut tools to install: ${BTFCUT_TOOLS}")
 # Tools that link the Evaluator (previewer, previewer_int) find it next to them in any prefix.
 set_target_properties(${BTFCUT_TOOLS} PROPERTIES INSTALL_RPATH "$ORIGIN/${BTFCUT_LIB_DIR_FROM_BIN}")
 install(TARGETS ${BTFCUT_TOOLS} RUNTIME DESTINATION ${BTFCUT_INSTALL_BINDIR} COMPONENT tools)
+# Everything the install rules need built, and nothing else: scripts/package.sh builds this, so a
+# package needs neither the tests nor the benchmarks compiled.
+add_custom_target(btfcut_installed)
+add_dependencies(btfcut_installed ${BTFCUT_TOOLS} btfcut_evaluator)
 
 # data/ as the tools read it at run time: configs (with pipelines/, stages/), scenes, materials.
 # The GLSL shaders ship too (4 small files a user can copy and point $BTFCUT_SHADER_DIR at). The

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the Debian packages btfcut, libbtfcut-evaluator0 and libbtfcut-evaluator-dev into OUT_DIR
 # with CPack (cmake/BtfcutPackaging.cmake), from the build tree BTFCUT_BUILD_DIR (default build/),
-# which is configured and built first. Dependencies on Debian's libraries are computed by
-# dpkg-shlibdeps. A .deb appears in OUT_DIR only complete, and only when cpack made all three.
+# which is configured first; only what gets installed is built (target btfcut_installed, no tests).
+# Dependencies on Debian's libraries are computed by dpkg-shlibdeps. A .deb appears in OUT_DIR
+# only complete, and only when cpack made all three.
 # Usage: bash scripts/package.sh OUT_DIR
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,7 +16,8 @@ mkdir -p "$1"
 out=$(cd "$1" && pwd)
 
 bash "$root/scripts/install-deps.sh"
-BTFCUT_BUILD_DIR="$build" bash "$root/scripts/build.sh"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="${BTFCUT_BUILD_TYPE:-Release}"
+cmake --build "$build" -j "$(nproc)" --target btfcut_installed
 
 # CPack works in a staging folder beside OUT_DIR's files (same file system, so the final mv is a
 # rename); a failed run leaves no partial package behind.
