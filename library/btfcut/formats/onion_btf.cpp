@@ -120,11 +120,14 @@ OnionBtfReader::OnionBtfReader(const std::string& path) {
 void OnionBtfReader::ReadLinear(std::uint64_t firstTexel, std::uint64_t count, std::span<float> out) {
   if (header_.encoding.type == SampleType::kF32) {
     reader_->Read(firstTexel, count, std::as_writable_bytes(out));
-    return;
+  } else {
+    scratch_.resize(count * header_.TexelBytes());
+    reader_->Read(firstTexel, count, scratch_);
+    DecodeToLinear(header_.encoding, scratch_, out);
   }
-  scratch_.resize(count * header_.TexelBytes());
-  reader_->Read(firstTexel, count, scratch_);
-  DecodeToLinear(header_.encoding, scratch_, out);
+  if (header_.encoding.type != SampleType::kU8) {
+    CheckFiniteSamples(reader_->Path(), firstTexel, header_.ValuesPerTexel(), out.first(count * header_.ValuesPerTexel()));
+  }
 }
 
 }  // namespace btf::format

@@ -78,6 +78,7 @@ void TempBtfReader::ReadLinear(std::uint64_t firstTexel, std::uint64_t count, st
   scratch_.resize(count * header_.TexelBytes());
   reader_->Read(firstTexel, count, scratch_);
   DecodeToLinear(header_.encoding, scratch_, out);
+  if (header_.encoding.type != SampleType::kU8) CheckFiniteSamples(reader_->Path(), firstTexel, header_.SamplesPerTexel(), out);
 }
 
 }  // namespace btf::format
