@@ -4,6 +4,7 @@
 
 #include "compress/cells.h"
 #include "compress/comparison_images.h"
+#include "compress/leaf_refinement.h"
 #include "compress/material_set.h"
 #include "compress/modifier_use.h"
 #include "compress/pipeline.h"
@@ -93,6 +94,26 @@ QualitySums MeasureQuality(const format::CodeBtf& code, const std::string& codeP
   q.values = static_cast<double>(perTexel) * static_cast<double>(header.material.TexelCount());
   q.ssimTerms = static_cast<double>(channels) * static_cast<double>(header.material.TexelCount());
   return q;
+}
+
+// The refinement over every material of the set (their roots, the shared codebooks).
+RefinementResult Refine(const Pipeline& pipeline, std::vector<MaterialInput>& inputs, RefineMode mode) {
+  const MaterialsNode& root = dynamic_cast<const MaterialsNode&>(pipeline.GetNode(0));
+  std::vector<mlvq::Codebook> roots;
+  for (std::size_t m = 0; m < inputs.size(); ++m) roots.push_back(root.MaterialCodebook(m));
+  std::vector<RefinementInput> sources;
+  for (std::size_t m = 0; m < inputs.size(); ++m) sources.push_back({&roots[m], inputs[m].reader.get()});
+  std::vector<const mlvq::Codebook*> books;
+  for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) books.push_back(pipeline.GetNode(i).GetCodebook());
+  RefinementResult r = RefineCodebooks(pipeline.Layout(), pipeline.Counts(), sources, books, mode);
+  if (!r.applied) {
+    log::Warn("refinement skipped: the pipeline has rotating or mirroring modifiers, which it does not support");
+  }
+  for (const RefinementStep& step : r.steps) {
+    log::Info("refinement, {}: {} set, {} nothing decodes through{}", step.what, step.refined, step.unused,
+              step.objectiveBefore > 0 ? fmt::format(" (weighted squared error before {:.6g})", step.objectiveBefore) : "");
+  }
+  return r;
 }
 
 // Raw size convention: views x lights x width x height x channels x (1 byte LDR, 2 bytes HDR).
@@ -294,9 +315,22 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     result.rawBytes += raws.back().bytes;
   }
   result.rawBasis = raws[0].basis + (inputs.size() > 1 ? fmt::format(" (material 0; summed over the {} materials)", inputs.size()) : "");
+  const auto refineStart = std::chrono::steady_clock::now();
+  const bool refining = config.codeBtf.refine != RefineMode::kOff;
+  RefinementResult refined = refining ? Refine(pipeline, inputs, config.codeBtf.refine) : RefinementResult{};
+  if (report && refining) {
+    report->AddPhaseSeconds("refinement", std::chrono::duration<double>(std::chrono::steady_clock::now() - refineStart).count());
+    nlohmann::json steps = nlohmann::json::array();
+    for (const RefinementStep& step : refined.steps)
+      steps.push_back({{"step", step.what}, {"refined", step.refined}, {"unused", step.unused}});
+    report->Set("refinement", {{"applied", refined.applied}, {"steps", steps}});
+  }
   const auto postStart = std::chrono::steady_clock::now();
   format::CodeBtf code = BuildCodeBtf(pipeline, config.pipeline, header, MaterialInfos(inputs), config.codeBtf,
-                                      raws[0].sourceSamples, result.codebooks);
+                                      raws[0].sourceSamples, result.codebooks, refined.books, refined.roots);
+  refined.books.clear();
+  refined.roots.clear();
+  result.refinement = std::move(refined);
   format::WriteCodeBtf(config.output, code);
   const double postSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - postStart).count();
   result.codeBtfBytes = format::CodeBtfFileBytes(code);

@@ -4,6 +4,7 @@
 
 #include "compress/backend.h"
 #include "compress/compressor_config.h"
+#include "compress/leaf_refinement.h"
 #include "compress/postprocess.h"
 #include "btfcut/cli/report.h"
 #include "btfcut/formats/onion_btf.h"
@@ -46,6 +47,8 @@ struct CompressionResult {
   double rmse = 0;
   double relativeRmse = 0;  // rmse / RMS of the input
   double meanSsim = 0;
+  // The refinement's figures (its codebooks went into the codeBTF; `books` and `roots` are empty here).
+  RefinementResult refinement;
 };
 
 // Validates `config` against the input (pipeline, stages) before any work, then compresses.

@@ -279,6 +279,8 @@ CompressorConfig ReadCompressorConfig(const config::Node& element, const std::ve
       c.codeBtf.hdrLuminanceBits = o.GetInRange<unsigned>("hdrLuminanceBits", 1, 16, c.codeBtf.hdrLuminanceBits);
       c.codeBtf.huffman = o.GetEnum("huffman", {{"auto", mlvq::HuffmanMode::kWhenSmaller}, {"off", mlvq::HuffmanMode::kOff},
                                                 {"always", mlvq::HuffmanMode::kAlways}}, c.codeBtf.huffman);
+      c.codeBtf.refine = o.GetEnum("refine", {{"off", RefineMode::kOff}, {"leaves", RefineMode::kLeaves},
+                                              {"all", RefineMode::kLeavesAndScales}}, c.codeBtf.refine);
     }
   }
   if (const config::Node q = element.Child("Quality")) c.measureQuality = q.Get<bool>("measure", c.measureQuality);

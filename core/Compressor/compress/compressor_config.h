@@ -2,6 +2,8 @@
 // included <Pipeline> and <Stages> files, Appendix E); every error names the config's file:line.
 #pragma once
 
+#include "compress/leaf_refinement.h"
+
 #include "compress/candidate_index.h"
 #include "btfcut/config/config.h"
 #include "btfcut/mlvq/codebook.h"
@@ -117,6 +119,8 @@ struct OutputConfig {
   std::uint32_t hdrLuminanceBits = 16;
   // Canonical Huffman per column group where smaller (6.3.7); "always" exists for tests.
   mlvq::HuffmanMode huffman = mlvq::HuffmanMode::kWhenSmaller;
+  // Least-squares refinement after the greedy pass (compress/leaf_refinement.h).
+  RefineMode refine = RefineMode::kOff;
 };
 
 struct ComputeConfig {

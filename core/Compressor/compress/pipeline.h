@@ -36,6 +36,8 @@ class Pipeline {
   // without one, only the centre texel needs loading (the block units).
   bool UsesWindow() const { return usesWindow_; }
   const mlvq::PipelineLayout& Layout() const { return state_.layout; }
+  // Samples along each angular dimension, in split order.
+  const std::uint32_t (&Counts() const)[mlvq::kDimensions] { return state_.counts; }
   const Node& GetNode(std::uint32_t index) const { return *state_.nodes.at(index); }
   MaterialsNode& Materials() { return *materials_; }
   std::uint32_t NodeCount() const { return static_cast<std::uint32_t>(state_.nodes.size()); }

@@ -31,7 +31,8 @@ mlvq::PackOptions PackOptionsFor(const mlvq::PipelineLayout& layout, std::uint32
 format::CodeBtf BuildCodeBtf(const Pipeline& pipeline, const PipelineConfig& pipelineConfig,
                              const format::OnionBtfHeader& header, const std::vector<MaterialInfo>& materials,
                              const OutputConfig& output, std::uint64_t sourceSamplesPerTexel,
-                             std::vector<CodebookSizes>& sizes) {
+                             std::vector<CodebookSizes>& sizes, std::span<const mlvq::Codebook> replaced,
+                             std::span<const mlvq::Codebook> replacedRoots) {
   const auto& root = dynamic_cast<const MaterialsNode&>(pipeline.GetNode(0));
   if (materials.size() != root.MaterialCount()) throw InternalError("BuildCodeBtf: one MaterialInfo per material");
   format::CodeBtf code;
@@ -86,13 +87,23 @@ format::CodeBtf BuildCodeBtf(const Pipeline& pipeline, const PipelineConfig& pip
     const mlvq::NodeLayout& node = code.pipeline.nodes[i];
     if (mlvq::HasCodebook(node.type) != (book != nullptr)) throw InternalError("codebook presence differs from the node type");
     if (!book) continue;
+    if (i != 0 && i < replaced.size() && replaced[i].columns != 0) {
+      if (replaced[i].columns != book->columns || replaced[i].Rows() != book->Rows())
+        throw InternalError("BuildCodeBtf: a replaced codebook differs in shape");
+      book = &replaced[i];
+    }
     if (i != 0) {
       code.codebooks.push_back({i, pack(book, i, node.id)});
       continue;
     }
     // The Materials root: one codebook per material of the set (3.6).
     for (std::size_t m = 0; m < materials.size(); ++m) {
-      const mlvq::Codebook own = root.MaterialCodebook(m);
+      mlvq::Codebook own = root.MaterialCodebook(m);
+      if (m < replacedRoots.size() && replacedRoots[m].columns != 0) {
+        if (replacedRoots[m].columns != own.columns || replacedRoots[m].Rows() != own.Rows())
+          throw InternalError("BuildCodeBtf: a replaced root differs in shape");
+        own = replacedRoots[m];
+      }
       mlvq::PackedCodebook packed = pack(&own, 0, materials.size() > 1 ? node.id + "/" + materials[m].name : node.id);
       if (m == 0) {
         code.codebooks.push_back({0, std::move(packed)});

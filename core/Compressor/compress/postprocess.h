@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -32,11 +33,14 @@ mlvq::PackOptions PackOptionsFor(const mlvq::PipelineLayout& layout, std::uint32
                                  bool hdr, std::optional<std::uint32_t> nodeValueBits);
 
 // `materials`: the MaterialInfo of each material of the set in the pipeline's Materials node (one
-// root codebook each; sizes name them "Materials/<name>" when there are several).
+// root codebook each; sizes name them "Materials/<name>" when there are several). `replaced`, by
+// node index, and `replacedRoots`, by material: a codebook with columns stands in for the
+// pipeline's (the refined codebooks, compress/leaf_refinement.h).
 format::CodeBtf BuildCodeBtf(const Pipeline& pipeline, const PipelineConfig& pipelineConfig,
                              const format::OnionBtfHeader& header, const std::vector<MaterialInfo>& materials,
                              const OutputConfig& output, std::uint64_t sourceSamplesPerTexel,
-                             std::vector<CodebookSizes>& sizes);
+                             std::vector<CodebookSizes>& sizes, std::span<const mlvq::Codebook> replaced = {},
+                             std::span<const mlvq::Codebook> replacedRoots = {});
 
 nlohmann::json SizesJson(const std::vector<CodebookSizes>& sizes);
 // A fixed-width table for the log.
