@@ -6,6 +6,7 @@
 #include "btfcut/image/image_file.h"
 #include "synth/pattern.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -35,6 +36,13 @@ std::vector<float> FromImage(const Material& m) {
     }
   }
   return out;
+}
+
+// 1 - drift at (0, 0) up to 1 + drift at the far corner, linear in x + y.
+double DriftFactor(double drift, int x, int y, int width, int height) {
+  if (drift == 0.0) return 1.0;
+  const int span = std::max(1, width + height - 2);
+  return 1.0 + drift * (2.0 * (x + y) / span - 1.0);
 }
 
 }  // namespace
@@ -75,7 +83,7 @@ std::vector<float> BakeAlbedo(const Material& m) {
       for (int k = 0; k < m.channels; ++k) {
         const double ca = a.colorA[k], cb = a.colorB[k];
         const double base = a.logMix ? std::exp(std::log(ca) + (std::log(cb) - std::log(ca)) * mix) : ca + (cb - ca) * mix;
-        const double value = base * shade;
+        const double value = base * shade * DriftFactor(a.drift, x, y, m.width, m.height);
         out[t * m.channels + k] = static_cast<float>(value);
       }
     }

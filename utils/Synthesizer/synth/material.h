@@ -25,6 +25,10 @@ struct AlbedoParams {
   // Mix A..B geometrically (A^(1-t) B^t) instead of linearly: an albedo spanning decades (HDR
   // stress cases) then covers every decade evenly instead of sitting near the brighter end.
   bool logMix = false;
+  // Brightness that drifts across the sample: a factor ramping linearly from 1 - drift at texel
+  // (0, 0) to 1 + drift at the far corner. No period and no repeat, so texel statistics differ
+  // across the sample as on real surfaces (wear, lighting of the scan); 0 = off.
+  double drift = 0.0;
 };
 
 // Height in texel widths, zero mean. Off (enabled = false): flat, nothing is computed.
@@ -50,6 +54,13 @@ struct SpecularLobe {
   double rotation = 0.0;     // radians: tangent azimuth in the surface plane
   bool fresnel = true;       // GGX only
   double cx = -1.0, cy = -1.0, cz = 1.0, exponent = 20.0;  // Lafortune only
+  // GGX only: spatially varying roughness. Per texel both alphas are multiplied by
+  // (1 + roughnessVariation (2 n - 1)) (n: value noise of feature size roughnessScale, in [0, 1])
+  // and by (1 + roughnessDrift (2 x / (width - 1) - 1)) (a ramp across the sample). 0 = off.
+  double roughnessVariation = 0.0;
+  double roughnessScale = 8.0;
+  double roughnessDrift = 0.0;
+  bool VariesSpatially() const { return roughnessVariation > 0.0 || roughnessDrift > 0.0; }
 };
 
 // Light bleeding: diffuse irradiance = (1 - fraction) E + fraction * Gaussian(E, radius).

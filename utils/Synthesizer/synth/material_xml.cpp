@@ -60,6 +60,7 @@ AlbedoParams ParseAlbedo(const Node& n, const Material& m) {
     a.scale = n.GetInRange("scale", 1.0, 1e4, 8.0);
     a.logMix = n.GetEnum("mix", {{"linear", false}, {"log", true}}, false);
   }
+  a.drift = n.GetInRange("drift", 0.0, 0.95, 0.0);
   if (a.pattern == Pattern::kNoise) a.octaves = n.GetInRange("octaves", 1, 8, 3);
   if (a.pattern == Pattern::kTiles) a.grout = n.GetInRange("grout", 0.0, 1e4, 1.0);
   return a;
@@ -94,6 +95,9 @@ SpecularLobe ParseLobe(const Node& n, int channels) {
       s.alphaY = n.GetInRange("alphaY", 1e-3, 1.0, s.alphaX);
     }
     s.fresnel = n.Get<bool>("fresnel", true);
+    s.roughnessVariation = n.GetInRange("roughnessVariation", 0.0, 0.95, 0.0);
+    s.roughnessScale = n.GetInRange("roughnessScale", 1.0, 1e4, 8.0);
+    s.roughnessDrift = n.GetInRange("roughnessDrift", 0.0, 0.95, 0.0);
   } else {
     s.cx = n.GetInRange("cx", -100.0, 100.0, -1.0);
     s.cy = n.GetInRange("cy", -100.0, 100.0, s.cx);

@@ -4,10 +4,12 @@
 
 #include "btfcut/errors.h"
 #include "synth/albedo.h"
+#include "synth/pattern.h"
 #include "synth/specular.h"
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -59,12 +61,38 @@ std::vector<float> GaussianBlur(const std::vector<float>& in, int width, int hei
   return out;
 }
 
+constexpr std::uint32_t kRoughnessSalt = 0x70c6e5u;
+
+// The factor both alphas of `lobe` are multiplied by at each texel (material.h, SpecularLobe).
+std::vector<float> BakeRoughness(const Material& m, const SpecularLobe& lobe, std::uint32_t lobeIndex) {
+  const std::size_t texels = static_cast<std::size_t>(m.width) * m.height;
+  std::vector<float> factor(texels, 1.0f);
+  std::vector<float> noise;
+  if (lobe.roughnessVariation > 0.0)
+    noise = PeriodicValueNoise(m.width, m.height, lobe.roughnessScale, 3, m.seed ^ kRoughnessSalt ^ (lobeIndex * 0x9e37u));
+  for (int y = 0; y < m.height; ++y) {
+    for (int x = 0; x < m.width; ++x) {
+      const std::size_t t = static_cast<std::size_t>(y) * m.width + x;
+      double f = 1.0;
+      if (!noise.empty()) f *= 1.0 + lobe.roughnessVariation * (2.0 * static_cast<double>(noise[t]) - 1.0);
+      if (lobe.roughnessDrift > 0.0) f *= 1.0 + lobe.roughnessDrift * (2.0 * x / std::max(1, m.width - 1) - 1.0);
+      factor[t] = static_cast<float>(f);
+    }
+  }
+  return factor;
+}
+
 }  // namespace
 
 Renderer::Renderer(Material material) : material_(std::move(material)) {
   Validate(material_);
   albedo_ = BakeAlbedo(material_);
   if (material_.heightField.enabled) heights_.emplace(material_);
+  for (std::size_t k = 0; k < material_.specular.size(); ++k) {
+    const SpecularLobe& lobe = material_.specular[k];
+    roughness_.push_back(lobe.VariesSpatially() ? BakeRoughness(material_, lobe, static_cast<std::uint32_t>(k))
+                                                : std::vector<float>{});
+  }
 }
 
 LightState Renderer::PrepareLight(Direction light) const {
@@ -116,8 +144,10 @@ void Renderer::Render(Direction view, const LightState& light, std::span<float> 
     for (int i = 0; i < m.width; ++i) {
       std::span<float> px = out.subspan((static_cast<std::size_t>(j) * m.width + i) * channels, channels);
       glm::dvec3 normal(0, 0, 1);
+      glm::dvec2 at(i, j);  // where the view ray meets the surface (parallax)
       if (heights_) {
         const glm::dvec2 p = m.heightField.parallax ? heights_->ViewLookup(i, j, v, exactView) : glm::dvec2(i, j);
+        at = p;
         SampleMap(albedo_, m.width, m.height, channels, p.x, p.y, albedo.data());
         SampleMap(light.irradiance, m.width, m.height, 1, p.x, p.y, &irradiance);
         if (!light.shadow.empty()) SampleMap(light.shadow, m.width, m.height, 1, p.x, p.y, &visibility);
@@ -130,8 +160,20 @@ void Renderer::Render(Direction view, const LightState& light, std::span<float> 
       for (int c = 0; c < channels; ++c) px[c] = static_cast<float>(static_cast<double>(albedo[c] * irradiance) / std::numbers::pi);
       for (std::size_t c = 0; c < m.emission.size(); ++c) px[c] += m.emission[c];
       if (!m.specular.empty() && visibility > 0.0f) {
-        for (const SpecularLobe& lobe : m.specular)
-          AddSpecular(lobe, MakeFrame(normal, lobe.rotation), l, v, intensity * static_cast<double>(visibility), px);
+        for (std::size_t k = 0; k < m.specular.size(); ++k) {
+          const SpecularLobe& lobe = m.specular[k];
+          const double scale = intensity * static_cast<double>(visibility);
+          if (roughness_[k].empty()) {
+            AddSpecular(lobe, MakeFrame(normal, lobe.rotation), l, v, scale, px);
+            continue;
+          }
+          float factor = 1.0f;
+          SampleMap(roughness_[k], m.width, m.height, 1, at.x, at.y, &factor);
+          SpecularLobe varied = lobe;
+          varied.alphaX = std::clamp(lobe.alphaX * static_cast<double>(factor), 1e-3, 1.0);
+          varied.alphaY = std::clamp(lobe.alphaY * static_cast<double>(factor), 1e-3, 1.0);
+          AddSpecular(varied, MakeFrame(normal, lobe.rotation), l, v, scale, px);
+        }
       }
     }
   }

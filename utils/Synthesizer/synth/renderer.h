@@ -41,6 +41,8 @@ class Renderer {
   Material material_;
   std::vector<float> albedo_;
   std::optional<HeightField> heights_;
+  // Per lobe: width*height roughness factors (empty when the lobe's roughness does not vary).
+  std::vector<std::vector<float>> roughness_;
 };
 
 // One-off convenience: bakes the material for every call (use a Renderer for many directions).
