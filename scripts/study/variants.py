@@ -104,7 +104,8 @@ PIPELINE_EDITS = {
     "spectral": lambda p, on: make_spectral(p) if on else None,
 }
 
-OPTION_ATTRS = {"floatBits": "floatBits", "huffman": "huffman", "optimize": "optimizeCodebooks"}
+OPTION_ATTRS = {"floatBits": "floatBits", "huffman": "huffman", "optimize": "optimizeCodebooks",
+                "refine": "refine"}
 
 
 def compressor_config(configs_dir, base, out_dir, edits):

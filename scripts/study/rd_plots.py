@@ -1,0 +1,54 @@
+# Plots and the summary table of the rate-distortion mode (rd.py): per material, rendered PSNR
+# against bytes for both codecs, and a table pairing each MLVQ file with the PCA of its size.
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def write_all(rows, out_dir):
+    os.makedirs(out_dir, exist_ok=True)
+    written = []
+    for material in sorted({r["material"] for r in rows}):
+        mine = [r for r in rows if r["material"] == material]
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+        for codec, style in (("mlvq", "o-"), ("pca", "s--")):
+            sel = sorted((r for r in mine if r["codec"] == codec), key=lambda r: r["bytes"])
+            for ax, col, label in ((axes[0], "psnr", "rendered PSNR [dB]"), (axes[1], "onion_rel_rmse",
+                                                                               "relative RMSE vs onionBTF")):
+                ax.plot([r["bytes"] for r in sel], [r[col] for r in sel], style, label=codec.upper())
+                ax.set_xscale("log")
+                ax.set_xlabel("file bytes")
+                ax.set_ylabel(label)
+                ax.grid(True, which="both", alpha=0.3)
+        periodic = "periodic" if mine[0]["periodic"] else "non-periodic"
+        fig.suptitle(f"{material} ({periodic}, {mine[0]['side']}x{mine[0]['side']} texels): against the onionBTF")
+        axes[0].legend()
+        path = os.path.join(out_dir, f"rd-{material}.png")
+        fig.tight_layout()
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def write_summary(rows, path, seconds):
+    lines = ["# Rate-distortion: MLVQ against PCA at equal bytes", "",
+             f"{len(rows)} files, {seconds:.0f} s. Quality against the uncompressed onionBTF.", "",
+             "| material | MLVQ setting | bytes | ratio | PSNR MLVQ / PCA [dB] | ΔPSNR | MSSIM MLVQ / PCA | "
+             "rel. RMSE MLVQ / PCA | truth RMSE MLVQ / PCA | compress CPU s MLVQ / PCA | 4D evals/s MLVQ / PCA |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    by_point = {r["point"]: r for r in rows}
+    for m in sorted((r for r in rows if r["codec"] == "mlvq"), key=lambda r: (r["material"], r["bytes"])):
+        p = by_point.get(m["point"].replace("-mlvq-", "-pca-"))
+        if not p:
+            continue
+        lines.append(f"| {m['material']} | {m['setting']} | {m['bytes']:,} | 1:{m['ratio']:.1f} | "
+                     f"{m['psnr']:.2f} / {p['psnr']:.2f} | {m['psnr'] - p['psnr']:+.2f} | "
+                     f"{m['mssim']:.4f} / {p['mssim']:.4f} | {m['onion_rel_rmse']:.4f} / {p['onion_rel_rmse']:.4f} | "
+                     f"{m['truth_rmse']:.4g} / {p['truth_rmse']:.4g} | {m['compress_cpu_s']:.1f} / {p['compress_cpu_s']:.1f} | "
+                     f"{m['decode_4d_evals_per_s']:.3g} / {p['decode_4d_evals_per_s']:.3g} |")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
