@@ -38,6 +38,7 @@ class RateDistortion:
         self.edits = dict(kv.split("=", 1) for kv in args.edit or [])
         self.workers = args.workers
         self.materials = args.materials
+        self.reuse = os.path.abspath(args.reuse) if args.reuse else None
         self.tools = Tools(args.build, self.out, args.timeout)
         for d in ("materials", "data", "configs", "code", "compare", "reports", "truth"):
             os.makedirs(self.p(d), exist_ok=True)
@@ -53,6 +54,12 @@ class RateDistortion:
         return self.p("data", name + ".onionBTF")
 
     def prepare(self, name):
+        if self.reuse:  # another run's onionBTF and material (same side)
+            for sub, ext in (("data", ".onionBTF"), ("materials", ".xml"), ("data", ".tempBTF")):
+                src = os.path.join(self.reuse, sub, name + ext)
+                if not os.path.exists(self.p(sub, name + ext)):
+                    os.symlink(src, self.p(sub, name + ext))
+            return
         xml, preprocess, _ = MATERIALS[name]
         material = variants.material_variant(os.path.join(self.root, "data", "materials", xml),
                                              self.p("materials", name + ".xml"), self.side)
@@ -180,6 +187,7 @@ def main():
     ap.add_argument("--edit", nargs="*", help="extra compressor edits KNOB=VALUE (scripts/study/variants.py)")
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--timeout", type=int, default=7200)
+    ap.add_argument("--reuse", help="the output folder of an earlier run: its onionBTFs instead of new ones")
     args = ap.parse_args()
     start = time.monotonic()
     rd = RateDistortion(args)
