@@ -12,7 +12,10 @@
     </WindowManager>
     <CodeBTF>
       <Target>BTFCUT_ARG2</Target>
-      <Options optimizeCodebooks="true" floatBits="8" hdrLuminanceBits="16"/>
+      <!-- refine="all": after the greedy pass, least-squares leaf rows and scales for the tokens as
+           they are (compress/leaf_refinement.h; docs/compressor.md, "Refinement"): same size,
+           lower error; "leaves" or "off" to compare. -->
+      <Options optimizeCodebooks="true" floatBits="8" hdrLuminanceBits="16" refine="all"/>
     </CodeBTF>
   </Compressor>
 </BTFCut>

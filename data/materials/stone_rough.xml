@@ -4,7 +4,7 @@
      counterpart of the weave for MLVQ-vs-PCA measurements (docs/accuracy-vs-time.md). -->
 <BTFCut version="1.0">
   <Material name="stone_rough" width="64" height="64" channels="3" seed="11">
-    <Albedo pattern="noise" scale="3" octaves="5" colorA="0.62 0.55 0.46" colorB="0.16 0.15 0.17" drift="0.3"/>
+    <Albedo pattern="noise" scale="3" octaves="5" colorA="0.62 0.55 0.46" colorB="0.10 0.15 0.26" drift="0.3"/>
     <HeightField pattern="noise" scale="4" octaves="4" amplitude="1.5" parallax="true" masking="true"
                  shadows="true" normals="true"/>
     <Specular model="ggx" color="0.04" alpha="0.35" fresnel="true" roughnessVariation="0.5" roughnessScale="5"/>

@@ -110,7 +110,7 @@ RefinementResult Refine(const Pipeline& pipeline, std::vector<MaterialInput>& in
     log::Warn("refinement skipped: the pipeline has rotating or mirroring modifiers, which it does not support");
   }
   for (const RefinementStep& step : r.steps) {
-    log::Info("refinement, {}: {} set, {} nothing decodes through{}", step.what, step.refined, step.unused,
+    log::Info("refinement, {}: {} set, {} kept (nothing decodes through them, or only after LogLuv){}", step.what, step.refined, step.unused,
               step.objectiveBefore > 0 ? fmt::format(" (weighted squared error before {:.6g})", step.objectiveBefore) : "");
   }
   return r;

@@ -127,13 +127,19 @@ class Walker {
     // gain above is applied. A zero gain decodes to black whatever the child holds: weight 0.
     const std::uint64_t block = mlvq::BlockSamples(counts_, node.depth);
     const bool linear = node.transform != BTF_TRANSFORM_LOGLUV;
+    if (!linear && leaves_) return;  // nothing below LogLuv is refined (see below)
     const double inverseGain = gain != 0.0 ? 1.0 / gain : 0.0;
     for (std::uint64_t s = offset; s < offset + block; ++s) {
       const float* in = &targets_[node.plane][s * node.planeChannels + node.channelFirst];
       float* out = &targets_[node.outputPlane][s * node.outputChannels];
       Forward(node, in, inverseGain, out);
     }
-    const double below = gain == 0.0 ? 0.0 : (linear ? weight * gain * gain : weight);
+    // After LogLuv the stored values are log luminance and chromaticity: a least-squares mean of L
+    // over blocks with shadows (L = 0 is 64 stops below the rest) is far from every one of them in
+    // linear terms (measured on the grazing hard case: relative RMSE 0.127 -> worse). The compare
+    // units judge linear luminance there (range="auto"), so those planes are left as the search made
+    // them: weight 0.
+    const double below = gain == 0.0 || !linear ? 0.0 : weight * gain * gain;
     Walk(node.children[0], token, holder, offset, 1.0, below);
     if (leaves_) return;  // nothing above a leaf step reads decoded blocks
     for (std::uint64_t s = offset; s < offset + block; ++s) {

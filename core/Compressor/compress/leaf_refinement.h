@@ -48,8 +48,9 @@ enum class RefineMode { kOff, kLeaves, kLeavesAndScales };
 // g v, g the product of the scales on its path in its plane; its target is the input of that plane
 // (the forward transform of input / the gain above the transform). Weights: the squared gain above
 // a linear transform (YCbCr, identity: the error in the input is then the leaf's error times that
-// gain, up to the transform's fixed matrix), 1 after LogLuv. Scales stay >= 0 (radiance). Rows and
-// scales nothing decodes through keep their values. Modifiers (rotated or mirrored tokens) are not
+// gain, up to the transform's fixed matrix); planes after LogLuv are not refined (log luminance:
+// a mean over shadowed and lit samples is near none of them). Scales stay >= 0 (radiance). Rows and
+// scales nothing decodes through (or only in LogLuv planes) keep their values. Modifiers (rotated or mirrored tokens) are not
 // supported: the result then says applied = false and nothing changes.
 RefinementResult RefineCodebooks(const mlvq::PipelineLayout& layout, const std::uint32_t (&counts)[mlvq::kDimensions],
                                  std::span<const RefinementInput> inputs, std::span<const mlvq::Codebook* const> books,
