@@ -6,7 +6,8 @@
 #   scripts/fuzz.sh --replay                run every target once over its committed corpus
 #   scripts/fuzz.sh --build                 (re)build the fuzzing tree only
 #   scripts/fuzz.sh --seeds BUILD           rewrite tests/fuzz/corpus/*/ seeds with BUILD's fuzz_make_seeds
-# BTFCUT_FUZZ_BUILD_DIR picks the tree (default build-fuzz). New inputs go to BUILD/fuzz-work/corpus,
+# Each command first brings the tree up to date (incremental). BTFCUT_FUZZ_BUILD_DIR picks the tree
+# (default build-fuzz). New inputs go to BUILD/fuzz-work/corpus,
 # crashes to BUILD/fuzz-work/artifacts; the committed corpus is only read. Exit 1 when a target crashed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,13 +16,14 @@ corpus=$root/tests/fuzz/corpus
 work=$build/fuzz-work
 targets=(temp_btf onion_btf code_btf state_btf pca_btf btfraster config obj raw_names)
 
-usage() { sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 
 build_tree() {
   # RelWithDebInfo etc. would add -DNDEBUG and -O2; "None" leaves cmake/BtfcutFuzzing.cmake's flags alone.
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None -DBTFCUT_FUZZING=ON \
     -DBTFCUT_BUILD_BENCHMARKS=OFF > "$build.configure.log" 2>&1 || { cat "$build.configure.log" >&2; exit 1; }
-  nice -n 10 cmake --build "$build" -j "${BTFCUT_FUZZ_JOBS:-2}" --target "${targets[@]/#/fuzz_}"
+  nice -n 10 cmake --build "$build" -j "${BTFCUT_FUZZ_JOBS:-2}" --target "${targets[@]/#/fuzz_}" > "$build.build.log" 2>&1 ||
+    { tail -50 "$build.build.log" >&2; exit 1; }
 }
 
 known() {
@@ -34,13 +36,12 @@ known() {
 run_target() {
   local target=$1 seconds=$2
   known "$target"
-  [ -x "$build/fuzz/fuzz_$target" ] || build_tree
   mkdir -p "$work/corpus/$target" "$work/artifacts"
   echo "fuzz.sh: $target for $seconds s"
   # One process on one core; rss and timeout limits turn a huge allocation or a hang into a finding.
   nice -n 15 "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/$target-" \
-    "$work/corpus/$target" "$corpus/$target" 2>&1 | tee "$work/$target.log" | grep -E "^#[0-9]+ +(INITED|DONE)|ERROR|SUMMARY|stat::" || true
+    "$work/corpus/$target" "$corpus/$target" 2>&1 | tee "$work/$target.log" | grep -E "^#[0-9]+[[:space:]]+(INITED|DONE)|ERROR|SUMMARY|stat::" || true
   ! grep -qE "ERROR: (libFuzzer|AddressSanitizer|UndefinedBehaviorSanitizer)|runtime error:|fuzz assertion failed" "$work/$target.log"
 }
 
@@ -51,17 +52,20 @@ case "${1:-}" in
     [ $# -eq 2 ] || usage
     "$2/fuzz/fuzz_make_seeds" "$root" "$corpus" ;;
   --replay)
-    [ -x "$build/fuzz/fuzz_${targets[0]}" ] || build_tree
+    build_tree
     mkdir -p "$work"
     for t in "${targets[@]}"; do "$build/fuzz/fuzz_$t" -runs=0 "$corpus/$t" > "$work/replay.$t.log" 2>&1 || { cat "$work/replay.$t.log" >&2; exit 1; }; done
     echo "fuzz.sh: ${#targets[@]} corpora replayed, no crash" ;;
   --all)
     [ $# -eq 2 ] || usage
+    build_tree
     failed=0
     for t in "${targets[@]}"; do run_target "$t" "$2" || failed=1; done
     exit $failed ;;
   ""|-h|--help) usage ;;
   *)
     [ $# -eq 2 ] || usage
+    known "$1"
+    build_tree
     run_target "$1" "$2" ;;
 esac
