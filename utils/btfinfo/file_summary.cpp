@@ -155,7 +155,7 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
                          {"extra_words", n.extra.size()}});
       }
       summary["nodes"] = nodes;
-      // The fingerprint is the run's text (input, backend, pipeline, stages, window): shown in
+      // The fingerprint is the run's settings as text (compress/run_fingerprint.h): shown in
       // full in the JSON, its first line in the text summary.
       summary["fingerprint"] = state.fingerprint;
       break;
