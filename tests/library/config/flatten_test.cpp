@@ -37,7 +37,9 @@ TEST(ConfigFlatten, KeysNameElementsByIdNameOrPositionAndIncludesAreMerged) {
   EXPECT_EQ(m.count("Tool/Pipeline@src"), 0u);  // consumed by the include
   // Each setting knows where it was written (the included attribute in its own file).
   for (const Setting& s : settings) {
-    if (s.key == "Tool/Pipeline/Unit[id=u]@k") EXPECT_EQ(s.where, files.Path("units.xml") + ":2");
+    if (s.key == "Tool/Pipeline/Unit[id=u]@k") {
+      EXPECT_EQ(s.where, files.Path("units.xml") + ":2");
+    }
   }
 }
 
