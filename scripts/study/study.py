@@ -32,7 +32,8 @@ class Study:
                          "pca": self.tools.exists("pca_baseline")}
         for knob in args.skip or []:  # e.g. a build older than the knob's config
             self.optional[knob] = False
-        self.points, self.notes = sweep.points(args.mode, args.materials or list(sweep.MATERIALS), self.optional)
+        self.points, self.notes = sweep.points(args.mode, args.materials or self.mode.get("materials", list(sweep.MATERIALS)),
+                                               self.optional)
         if args.knobs:  # a partial run: those knobs, the defaults they are read against, and the PCA pairs
             keep = {p.code_key for p in self.points if p.knob in args.knobs or p.knob == "default"}
             self.points = [p for p in self.points if p.knob in args.knobs or p.knob == "default"

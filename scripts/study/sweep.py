@@ -8,6 +8,10 @@ MATERIALS = {
     "specular": ("specular_shadowed.xml", "preprocess_ubo2003.xml", 3),
     "hdr": ("hdr_atrium.xml", "preprocess_atrium_hdr.xml", 3),
     "multispectral": ("multispectral.xml", "preprocess_utia.xml", 5),
+    # without repeats (docs/synthesizer.md, "Materials that do not repeat"); not in quick mode
+    "stone": ("stone_rough.xml", "preprocess_ubo2003.xml", 3),
+    "lacquer": ("lacquer_glossy.xml", "preprocess_utia.xml", 3),
+    "slate": ("slate_hdr.xml", "preprocess_atrium_hdr.xml", 3),
 }
 
 # side: texels per side; grid: onion discretization (None = the bundled 16 x 7 x 11 x 11);
@@ -16,6 +20,7 @@ MATERIALS = {
 # False, the decode interpolation; bench: bench_evaluator's query counts.
 MODES = {
     "quick": dict(side=6, grid=(8, 4, 5, 5), scene=64, knobs=["specular"], workers=2,
+                  materials=["diffuse", "specular", "hdr", "multispectral"],
                   thresholds=[0.8, 0.99], other_thresholds=[0.8], other_interpolation=False, float_bits=[4],
                   layouts=["hfm10", "split4d"], resamplers=[("nearest", 1), ("rbf-cpu", 16)],
                   modifiers=["mirror", "rotate+mirror"],
