@@ -252,9 +252,10 @@ TEST_F(HardCases, NonFiniteTempBtfStopsTheResamplerAndPreviewer) {
                                    dir_.File("preview") + "' --quiet",
                                dir_.Path().string());
   EXPECT_EQ(p.exitCode, 1);
-  const std::uint64_t value = header.SampleIndex(4, 7, 2);
-  EXPECT_NE(p.err.find(dir_.File("damaged.tempBTF") + ": field 'samples': value " + std::to_string(value) +
-                       " of texel 0 is inf"),
+  // The tempBTF reader itself refuses the sample now (it did not before issue 15's fuzzing), so
+  // both tools name it alike.
+  EXPECT_NE(p.err.find(dir_.File("damaged.tempBTF") +
+                       ": field 'samples': texel 0 (x 0, y 0), view 4, light 7, channel 2 is inf"),
             std::string::npos)
       << p.err;
   EXPECT_FALSE(std::filesystem::exists(dir_.File("preview.png")));

@@ -125,8 +125,12 @@ void OnionBtfReader::ReadLinear(std::uint64_t firstTexel, std::uint64_t count, s
     reader_->Read(firstTexel, count, scratch_);
     DecodeToLinear(header_.encoding, scratch_, out);
   }
-  if (header_.encoding.type != SampleType::kU8) {
-    CheckFiniteSamples(reader_->Path(), firstTexel, header_.ValuesPerTexel(), out.first(count * header_.ValuesPerTexel()));
+  if (header_.encoding.type == SampleType::kU8) return;  // a u8 code cannot encode one
+  if (const auto bad = FirstNonFinite(out.first(count * header_.ValuesPerTexel()))) {
+    const std::uint64_t t = firstTexel + *bad / header_.ValuesPerTexel();
+    throw DataError(reader_->Path(), "samples",
+                    fmt::format("texel {} (x {}, y {}), value {} is {}", t, t % header_.material.width,
+                                t / header_.material.width, *bad % header_.ValuesPerTexel(), out[*bad]));
   }
 }
 

@@ -89,14 +89,11 @@ void EncodeFromLinear(const SampleEncoding& encoding, std::span<const float> in,
   }
 }
 
-void CheckFiniteSamples(const std::string& path, std::uint64_t firstTexel, std::uint64_t valuesPerTexel,
-                        std::span<const float> values) {
+std::optional<std::size_t> FirstNonFinite(std::span<const float> values) {
   for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!std::isfinite(values[i])) {
-      throw DataError(path, fmt::format("texel {}", firstTexel + i / valuesPerTexel),
-                      fmt::format("sample {} is not a finite number ({})", i % valuesPerTexel, values[i]));
-    }
+    if (!std::isfinite(values[i])) return i;
   }
+  return std::nullopt;
 }
 
 }  // namespace btf::format

@@ -6,18 +6,17 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
-#include <string>
 
 namespace btf::format {
 
 // `in` holds out.size() samples in `encoding`.
 void DecodeToLinear(const SampleEncoding& encoding, std::span<const std::byte> in, std::span<float> out);
 // Readers of stored float samples call this on what they decoded: a NaN or infinity in a file
-// (f16 and f32 can hold them; our writers refuse them) is a DataError naming the texel, so it
-// never reaches a resampler or compressor. `firstTexel` numbers the texels of `values`.
-void CheckFiniteSamples(const std::string& path, std::uint64_t firstTexel, std::uint64_t valuesPerTexel,
-                        std::span<const float> values);
+// (f16 and f32 can hold them; our writers refuse them) becomes a DataError naming the texel and
+// sample, so it never reaches a resampler or compressor. The index of the first one, if any.
+std::optional<std::size_t> FirstNonFinite(std::span<const float> values);
 // Encodes linear values; u8 applies the transfer function, rounds and clamps to [0, 255]; f16
 // clamps to the finite half range (±65504). Throws btf::Error on NaN or infinity, naming the index.
 void EncodeFromLinear(const SampleEncoding& encoding, std::span<const float> in, std::span<std::byte> out);

@@ -78,7 +78,16 @@ void TempBtfReader::ReadLinear(std::uint64_t firstTexel, std::uint64_t count, st
   scratch_.resize(count * header_.TexelBytes());
   reader_->Read(firstTexel, count, scratch_);
   DecodeToLinear(header_.encoding, scratch_, out);
-  if (header_.encoding.type != SampleType::kU8) CheckFiniteSamples(reader_->Path(), firstTexel, header_.SamplesPerTexel(), out);
+  if (header_.encoding.type == SampleType::kU8) return;  // a u8 code cannot encode one
+  if (const auto bad = FirstNonFinite(out.first(count * header_.SamplesPerTexel()))) {
+    // Named as the Resampler names a non-finite sample: texel, view, light, channel.
+    const std::uint64_t spt = header_.SamplesPerTexel(), t = firstTexel + *bad / spt, s = *bad % spt;
+    const std::uint64_t channels = header_.material.Channels(), lights = header_.lights.size();
+    throw DataError(reader_->Path(), "samples",
+                    fmt::format("texel {} (x {}, y {}), view {}, light {}, channel {} is {}", t, t % header_.material.width,
+                                t / header_.material.width, s / channels / lights, s / channels % lights, s % channels,
+                                out[*bad]));
+  }
 }
 
 }  // namespace btf::format

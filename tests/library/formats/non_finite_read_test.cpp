@@ -15,8 +15,7 @@ void ExpectTexelRefused(const std::function<void()>& read, const std::string& te
     read();
     ADD_FAILURE() << "a non-finite sample was read";
   } catch (const DataError& e) {
-    EXPECT_NE(std::string(e.what()).find(texel), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("not a finite number"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("field 'samples': " + texel), std::string::npos) << e.what();
   }
 }
 
@@ -35,9 +34,10 @@ TEST(NonFiniteRead, AnF16NanInATempBtfIsRefusedNamingItsTexel) {
   std::vector<float> values(h.SamplesPerTexel());
   reader.ReadLinear(6, 1, values);  // its neighbours read fine
   reader.ReadLinear(8, 1, values);
-  ExpectTexelRefused([&] { reader.ReadLinear(7, 1, values); }, "texel 7");
+  // 5 x 3 texels, 2 views x 3 lights x RGB: sample 5 is view 0, light 1, channel 2.
+  ExpectTexelRefused([&] { reader.ReadLinear(7, 1, values); }, "texel 7 (x 2, y 1), view 0, light 1, channel 2 is nan");
   std::vector<float> all(h.SamplesPerTexel() * h.material.TexelCount());
-  ExpectTexelRefused([&] { reader.ReadLinear(0, h.material.TexelCount(), all); }, "texel 7");
+  ExpectTexelRefused([&] { reader.ReadLinear(0, h.material.TexelCount(), all); }, "texel 7 (x 2, y 1)");
 }
 
 TEST(NonFiniteRead, AnF32InfinityInAnOnionBtfIsRefusedNamingItsTexel) {
@@ -54,7 +54,7 @@ TEST(NonFiniteRead, AnF32InfinityInAnOnionBtfIsRefusedNamingItsTexel) {
   OnionBtfReader reader(path);
   std::vector<float> texel(h.ValuesPerTexel());
   reader.ReadLinear(3, 1, texel);
-  ExpectTexelRefused([&] { reader.ReadLinear(4, 1, texel); }, "texel 4");
+  ExpectTexelRefused([&] { reader.ReadLinear(4, 1, texel); }, "texel 4 (x 1, y 1), value 3 is inf");
 }
 
 }  // namespace
