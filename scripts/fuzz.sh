@@ -20,10 +20,11 @@ usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 
 build_tree() {
   # RelWithDebInfo etc. would add -DNDEBUG and -O2; "None" leaves cmake/BtfcutFuzzing.cmake's flags alone.
+  mkdir -p "$build"
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=None -DBTFCUT_FUZZING=ON \
-    -DBTFCUT_BUILD_BENCHMARKS=OFF > "$build.configure.log" 2>&1 || { cat "$build.configure.log" >&2; exit 1; }
-  nice -n 10 cmake --build "$build" -j "${BTFCUT_FUZZ_JOBS:-2}" --target "${targets[@]/#/fuzz_}" > "$build.build.log" 2>&1 ||
-    { tail -50 "$build.build.log" >&2; exit 1; }
+    -DBTFCUT_BUILD_BENCHMARKS=OFF > "$build/fuzz-configure.log" 2>&1 || { cat "$build/fuzz-configure.log" >&2; exit 1; }
+  nice -n 10 cmake --build "$build" -j "${BTFCUT_FUZZ_JOBS:-2}" --target "${targets[@]/#/fuzz_}" > "$build/fuzz-build.log" 2>&1 ||
+    { tail -50 "$build/fuzz-build.log" >&2; exit 1; }
 }
 
 known() {
