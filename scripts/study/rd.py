@@ -25,7 +25,7 @@ THRESHOLDS = [0.9, 0.94, 0.97, 0.98, 0.99]
 
 COLUMNS = ["material", "periodic", "side", "codec", "setting", "bytes", "ratio", "psnr", "mssim", "onion_rmse",
            "onion_rel_rmse", "truth_rmse", "compress_s", "compress_cpu_s", "decode_4d_evals_per_s",
-           "decode_4d_evals_per_cpu_s", "file"]
+           "decode_4d_evals_per_cpu_s", "file", "unreachable"]
 
 
 class RateDistortion:
@@ -88,14 +88,22 @@ class RateDistortion:
     def pca(self, m):
         point = m["point"].replace("-mlvq-", "-pca-")
         pca = self.p("code", point + ".pcaBTF")
-        _, r = self.tools.run_report(f"pca-{point}", "pca_baseline", ["compress", self.onion(m["material"]), pca,
-                                                                       "--match", m["file"]],
-                                     self.report(f"pca-{point}"), options_first=True)
+        row = {"material": m["material"], "codec": "pca", "setting": f"= {m['setting']}", "point": point}
+        try:
+            _, r = self.tools.run_report(f"pca-{point}", "pca_baseline", ["compress", self.onion(m["material"]), pca,
+                                                                           "--match", m["file"]],
+                                         self.report(f"pca-{point}"), options_first=True)
+        except StepError as e:
+            # The MLVQ file is smaller than the PCA's means alone (one value per angular sample and
+            # channel): no PCA of that size exists, MLVQ has that size to itself.
+            with open(self.report(f"pca-{point}")) as f:
+                row["unreachable"] = json.load(f).get("error", str(e).splitlines()[-1])
+            row["bytes"] = m["bytes"]
+            return row
         decoded = self.p("data", point + "-decoded.onionBTF")
         self.tools.run_report(f"pca-decode-{point}", "pca_baseline", ["decode", pca, decoded],
                               self.report(f"pca-decode-{point}"), options_first=True)
-        return {"material": m["material"], "codec": "pca", "setting": f"= {m['setting']}", "file": pca,
-                "decoded": decoded, "match": m["file"], "bytes": r["output"]["bytes"], "ratio": r["compression_ratio"],
+        return {**row, "file": pca, "decoded": decoded, "match": m["file"], "bytes": r["output"]["bytes"], "ratio": r["compression_ratio"],
                 "onion_rmse": r["quality"]["rmse"], "onion_rel_rmse": r["quality"]["relative_rmse"],
                 "compress_s": r["wall_seconds"], "compress_cpu_s": self.tools.cpu_seconds[f"pca-{point}"], "point": point}
 
@@ -125,14 +133,14 @@ class RateDistortion:
         out = self.report(f"bench-{row['point']}")
         if row["codec"] == "pca":
             _, r = self.tools.run_report(f"bench-{row['point']}", "pca_baseline",
-                                         ["bench", row["file"], "--queries", "262144", "--repeats", "3"], out,
+                                         ["bench", row["file"], "--queries", "65536", "--repeats", "2"], out,
                                          options_first=True)
             rates = r["bench"]
             rate = rates.get("opencl", rates.get("cpp"))["4d"]
         else:
             self.tools.run(f"bench-{row['point']}", "bench_evaluator",
-                           [row["file"], "--no-side-by-side", "--quiet", "--no-log-file", "--queries", "262144",
-                            "--cpu-queries", "32768", "--repeats", "3"], stdout_file=out)
+                           [row["file"], "--no-side-by-side", "--quiet", "--no-log-file", "--queries", "65536",
+                            "--cpu-queries", "8192", "--repeats", "2"], stdout_file=out)
             with open(out) as f:
                 rates = json.load(f)
             rate = rates.get("opencl", rates.get("cpu"))["4d"]
@@ -155,13 +163,17 @@ class RateDistortion:
             self.prepare(name)
             mlvq = parallel([lambda t=t: self.mlvq(name, t) for t in self.thresholds], self.workers)
             pca = parallel([lambda m=m: self.pca(m) for m in mlvq], self.workers)
+            reached = [r for r in pca if "unreachable" not in r]
             parallel([lambda r=r: self.render(r) for r in mlvq], self.workers)
-            parallel([lambda r=r: self.render(r) for r in pca], self.workers)
-            parallel([lambda r=r: self.bench(r) for r in mlvq + pca], 1)  # rates: one at a time
-            self.truth(name, mlvq + pca)
+            parallel([lambda r=r: self.render(r) for r in reached], self.workers)
+            parallel([lambda r=r: self.bench(r) for r in mlvq + reached], 1)  # rates: one at a time
+            self.truth(name, mlvq + reached)
             for r in mlvq + pca:
                 r.update(periodic=MATERIALS[name][2], side=self.side)
-                r["file"] = os.path.relpath(r["file"], self.out)
+                if "file" in r:
+                    r["file"] = os.path.relpath(r["file"], self.out)
+                else:
+                    print(f"rd: note: {r['point']}: {r['unreachable']}", flush=True)
             self.rows += mlvq + pca
             self.write_csv()
             print(f"rd: {name} done in {time.monotonic() - t0:.0f} s", flush=True)

@@ -320,10 +320,10 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
   RefinementResult refined = refining ? Refine(pipeline, inputs, config.codeBtf.refine) : RefinementResult{};
   if (report && refining) {
     report->AddPhaseSeconds("refinement", std::chrono::duration<double>(std::chrono::steady_clock::now() - refineStart).count());
-    nlohmann::json steps = nlohmann::json::array();
+    nlohmann::json refineSteps = nlohmann::json::array();
     for (const RefinementStep& step : refined.steps)
-      steps.push_back({{"step", step.what}, {"refined", step.refined}, {"unused", step.unused}});
-    report->Set("refinement", {{"applied", refined.applied}, {"steps", steps}});
+      refineSteps.push_back({{"step", step.what}, {"refined", step.refined}, {"unused", step.unused}});
+    report->Set("refinement", {{"applied", refined.applied}, {"steps", refineSteps}});
   }
   const auto postStart = std::chrono::steady_clock::now();
   format::CodeBtf code = BuildCodeBtf(pipeline, config.pipeline, header, MaterialInfos(inputs), config.codeBtf,
