@@ -2,8 +2,7 @@
 // albedo and relief with no period, drifting brightness and per-texel roughness) at 8 x 8 texels
 // goes the main job's way, and the Compressor's reconstruction error with the bundled compress.xml
 // must stay below a stated bound, and below the same run without the least-squares refinement.
-#include "support/run_tool.h"
-#include "support/temp_dir.h"
+#include "bundled_chain.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -16,10 +15,7 @@
 namespace btf {
 namespace {
 
-std::string DataDir() {
-  const char* dir = std::getenv("BTFCUT_DATA_DIR");
-  return dir ? dir : "data";
-}
+std::string DataDir() { return test::BundledDataDir(); }
 
 // Measured on this 8 x 8 material with the bundled compress.xml (refine="all"): relative RMSE
 // kMeasuredRelativeRmse; without the refinement kMeasuredUnrefined. The bound allows 10 % for
@@ -32,28 +28,16 @@ constexpr double kMaxRelativeRmse = 1.10 * kMeasuredRelativeRmse;
 
 TEST(NonPeriodicQuality, SmallStoneReachesTheBoundAndTheRefinementPays) {
   test::TempDir dir;
-  std::string material = test::Slurp(DataDir() + "/materials/stone_rough.xml");
-  material = std::regex_replace(material, std::regex("width=\"[0-9]+\" height=\"[0-9]+\""), "width=\"8\" height=\"8\"");
-  ASSERT_NE(material.find("width=\"8\""), std::string::npos);
-  std::ofstream(dir.File("material.xml")) << material;
   // The bundled config with the refinement off, its pipeline and stages found where they are.
   std::string unrefined = test::Slurp(DataDir() + "/configs/compress.xml");
   ASSERT_NE(unrefined.find("refine=\"all\""), std::string::npos) << "compress.xml should refine";
   unrefined = std::regex_replace(unrefined, std::regex("refine=\"all\""), "refine=\"off\"");
   unrefined = std::regex_replace(unrefined, std::regex("src=\"(pipelines|stages)/"), "src=\"" + DataDir() + "/configs/$1/");
   std::ofstream(dir.File("unrefined.xml")) << unrefined;
-  const std::string d = dir.Path().string();
-  auto run = [&](const char* tool, const std::string& arguments) {
-    const test::ToolResult r = test::RunTool(tool, arguments + " --quiet", d);
-    ASSERT_EQ(r.exitCode, 0) << tool << ": " << r.err;
-  };
-  run("synthesizer", fmt::format("'{}' '{}'", dir.File("material.xml"), dir.File("raw")));
-  run("preprocessor", fmt::format("{}/configs/preprocess_ubo2003.xml '{}' '{}'", DataDir(), dir.File("raw"), dir.File("m.tempBTF")));
-  run("resampler", fmt::format("{}/configs/resample.xml '{}' '{}'", DataDir(), dir.File("m.tempBTF"), dir.File("m.onionBTF")));
-  run("compressor", fmt::format("{}/configs/compress.xml '{}' '{}' --report '{}'", DataDir(), dir.File("m.onionBTF"),
-                                dir.File("m.codeBTF"), dir.File("r.json")));
-  run("compressor", fmt::format("'{}' '{}' '{}' --report '{}'", dir.File("unrefined.xml"), dir.File("m.onionBTF"),
-                                dir.File("u.codeBTF"), dir.File("u.json")));
+  test::BundledMaterialToOnion(dir, "stone_rough.xml", 8);
+  if (HasFatalFailure()) return;
+  test::CompressOnion(dir, DataDir() + "/configs/compress.xml", "m.codeBTF", "r.json");
+  test::CompressOnion(dir, dir.File("unrefined.xml"), "u.codeBTF", "u.json");
   if (HasFatalFailure()) return;
   const auto refined = nlohmann::json::parse(test::Slurp(dir.File("r.json")));
   const auto plain = nlohmann::json::parse(test::Slurp(dir.File("u.json")));
