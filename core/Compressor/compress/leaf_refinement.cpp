@@ -91,7 +91,7 @@ class Walker {
         return;
       }
       case mlvq::NodeType::kTransform:
-        TransformBlock(index, node, token, holder, offset, gain, weight);
+        TransformBlock(node, token, holder, offset, gain, weight);
         return;
     }
     // The node's block is decoded (its own scale not yet applied): the scale step's sums, then
@@ -104,8 +104,8 @@ class Walker {
       for (std::uint64_t s = offset; s < offset + block; ++s) {
         for (std::uint32_t c = 0; c < node.channelCount; ++c) {
           const std::uint64_t k = s * node.planeChannels + node.channelFirst + c;
-          td += static_cast<double>(target[k]) * plane[k];
-          dd += static_cast<double>(plane[k]) * plane[k];
+          td += static_cast<double>(target[k]) * static_cast<double>(plane[k]);
+          dd += static_cast<double>(plane[k]) * static_cast<double>(plane[k]);
         }
       }
       Sums& sums = sums_[holder.book];
@@ -120,9 +120,8 @@ class Walker {
     }
   }
 
-  void TransformBlock(std::uint32_t index, const mlvq::NodeLayout& node, std::span<const std::uint32_t> token,
+  void TransformBlock(const mlvq::NodeLayout& node, std::span<const std::uint32_t> token,
                       Holder holder, std::uint64_t offset, double gain, double weight) {
-    (void)index;
     // The child's target: the forward transform of what this block must decode to before the
     // gain above is applied. A zero gain decodes to black whatever the child holds: weight 0.
     const std::uint64_t block = mlvq::BlockSamples(counts_, node.depth);
@@ -158,13 +157,13 @@ class Walker {
 
   static void Forward(const mlvq::NodeLayout& node, const float* in, double inverseGain, float* out) {
     if (node.transform == BTF_TRANSFORM_IDENTITY) {
-      for (std::uint32_t c = 0; c < node.channelCount; ++c) out[c] = static_cast<float>(in[c] * inverseGain);
+      for (std::uint32_t c = 0; c < node.channelCount; ++c) out[c] = static_cast<float>(static_cast<double>(in[c]) * inverseGain);
       return;
     }
     const auto v = shared::BtfApplyTransform(
         node.transform, 0,
-        shared::BtfMakeColor3(static_cast<float>(in[0] * inverseGain), static_cast<float>(in[1] * inverseGain),
-                              static_cast<float>(in[2] * inverseGain)));
+        shared::BtfMakeColor3(static_cast<float>(static_cast<double>(in[0]) * inverseGain), static_cast<float>(static_cast<double>(in[1]) * inverseGain),
+                              static_cast<float>(static_cast<double>(in[2]) * inverseGain)));
     out[0] = v.c0;
     out[1] = v.c1;
     out[2] = v.c2;
