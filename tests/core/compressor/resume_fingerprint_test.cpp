@@ -126,7 +126,7 @@ std::string Replaced(const Change& c) {
   return body;
 }
 
-struct Stop {};
+using Stop = test::StopRun;
 
 class ResumeFingerprint : public ::testing::Test {
  protected:
@@ -147,11 +147,7 @@ class ResumeFingerprint : public ::testing::Test {
     const auto doc = test::CompressorDocument(body + snapshots, args);
     compress::CompressorConfig config = test::ParseCompressorConfig(doc, args);
     config.state.resume = resume;
-    compress::CpuBackend cpu;
-    std::uint64_t done = 0;
-    compress::Compress(config, cpu, nullptr, [&](compress::Pipeline&, std::uint64_t) {
-      if (stopAfter && ++done == stopAfter) throw Stop{};
-    });
+    test::CompressStoppingAfter(config, stopAfter);
   }
 
   test::TempDir dir_;

@@ -37,7 +37,7 @@ std::string StagedBody(const std::string& state, std::uint64_t interval = 1,
          (state.empty() ? std::string() : fmt::format("<StateBTF target=\"{}\" texels=\"{}\" seconds=\"0\"/>", state, interval));
 }
 
-struct Stop {};
+using Stop = test::StopRun;
 
 // Compresses `in` into `out`; a non-zero `stopAfter` stops (as a kill would) after that many
 // texels, when the snapshot of the last one is already written.
@@ -49,11 +49,7 @@ void CompressRun(const std::string& in, const std::string& out, const std::strin
   const auto doc = test::CompressorDocument(StagedBody(state, stopAfter ? 1 : 1000, pipeline), args);
   compress::CompressorConfig config = test::ParseCompressorConfig(doc, args);
   config.state.resume = resume;
-  compress::CpuBackend cpu;
-  std::uint64_t done = 0;
-  compress::Compress(config, cpu, nullptr, [&](compress::Pipeline&, std::uint64_t) {
-    if (stopAfter && ++done == stopAfter) throw Stop{};
-  });
+  test::CompressStoppingAfter(config, stopAfter);
 }
 
 TEST(StateBtf, RoundTripAndEveryTruncationOrCorruptionFails) {

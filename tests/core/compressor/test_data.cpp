@@ -2,6 +2,8 @@
 // fixed-seed texture pattern.
 #include "test_data.h"
 
+#include "compress/compressor.h"
+
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
@@ -97,6 +99,14 @@ std::string BlockHfm10Pipeline(double threshold, const std::string& attributes) 
     for (std::size_t at = p.find(from); at != std::string::npos; at = p.find(from, at + to.size())) p.replace(at, from.size(), to);
   }
   return p;
+}
+
+void CompressStoppingAfter(const compress::CompressorConfig& config, std::uint64_t stopAfter) {
+  compress::CpuBackend cpu;
+  std::uint64_t done = 0;
+  compress::Compress(config, cpu, nullptr, [&](compress::Pipeline&, std::uint64_t) {
+    if (stopAfter && ++done == stopAfter) throw StopRun{};
+  });
 }
 
 }  // namespace btf::test

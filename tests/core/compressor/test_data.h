@@ -34,4 +34,10 @@ std::string Hfm10Pipeline(double threshold, double luminanceRange = 1.0);
 // each compare unit (e.g. ` prune="false"`, ` index="true"`).
 std::string BlockHfm10Pipeline(double threshold, const std::string& attributes = "");
 
+// Thrown by CompressStoppingAfter where a kill would stop the run.
+struct StopRun {};
+// Compresses with `config` on the CPU backend; a non-zero `stopAfter` throws StopRun after that
+// many texels, when the snapshot of the last one (if the config snapshots) is already written.
+void CompressStoppingAfter(const compress::CompressorConfig& config, std::uint64_t stopAfter);
+
 }  // namespace btf::test
