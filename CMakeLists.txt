@@ -20,6 +20,7 @@ option(BTFCUT_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(BTFCUT_BUILD_EXAMPLES "Build examples/ in this tree (they also build alone, via find_package)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(BtfcutCompilerCache)
 include(BtfcutWarnings)
 include(BtfcutSanitize)
 include(BtfcutFuzzing)

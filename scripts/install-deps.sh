@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git
+  ccache  # compiler cache: worktrees and extra build trees share objects (cmake/BtfcutCompilerCache.cmake)
   # OpenCL: PoCL's CPU device, the ICD loader, C and C++ headers, clinfo for diagnosis
   pocl-opencl-icd ocl-icd-opencl-dev ocl-icd-libopencl1 opencl-c-headers opencl-clhpp-headers clinfo
   # libraries of the product
