@@ -5,6 +5,7 @@
 #include "btfcut/cli/report.h"
 #include "btfcut/cli/tool.h"
 #include "btfcut/errors.h"
+#include "btfcut/io/atomic_file.h"
 #include "btfcut/log.h"
 #include "btfcut/util/memory.h"
 
@@ -154,6 +155,7 @@ int Main(int argc, char** argv) {
   return tool.Run(argc, argv, [](cli::RunContext& context) {
     const PreprocessorConfig config = ParseConfig(context.ToolConfig(), context.Markers());
     context.FinishConfig();
+    io::CheckOutputCreatable(config.outputPath);  // a read-only output folder fails before the reading
     RunPreprocessor(config, &context.GetReport());
   });
 }

@@ -6,6 +6,7 @@
 #include "btfcut/cli/tool.h"
 #include "btfcut/errors.h"
 #include "btfcut/formats/onion_btf.h"
+#include "btfcut/io/atomic_file.h"
 #include "btfcut/log.h"
 #include "btfcut/opencl/options_from_config.h"
 #include "btfcut/util/memory.h"
@@ -256,6 +257,7 @@ int Main(int argc, char** argv) {
     config.interpolator.device =
         opencl::ApplyDeviceOverrides(config.interpolator.device, context.Options().platform, context.Options().device);
     context.FinishConfig();
+    io::CheckOutputCreatable(config.output);  // a read-only output folder fails before the resampling
     RunResampler(config, &context.GetReport());
   });
 }

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <clocale>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
@@ -64,6 +65,9 @@ Tool::Tool(ToolSpec spec) : spec_(std::move(spec)), app_(spec_.summary, spec_.na
 
 int Tool::Run(int argc, char** argv, const std::function<void(RunContext&)>& body) {
   std::setlocale(LC_NUMERIC, "C");
+  // A file-size limit (ulimit -f, a batch system's quota) must end in a clear error, not a silent
+  // SIGXFSZ death: ignored, the write fails with EFBIG and the writer reports it and cleans up.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     app_.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,8 @@
 // An output file that appears under its final name only when complete: written as a temporary
-// beside the target, fsynced and renamed by Commit(); removed if destroyed uncommitted.
+// beside the target, fsynced and renamed by Commit(); removed if destroyed uncommitted. A process
+// killed mid-write (kill -9, OOM, power) leaves its temporary behind under a hidden name that never
+// looks like the output (".NAME.tmp.HOST.PID"); the next writer of the same output on the same host
+// removes the temporaries of processes that no longer exist.
 #pragma once
 
 #include <cstddef>
@@ -33,6 +36,11 @@ class AtomicFile {
   std::uint64_t position_ = 0;
   bool committed_ = false;
 };
+
+// Fails now, with the error a write would give, if `path` cannot be created (folder read-only or
+// missing and not creatable, path names a folder): tools call it before long work, so a bad
+// output path costs seconds, not the run.
+void CheckOutputCreatable(const std::string& path);
 
 // Writes a whole small file atomically (reports, CSV dumps).
 void WriteFileAtomically(const std::string& path, std::string_view content);
