@@ -16,7 +16,7 @@ function(btfcut_embed_directory)
   foreach(f IN LISTS files)
     list(APPEND absolute ${ARG_DIR}/${f})
   endforeach()
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/embedded_${ARG_NAME}.cpp)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/embedded_${ARG_TARGET}_${ARG_NAME}.cpp)  # two targets may embed one NAME
   string(REPLACE ";" "|" files_arg "${files}")
   add_custom_command(
     OUTPUT ${out}

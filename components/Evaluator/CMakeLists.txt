@@ -1,5 +1,5 @@
 # components/Evaluator: the decode library a renderer links (thesis 6.1.3, 6.4). A shared library
-# whose public interface is two headers with standard types only; btfcut::common (formats, OpenCL,
+# whose public interface is two headers with standard types only; btfcut::common + btfcut::decode (the codeBTF reader, codebook unpacking, OpenCL host code,
 # logging) is linked in privately and hidden, so an installed copy needs no other btfcut package.
 # It never includes or links compressor code.
 file(GLOB evaluator_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -8,7 +8,8 @@ add_library(btfcut::Evaluator ALIAS btfcut_evaluator)
 target_include_directories(btfcut_evaluator
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(btfcut_evaluator PRIVATE btfcut::common btfcut_warnings)
+target_link_libraries(btfcut_evaluator PRIVATE btfcut::decode btfcut::common btfcut_warnings)
+set_target_properties(btfcut_evaluator PROPERTIES BTFCUT_EVALUATOR_KERNELS ON)  # its own kernels only
 set_target_properties(btfcut_evaluator PROPERTIES
   OUTPUT_NAME btfcut_evaluator
   EXPORT_NAME Evaluator
@@ -31,5 +32,5 @@ install(TARGETS btfcut_evaluator EXPORT btfcutTargets
 
 if(BTFCUT_BUILD_BENCHMARKS)
   add_executable(bench_evaluator bench/bench_evaluator.cpp)
-  target_link_libraries(bench_evaluator PRIVATE btfcut::Evaluator btfcut::common btfcut_warnings)
+  target_link_libraries(bench_evaluator PRIVATE btfcut::Evaluator btfcut::tools btfcut_warnings)
 endif()

@@ -15,7 +15,7 @@ file(GLOB rasterizer_gl_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ra
 add_library(btfcut_rasterizer_gl STATIC ${rasterizer_gl_sources})
 add_library(btfcut::rasterizer_gl ALIAS btfcut_rasterizer_gl)
 target_include_directories(btfcut_rasterizer_gl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(btfcut_rasterizer_gl PUBLIC btfcut::common glm::glm glfw PkgConfig::epoxy
+target_link_libraries(btfcut_rasterizer_gl PUBLIC btfcut::tools glm::glm glfw PkgConfig::epoxy
                       PRIVATE btfcut_warnings)
 btfcut_embed_directory(TARGET btfcut_rasterizer_gl NAME ShaderSources DIR ${BTFCUT_DATA_DIR}/shaders
                        GLOB *.vert *.frag *.glsl)

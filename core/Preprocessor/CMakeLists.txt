@@ -4,7 +4,7 @@ file(GLOB preprocessor_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pre
 add_library(btfcut_preprocessor STATIC ${preprocessor_sources})
 add_library(btfcut::preprocessor ALIAS btfcut_preprocessor)
 target_include_directories(btfcut_preprocessor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(btfcut_preprocessor PUBLIC btfcut::common btfcut::imageio
+target_link_libraries(btfcut_preprocessor PUBLIC btfcut::tools btfcut::imageio
                       PRIVATE Threads::Threads btfcut_warnings)
 
 add_executable(preprocessor main.cpp)

@@ -8,7 +8,7 @@ file(GLOB resampler_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/resamp
 add_library(btfcut_resampler STATIC ${resampler_sources})
 add_library(btfcut::resampler ALIAS btfcut_resampler)
 target_include_directories(btfcut_resampler PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(btfcut_resampler PUBLIC btfcut::common
+target_link_libraries(btfcut_resampler PUBLIC btfcut::tools
                       PRIVATE flann::flann_cpp PkgConfig::LZ4 Threads::Threads btfcut_warnings)
 
 add_executable(resampler main.cpp)

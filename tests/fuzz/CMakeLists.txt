@@ -19,25 +19,25 @@ function(btfcut_fuzz_target name)
   endif()
 endfunction()
 
-btfcut_fuzz_target(temp_btf LIBS btfcut::common)
-btfcut_fuzz_target(onion_btf LIBS btfcut::common)
-btfcut_fuzz_target(state_btf LIBS btfcut::common)
-btfcut_fuzz_target(pca_btf LIBS btfcut::common)
-btfcut_fuzz_target(config LIBS btfcut::common)
+btfcut_fuzz_target(temp_btf LIBS btfcut::tools)
+btfcut_fuzz_target(onion_btf LIBS btfcut::tools)
+btfcut_fuzz_target(state_btf LIBS btfcut::tools)
+btfcut_fuzz_target(pca_btf LIBS btfcut::tools)
+btfcut_fuzz_target(config LIBS btfcut::tools)
 btfcut_fuzz_target(code_btf LIBS btfcut::Evaluator)
 # The readers alone, not their libraries: the Previewer and the OpenGL rasterizer bring renderers
 # and a GL context that the harnesses never touch.
 btfcut_fuzz_target(btfraster SOURCES ${CMAKE_SOURCE_DIR}/utils/Previewer/preview/raster_file.cpp
-                   INCLUDES ${CMAKE_SOURCE_DIR}/utils/Previewer LIBS btfcut::common glm::glm)
+                   INCLUDES ${CMAKE_SOURCE_DIR}/utils/Previewer LIBS btfcut::tools glm::glm)
 btfcut_fuzz_target(obj SOURCES ${CMAKE_SOURCE_DIR}/components/RasterizerOpenGL/rasterizer_gl/mesh.cpp
-                   INCLUDES ${CMAKE_SOURCE_DIR}/components/RasterizerOpenGL LIBS btfcut::common glm::glm)
+                   INCLUDES ${CMAKE_SOURCE_DIR}/components/RasterizerOpenGL LIBS btfcut::tools glm::glm)
 btfcut_fuzz_target(raw_names LIBS btfcut::preprocessor)
 
 # Writes the seed corpora from the tests' own fixtures and golden files (run by scripts/fuzz.sh
 # --seeds; the output is committed).
 if(NOT BTFCUT_FUZZING)
   add_executable(fuzz_make_seeds make_seeds.cpp ${CMAKE_SOURCE_DIR}/utils/Previewer/preview/raster_file.cpp)
-  target_link_libraries(fuzz_make_seeds PRIVATE btfcut::common glm::glm)
+  target_link_libraries(fuzz_make_seeds PRIVATE btfcut::tools glm::glm)
   target_include_directories(fuzz_make_seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/utils/Previewer)
   set_target_properties(fuzz_make_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
 endif()

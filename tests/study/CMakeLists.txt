@@ -3,7 +3,7 @@
 if(NOT "Synthesizer" IN_LIST BTFCUT_SKIP_COMPONENTS)
   # Decoded onionBTF/codeBTF values against the Synthesizer's analytic model on the onion grid.
   add_executable(study_truth_rmse truth_rmse.cpp)
-  target_link_libraries(study_truth_rmse PRIVATE btfcut::common btfcut::synth btfcut_warnings)
+  target_link_libraries(study_truth_rmse PRIVATE btfcut::tools btfcut::synth btfcut_warnings)
   set_target_properties(study_truth_rmse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 
   # matplotlib (PyPI) in a venv of the build tree, made once by a fixture so that the study's own

@@ -4,7 +4,7 @@ file(GLOB pca_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pca/*.cpp)
 add_library(btfcut_pca_baseline STATIC ${pca_sources})
 add_library(btfcut::pca_baseline ALIAS btfcut_pca_baseline)
 target_include_directories(btfcut_pca_baseline PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(btfcut_pca_baseline PUBLIC btfcut::common Eigen3::Eigen PRIVATE btfcut_warnings)
+target_link_libraries(btfcut_pca_baseline PUBLIC btfcut::tools Eigen3::Eigen PRIVATE btfcut_warnings)
 target_compile_definitions(btfcut_pca_baseline PRIVATE BTFCUT_VERSION="${PROJECT_VERSION}")
 
 add_executable(pca_baseline main.cpp)

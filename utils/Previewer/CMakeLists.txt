@@ -6,7 +6,7 @@ file(GLOB previewer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/previe
 add_library(btfcut_previewer STATIC ${previewer_sources})
 add_library(btfcut::previewer ALIAS btfcut_previewer)
 target_include_directories(btfcut_previewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(btfcut_previewer PUBLIC btfcut::common btfcut::imageio glm::glm
+target_link_libraries(btfcut_previewer PUBLIC btfcut::tools btfcut::imageio glm::glm
                       PRIVATE Threads::Threads btfcut_warnings)
 # The codeBTF sampler decodes through the Evaluator's public API only (btfcut/evaluator.h).
 target_link_libraries(btfcut_previewer PUBLIC btfcut::Evaluator)

@@ -3,6 +3,7 @@
 
 #include "btfcut/errors.h"
 #include "btfcut/formats/code_btf.h"
+#include "btfcut/formats/code_btf_writer.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/formats/temp_btf.h"

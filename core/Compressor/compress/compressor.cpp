@@ -14,8 +14,10 @@
 #include "btfcut/cli/tool.h"
 #include "btfcut/errors.h"
 #include "btfcut/formats/code_btf.h"
+#include "btfcut/formats/code_btf_writer.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/state_btf.h"
+#include "btfcut/io/atomic_file.h"
 #include "btfcut/log.h"
 #include "btfcut/mlvq/texel_decoder.h"
 #include "btfcut/opencl/context.h"
@@ -418,6 +420,9 @@ int Main(int argc, char** argv) {
     config.device = opencl::ApplyDeviceOverrides(config.device, ctx.Options().platform, ctx.Options().device);
     CheckConfig(config);
     ctx.FinishConfig();
+    // A read-only or missing output folder is found now, not after the whole search.
+    io::CheckOutputCreatable(config.output);
+    if (!config.state.target.empty()) io::CheckOutputCreatable(config.state.target);
     std::unique_ptr<opencl::Context> context;
     std::unique_ptr<Backend> backend;
     if (config.compute.useOpenCL) {

@@ -12,16 +12,6 @@
 
 namespace btf::format {
 
-void WriteCheckedHeader(io::AtomicFile& file, const char* magic, std::uint32_t version, std::span<const std::byte> header) {
-  if (header.size() > kMaxHeaderBytes) throw InternalError("file header exceeds 64 MiB");
-  std::byte preamble[kPreambleBytes] = {};
-  std::memcpy(preamble, magic, 8);
-  const std::uint32_t words[4] = {version, static_cast<std::uint32_t>(header.size()), io::Crc32(header), 0};
-  std::memcpy(preamble + 8, words, sizeof(words));
-  file.Write(std::span<const std::byte>(preamble, kPreambleBytes));
-  file.Write(header);
-}
-
 CheckedFile::CheckedFile(const std::string& path, const char* magic, const char* kind, std::uint32_t minVersion,
                          std::uint32_t maxVersion)
     : path_(path) {
@@ -82,12 +72,11 @@ void CheckedFile::ReadAt(std::uint64_t offset, std::span<std::byte> out, const s
 
 void GetMaterialAndDiscretization(io::ByteReader& in, const std::string& path, MaterialInfo& material,
                                   OnionDiscretization& discretization) {
-  constexpr std::uint32_t kMaxSteps = 4096;
   material = GetMaterial(in);
-  discretization.viewAzimuths = GetDoubles(in, "view azimuths", kMaxSteps);
-  discretization.viewElevations = GetDoubles(in, "view elevations", kMaxSteps);
-  discretization.alphas = GetDoubles(in, "alphas", kMaxSteps);
-  discretization.betas = GetDoubles(in, "betas", kMaxSteps);
+  discretization.viewAzimuths = GetDoubles(in, "view azimuths", kMaxDiscretizationSteps);
+  discretization.viewElevations = GetDoubles(in, "view elevations", kMaxDiscretizationSteps);
+  discretization.alphas = GetDoubles(in, "alphas", kMaxDiscretizationSteps);
+  discretization.betas = GetDoubles(in, "betas", kMaxDiscretizationSteps);
   OnionBtfHeader check;  // the same discretization and material rules as the onionBTF
   check.material = material;
   check.discretization = discretization;

@@ -1,11 +1,10 @@
-// codeBTF reading and writing: one checksummed header (material, discretization, pipeline,
+// codeBTF reading (the writer: code_btf_writer.cpp): one checksummed header (material, discretization, pipeline,
 // section table, further materials), then the packed codebooks back to back, each with its CRC.
 #include "btfcut/formats/code_btf.h"
 
 #include "btfcut/errors.h"
 #include "btfcut/formats/checked_header.h"
 #include "btfcut/formats/material_codec.h"
-#include "btfcut/io/atomic_file.h"
 #include "btfcut/io/byte_codec.h"
 #include "btfcut/io/checksum.h"
 #include "btfcut/mlvq/symmetry.h"
@@ -23,14 +22,6 @@ constexpr std::uint32_t kMaxNodes = 4096;
 constexpr std::uint32_t kMaxFields = 1u << 24;
 constexpr std::uint64_t kMaxZeroBitRows = 1ull << 24;
 
-void PutFields(io::ByteWriter& out, const std::vector<mlvq::Field>& fields) {
-  out.Put<std::uint32_t>(static_cast<std::uint32_t>(fields.size()));
-  for (const auto& f : fields) {
-    out.Put<std::uint8_t>(static_cast<std::uint8_t>(f.kind));
-    out.Put<std::uint32_t>(f.node);
-  }
-}
-
 std::vector<mlvq::Field> GetFields(io::ByteReader& in, const char* field) {
   const std::uint32_t count = in.GetU32InRange(field, 0, kMaxFields);
   if (std::uint64_t{count} * 5 > in.Remaining()) throw DataError(in.File(), field, "runs past the header");
@@ -42,69 +33,6 @@ std::vector<mlvq::Field> GetFields(io::ByteReader& in, const char* field) {
     f.node = in.Get<std::uint32_t>(field);
   }
   return fields;
-}
-
-// A packed codebook's descriptor (its bit stream follows the header): rows, column groups with
-// their Huffman tables, the group of each column, stream bytes and CRC.
-void PutPacked(io::ByteWriter& out, const mlvq::PackedCodebook& cb) {
-  out.Put<std::uint64_t>(cb.rows);
-  out.Put<std::uint32_t>(static_cast<std::uint32_t>(cb.groups.size()));
-  for (const auto& g : cb.groups) {
-    out.Put<std::uint8_t>(static_cast<std::uint8_t>(g.coding));
-    out.Put<std::uint8_t>(g.bits);
-    out.Put<float>(g.minimum);
-    out.Put<float>(g.maximum);
-    out.Put<std::uint32_t>(g.minInt);
-    out.Put<std::uint32_t>(static_cast<std::uint32_t>(g.huffman.size()));
-    for (const mlvq::HuffmanCode& h : g.huffman) {
-      out.Put<std::uint32_t>(h.symbol);
-      out.Put<std::uint8_t>(h.length);
-    }
-  }
-  out.Put<std::uint32_t>(static_cast<std::uint32_t>(cb.columnGroup.size()));
-  for (std::uint8_t g : cb.columnGroup) out.Put<std::uint8_t>(g);
-  out.Put<std::uint64_t>(cb.bits.size());
-  out.Put<std::uint32_t>(io::Crc32(cb.bits));
-}
-
-std::vector<std::byte> EncodeHeader(const CodeBtf& code) {
-  io::ByteWriter out;
-  PutMaterial(out, code.material);
-  PutDoubles(out, code.discretization.viewAzimuths);
-  PutDoubles(out, code.discretization.viewElevations);
-  PutDoubles(out, code.discretization.alphas);
-  PutDoubles(out, code.discretization.betas);
-  out.PutString(code.compressor);
-  out.Put<std::uint64_t>(code.sourceSamplesPerTexel);
-  const auto& p = code.pipeline;
-  out.Put<std::uint32_t>(static_cast<std::uint32_t>(p.nodes.size()));
-  out.Put<std::uint32_t>(p.planes);
-  for (const auto& n : p.nodes) {
-    out.Put<std::uint8_t>(static_cast<std::uint8_t>(n.type));
-    out.PutString(n.id);
-    out.Put<std::uint32_t>(static_cast<std::uint32_t>(n.children.size()));
-    for (std::uint32_t c : n.children) out.Put<std::uint32_t>(c);
-    for (std::uint32_t v : {n.depth, n.plane, n.planeChannels, n.channelFirst, n.channelCount, n.transform,
-                            n.outputPlane, n.outputChannels}) {
-      out.Put<std::uint32_t>(v);
-    }
-    out.Put<std::uint32_t>(static_cast<std::uint32_t>(n.outputs.size()));
-    for (std::uint32_t c : n.outputs) out.Put<std::uint32_t>(c);
-    out.Put<std::uint8_t>(static_cast<std::uint8_t>((n.scaling ? 1 : 0) | (n.rotate ? 2 : 0) | (n.mirror ? 4 : 0)));
-    PutFields(out, n.token);
-    PutFields(out, n.entry);
-  }
-  out.Put<std::uint32_t>(static_cast<std::uint32_t>(code.codebooks.size()));
-  for (const auto& s : code.codebooks) {
-    out.Put<std::uint32_t>(s.node);
-    PutPacked(out, s.codebook);
-  }
-  out.Put<std::uint32_t>(static_cast<std::uint32_t>(code.moreMaterials.size()));
-  for (const auto& m : code.moreMaterials) {
-    PutMaterial(out, m.material);
-    PutPacked(out, m.root);
-  }
-  return out.Bytes();
 }
 
 struct SectionEntry {
@@ -211,13 +139,6 @@ void CodeBtf::Counts(std::uint32_t (&counts)[mlvq::kDimensions]) const {
   counts[3] = static_cast<std::uint32_t>(discretization.betas.size());
 }
 
-std::uint64_t CodeBtfFileBytes(const CodeBtf& code) {
-  std::uint64_t bytes = kPreambleBytes + EncodeHeader(code).size();
-  for (const auto& s : code.codebooks) bytes += s.codebook.bits.size();
-  for (const auto& m : code.moreMaterials) bytes += m.root.bits.size();
-  return bytes;
-}
-
 const MaterialInfo& CodeBtf::MaterialAt(std::size_t index) const {
   if (index >= MaterialCount()) throw InternalError(fmt::format("material {} of a set of {}", index, MaterialCount()));
   return index == 0 ? material : moreMaterials[index - 1].material;
@@ -245,16 +166,6 @@ std::optional<std::size_t> FindMaterial(const CodeBtf& code, const std::string& 
     if (code.MaterialAt(i).name == name) return i;
   }
   return std::nullopt;
-}
-
-void WriteCodeBtf(const std::string& path, const CodeBtf& code) {
-  const std::vector<std::byte> header = EncodeHeader(code);
-  if (header.size() > kMaxHeaderBytes) throw InternalError("codeBTF header exceeds 64 MiB");
-  io::AtomicFile file(path);
-  WriteCheckedHeader(file, Magic(Kind::kCodeBtf), kCodeBtfVersion, header);
-  for (const auto& s : code.codebooks) file.Write(s.codebook.bits);
-  for (const auto& m : code.moreMaterials) file.Write(m.root.bits);
-  file.Commit();
 }
 
 CodeBtf ReadCodeBtf(const std::string& path) {

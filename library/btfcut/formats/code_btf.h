@@ -57,11 +57,6 @@ CodeBtf SelectMaterial(const CodeBtf& code, std::size_t index);
 // The index of the material called `name`; nullopt when none is.
 std::optional<std::size_t> FindMaterial(const CodeBtf& code, const std::string& name);
 
-// Writes atomically (io::AtomicFile). Throws InternalError when `code` is inconsistent.
-void WriteCodeBtf(const std::string& path, const CodeBtf& code);
-// Bytes WriteCodeBtf would write (the compression ratio's denominator).
-std::uint64_t CodeBtfFileBytes(const CodeBtf& code);
-
 // Reads and validates everything (safe for untrusted input): magic, version, header checksum,
 // every field and size against its limits and against the file size before allocating, the
 // pipeline's structure, every section's checksum. Throws DataError naming file and field.

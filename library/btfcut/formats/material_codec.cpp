@@ -1,21 +1,11 @@
-// Shared header fields of our formats, written in a fixed order (see docs/formats.md).
+// Shared header fields of our formats, read in a fixed order (see docs/formats.md); written by
+// material_codec_writer.cpp.
 #include "btfcut/formats/material_codec.h"
 
 #include <cmath>
 #include <numbers>
 
 namespace btf::format {
-
-void PutMaterial(io::ByteWriter& out, const MaterialInfo& material) {
-  out.PutString(material.name);
-  out.PutString(material.source);
-  out.Put(material.width);
-  out.Put(material.height);
-  out.Put(material.Channels());
-  for (const std::string& name : material.channelNames) out.PutString(name);
-  out.PutString(material.colorSpace);
-  out.Put(static_cast<std::uint8_t>(material.dynamicRange));
-}
 
 MaterialInfo GetMaterial(io::ByteReader& in) {
   MaterialInfo material;
@@ -33,12 +23,6 @@ MaterialInfo GetMaterial(io::ByteReader& in) {
   return material;
 }
 
-void PutEncoding(io::ByteWriter& out, const SampleEncoding& encoding) {
-  out.Put(static_cast<std::uint8_t>(encoding.type));
-  out.Put(static_cast<std::uint8_t>(encoding.transfer));
-  out.Put(encoding.gamma);
-}
-
 SampleEncoding GetEncoding(io::ByteReader& in) {
   SampleEncoding encoding;
   const auto type = in.Get<std::uint8_t>("sample type");
@@ -49,14 +33,6 @@ SampleEncoding GetEncoding(io::ByteReader& in) {
   encoding.transfer = static_cast<Transfer>(transfer);
   encoding.gamma = in.Get<float>("gamma");
   return encoding;
-}
-
-void PutDirections(io::ByteWriter& out, const std::vector<SphericalDirection>& directions) {
-  out.Put(static_cast<std::uint32_t>(directions.size()));
-  for (const SphericalDirection& d : directions) {
-    out.Put(d.elevation);
-    out.Put(d.azimuth);
-  }
 }
 
 std::vector<SphericalDirection> GetDirections(io::ByteReader& in, const char* field) {
@@ -70,11 +46,6 @@ std::vector<SphericalDirection> GetDirections(io::ByteReader& in, const char* fi
     d.azimuth = in.Get<double>(field);
   }
   return directions;
-}
-
-void PutDoubles(io::ByteWriter& out, const std::vector<double>& values) {
-  out.Put(static_cast<std::uint32_t>(values.size()));
-  for (double v : values) out.Put(v);
 }
 
 std::vector<double> GetDoubles(io::ByteReader& in, const char* field, std::uint32_t maxCount) {

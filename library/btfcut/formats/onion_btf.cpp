@@ -10,25 +10,9 @@
 namespace btf::format {
 namespace {
 
-constexpr std::uint32_t kMaxSteps = 4096;
-constexpr std::uint64_t kMaxTexelValues = 1ull << 28;
 
 TexelLayout LayoutOf(const OnionBtfHeader& header) {
   return TexelLayout{header.material.TexelCount(), header.TexelBytes(), header.texelsPerBlock};
-}
-
-void ValidateAngles(const std::string& path, const char* field, const std::vector<double>& values, double lo, double hi) {
-  if (values.empty() || values.size() > kMaxSteps) {
-    throw DataError(path, field, fmt::format("{} steps, expected 1..{}", values.size(), kMaxSteps));
-  }
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!(values[i] >= lo && values[i] <= hi)) {
-      throw DataError(path, field, fmt::format("step {} = {} rad is outside [{}, {}]", i, values[i], lo, hi));
-    }
-    if (i > 0 && !(values[i] > values[i - 1])) {
-      throw DataError(path, field, fmt::format("steps must increase, but step {} = {} follows {}", i, values[i], values[i - 1]));
-    }
-  }
 }
 
 }  // namespace
@@ -53,10 +37,10 @@ OnionBtfHeader DecodeOnionBtfHeader(const std::string& path, std::span<const std
   OnionBtfHeader header;
   header.material = GetMaterial(in);
   header.encoding = GetEncoding(in);
-  header.discretization.viewAzimuths = GetDoubles(in, "view azimuths", kMaxSteps);
-  header.discretization.viewElevations = GetDoubles(in, "view elevations", kMaxSteps);
-  header.discretization.alphas = GetDoubles(in, "alphas", kMaxSteps);
-  header.discretization.betas = GetDoubles(in, "betas", kMaxSteps);
+  header.discretization.viewAzimuths = GetDoubles(in, "view azimuths", kMaxDiscretizationSteps);
+  header.discretization.viewElevations = GetDoubles(in, "view elevations", kMaxDiscretizationSteps);
+  header.discretization.alphas = GetDoubles(in, "alphas", kMaxDiscretizationSteps);
+  header.discretization.betas = GetDoubles(in, "betas", kMaxDiscretizationSteps);
   header.resampler = in.GetString("resampler", 1u << 16);
   header.sourceViews = in.GetU32InRange("source views", 0, kMaxDirections);
   header.sourceLights = in.GetU32InRange("source lights", 0, kMaxDirections);
@@ -64,24 +48,6 @@ OnionBtfHeader DecodeOnionBtfHeader(const std::string& path, std::span<const std
   in.ExpectEnd();
   ValidateOnionBtfHeader(path, header);
   return header;
-}
-
-void ValidateOnionBtfHeader(const std::string& path, const OnionBtfHeader& header) {
-  constexpr double kPi = std::numbers::pi;
-  ValidateMaterial(path, header.material);
-  ValidateEncoding(path, header.encoding);
-  if (header.encoding.type == SampleType::kU8) {
-    throw DataError(path, "sample type", "onionBTF stores f16 or f32 values, not 8-bit codes");
-  }
-  const OnionDiscretization& d = header.discretization;
-  ValidateAngles(path, "view azimuths", d.viewAzimuths, 0.0, 2.0 * kPi);
-  ValidateAngles(path, "view elevations", d.viewElevations, 0.0, kPi / 2);
-  ValidateAngles(path, "alphas", d.alphas, -kPi / 2, kPi / 2);
-  ValidateAngles(path, "betas", d.betas, -kPi / 2, kPi / 2);
-  if (header.ValuesPerTexel() > kMaxTexelValues) {
-    throw DataError(path, "values per texel", fmt::format("{} exceed the limit of {}", header.ValuesPerTexel(), kMaxTexelValues));
-  }
-  if (header.texelsPerBlock == 0) throw DataError(path, "texels per block", "must be positive");
 }
 
 OnionBtfWriter::OnionBtfWriter(const std::string& path, OnionBtfHeader header) : header_(std::move(header)) {

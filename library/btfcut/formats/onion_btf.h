@@ -13,6 +13,9 @@
 
 namespace btf::format {
 
+// The most steps a discretization's angle may have (each reader checks before allocating).
+inline constexpr std::uint32_t kMaxDiscretizationSteps = 4096;
+
 inline constexpr std::uint32_t kOnionBtfVersion = 1;
 
 // The sampled coordinates of each of the four angular dimensions, in radians, stored explicitly

@@ -16,7 +16,6 @@ namespace btf::format {
 namespace {
 
 constexpr std::uint64_t kMaxBlockBytes = 1ull << 30;
-constexpr Kind kAllKinds[] = {Kind::kTempBtf, Kind::kOnionBtf, Kind::kCodeBtf, Kind::kStateBtf};
 
 // a * b, or throws when it overflows 64 bits.
 std::uint64_t CheckedMul(std::uint64_t a, std::uint64_t b, const std::string& path, const char* what) {
@@ -41,40 +40,6 @@ std::uint32_t GetU32(const std::byte* in) {
 std::uint64_t BlockBytes(const TexelLayout& layout) { return std::uint64_t{layout.texelsPerBlock} * layout.texelBytes; }
 
 }  // namespace
-
-const char* Magic(Kind kind) {
-  switch (kind) {
-    case Kind::kTempBtf: return "BTFCUTTB";
-    case Kind::kOnionBtf: return "BTFCUTOB";
-    case Kind::kCodeBtf: return "BTFCUTCB";
-    case Kind::kStateBtf: return "BTFCUTSB";
-  }
-  return "????????";
-}
-
-const char* KindName(Kind kind) {
-  switch (kind) {
-    case Kind::kTempBtf: return "tempBTF";
-    case Kind::kOnionBtf: return "onionBTF";
-    case Kind::kCodeBtf: return "codeBTF";
-    case Kind::kStateBtf: return "stateBTF";
-  }
-  return "?";
-}
-
-Kind DetectKind(const std::string& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) ThrowErrno(path, "cannot open");
-  char magic[8] = {};
-  const std::size_t got = std::fread(magic, 1, 8, file);
-  std::fclose(file);
-  if (got == 8) {
-    for (Kind kind : kAllKinds) {
-      if (std::memcmp(magic, Magic(kind), 8) == 0) return kind;
-    }
-  }
-  throw DataError(path, "magic", "not a btfcut file (expected tempBTF, onionBTF, codeBTF or stateBTF)");
-}
 
 // ---------------------------------------------------------------------------------------------
 

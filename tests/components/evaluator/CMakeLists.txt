@@ -19,3 +19,8 @@ add_test(NAME evaluator_example_find_package
           -DGENERATOR=${CMAKE_GENERATOR} -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/ldr_hfm10.codeBTF
           -P ${CMAKE_CURRENT_SOURCE_DIR}/example_build.cmake)
 set_tests_properties(evaluator_example_find_package PROPERTIES TIMEOUT 300)
+
+# The shared library holds the decoder alone (issue 16.1): symbols, exports and embedded kernels.
+add_test(NAME evaluator_library_contents
+  COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:btfcut_evaluator> -DNM=${CMAKE_NM} -DSTRINGS=strings
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/library_contents.cmake)

@@ -5,6 +5,7 @@
 #include "btfcut/evaluator.h"
 #include "btfcut/evaluator_c.h"
 #include "btfcut/formats/code_btf.h"
+#include "btfcut/formats/code_btf_writer.h"
 #include "support/temp_dir.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,7 @@
 // codeBTF: write/read round trip, every truncated prefix and every flipped byte fails cleanly,
 // packing is exact for indices and within half a step for quantized floats, bad layouts rejected.
 #include "btfcut/formats/code_btf.h"
+#include "btfcut/formats/code_btf_writer.h"
 
 #include "compress/compressor.h"
 #include "btfcut/errors.h"

@@ -99,6 +99,16 @@ TEST(Faults, AReadOnlyOutputFolderFailsBeforeAnyWork) {
   EXPECT_FALSE(std::filesystem::exists(state)) << "a snapshot means the search ran before the output path was checked";
 }
 
+// Compresses IN into OUT and runs the shell command ACTION on IN once the first snapshot exists
+// (so the run is mid-way, its input open); returns the compressor's result.
+test::ToolResult CompressWhileActingOnTheInput(const test::TempDir& dir, const std::string& config, const std::string& in,
+                                               const std::string& out, const std::string& state,
+                                               const std::string& action) {
+  return Shell(dir, fmt::format("{} & pid=$!; n=0; while [ ! -f '{}' ] && [ $n -lt 4000 ]; do sleep 0.005; "
+                                "n=$((n+1)); done; {} '{}'; wait $pid",
+                                Compressor(config, in, out), state, action, in));
+}
+
 TEST(Faults, AnInputDeletedMidRunGivesTheSameBytesAndItsResumeAClearError) {
   // The compressor reads its input through a descriptor it keeps open, so deleting the file
   // (a cleanup script, a user's rm) cannot change the result; only a later resume misses it.
@@ -108,9 +118,7 @@ TEST(Faults, AnInputDeletedMidRunGivesTheSameBytesAndItsResumeAClearError) {
   const std::string state = dir.File("s.stateBTF"), config = WriteConfig(dir, state);
   ASSERT_EQ(Shell(dir, Compressor(config, in, whole, "--state " + dir.File("w.stateBTF"))).exitCode, 0);
   const std::string out = dir.File("o.codeBTF");
-  const test::ToolResult r = Shell(dir, fmt::format("{} & pid=$!; n=0; while [ ! -f '{}' ] && [ $n -lt 4000 ]; do sleep 0.005; "
-                                                    "n=$((n+1)); done; rm '{}'; wait $pid",
-                                                    Compressor(config, in, out), state, in));
+  const test::ToolResult r = CompressWhileActingOnTheInput(dir, config, in, out, state, "rm");
   ASSERT_FALSE(std::filesystem::exists(in));
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(test::Slurp(out), test::Slurp(whole));
@@ -130,9 +138,7 @@ TEST(Faults, AnInputCutShortMidRunGivesAClearErrorOrTheSameBytes) {
   const std::string state = dir.File("s.stateBTF"), config = WriteConfig(dir, state);
   ASSERT_EQ(Shell(dir, Compressor(config, in, whole, "--state " + dir.File("w.stateBTF"))).exitCode, 0);
   const std::string out = dir.File("o.codeBTF");
-  const test::ToolResult r = Shell(dir, fmt::format("{} & pid=$!; n=0; while [ ! -f '{}' ] && [ $n -lt 4000 ]; do sleep 0.005; "
-                                                    "n=$((n+1)); done; truncate -s 4096 '{}'; wait $pid",
-                                                    Compressor(config, in, out), state, in));
+  const test::ToolResult r = CompressWhileActingOnTheInput(dir, config, in, out, state, "truncate -s 4096");
   if (r.exitCode == 0) {
     EXPECT_EQ(test::Slurp(out), test::Slurp(whole));
   } else {

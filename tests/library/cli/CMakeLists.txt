@@ -1,8 +1,8 @@
-btfcut_add_gtest(test_cli SOURCES tool_test.cpp progress_test.cpp LIBS btfcut::common)
+btfcut_add_gtest(test_cli SOURCES tool_test.cpp progress_test.cpp LIBS btfcut::tools)
 add_dependencies(test_cli synthesizer)
 
 # --version of every tool that `cmake --install` installs (BTFCUT_TOOLS, cmake/BtfcutInstall.cmake).
-btfcut_add_gtest(test_tool_version SOURCES version_test.cpp LIBS btfcut::common)
+btfcut_add_gtest(test_tool_version SOURCES version_test.cpp LIBS btfcut::tools)
 add_dependencies(test_tool_version ${BTFCUT_TOOLS})
 string(JOIN "," installedTools ${BTFCUT_TOOLS})
 target_compile_definitions(test_tool_version PRIVATE

@@ -2,4 +2,4 @@
 btfcut_add_gtest(test_config
   SOURCES document_test.cpp include_test.cpp markers_test.cpp values_test.cpp
           check_all_used_test.cpp xpath_test.cpp flatten_test.cpp
-  LIBS btfcut::common)
+  LIBS btfcut::tools)

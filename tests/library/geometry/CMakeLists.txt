@@ -2,4 +2,4 @@
 # against the double reference.
 btfcut_add_gtest(test_geometry
   SOURCES coordinates_test.cpp onion_slices_test.cpp onion_slices_kernel_test.cpp
-  LIBS btfcut::common)
+  LIBS btfcut::tools)

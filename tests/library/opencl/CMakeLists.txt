@@ -2,4 +2,4 @@
 # inlining, program building and caching, launches.
 btfcut_add_gtest(test_opencl
   SOURCES device_selection_test.cpp source_loader_test.cpp program_cache_test.cpp
-  LIBS btfcut::common)
+  LIBS btfcut::tools)
