@@ -24,6 +24,9 @@ packages=(
   dpkg-dev file debootstrap
   # previewer MSSIM test: a venv with scikit-image from PyPI (tests/utils/previewer/setup_skimage_venv.sh)
   python3-venv
+  # Mitsuba 3 plugin (python/, scripts/mitsuba): Dr.Jit's llvm_ad_rgb variant loads LLVM 19 at run
+  # time (LLVM 15 and 16 abort in Dr.Jit: "Cannot select fmaximum/fminimum"); bookworm main has it
+  libllvm19
   # OpenGL rasterizer and previewer_int: libepoxy (GL loader), Mesa's llvmpipe under Xvfb for tests
   libepoxy-dev xvfb xauth libgl1-mesa-dri libglx-mesa0 mesa-utils
 )

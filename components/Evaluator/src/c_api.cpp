@@ -4,8 +4,12 @@
 
 #include "btfcut/evaluator.h"
 
+#include "evaluator/evaluator_common.h"
+
+#include <algorithm>
 #include <new>
 #include <string>
+#include <vector>
 
 struct btfcut_material {
   btf::eval::Material material;
@@ -35,6 +39,26 @@ btfcut_status Guard(F&& body) {
   } catch (...) {
     return Fail(BTFCUT_ERROR_INTERNAL, "unknown error");
   }
+}
+
+// Queries per Evaluate call of btfcut_evaluate_arrays: bounds the staging records (2 MiB) while
+// keeping each OpenCL launch large.
+constexpr std::size_t kArrayChunk = 65536;
+
+bool HasView(const btfcut_query_arrays* q) {
+  return q && q->x && q->y && q->view[0] && q->view[1] && q->view[2];
+}
+
+bool HasLight(const btfcut_query_arrays* q) { return q->light[0] && q->light[1] && q->light[2]; }
+
+// The distribution btfcut_sample_light gives at query i, with the view vector converted as the
+// Evaluator converts a CartesianQuery's.
+btf::eval::LightDistribution DistributionAt(const btf::eval::Material& m, const btfcut_query_arrays& q,
+                                            std::size_t i, int wrap) {
+  const float vx = q.view[0][i], vy = q.view[1][i], vz = q.view[2][i];
+  return m.LightDistributionAt(q.x[i], q.y[i], btf::shared::BtfVectorAzimuth(vx, vy),
+                               btf::shared::BtfVectorElevation(vx, vy, vz),
+                               static_cast<btf::eval::Wrap>(wrap));
 }
 
 }  // namespace
@@ -128,6 +152,64 @@ btfcut_status btfcut_sample_light(const btfcut_material* material, float x, floa
     const btf::eval::LightSample s = d.Sample(u1, u2);
     for (int k = 0; k < 3; ++k) direction[k] = s.direction[k];
     *pdf = s.pdf;
+  });
+}
+
+btfcut_status btfcut_evaluate_arrays(btfcut_material* material, const btfcut_query_arrays* queries,
+                                     size_t count, int interpolation, int wrap, float* out) {
+  if (!material || (count > 0 && (!HasView(queries) || !HasLight(queries) || !out))) {
+    return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_evaluate_arrays: null argument");
+  }
+  return Guard([&] {
+    btf::eval::EvalSettings s;
+    s.interpolation = static_cast<btf::eval::Interpolation>(interpolation);
+    s.wrap = static_cast<btf::eval::Wrap>(wrap);
+    const std::size_t channels = material->material.Channels();
+    std::vector<btf::eval::CartesianQuery> records(std::min(count, kArrayChunk));
+    for (std::size_t begin = 0; begin < count; begin += kArrayChunk) {
+      const std::size_t n = std::min(kArrayChunk, count - begin);
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = begin + k;
+        btf::eval::CartesianQuery& r = records[k];
+        r.x = queries->x[i];
+        r.y = queries->y[i];
+        for (int c = 0; c < 3; ++c) {
+          r.view[c] = queries->view[c][i];
+          r.light[c] = queries->light[c][i];
+        }
+      }
+      material->material.Evaluate(std::span<const btf::eval::CartesianQuery>(records.data(), n),
+                                  std::span<float>(out + begin * channels, n * channels), s);
+    }
+  });
+}
+
+btfcut_status btfcut_sample_light_arrays(const btfcut_material* material, const btfcut_query_arrays* queries,
+                                         const float* u1, const float* u2, size_t count, int wrap,
+                                         float* const light_out[3], float* pdf) {
+  if (!material || (count > 0 && (!HasView(queries) || !u1 || !u2 || !light_out || !light_out[0] ||
+                                  !light_out[1] || !light_out[2] || !pdf))) {
+    return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_sample_light_arrays: null argument");
+  }
+  return Guard([&] {
+    for (std::size_t i = 0; i < count; ++i) {
+      const btf::eval::LightSample s = DistributionAt(material->material, *queries, i, wrap).Sample(u1[i], u2[i]);
+      for (int c = 0; c < 3; ++c) light_out[c][i] = s.direction[c];
+      pdf[i] = s.pdf;
+    }
+  });
+}
+
+btfcut_status btfcut_light_pdf_arrays(const btfcut_material* material, const btfcut_query_arrays* queries,
+                                      size_t count, int wrap, float* pdf) {
+  if (!material || (count > 0 && (!HasView(queries) || !HasLight(queries) || !pdf))) {
+    return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_light_pdf_arrays: null argument");
+  }
+  return Guard([&] {
+    for (std::size_t i = 0; i < count; ++i) {
+      const float light[3] = {queries->light[0][i], queries->light[1][i], queries->light[2][i]};
+      pdf[i] = DistributionAt(material->material, *queries, i, wrap).Pdf(light);
+    }
   });
 }
 

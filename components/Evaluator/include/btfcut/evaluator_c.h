@@ -83,6 +83,36 @@ BTFCUT_C_API btfcut_status btfcut_sample_light(const btfcut_material* material, 
                                                float view_azimuth, float view_elevation, float u1,
                                                float u2, int wrap, float* direction, float* pdf);
 
+/* Structure of arrays, for renderers and bindings that hold their lanes that way (the Python
+   package, the Mitsuba 3 plugin): element i of every array is query i. x, y: texture coordinates
+   as in btfcut_query; view, light: directions in the surface frame (z = normal), any non-zero
+   length, as btf::eval::CartesianQuery. Functions that do not need the light ignore it (NULL). */
+typedef struct btfcut_query_arrays {
+  const float* x;
+  const float* y;
+  const float* view[3];
+  const float* light[3];
+} btfcut_query_arrays;
+
+/* out: count x channels floats (query-major), the values btf::eval::Material::Evaluate gives for
+   the same CartesianQuery records, bit for bit. */
+BTFCUT_C_API btfcut_status btfcut_evaluate_arrays(btfcut_material* material,
+                                                  const btfcut_query_arrays* queries, size_t count,
+                                                  int interpolation, int wrap, float* out);
+/* btfcut_sample_light for every query (the light arrays are ignored): u1, u2 count floats each in
+   [0, 1); light_out: three arrays of count floats (unit directions); pdf: count floats (solid
+   angle). A view at or below the horizon samples as the last view elevation, as the Evaluator
+   clamps it. */
+BTFCUT_C_API btfcut_status btfcut_sample_light_arrays(const btfcut_material* material,
+                                                      const btfcut_query_arrays* queries,
+                                                      const float* u1, const float* u2, size_t count,
+                                                      int wrap, float* const light_out[3], float* pdf);
+/* The density (solid angle) with which btfcut_sample_light_arrays draws each query's light: count
+   floats; 0 for a light at or below the horizon. */
+BTFCUT_C_API btfcut_status btfcut_light_pdf_arrays(const btfcut_material* material,
+                                                   const btfcut_query_arrays* queries, size_t count,
+                                                   int wrap, float* pdf);
+
 #ifdef __cplusplus
 }
 #endif
