@@ -51,15 +51,34 @@ bool HasView(const btfcut_query_arrays* q) {
 
 bool HasLight(const btfcut_query_arrays* q) { return q->light[0] && q->light[1] && q->light[2]; }
 
-// The distribution btfcut_sample_light gives at query i, with the view vector converted as the
-// Evaluator converts a CartesianQuery's.
-btf::eval::LightDistribution DistributionAt(const btf::eval::Material& m, const btfcut_query_arrays& q,
-                                            std::size_t i, int wrap) {
-  const float vx = q.view[0][i], vy = q.view[1][i], vz = q.view[2][i];
-  return m.LightDistributionAt(q.x[i], q.y[i], btf::shared::BtfVectorAzimuth(vx, vy),
-                               btf::shared::BtfVectorElevation(vx, vy, vz),
-                               static_cast<btf::eval::Wrap>(wrap));
-}
+// The distribution btfcut_sample_light gives at each query, with the view vector converted as the
+// Evaluator converts a CartesianQuery's. Building one tabulates the whole (alpha, beta) grid, so a
+// run of queries at the same point and view (a chi-square test, a pixel's samples) reuses it.
+class Distributions {
+ public:
+  Distributions(const btf::eval::Material& material, const btfcut_query_arrays& q, int wrap)
+      : material_(material), q_(q), wrap_(static_cast<btf::eval::Wrap>(wrap)) {}
+
+  const btf::eval::LightDistribution& At(std::size_t i) {
+    const float key[5] = {q_.x[i], q_.y[i], q_.view[0][i], q_.view[1][i], q_.view[2][i]};
+    if (!valid_ || !std::equal(key, key + 5, key_)) {
+      const float vx = key[2], vy = key[3], vz = key[4];
+      current_ = material_.LightDistributionAt(key[0], key[1], btf::shared::BtfVectorAzimuth(vx, vy),
+                                               btf::shared::BtfVectorElevation(vx, vy, vz), wrap_);
+      std::copy(key, key + 5, key_);
+      valid_ = true;
+    }
+    return current_;
+  }
+
+ private:
+  const btf::eval::Material& material_;
+  const btfcut_query_arrays& q_;
+  btf::eval::Wrap wrap_;
+  btf::eval::LightDistribution current_;
+  float key_[5] = {};
+  bool valid_ = false;
+};
 
 }  // namespace
 
@@ -192,8 +211,9 @@ btfcut_status btfcut_sample_light_arrays(const btfcut_material* material, const 
     return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_sample_light_arrays: null argument");
   }
   return Guard([&] {
+    Distributions distributions(material->material, *queries, wrap);
     for (std::size_t i = 0; i < count; ++i) {
-      const btf::eval::LightSample s = DistributionAt(material->material, *queries, i, wrap).Sample(u1[i], u2[i]);
+      const btf::eval::LightSample s = distributions.At(i).Sample(u1[i], u2[i]);
       for (int c = 0; c < 3; ++c) light_out[c][i] = s.direction[c];
       pdf[i] = s.pdf;
     }
@@ -206,9 +226,10 @@ btfcut_status btfcut_light_pdf_arrays(const btfcut_material* material, const btf
     return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_light_pdf_arrays: null argument");
   }
   return Guard([&] {
+    Distributions distributions(material->material, *queries, wrap);
     for (std::size_t i = 0; i < count; ++i) {
       const float light[3] = {queries->light[0][i], queries->light[1][i], queries->light[2][i]};
-      pdf[i] = DistributionAt(material->material, *queries, i, wrap).Pdf(light);
+      pdf[i] = distributions.At(i).Pdf(light);
     }
   });
 }

@@ -1,0 +1,113 @@
+"""The plugin's render of a plane under one directional light against the Previewer's image of the
+same camera, mapping and light (docs/mitsuba.md, "Tests"), in scalar_rgb (4D) and llvm_ad_rgb (6D).
+
+Both images sample each pixel at its centre once (Mitsuba: stratified sampler, 1 sample, no
+jitter), which is the converged image for a pinhole camera and a delta light: the direct
+integrator's only remaining randomness is the pixel position. So any difference is the plugin's:
+frame, texture orientation, cosine rule, or the ray set-up's float rounding (Mitsuba in float, the
+Previewer in double), which moves texel edges by a few pixels."""
+
+import json
+import math
+import os
+import subprocess
+import unittest
+
+import drjit as dr
+import mitsuba as mi
+import numpy as np
+
+import btfcut.mitsuba
+import btfcut_test_support as support
+
+SIZE = 64
+CAMERA = {"position": (0.3, -2.4, 2.0), "target": (0.0, 0.1, 0.0), "up": (0, 0, 1), "fov_deg": 40.0}
+TILT_DEG = 15.0
+TILES = 2
+LIGHT_DEG = (50.0, 235.0)  # elevation from +z, azimuth from +x: towards the light
+# MSSIM of the two linear images (dynamic range 1; the material's values stay below it). The issue
+# asks >= 0.98 at converged spp. Measured when written: MSSIM 1 - 1e-12, linear RMSE 7e-8 (float
+# against double ray set-up). Flipping the texture's v gives MSSIM 0.77 (4D) / 0.60 (6D), a second
+# cosine 0.965 / 0.962: each fails. The RMSE bound leaves room for a few pixels at texel edges.
+MIN_MSSIM = 0.98
+MAX_LINEAR_RMSE = 1e-3
+
+
+def previewer_image(workdir, interpolation):
+    scene = f"""<?xml version="1.0" encoding="UTF-8"?>
+<BTFCut version="1.0"><Previewer>
+  <Sampler type="codeBTF" file="{support.LDR}" interpolation="{interpolation}" backend="cpu" fadeAboveDeg="75"/>
+  <Rasterizer type="scene">
+    <Scene width="{SIZE}" height="{SIZE}">
+      <Camera position="{' '.join(map(str, CAMERA['position']))}" target="{' '.join(map(str, CAMERA['target']))}"
+              up="{' '.join(map(str, CAMERA['up']))}" fovDeg="{CAMERA['fov_deg']}"/>
+      <Object type="plane" size="2" tiltDeg="{TILT_DEG}"/>
+      <Mapping tilesU="{TILES}" tilesV="{TILES}" tiling="repeat"/>
+      <Lighting><Directional direction="{LIGHT_DEG[0]} {LIGHT_DEG[1]}" irradiance="1"/></Lighting>
+    </Scene>
+  </Rasterizer>
+  <Output exr="{workdir}/previewer.exr" exposure="0" columns="1"/>
+  <Render threads="2" batch="65536"/>
+</Previewer></BTFCut>"""
+    config = os.path.join(workdir, "previewer.xml")
+    with open(config, "w") as f:
+        f.write(scene)
+    subprocess.run([os.path.join(support.BIN_DIR, "previewer"), config, "--quiet"], check=True)
+    return os.path.join(workdir, "previewer.exr")
+
+
+def mitsuba_scene(interpolation):
+    e, a = (math.radians(x) for x in LIGHT_DEG)
+    towards = [math.cos(a) * math.sin(e), math.sin(a) * math.sin(e), math.cos(e)]
+    T = mi.ScalarTransform4f
+    return {
+        "type": "scene",
+        "integrator": {"type": "direct", "emitter_samples": 1, "bsdf_samples": 0},
+        "sensor": {
+            "type": "perspective", "fov": CAMERA["fov_deg"], "fov_axis": "y",
+            "to_world": T().look_at(origin=CAMERA["position"], target=CAMERA["target"], up=CAMERA["up"]),
+            "film": {"type": "hdrfilm", "width": SIZE, "height": SIZE, "pixel_format": "rgb",
+                     "rfilter": {"type": "box"}},
+            "sampler": {"type": "stratified", "sample_count": 1, "jitter": False},
+        },
+        "plane": {"type": "rectangle", "to_world": T().rotate([1, 0, 0], TILT_DEG),
+                  "bsdf": {"type": "btfcut", "filename": support.LDR, "interpolation": interpolation,
+                           "uv_scale": TILES, "backend": "cpu"}},
+        "light": {"type": "directional", "direction": [-c for c in towards], "irradiance": 1.0},
+    }
+
+
+def mssim(workdir, reference, test):
+    report = os.path.join(workdir, "quality.json")
+    config = os.path.join(support.DATA_DIR, "configs", "previewer_quality.xml")
+    subprocess.run([os.path.join(support.BIN_DIR, "previewer"), config, reference, test,
+                    os.path.join(workdir, "difference.png"), "--report", report, "--quiet"], check=True)
+    with open(report) as f:
+        return json.load(f)
+
+
+class PlaneAgainstPreviewer(unittest.TestCase):
+    def render_and_compare(self, variant, interpolation):
+        workdir = support.temp_dir(f"mitsuba-plane-{variant}")
+        mi.set_variant(variant)
+        btfcut.mitsuba.register()
+        image = mi.render(mi.load_dict(mitsuba_scene(interpolation)))
+        ours = os.path.join(workdir, "mitsuba.exr")
+        mi.Bitmap(image).write(ours)
+        pixels = np.array(image)
+        self.assertTrue(np.isfinite(pixels).all())
+        self.assertGreater(pixels.mean(), 0.01)  # lit, not black
+        quality = mssim(workdir, previewer_image(workdir, interpolation), ours)
+        print(f"{variant} {interpolation}: {json.dumps(quality)}")
+        self.assertGreaterEqual(quality["quality"]["mssim"], MIN_MSSIM)
+        self.assertLessEqual(quality["quality"]["rmse"], MAX_LINEAR_RMSE)
+
+    def test_scalar_rgb_4d(self):
+        self.render_and_compare("scalar_rgb", "4d")
+
+    def test_llvm_ad_rgb_6d(self):
+        self.render_and_compare("llvm_ad_rgb", "6d")
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
