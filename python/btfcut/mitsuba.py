@@ -11,6 +11,7 @@ the horizon: the Previewer's rule (utils/Previewer/preview/sampler.h).
 """
 
 import math
+import time
 
 import numpy as np
 
@@ -38,7 +39,22 @@ def to_btf_frame(rows):
     return out
 
 
-def _make_plugin_class(mi, dr):
+# BSDFs of one scene that name the same material (a sphere and a plane with different uv_scale)
+# share one Material: one copy of the codebooks, one OpenCL program build.
+_materials = {}
+
+
+def _open_btfcut(filename, props, interpolation, backend):
+    material = props["material"] if props.has_property("material") else None
+    if isinstance(material, str) and material.isdigit():
+        material = int(material)
+    key = (filename, interpolation, backend, material)
+    if key not in _materials:
+        _materials[key] = Material(filename, interpolation=interpolation, backend=backend, material=material)
+    return _materials[key]
+
+
+def _make_plugin_class(mi, dr, open_material):
     jit = dr.is_jit_v(mi.Float)
 
     def rows(value, width, lanes=1):
@@ -62,23 +78,24 @@ def _make_plugin_class(mi, dr):
         return mi.Vector3f(*(to_float(values[:, k]) for k in range(3)))
 
     class BtfcutBSDF(mi.BSDF):
+        instances = []
+
         def __init__(self, props):
             mi.BSDF.__init__(self, props)
             filename = str(mi.Thread.thread().file_resolver().resolve(props["filename"]))
-            material = props["material"] if props.has_property("material") else None
-            if isinstance(material, str) and material.isdigit():
-                material = int(material)
             self.interpolation = props["interpolation"] if props.has_property("interpolation") else "4d"
             backend = props["backend"] if props.has_property("backend") else "auto"
             self.uv_scale = float(props["uv_scale"]) if props.has_property("uv_scale") else 1.0
             self.sampling = props["sampling"] if props.has_property("sampling") else "btf"
             _choice({s: s for s in _SAMPLING}, self.sampling, "sampling")
             self.fade_above_deg = float(props["fade_above_deg"]) if props.has_property("fade_above_deg") else 75.0
-            self.material = Material(filename, interpolation=self.interpolation, backend=backend, material=material)
+            self.material = open_material(filename, props, self.interpolation, backend)
             if self.material.channels not in (1, 3):
                 raise ValueError(f"btfcut: {filename}: the plugin renders RGB (3 channels) or grey (1); "
                                  f"the material has {self.material.channels}")
-            self.lookups = 0  # BTF evaluations, for the lookups-per-second figure
+            # For the figures: BTF evaluations and the seconds spent in them, and in sample/pdf.
+            self.lookups, self.lookup_seconds, self.sampling_seconds = 0, 0.0, 0.0
+            BtfcutBSDF.instances.append(self)
             flags = mi.BSDFFlags.GlossyReflection | mi.BSDFFlags.FrontSide | mi.BSDFFlags.SpatiallyVarying
             self.m_components = [flags]
             self.m_flags = flags
@@ -90,14 +107,24 @@ def _make_plugin_class(mi, dr):
             return uv
 
         def _weights(self, view, light, uv):
+            start = time.perf_counter()
             values = self.material.evaluate(view, light, uv)
+            self.lookup_seconds += time.perf_counter() - start
             self.lookups += values.shape[0]
             return shading_weights(view, light, values, self.fade_above_deg)
+
+        def _sample_btf(self, view, uv, u):
+            start = time.perf_counter()
+            light, pdf = self.material.sample(view, uv, u)
+            self.sampling_seconds += time.perf_counter() - start
+            return light, pdf
 
         def _pdf(self, view, light, uv):
             if self.sampling == "cosine":
                 return np.where((view[:, 2] > 0) & (light[:, 2] > 0), np.maximum(light[:, 2], 0) / np.pi, 0)
+            start = time.perf_counter()
             pdf = self.material.pdf(view, light, uv)
+            self.sampling_seconds += time.perf_counter() - start
             return np.where(view[:, 2] > 0, pdf, 0)
 
         # The BSDF interface ---------------------------------------------------------------------
@@ -125,7 +152,7 @@ def _make_plugin_class(mi, dr):
             uv = self._uv(si, n)
             u = rows(sample2, 2, n)
             if self.sampling == "btf":
-                light, pdf = self.material.sample(view, uv, u)
+                light, pdf = self._sample_btf(view, uv, u)
             else:
                 light = rows(mi.warp.square_to_cosine_hemisphere(sample2), 3, n)
                 pdf = np.maximum(light[:, 2], 0) / np.pi
@@ -146,23 +173,28 @@ def _make_plugin_class(mi, dr):
 
         def to_string(self):
             m = self.material
-            return (f"btfcut[filename={m.path!r}, material={m.name!r}, interpolation={self.interpolation!r}, "
+            return (f"{type(m).__name__}[filename={m.path!r}, material={m.name!r}, interpolation={self.interpolation!r}, "
                     f"uv_scale={self.uv_scale}, sampling={self.sampling!r}, {m.width}x{m.height} texels, "
                     f"{m.file_bytes} bytes]")
 
     return BtfcutBSDF
 
 
-def register():
-    """Registers the BSDF plugin "btfcut" for the current Mitsuba variant (call after
+def register(name="btfcut", open_material=_open_btfcut):
+    """Registers the BSDF plugin `name` for the current Mitsuba variant (call after
     mi.set_variant). In JIT variants it turns symbolic loops and calls off (wavefront mode): the
-    BSDF calls into the Evaluator on the host, which a recorded (symbolic) kernel cannot do."""
+    BSDF calls into the Evaluator on the host, which a recorded (symbolic) kernel cannot do.
+
+    open_material(filename, props, interpolation, backend) makes what the BSDF looks values up in:
+    a btfcut.Material by default; anything with its evaluate/sample/pdf, channels and metadata
+    (the raw-data baseline of examples/mitsuba does this). Returns the plugin class, whose
+    `instances` lists every BSDF made, for their `lookups` counts."""
     import drjit as dr
     import mitsuba as mi
 
     if dr.is_jit_v(mi.Float):
         dr.set_flag(dr.JitFlag.SymbolicLoops, False)
         dr.set_flag(dr.JitFlag.SymbolicCalls, False)
-    cls = _make_plugin_class(mi, dr)
-    mi.register_bsdf("btfcut", lambda props: cls(props))
+    cls = _make_plugin_class(mi, dr, open_material)
+    mi.register_bsdf(name, lambda props: cls(props))
     return cls

@@ -27,7 +27,9 @@ btf::eval::Interpolation ParseInterpolation(const std::string& s) {
 int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[2]) == "--info") {
     try {
-      const auto material = btf::eval::Material::Load(argv[1], {.backend = btf::eval::Backend::kCpu});
+      btf::eval::Options options;
+      options.backend = btf::eval::Backend::kCpu;
+      const auto material = btf::eval::Material::Load(argv[1], options);
       const auto& i = material.Info();
       std::cout << "{\"width\": " << i.width << ", \"height\": " << i.height << ", \"channels\": "
                 << material.Channels() << ", \"hdr\": " << (i.hdr ? "true" : "false") << ", \"counts\": ["
@@ -53,7 +55,9 @@ int main(int argc, char** argv) {
     in.seekg(0);
     in.read(reinterpret_cast<char*>(queries.data()), static_cast<std::streamsize>(queries.size() * sizeof(queries[0])));
     std::vector<float> out(queries.size() * material.Channels());
-    material.Evaluate(queries, out, {.interpolation = ParseInterpolation(argv[2])});
+    btf::eval::EvalSettings settings;
+    settings.interpolation = ParseInterpolation(argv[2]);
+    material.Evaluate(queries, out, settings);
     std::ofstream(argv[5], std::ios::binary)
         .write(reinterpret_cast<const char*>(out.data()), static_cast<std::streamsize>(out.size() * sizeof(float)));
     return 0;

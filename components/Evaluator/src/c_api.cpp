@@ -4,8 +4,6 @@
 
 #include "btfcut/evaluator.h"
 
-#include "evaluator/evaluator_common.h"
-
 #include <algorithm>
 #include <new>
 #include <string>
@@ -51,34 +49,32 @@ bool HasView(const btfcut_query_arrays* q) {
 
 bool HasLight(const btfcut_query_arrays* q) { return q->light[0] && q->light[1] && q->light[2]; }
 
-// The distribution btfcut_sample_light gives at each query, with the view vector converted as the
-// Evaluator converts a CartesianQuery's. Building one tabulates the whole (alpha, beta) grid, so a
-// run of queries at the same point and view (a chi-square test, a pixel's samples) reuses it.
-class Distributions {
- public:
-  Distributions(const btf::eval::Material& material, const btfcut_query_arrays& q, int wrap)
-      : material_(material), q_(q), wrap_(static_cast<btf::eval::Wrap>(wrap)) {}
-
-  const btf::eval::LightDistribution& At(std::size_t i) {
-    const float key[5] = {q_.x[i], q_.y[i], q_.view[0][i], q_.view[1][i], q_.view[2][i]};
-    if (!valid_ || !std::equal(key, key + 5, key_)) {
-      const float vx = key[2], vy = key[3], vz = key[4];
-      current_ = material_.LightDistributionAt(key[0], key[1], btf::shared::BtfVectorAzimuth(vx, vy),
-                                               btf::shared::BtfVectorElevation(vx, vy, vz), wrap_);
-      std::copy(key, key + 5, key_);
-      valid_ = true;
+// Queries [begin, begin + n) of the arrays as CartesianQuery records (light zero when absent).
+void FillRecords(const btfcut_query_arrays& q, std::size_t begin, std::size_t n,
+                 std::vector<btf::eval::CartesianQuery>& records) {
+  records.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = begin + k;
+    btf::eval::CartesianQuery& r = records[k];
+    r.x = q.x[i];
+    r.y = q.y[i];
+    for (int c = 0; c < 3; ++c) {
+      r.view[c] = q.view[c][i];
+      r.light[c] = q.light[c] ? q.light[c][i] : 0.0f;
     }
-    return current_;
   }
+}
 
- private:
-  const btf::eval::Material& material_;
-  const btfcut_query_arrays& q_;
-  btf::eval::Wrap wrap_;
-  btf::eval::LightDistribution current_;
-  float key_[5] = {};
-  bool valid_ = false;
-};
+// Runs body(begin, n, records) over the arrays in chunks of kArrayChunk records.
+template <typename F>
+void ForEachChunk(const btfcut_query_arrays& q, std::size_t count, F&& body) {
+  std::vector<btf::eval::CartesianQuery> records;
+  for (std::size_t begin = 0; begin < count; begin += kArrayChunk) {
+    const std::size_t n = std::min(kArrayChunk, count - begin);
+    FillRecords(q, begin, n, records);
+    body(begin, n, std::span<const btf::eval::CartesianQuery>(records));
+  }
+}
 
 }  // namespace
 
@@ -184,22 +180,9 @@ btfcut_status btfcut_evaluate_arrays(btfcut_material* material, const btfcut_que
     s.interpolation = static_cast<btf::eval::Interpolation>(interpolation);
     s.wrap = static_cast<btf::eval::Wrap>(wrap);
     const std::size_t channels = material->material.Channels();
-    std::vector<btf::eval::CartesianQuery> records(std::min(count, kArrayChunk));
-    for (std::size_t begin = 0; begin < count; begin += kArrayChunk) {
-      const std::size_t n = std::min(kArrayChunk, count - begin);
-      for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t i = begin + k;
-        btf::eval::CartesianQuery& r = records[k];
-        r.x = queries->x[i];
-        r.y = queries->y[i];
-        for (int c = 0; c < 3; ++c) {
-          r.view[c] = queries->view[c][i];
-          r.light[c] = queries->light[c][i];
-        }
-      }
-      material->material.Evaluate(std::span<const btf::eval::CartesianQuery>(records.data(), n),
-                                  std::span<float>(out + begin * channels, n * channels), s);
-    }
+    ForEachChunk(*queries, count, [&](std::size_t begin, std::size_t n, auto records) {
+      material->material.Evaluate(records, std::span<float>(out + begin * channels, n * channels), s);
+    });
   });
 }
 
@@ -211,12 +194,16 @@ btfcut_status btfcut_sample_light_arrays(const btfcut_material* material, const 
     return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_sample_light_arrays: null argument");
   }
   return Guard([&] {
-    Distributions distributions(material->material, *queries, wrap);
-    for (std::size_t i = 0; i < count; ++i) {
-      const btf::eval::LightSample s = distributions.At(i).Sample(u1[i], u2[i]);
-      for (int c = 0; c < 3; ++c) light_out[c][i] = s.direction[c];
-      pdf[i] = s.pdf;
-    }
+    std::vector<btf::eval::LightSample> samples;
+    ForEachChunk(*queries, count, [&](std::size_t begin, std::size_t n, auto records) {
+      samples.resize(n);
+      material->material.SampleLights(records, std::span(u1 + begin, n), std::span(u2 + begin, n), samples,
+                                      static_cast<btf::eval::Wrap>(wrap));
+      for (std::size_t k = 0; k < n; ++k) {
+        for (int c = 0; c < 3; ++c) light_out[c][begin + k] = samples[k].direction[c];
+        pdf[begin + k] = samples[k].pdf;
+      }
+    });
   });
 }
 
@@ -226,11 +213,9 @@ btfcut_status btfcut_light_pdf_arrays(const btfcut_material* material, const btf
     return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_light_pdf_arrays: null argument");
   }
   return Guard([&] {
-    Distributions distributions(material->material, *queries, wrap);
-    for (std::size_t i = 0; i < count; ++i) {
-      const float light[3] = {queries->light[0][i], queries->light[1][i], queries->light[2][i]};
-      pdf[i] = distributions.At(i).Pdf(light);
-    }
+    ForEachChunk(*queries, count, [&](std::size_t begin, std::size_t n, auto records) {
+      material->material.LightPdfs(records, std::span(pdf + begin, n), static_cast<btf::eval::Wrap>(wrap));
+    });
   });
 }
 

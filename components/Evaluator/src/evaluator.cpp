@@ -16,6 +16,7 @@
 #include <cmath>
 #include <numbers>
 #include <thread>
+#include <unordered_map>
 
 namespace btf::eval {
 
@@ -313,7 +314,60 @@ LightDistribution Material::LightDistributionAt(float x, float y, float viewAzim
   });
 }
 
-LightSample LightDistribution::Sample(float u1, float u2) const {
+namespace {
+
+// Tabulations of one batch by (texel, nearest view sample); dropped whole when full, which bounds
+// the memory (a table is ~2 KB for an 11 x 11 grid) while a renderer's coherent lanes still hit.
+constexpr std::size_t kMaxCachedDistributions = 8192;
+
+template <typename PerQuery>
+void ForEachLightQuery(const Material& material, const Model& m, std::span<const CartesianQuery> queries,
+                              Wrap wrap, PerQuery&& perQuery) {
+  std::unordered_map<std::uint64_t, LightDistribution> cache;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const CartesianQuery& q = queries[i];
+    const float viewAzimuth = shared::BtfVectorAzimuth(q.view[0], q.view[1]);
+    const float viewElevation = shared::BtfVectorElevation(q.view[0], q.view[1], q.view[2]);
+    const Coords c = MakeCoords(m, q.x, q.y, viewAzimuth, viewElevation, 0, 0, BTF_INTERP_NEAREST, WrapMode(wrap));
+    const std::uint64_t key =
+        ((std::uint64_t{c.y.i0} * m.width + c.x.i0) * m.counts[0] + c.d[0].i0) * m.counts[1] + c.d[1].i0;
+    auto at = cache.find(key);
+    if (at == cache.end()) {
+      if (cache.size() >= kMaxCachedDistributions) cache.clear();
+      at = cache.emplace(key, material.LightDistributionAt(q.x, q.y, viewAzimuth, viewElevation, wrap)).first;
+    }
+    perQuery(i, at->second, viewAzimuth);
+  }
+}
+
+}  // namespace
+
+void Material::SampleLights(std::span<const CartesianQuery> queries, std::span<const float> u1,
+                            std::span<const float> u2, std::span<LightSample> out, Wrap wrap) const {
+  Translate([&] {
+    if (u1.size() != queries.size() || u2.size() != queries.size() || out.size() != queries.size()) {
+      throw eval::Error(ErrorCode::kInvalidArgument, "SampleLights: u1, u2 and out need one entry per query");
+    }
+    ForEachLightQuery(*this, impl_->model, queries, wrap, [&](std::size_t i, const LightDistribution& d, float az) {
+      out[i] = d.SampleFrom(az, u1[i], u2[i]);
+    });
+  });
+}
+
+void Material::LightPdfs(std::span<const CartesianQuery> queries, std::span<float> out, Wrap wrap) const {
+  Translate([&] {
+    if (out.size() != queries.size()) throw eval::Error(ErrorCode::kInvalidArgument, "LightPdfs: out needs one entry per query");
+    ForEachLightQuery(*this, impl_->model, queries, wrap, [&](std::size_t i, const LightDistribution& d, float az) {
+      out[i] = d.PdfFrom(az, queries[i].light);
+    });
+  });
+}
+
+LightSample LightDistribution::Sample(float u1, float u2) const { return SampleFrom(viewAzimuth_, u1, u2); }
+
+float LightDistribution::Pdf(const float light[3]) const { return PdfFrom(viewAzimuth_, light); }
+
+LightSample LightDistribution::SampleFrom(float viewAzimuth, float u1, float u2) const {
   LightSample s;
   if (cdf_.empty()) return s;
   u1 = std::clamp(u1, 0.0f, std::nextafter(1.0f, 0.0f));
@@ -331,7 +385,7 @@ LightSample LightDistribution::Sample(float u1, float u2) const {
   // Uniform in sin(beta): the solid angle element is cos(beta) d alpha d beta.
   const float sinBeta = sinBetaEdges_[j] + u2 * (sinBetaEdges_[j + 1] - sinBetaEdges_[j]);
   const float beta = std::asin(std::clamp(sinBeta, -1.0f, 1.0f));
-  const shared::BtfDirectionF dir = shared::BtfOnionSlicesToLightF(viewAzimuth_, shared::BtfOnionSlicesF{alpha, beta});
+  const shared::BtfDirectionF dir = shared::BtfOnionSlicesToLightF(viewAzimuth, shared::BtfOnionSlicesF{alpha, beta});
   const float len = std::sqrt(dir.x * dir.x + dir.y * dir.y + dir.z * dir.z);
   s.direction[0] = dir.x / len;
   s.direction[1] = dir.y / len;
@@ -340,10 +394,10 @@ LightSample LightDistribution::Sample(float u1, float u2) const {
   return s;
 }
 
-float LightDistribution::Pdf(const float light[3]) const {
+float LightDistribution::PdfFrom(float viewAzimuth, const float light[3]) const {
   if (cdf_.empty() || !(light[2] > 0.0f)) return 0.0f;
   const shared::BtfOnionSlicesF o =
-      shared::BtfLightToOnionSlicesF(viewAzimuth_, shared::BtfDirectionF{light[0], light[1], light[2]});
+      shared::BtfLightToOnionSlicesF(viewAzimuth, shared::BtfDirectionF{light[0], light[1], light[2]});
   const auto cell = [](const std::vector<float>& e, float v) {
     const std::size_t n = e.size() - 1;
     const std::size_t at = std::upper_bound(e.begin() + 1, e.end() - 1, v) - (e.begin() + 1);

@@ -123,5 +123,46 @@ TEST(Sampling, DensityIsProportionalToTheNearestNeighbourLuminance) {
   EXPECT_NEAR(median * d.Total(), 1.0, 1e-3);
 }
 
+// The batched forms share a tabulation between queries at one texel and nearest view sample and
+// rotate it to each query's own view azimuth: they must give what each query's own distribution
+// gives, bit for bit (same table, same arithmetic).
+TEST(Sampling, BatchedSamplesAndPdfsEqualPerQueryDistributions) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f), s(-1.0f, 1.0f);
+  std::vector<eval::CartesianQuery> queries(3000);
+  std::vector<float> u1(queries.size()), u2(queries.size());
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    eval::CartesianQuery& q = queries[i];
+    // A few texels and views, so that many queries share a table and every one differs slightly.
+    q.x = 0.25f * float(i % 4) + 0.01f * u(rng);
+    q.y = 0.5f + 0.01f * u(rng);
+    q.view[0] = s(rng);
+    q.view[1] = s(rng);
+    q.view[2] = 0.2f + u(rng);
+    q.light[0] = s(rng);
+    q.light[1] = s(rng);
+    q.light[2] = u(rng);
+    u1[i] = u(rng);
+    u2[i] = u(rng);
+  }
+  std::vector<eval::LightSample> samples(queries.size());
+  std::vector<float> pdfs(queries.size());
+  Material().SampleLights(queries, u1, u2, samples);
+  Material().LightPdfs(queries, pdfs);
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const eval::CartesianQuery& q = queries[i];
+    const float azimuth = std::atan2(q.view[1], q.view[0]);
+    const float elevation = std::atan2(std::hypot(q.view[0], q.view[1]), q.view[2]);
+    const eval::LightDistribution d =
+        Material().LightDistributionAt(q.x, q.y, azimuth < 0 ? azimuth + 2 * std::numbers::pi_v<float> : azimuth, elevation);
+    const eval::LightSample one = d.Sample(u1[i], u2[i]);
+    ASSERT_EQ(samples[i].pdf, one.pdf) << i;
+    for (int c = 0; c < 3; ++c) ASSERT_EQ(samples[i].direction[c], one.direction[c]) << i;
+    ASSERT_EQ(pdfs[i], d.Pdf(q.light)) << i;
+  }
+  std::vector<float> wrongSize(1);
+  EXPECT_THROW(Material().LightPdfs(queries, wrongSize), eval::Error);
+}
+
 }  // namespace
 }  // namespace btf

@@ -109,6 +109,10 @@ class BTFCUT_EVAL_API LightDistribution {
 
  private:
   friend class Material;
+  // The same table seen from another view azimuth (a batch's query at the same texel and nearest
+  // view sample: same cells, rotated with the view).
+  LightSample SampleFrom(float viewAzimuth, float u1, float u2) const;
+  float PdfFrom(float viewAzimuth, const float light[3]) const;
   float viewAzimuth_ = 0;
   std::vector<float> alphaEdges_, sinBetaEdges_, betaEdges_;
   std::vector<double> cdf_;  // over cells, alpha-major
@@ -160,6 +164,13 @@ class BTFCUT_EVAL_API Material {
 
   LightDistribution LightDistributionAt(float x, float y, float viewAzimuth, float viewElevation,
                                         Wrap wrap = Wrap::kTile) const;
+  // LightDistributionAt(...).Sample / .Pdf for a batch (the view vectors of CartesianQuery; the
+  // light is ignored by SampleLights): queries at the same texel and nearest view sample share
+  // one tabulation, which is what makes a renderer's wavefront affordable. u1, u2, out: one per query.
+  void SampleLights(std::span<const CartesianQuery> queries, std::span<const float> u1,
+                    std::span<const float> u2, std::span<LightSample> out, Wrap wrap = Wrap::kTile) const;
+  void LightPdfs(std::span<const CartesianQuery> queries, std::span<float> out,
+                 Wrap wrap = Wrap::kTile) const;
 
   // The generated OpenCL C program for an interpolation mode (built or not).
   std::string GeneratedSource(Interpolation interpolation) const;
