@@ -62,7 +62,12 @@ class RawNearestBtf:
         self.build_seconds = time.perf_counter() - start
         self.file_bytes = self.table.nbytes  # what it holds in memory, in place of a file
 
-    def evaluate(self, wi, wo, uv):
+    def evaluate(self, wi, wo, uv, chunk=1 << 18):
+        # In chunks: the distance matrices are 81 floats per lane and direction.
+        n = len(wi)
+        if n > chunk:
+            return np.concatenate([self.evaluate(wi[k:k + chunk], wo[k:k + chunk], uv[k:k + chunk])
+                                   for k in range(0, n, chunk)])
         wi = np.asarray(wi, dtype=np.float32)
         wo = np.asarray(wo, dtype=np.float32)
         wi = wi / np.maximum(np.linalg.norm(wi, axis=1, keepdims=True), 1e-20)
@@ -93,8 +98,12 @@ def register(mi, progress=print):
     import btfcut
     import btfcut.mitsuba
 
+    tables = {}  # one table per file, shared by the scene's BSDFs as btfcut's plugin shares its Material
+
     def open_raw(filename, props, interpolation, backend):
-        with btfcut.Material(filename, interpolation="nearest", backend=backend) as material:
-            return RawNearestBtf(material, progress)
+        if filename not in tables:
+            with btfcut.Material(filename, interpolation="nearest", backend=backend) as material:
+                tables[filename] = RawNearestBtf(material, progress)
+        return tables[filename]
 
     return btfcut.mitsuba.register("raw_nn_btf", open_material=open_raw)

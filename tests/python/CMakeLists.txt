@@ -21,7 +21,7 @@ set(python_test_env
   "BTFCUT_TEMP_DIR=${CMAKE_BINARY_DIR}/test-tmp"
   "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache"
   "DRJIT_LIBLLVM_PATH=${BTFCUT_LIBLLVM19}")
-foreach(name python_material mitsuba_plane mitsuba_chi2)
+foreach(name python_material mitsuba_plane mitsuba_chi2 mitsuba_render_example)
   add_test(NAME ${name} COMMAND ${mitsuba_venv}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
   set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED mitsuba_venv TIMEOUT 300 LABELS mitsuba
                        ENVIRONMENT "${python_test_env}")
