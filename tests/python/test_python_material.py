@@ -86,6 +86,15 @@ class Metadata(unittest.TestCase):
                 self.assertEqual(m.material_index, 0)
                 self.assertEqual(m.file_bytes, os.path.getsize(path))
                 self.assertIn(m.name, repr(m))
+                # Chosen by name and by index: the same material (a set's other members are
+                # covered by the C++ API's materials tests; no multi-material file is bundled).
+                with btfcut.Material(path, backend="cpu", material=m.name) as by_name, \
+                        btfcut.Material(path, backend="cpu", material=0) as by_index:
+                    self.assertEqual((by_name.material_index, by_index.material_index), (0, 0))
+                    wi, wo, uv = random_queries(2, 256)
+                    np.testing.assert_array_equal(by_name.evaluate(wi, wo, uv), m.evaluate(wi, wo, uv))
+                with self.assertRaisesRegex(btfcut.InvalidArgumentError, f"no material {len(m.materials)}"):
+                    btfcut.Material(path, backend="cpu", material=len(m.materials))
 
 
 class Sampling(unittest.TestCase):

@@ -10,6 +10,9 @@ target_link_libraries(test_previewer_int PRIVATE btfcut::previewer_int btfcut::s
 target_include_directories(test_previewer_int PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 set_target_properties(test_previewer_int PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_dependencies(test_previewer_int previewer_int previewer)
+# The bundled codeBTF config runs on the Evaluator's golden file.
+target_compile_definitions(test_previewer_int PRIVATE
+  BTFCUT_EVALUATOR_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/components/evaluator/golden")
 
 if(BTFCUT_XVFB_RUN)
   add_test(NAME previewer_int COMMAND ${BTFCUT_XVFB_RUN} -a -s "-screen 0 640x480x24 -noreset" $<TARGET_FILE:test_previewer_int>)

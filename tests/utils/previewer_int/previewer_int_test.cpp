@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 
 namespace btf::preview {
@@ -156,6 +157,23 @@ TEST_F(PreviewerInt, ConfigAndUsageErrors) {
   EXPECT_NE(r.err.find("interpolaton"), std::string::npos) << r.err;
   r = btf::test::RunTool("previewer_int", InteractiveConfig("ok.xml", "") + " --screenshot x.png", dir_.Path().string());
   EXPECT_EQ(r.exitCode, 2) << r.err;
+}
+
+// The bundled codeBTF config on a real codeBTF, run as users run it (progress on): it renders, and
+// a frame is not a log line (each frame's Render used to finish a "rendering" progress bar).
+TEST_F(PreviewerInt, BundledCodeBtfConfigRendersWithoutAProgressLinePerFrame) {
+  const std::string config = std::string(std::getenv("BTFCUT_DATA_DIR")) + "/configs/previewer_int_codebtf.xml";
+  const std::string code = std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF";
+  const auto r = btf::test::RunTool("previewer_int", config + " " + code + " --frames 3 --screenshot " + dir_.File("code.png") +
+                                                         " --report " + dir_.File("r.json"),
+                                    dir_.Path().string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(btf::test::Slurp(dir_.File("r.json")));
+  EXPECT_EQ(report["viewer"]["frames"], 3);
+  EXPECT_GT(report["viewer"]["evaluationsPerFrame"].get<double>(), 5000);
+  EXPECT_NE(report["viewer"]["sampler"].get<std::string>().find("codeBTF"), std::string::npos) << report["viewer"]["sampler"];
+  EXPECT_EQ(r.err.find("rendering"), std::string::npos) << r.err;
+  EXPECT_EQ(image::ReadFloat(dir_.File("code.png")).spec.width, 192);
 }
 
 }  // namespace

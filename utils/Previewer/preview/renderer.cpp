@@ -12,6 +12,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace btf::preview {
@@ -58,7 +59,8 @@ RenderResult Render(Rasterizer& rasterizer, Sampler& sampler, const RenderOption
   }
   if (auto* dump = dynamic_cast<DumpSampler*>(&sampler)) dump->Prepare(result.width, result.height, labels, passCounts);
 
-  cli::Progress progress("rendering", totalPasses, "passes");
+  std::optional<cli::Progress> progress;
+  if (options.progress) progress.emplace("rendering", totalPasses, "passes");
   std::vector<BtfCoordinate> batch;
   std::vector<std::uint32_t> where;
   std::vector<float> factor;
@@ -91,7 +93,7 @@ RenderResult Render(Rasterizer& rasterizer, Sampler& sampler, const RenderOption
       }
       result.stats.rasterSeconds += Since(start);
       ++result.stats.passes;
-      progress.Advance();
+      if (progress) progress->Advance();
       if (batch.empty()) {
         ++result.stats.passesSkipped;
         continue;
@@ -130,7 +132,7 @@ RenderResult Render(Rasterizer& rasterizer, Sampler& sampler, const RenderOption
     }
     result.subImages.push_back(std::move(image));
   }
-  progress.Finish();
+  if (progress) progress->Finish();
   sampler.Finish();
   return result;
 }

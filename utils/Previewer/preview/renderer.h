@@ -14,6 +14,9 @@ namespace btf::preview {
 struct RenderOptions {
   int threads = 2;             // evaluation threads (the machines are shared: 2 by default)
   std::size_t batch = 4096;    // coordinates per Evaluate() call
+  // A progress bar on stderr (cli::Progress). previewer_int renders a frame at a time and turns it
+  // off: a bar per frame would be a log line per frame.
+  bool progress = true;
 };
 
 struct SubImage {

@@ -258,6 +258,7 @@ ViewerStats RunViewer(const InteractiveConfig& config, const ScriptOptions& scri
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     RenderOptions renderOptions;
     renderOptions.threads = config.view.threads;
+    renderOptions.progress = false;  // the window title shows the rate; a log line per frame would not help
     std::vector<std::uint8_t> rgb;
     double frameSum = 0, rasterSum = 0, sampleSum = 0;
     std::uint64_t evaluations = 0;
