@@ -22,14 +22,17 @@ _SAMPLING = ("btf", "cosine")
 
 def shading_weights(view, light, values, fade_above_deg):
     """What eval() returns for BTF values (n, channels) at local view and light rows (n, 3): the
-    Previewer's cosine rule, zero where either direction is at or below the horizon, never NaN."""
+    Previewer's cosine rule, zero where either direction is at or below the horizon, never NaN
+    and never negative."""
     cos_fade = math.cos(math.radians(fade_above_deg))
     view_z = view[:, 2]
     light_z = light[:, 2]
     fade = np.where(light_z >= cos_fade, 1.0, light_z / np.float32(max(cos_fade, 1e-6))).astype(np.float32)
     fade = np.where((view_z > 0) & (light_z > 0), fade, 0.0).astype(np.float32)
+    # Quantised codebooks can decode a dark value slightly below zero; radiance cannot be negative
+    # (and Mitsuba's film rejects such samples), so those become 0, as non-finite ones do.
     out = values * fade[:, None]
-    return np.where(np.isfinite(out), out, 0.0).astype(np.float32)
+    return np.where(np.isfinite(out) & (out > 0), out, 0.0).astype(np.float32)
 
 
 def to_btf_frame(rows):

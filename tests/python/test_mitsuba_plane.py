@@ -24,16 +24,20 @@ SIZE = 64
 CAMERA = {"position": (0.3, -2.4, 2.0), "target": (0.0, 0.1, 0.0), "up": (0, 0, 1), "fov_deg": 40.0}
 TILT_DEG = 15.0
 TILES = 2
-LIGHT_DEG = (50.0, 235.0)  # elevation from +z, azimuth from +x: towards the light
+# Elevation from +z, azimuth from +x, towards the light: one well above the horizon, one grazing
+# (above the 75-degree fade on most of the plane, so that the Previewer's fade is compared too).
+LIGHT_DEG = (50.0, 235.0)
+GRAZING_LIGHT_DEG = (80.0, 0.0)  # about 80 degrees from the tilted normal
 # MSSIM of the two linear images (dynamic range 1; the material's values stay below it). The issue
 # asks >= 0.98 at converged spp. Measured when written: MSSIM 1 - 1e-12, linear RMSE 7e-8 (float
 # against double ray set-up). Flipping the texture's v gives MSSIM 0.77 (4D) / 0.60 (6D), a second
-# cosine 0.965 / 0.962: each fails. The RMSE bound leaves room for a few pixels at texel edges.
+# cosine 0.965 / 0.962, no horizon fade under the grazing light 0.904: each fails. The RMSE bound
+# leaves room for a few pixels at texel edges.
 MIN_MSSIM = 0.98
 MAX_LINEAR_RMSE = 1e-3
 
 
-def previewer_image(workdir, interpolation):
+def previewer_image(workdir, interpolation, light_deg):
     scene = f"""<?xml version="1.0" encoding="UTF-8"?>
 <BTFCut version="1.0"><Previewer>
   <Sampler type="codeBTF" file="{support.LDR}" interpolation="{interpolation}" backend="cpu" fadeAboveDeg="75"/>
@@ -43,7 +47,7 @@ def previewer_image(workdir, interpolation):
               up="{' '.join(map(str, CAMERA['up']))}" fovDeg="{CAMERA['fov_deg']}"/>
       <Object type="plane" size="2" tiltDeg="{TILT_DEG}"/>
       <Mapping tilesU="{TILES}" tilesV="{TILES}" tiling="repeat"/>
-      <Lighting><Directional direction="{LIGHT_DEG[0]} {LIGHT_DEG[1]}" irradiance="1"/></Lighting>
+      <Lighting><Directional direction="{light_deg[0]} {light_deg[1]}" irradiance="1"/></Lighting>
     </Scene>
   </Rasterizer>
   <Output exr="{workdir}/previewer.exr" exposure="0" columns="1"/>
@@ -56,8 +60,8 @@ def previewer_image(workdir, interpolation):
     return os.path.join(workdir, "previewer.exr")
 
 
-def mitsuba_scene(interpolation):
-    e, a = (math.radians(x) for x in LIGHT_DEG)
+def mitsuba_scene(interpolation, light_deg):
+    e, a = (math.radians(x) for x in light_deg)
     towards = [math.cos(a) * math.sin(e), math.sin(a) * math.sin(e), math.cos(e)]
     T = mi.ScalarTransform4f
     return {
@@ -87,26 +91,46 @@ def mssim(workdir, reference, test):
 
 
 class PlaneAgainstPreviewer(unittest.TestCase):
-    def render_and_compare(self, variant, interpolation):
+    def render_and_compare(self, variant, interpolation, light_deg):
         workdir = support.temp_dir(f"mitsuba-plane-{variant}")
         mi.set_variant(variant)
         btfcut.mitsuba.register()
-        image = mi.render(mi.load_dict(mitsuba_scene(interpolation)))
+        image = mi.render(mi.load_dict(mitsuba_scene(interpolation, light_deg)))
         ours = os.path.join(workdir, "mitsuba.exr")
         mi.Bitmap(image).write(ours)
         pixels = np.array(image)
         self.assertTrue(np.isfinite(pixels).all())
         self.assertGreater(pixels.mean(), 0.01)  # lit, not black
-        quality = mssim(workdir, previewer_image(workdir, interpolation), ours)
+        quality = mssim(workdir, previewer_image(workdir, interpolation, light_deg), ours)
         print(f"{variant} {interpolation}: {json.dumps(quality)}")
         self.assertGreaterEqual(quality["quality"]["mssim"], MIN_MSSIM)
         self.assertLessEqual(quality["quality"]["rmse"], MAX_LINEAR_RMSE)
 
     def test_scalar_rgb_4d(self):
-        self.render_and_compare("scalar_rgb", "4d")
+        self.render_and_compare("scalar_rgb", "4d", LIGHT_DEG)
 
     def test_llvm_ad_rgb_6d(self):
-        self.render_and_compare("llvm_ad_rgb", "6d")
+        self.render_and_compare("llvm_ad_rgb", "6d", LIGHT_DEG)
+
+    def test_llvm_ad_rgb_4d_grazing_light(self):
+        self.render_and_compare("llvm_ad_rgb", "4d", GRAZING_LIGHT_DEG)
+
+
+class CosineRule(unittest.TestCase):
+    """shading_weights: the Previewer's LightFactor (renderer.h) for data that include the cosine."""
+
+    def test_fade_horizon_and_bad_values(self):
+        def light(deg):
+            return [math.sin(math.radians(deg)), 0.0, math.cos(math.radians(deg))]
+        view = np.array([[0, 0, 1]] * 6, dtype=np.float32)
+        lights = np.array([light(0), light(60), light(80), light(90.5), light(30), light(30)], dtype=np.float32)
+        values = np.array([[0.5] * 3, [0.5] * 3, [0.5] * 3, [0.5] * 3, [-0.01] * 3, [np.nan] * 3], dtype=np.float32)
+        w = btfcut.mitsuba.shading_weights(view, lights, values, 75.0)
+        cos80, cos75 = math.cos(math.radians(80)), math.cos(math.radians(75))
+        # float32 arithmetic: 1e-6 relative.
+        np.testing.assert_allclose(w[:, 0], [0.5, 0.5, 0.5 * cos80 / cos75, 0, 0, 0], rtol=1e-6, atol=0)
+        below = btfcut.mitsuba.shading_weights(np.array([light(91)], dtype=np.float32), lights[:1], values[:1], 75.0)
+        self.assertEqual(float(below.max()), 0.0)
 
 
 if __name__ == "__main__":
