@@ -37,3 +37,16 @@ add_dependencies(btfcut_installed ${BTFCUT_TOOLS} btfcut_evaluator)
 # development) belongs with a checkout whose host code matches them.
 install(DIRECTORY ${BTFCUT_DATA_DIR}/ DESTINATION ${BTFCUT_INSTALL_DATADIR} COMPONENT tools
         PATTERN OpenCL EXCLUDE)
+
+# The Mitsuba 3 plugin as users run it outside a checkout (docs/mitsuba.md): the Python package's
+# sources, the example scene and its scripts, in the checkout's layout under share/btfcut/mitsuba,
+# so that share/btfcut/mitsuba/scripts/mitsuba/render.sh sets up its venv from them.
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/python DESTINATION ${BTFCUT_INSTALL_DATADIR}/mitsuba COMPONENT tools
+        PATTERN __pycache__ EXCLUDE PATTERN build EXCLUDE PATTERN *.egg-info EXCLUDE)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/mitsuba DESTINATION ${BTFCUT_INSTALL_DATADIR}/mitsuba/examples
+        COMPONENT tools PATTERN __pycache__ EXCLUDE)
+install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/mitsuba/render.sh ${CMAKE_SOURCE_DIR}/scripts/mitsuba/benchmark.sh
+                 ${CMAKE_SOURCE_DIR}/scripts/mitsuba/setup-venv.sh
+        DESTINATION ${BTFCUT_INSTALL_DATADIR}/mitsuba/scripts/mitsuba COMPONENT tools)
+install(FILES ${CMAKE_SOURCE_DIR}/scripts/mitsuba/env.sh ${CMAKE_SOURCE_DIR}/scripts/mitsuba/requirements.txt
+        DESTINATION ${BTFCUT_INSTALL_DATADIR}/mitsuba/scripts/mitsuba COMPONENT tools)

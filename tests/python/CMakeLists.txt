@@ -12,6 +12,9 @@ set_tests_properties(mitsuba_venv PROPERTIES FIXTURES_SETUP mitsuba_venv TIMEOUT
 # Dr.Jit's LLVM backend (llvm_ad_rgb) needs LLVM 19 (scripts/install-deps.sh: libllvm19).
 find_file(BTFCUT_LIBLLVM19 NAMES libLLVM.so.19.1 libLLVM-19.so
           PATHS /usr/lib/x86_64-linux-gnu /usr/lib/llvm-19/lib NO_DEFAULT_PATH)
+if(NOT BTFCUT_LIBLLVM19)
+  message(WARNING "libLLVM 19 not found: the llvm_ad_rgb tests will fail; run scripts/install-deps.sh (libllvm19)")
+endif()
 set(python_test_env
   "BTFCUT_EVALUATOR_LIBRARY=$<TARGET_FILE:btfcut_evaluator>"
   "BTFCUT_EVALUATE_REFERENCE=$<TARGET_FILE:evaluate_reference>"
