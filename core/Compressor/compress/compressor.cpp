@@ -9,6 +9,7 @@
 #include "compress/modifier_use.h"
 #include "compress/pipeline.h"
 #include "compress/run_fingerprint.h"
+#include "compress/shards.h"
 #include "compress/window.h"
 #include "btfcut/cli/progress.h"
 #include "btfcut/cli/tool.h"
@@ -152,162 +153,28 @@ void CheckAgainstInputs(const CompressorConfig& config, const std::vector<Materi
   CheckComparisonTexels(config.comparisonImages, largest);
 }
 
-}  // namespace
-
-void CheckConfig(const CompressorConfig& config) {
-  const std::vector<MaterialInput> inputs = OpenMaterials(config);
-  CheckAgainstInputs(config, inputs);
-  CpuBackend cpu;
-  Pipeline pipeline(config.pipeline, inputs[0].Header(), cpu);
-  for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);
+// The stages' figures and the modifiers' use (every run that compresses, shards included).
+void ReportStages(cli::Report* report, const CompressionResult& result, const Pipeline& pipeline) {
+  if (!report) return;
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& s : result.stages) {
+    nlohmann::json entries = nlohmann::json::object();
+    for (const auto& [id, rows] : s.entries) entries[id] = rows;
+    stages.push_back({{"name", s.name}, {"material", s.material}, {"texels", s.texels}, {"seconds", s.seconds},
+                      {"seconds_per_texel", s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0},
+                      {"comparisons", s.comparisons},
+                      {"pruned", s.pruned},
+                      {"entries", entries}});
+  }
+  report->Set("stages", stages);
+  report->Set("modifiers", ModifierUseJson(pipeline));
 }
 
-CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli::Report* report,
-                           const std::function<void(Pipeline&, std::uint64_t)>& afterTexel) {
-  std::vector<MaterialInput> inputs = OpenMaterials(config);  // a set that does not fit fails here
-  CheckAgainstInputs(config, inputs);
+// From the compressed codebooks to the written codeBTF (a whole run, or merged shards): the
+// refinement, postprocessing, the file, its decoded quality and the report.
+void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vector<MaterialInput>& inputs, const Backend& backend,
+            cli::Report* report, CompressionResult& result) {
   const format::OnionBtfHeader& header = inputs[0].Header();
-  Pipeline pipeline(config.pipeline, header, backend);
-  for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);  // config errors first
-  std::vector<std::uint64_t> texelCounts;
-  for (const MaterialInput& in : inputs) texelCounts.push_back(in.Header().material.TexelCount());
-  MaterialsNode& root = pipeline.Materials();
-  root.SetMaterials(texelCounts);
-
-  CompressionResult result;
-  log::Info("compressing {} ({} x {} texels, {} channels, discretization {} x {} x {} x {}) on the {} backend{}",
-            inputs[0].name, header.material.width, header.material.height, header.material.Channels(),
-            header.discretization.viewAzimuths.size(), header.discretization.viewElevations.size(),
-            header.discretization.alphas.size(), header.discretization.betas.size(), backend.Name(),
-            inputs.size() > 1 ? fmt::format(", the first of a set of {} materials sharing the codebooks", inputs.size()) : "");
-  // stateBTF: what a resume continues from, and when the next snapshot is due. A set runs its
-  // stages once per material; the snapshot's stage counts these steps, material-major.
-  const std::uint32_t stageCount = static_cast<std::uint32_t>(config.stages.size());
-  const std::uint32_t steps = static_cast<std::uint32_t>(inputs.size()) * stageCount;
-  const bool resuming = !config.state.resume.empty();
-  // Reads every input once, so only for runs that snapshot or resume.
-  const std::string fingerprint =
-      resuming || !config.state.target.empty() ? RunFingerprint(config, backend.Name()) : std::string();
-  format::StateBtf resume;
-  if (resuming) {
-    resume = format::ReadStateBtf(config.state.resume);
-    if (const std::string difference = FingerprintDifference(resume.fingerprint, fingerprint); !difference.empty()) {
-      throw DataError(config.state.resume, "fingerprint",
-                      "the snapshot belongs to another run (its configuration, input, backend or format differ): " +
-                          difference);
-    }
-    if (resume.stage >= steps) throw DataError(config.state.resume, "stage", "past the last stage");
-    pipeline.LoadState(config.state.resume, resume);
-    log::Info("resuming from {}: material '{}', stage '{}', {} texels done", config.state.resume,
-              inputs[resume.stage / stageCount].name, config.stages[resume.stage % stageCount].name, resume.texelsDone);
-  }
-  std::uint64_t texelsDone = 0, sinceSnapshot = 0;
-  auto lastSnapshot = std::chrono::steady_clock::now();
-  const auto snapshot = [&](std::uint32_t step, std::uint64_t stageTexels) {
-    format::StateBtf state;
-    state.fingerprint = fingerprint;
-    state.stage = step;
-    state.stageTexels = stageTexels;
-    state.texelsDone = texelsDone;
-    pipeline.SaveState(state);
-    format::WriteStateBtf(config.state.target, state);
-    sinceSnapshot = 0;
-    lastSnapshot = std::chrono::steady_clock::now();
-    log::Debug("snapshot {}: step {}, {} texels done", config.state.target, step, texelsDone);
-  };
-  const auto snapshotDue = [&] {
-    if (config.state.target.empty()) return false;
-    if (config.state.texels > 0 && sinceSnapshot >= config.state.texels) return true;
-    return config.state.seconds > 0 &&
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - lastSnapshot).count() >= config.state.seconds;
-  };
-  std::optional<ComparisonImages> images;
-  if (config.comparisonImages.Enabled()) images.emplace(config.comparisonImages, header);
-  std::vector<float> original, reconstructed;
-  for (std::uint32_t m = 0; m < inputs.size(); ++m) {
-    format::OnionBtfReader& reader = *inputs[m].reader;
-    const MaterialInfo& material = reader.Header().material;
-    root.SelectMaterial(m);
-    CellManager cells(material.width, material.height);
-    CellQueue queue;
-    // Block units read the centre texel only: loading and transforming its 11 x 11 neighbours
-    // for them was a fifth of the compression time.
-    WindowManager windows(reader, pipeline.UsesWindow() ? config.window.size : 1, config.window.sigma,
-                          config.window.cacheBytes);
-    if (inputs.size() > 1) log::Info("material {} of {}: {} ({} x {} texels)", m + 1, inputs.size(), inputs[m].name, material.width, material.height);
-    for (std::uint32_t stageIndex = 0; stageIndex < stageCount; ++stageIndex) {
-      const StageConfig& stage = config.stages[stageIndex];
-      const std::uint32_t step = m * stageCount + stageIndex;
-      pipeline.ApplyStage(stage);
-      // The queue is a pure function of the stages, so a resume rebuilds it and skips what the
-      // snapshot already holds.
-      const std::vector<std::uint64_t> texels = queue.Fill(cells, stage);
-      std::uint64_t skip = 0;
-      if (resuming) skip = step < resume.stage ? texels.size() : step == resume.stage ? resume.stageTexels : 0;
-      if (skip > texels.size()) throw DataError(config.state.resume, "stage texels", "more than the stage has");
-      for (std::uint64_t i = 0; i < skip; ++i) {
-        if (!root.Written(root.RowOf(texels[i]))) throw DataError(config.state.resume, "Materials", "a texel the state counts as done was not written");
-        cells.MarkProcessed(texels[i]);
-      }
-      texelsDone += skip;
-      const auto comparisons = [&] {
-        std::uint64_t total = 0;
-        for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) total += pipeline.GetNode(i).Stats().comparisons;
-        return total;
-      };
-      const std::uint64_t comparisonsBefore = comparisons();
-      const std::uint64_t prunedBefore = pipeline.PrunedPairs();
-      const auto start = std::chrono::steady_clock::now();
-      {
-        cli::Progress progress("stage " + stage.name, texels.size() - skip, "texels");
-        for (std::uint64_t i = skip; i < texels.size(); ++i) {
-          const std::uint64_t texel = texels[i];
-          windows.Load(texel, pipeline.GetWindow());
-          pipeline.CompressTexel(texel);
-          if (images && config.comparisonImages.Wants(texel)) {
-            original.resize(reader.Header().ValuesPerTexel());
-            reconstructed.resize(original.size());
-            reader.ReadLinear(texel, 1, original);
-            pipeline.ReconstructTexel(texel, reconstructed);
-            images->Write(inputs[m].name, texel, original, reconstructed);
-          }
-          cells.MarkProcessed(texel);
-          ++texelsDone;
-          ++sinceSnapshot;
-          if (snapshotDue()) snapshot(step, i + 1);
-          if (afterTexel) afterTexel(pipeline, texel);
-          progress.Advance();
-        }
-      }
-      StageResult s;
-      s.name = stage.name;
-      s.material = inputs[m].name;
-      s.texels = texels.size() - skip;
-      s.comparisons = comparisons() - comparisonsBefore;
-      s.pruned = pipeline.PrunedPairs() - prunedBefore;
-      s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
-        if (const auto* book = pipeline.GetNode(i).GetCodebook()) s.entries.emplace_back(pipeline.Layout().nodes[i].id, book->Rows());
-      }
-      std::string entries;
-      for (const auto& [id, rows] : s.entries) entries += fmt::format(" {}={}", id, rows);
-      log::Info("stage '{}'{}: {} texels ({} order) in {:.2f} s ({:.4f} s per texel), {} comparisons ({} pruned); entries:{}",
-                s.name, inputs.size() > 1 ? " of " + s.material : std::string(), s.texels, ToString(stage.order), s.seconds,
-                s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0, s.comparisons, s.pruned, entries);
-      if (report) report->AddPhaseSeconds(inputs.size() > 1 ? "stage " + s.name + " of " + s.material : "stage " + s.name, s.seconds);
-      result.stages.push_back(s);
-    }
-    if (cells.Processed() != cells.Count()) {
-      throw Error(fmt::format("{} of {} texels{} were not compressed by any stage: end the stages with texels=\"rest\"",
-                              cells.Count() - cells.Processed(), cells.Count(),
-                              inputs.size() > 1 ? " of " + inputs[m].name : std::string()));
-    }
-    for (std::uint64_t t = 0; t < cells.Count(); ++t) {
-      const std::uint64_t writes = root.WriteCount(root.RowOf(t));
-      if (writes != 1) throw InternalError(fmt::format("texel {} of {} was compressed {} times", t, inputs[m].name, writes));
-    }
-  }
-
   // Raw size: the sum over the materials (docs/compressor.md, ratio convention).
   std::vector<RawSize> raws;
   for (const MaterialInput& in : inputs) {
@@ -361,20 +228,9 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
               result.rmse, result.relativeRmse);
   }
 
+  ReportStages(report, result, pipeline);
   if (report) {
     report->AddPhaseSeconds("postprocess and write", postSeconds);
-    nlohmann::json stages = nlohmann::json::array();
-    for (const auto& s : result.stages) {
-      nlohmann::json entries = nlohmann::json::object();
-      for (const auto& [id, rows] : s.entries) entries[id] = rows;
-      stages.push_back({{"name", s.name}, {"material", s.material}, {"texels", s.texels}, {"seconds", s.seconds},
-                        {"seconds_per_texel", s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0},
-                        {"comparisons", s.comparisons},
-                        {"pruned", s.pruned},
-                        {"entries", entries}});
-    }
-    report->Set("stages", stages);
-    report->Set("modifiers", ModifierUseJson(pipeline));
     report->Set("codebooks", SizesJson(result.codebooks));
     report->Set("output.file", config.output);
     report->Set("output.bytes", result.codeBtfBytes);
@@ -395,19 +251,321 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     report->Set("materials", materials);
     report->Set("backend", backend.Name());
   }
+}
+
+}  // namespace
+
+void CheckConfig(const CompressorConfig& config) {
+  const std::vector<MaterialInput> inputs = OpenMaterials(config);
+  CheckAgainstInputs(config, inputs);
+  CpuBackend cpu;
+  Pipeline pipeline(config.pipeline, inputs[0].Header(), cpu);
+  for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);
+}
+
+CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli::Report* report,
+                           const std::function<void(Pipeline&, std::uint64_t)>& afterTexel) {
+  std::vector<MaterialInput> inputs = OpenMaterials(config);  // a set that does not fit fails here
+  CheckAgainstInputs(config, inputs);
+  const format::OnionBtfHeader& header = inputs[0].Header();
+  Pipeline pipeline(config.pipeline, header, backend);
+  for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);  // config errors first
+  std::vector<std::uint64_t> texelCounts;
+  for (const MaterialInput& in : inputs) texelCounts.push_back(in.Header().material.TexelCount());
+  MaterialsNode& root = pipeline.Materials();
+  root.SetMaterials(texelCounts);
+
+  CompressionResult result;
+  log::Info("compressing {} ({} x {} texels, {} channels, discretization {} x {} x {} x {}) on the {} backend{}",
+            inputs[0].name, header.material.width, header.material.height, header.material.Channels(),
+            header.discretization.viewAzimuths.size(), header.discretization.viewElevations.size(),
+            header.discretization.alphas.size(), header.discretization.betas.size(), backend.Name(),
+            inputs.size() > 1 ? fmt::format(", the first of a set of {} materials sharing the codebooks", inputs.size()) : "");
+  // stateBTF: what a resume continues from, and when the next snapshot is due. A set runs its
+  // stages once per material; the snapshot's stage counts these steps, material-major.
+  const std::uint32_t stageCount = static_cast<std::uint32_t>(config.stages.size());
+  const std::uint32_t steps = static_cast<std::uint32_t>(inputs.size()) * stageCount;
+  const ShardConfig& shard = config.shard;
+  if (shard.mode != ShardConfig::Mode::kWhole && inputs.size() > 1) {
+    throw UsageError("--seed-only and --shard take one material, not a <Materials> set");
+  }
+  if (shard.mode != ShardConfig::Mode::kWhole && config.stages.back().amount != StageConfig::Amount::kRest) {
+    config.stages.back().where.Fail("--seed-only and --shard split the last stage: it must take texels=\"rest\"");
+  }
+  // A shard continues from the seed state as a resume would.
+  const std::string resumePath = shard.mode == ShardConfig::Mode::kShard && !shard.seed.empty() ? shard.seed : config.state.resume;
+  const bool resuming = !resumePath.empty();
+  // Reads every input once, so only for runs that snapshot, resume or shard.
+  const std::string fingerprint = resuming || !config.state.target.empty() || shard.mode != ShardConfig::Mode::kWhole
+                                      ? RunFingerprint(config, backend.Name())
+                                      : std::string();
+  format::StateBtf resume;
+  if (resuming) {
+    resume = format::ReadStateBtf(resumePath);
+    if (const std::string difference = FingerprintDifference(resume.fingerprint, fingerprint); !difference.empty()) {
+      throw DataError(resumePath, "fingerprint",
+                      "the snapshot belongs to another run (its configuration, input, backend or format differ): " +
+                          difference);
+    }
+    if (resume.stage >= steps) throw DataError(resumePath, "stage", "past the last stage");
+    if (resume.shard.count != 0) throw DataError(resumePath, "shard", "a shard's state: compressor merge joins it, nothing resumes it");
+    if (shard.mode == ShardConfig::Mode::kShard && (resume.stage + 1 != steps || resume.stageTexels != 0)) {
+      throw DataError(resumePath, "stage", "not a seed state (compressor --seed-only writes one: every stage but the last done)");
+    }
+    pipeline.LoadState(resumePath, resume);
+    log::Info("resuming from {}: material '{}', stage '{}', {} texels done", resumePath,
+              inputs[resume.stage / stageCount].name, config.stages[resume.stage % stageCount].name, resume.texelsDone);
+  }
+  std::uint64_t texelsDone = 0, sinceSnapshot = 0;
+  auto lastSnapshot = std::chrono::steady_clock::now();
+  const auto snapshot = [&](std::uint32_t step, std::uint64_t stageTexels, const std::string& path = {},
+                            format::StateBtfShard shardRecord = {}) {
+    format::StateBtf state;
+    state.fingerprint = fingerprint;
+    state.stage = step;
+    state.stageTexels = stageTexels;
+    state.texelsDone = texelsDone;
+    state.shard = std::move(shardRecord);
+    pipeline.SaveState(state);
+    const std::string& target = path.empty() ? config.state.target : path;
+    format::WriteStateBtf(target, state);
+    sinceSnapshot = 0;
+    lastSnapshot = std::chrono::steady_clock::now();
+    log::Debug("snapshot {}: step {}, {} texels done", target, step, texelsDone);
+  };
+  // Rows of every codebook when the last stage begins: a shard's rows after them are its own.
+  std::vector<std::uint64_t> seedRows;
+  const auto snapshotDue = [&] {
+    if (config.state.target.empty()) return false;
+    if (config.state.texels > 0 && sinceSnapshot >= config.state.texels) return true;
+    return config.state.seconds > 0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - lastSnapshot).count() >= config.state.seconds;
+  };
+  std::optional<ComparisonImages> images;
+  if (config.comparisonImages.Enabled()) images.emplace(config.comparisonImages, header);
+  std::vector<float> original, reconstructed;
+  for (std::uint32_t m = 0; m < inputs.size(); ++m) {
+    format::OnionBtfReader& reader = *inputs[m].reader;
+    const MaterialInfo& material = reader.Header().material;
+    root.SelectMaterial(m);
+    CellManager cells(material.width, material.height);
+    CellQueue queue;
+    // Block units read the centre texel only: loading and transforming its 11 x 11 neighbours
+    // for them was a fifth of the compression time.
+    WindowManager windows(reader, pipeline.UsesWindow() ? config.window.size : 1, config.window.sigma,
+                          config.window.cacheBytes);
+    if (inputs.size() > 1) log::Info("material {} of {}: {} ({} x {} texels)", m + 1, inputs.size(), inputs[m].name, material.width, material.height);
+    for (std::uint32_t stageIndex = 0; stageIndex < stageCount; ++stageIndex) {
+      const StageConfig& stage = config.stages[stageIndex];
+      const std::uint32_t step = m * stageCount + stageIndex;
+      const bool lastStage = stageIndex + 1 == stageCount;
+      if (lastStage && shard.mode == ShardConfig::Mode::kSeedOnly) {
+        snapshot(step, 0, config.output);
+        log::Info("wrote the seed state {} ({} texels done): compressor --shard i/N --seed {} compresses the rest",
+                  config.output, texelsDone, config.output);
+        ReportStages(report, result, pipeline);
+        return result;
+      }
+      if (lastStage) {
+        for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
+          const mlvq::Codebook* book = pipeline.GetNode(i).GetCodebook();
+          seedRows.push_back(book ? book->Rows() : 0);
+        }
+      }
+      pipeline.ApplyStage(stage);
+      // The queue is a pure function of the stages, so a resume rebuilds it and skips what the
+      // snapshot already holds.
+      const std::vector<std::uint64_t> texels = queue.Fill(cells, stage);
+      std::uint64_t skip = 0;
+      if (resuming) skip = step < resume.stage ? texels.size() : step == resume.stage ? resume.stageTexels : 0;
+      if (skip > texels.size()) throw DataError(resumePath, "stage texels", "more than the stage has");
+      for (std::uint64_t i = 0; i < skip; ++i) {
+        if (!root.Written(root.RowOf(texels[i]))) throw DataError(resumePath, "Materials", "a texel the state counts as done was not written");
+        cells.MarkProcessed(texels[i]);
+      }
+      texelsDone += skip;
+      // A shard compresses its share of the last stage only (a seed state has none of it done);
+      // the other texels stay reserved.
+      std::uint64_t begin = skip, end = texels.size();
+      if (lastStage && shard.mode == ShardConfig::Mode::kShard) std::tie(begin, end) = ShareOf(texels.size(), shard.index, shard.count);
+      const auto comparisons = [&] {
+        std::uint64_t total = 0;
+        for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) total += pipeline.GetNode(i).Stats().comparisons;
+        return total;
+      };
+      const std::uint64_t comparisonsBefore = comparisons();
+      const std::uint64_t prunedBefore = pipeline.PrunedPairs();
+      const auto start = std::chrono::steady_clock::now();
+      {
+        cli::Progress progress("stage " + stage.name, end - begin, "texels");
+        for (std::uint64_t i = begin; i < end; ++i) {
+          const std::uint64_t texel = texels[i];
+          windows.Load(texel, pipeline.GetWindow());
+          pipeline.CompressTexel(texel);
+          if (images && config.comparisonImages.Wants(texel)) {
+            original.resize(reader.Header().ValuesPerTexel());
+            reconstructed.resize(original.size());
+            reader.ReadLinear(texel, 1, original);
+            pipeline.ReconstructTexel(texel, reconstructed);
+            images->Write(inputs[m].name, texel, original, reconstructed);
+          }
+          cells.MarkProcessed(texel);
+          ++texelsDone;
+          ++sinceSnapshot;
+          if (snapshotDue()) snapshot(step, i + 1);
+          if (afterTexel) afterTexel(pipeline, texel);
+          progress.Advance();
+        }
+      }
+      StageResult s;
+      s.name = stage.name;
+      s.material = inputs[m].name;
+      s.texels = end - begin;
+      s.comparisons = comparisons() - comparisonsBefore;
+      s.pruned = pipeline.PrunedPairs() - prunedBefore;
+      s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
+        if (const auto* book = pipeline.GetNode(i).GetCodebook()) s.entries.emplace_back(pipeline.Layout().nodes[i].id, book->Rows());
+      }
+      std::string entries;
+      for (const auto& [id, rows] : s.entries) entries += fmt::format(" {}={}", id, rows);
+      log::Info("stage '{}'{}: {} texels ({} order) in {:.2f} s ({:.4f} s per texel), {} comparisons ({} pruned); entries:{}",
+                s.name, inputs.size() > 1 ? " of " + s.material : std::string(), s.texels, ToString(stage.order), s.seconds,
+                s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0, s.comparisons, s.pruned, entries);
+      if (report) report->AddPhaseSeconds(inputs.size() > 1 ? "stage " + s.name + " of " + s.material : "stage " + s.name, s.seconds);
+      result.stages.push_back(s);
+    }
+    if (shard.mode == ShardConfig::Mode::kShard) break;  // the other shards compress the rest
+    if (cells.Processed() != cells.Count()) {
+      throw Error(fmt::format("{} of {} texels{} were not compressed by any stage: end the stages with texels=\"rest\"",
+                              cells.Count() - cells.Processed(), cells.Count(),
+                              inputs.size() > 1 ? " of " + inputs[m].name : std::string()));
+    }
+    for (std::uint64_t t = 0; t < cells.Count(); ++t) {
+      const std::uint64_t writes = root.WriteCount(root.RowOf(t));
+      if (writes != 1) throw InternalError(fmt::format("texel {} of {} was compressed {} times", t, inputs[m].name, writes));
+    }
+  }
+
+  if (shard.mode == ShardConfig::Mode::kShard) {
+    const std::uint64_t shardTexels = result.stages.empty() ? 0 : result.stages.back().texels;
+    snapshot(stageCount - 1, shardTexels, config.output,
+             {shard.index, shard.count, std::filesystem::absolute(config.input).string(), seedRows});
+    log::Info("wrote shard {}/{} ({} texels of the last stage) to {}: compressor merge joins the {} shards", shard.index,
+              shard.count, shardTexels, config.output, shard.count);
+    ReportStages(report, result, pipeline);
+    return result;
+  }
+  Finish(config, pipeline, inputs, backend, report, result);
   return result;
 }
 
+CompressionResult Merge(const CompressorConfig& config, const std::vector<std::string>& shardPaths, bool deduplicate,
+                        Backend& backend, cli::Report* report) {
+  std::vector<MaterialInput> inputs = OpenMaterials(config);
+  if (inputs.size() > 1) throw UsageError("compressor merge joins the shards of one material, not of a <Materials> set");
+  const format::OnionBtfHeader& header = inputs[0].Header();
+  Pipeline pipeline(config.pipeline, header, backend);
+  for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);
+  pipeline.Materials().SetMaterials({header.material.TexelCount()});
+  std::vector<format::StateBtf> shards;
+  for (const std::string& path : shardPaths) shards.push_back(format::ReadStateBtf(path));
+  // The shards must come from this configuration, input and backend, as a resume must.
+  if (const std::string d = FingerprintDifference(shards.at(0).fingerprint, RunFingerprint(config, backend.Name())); !d.empty()) {
+    throw DataError(shardPaths[0], "fingerprint", "a shard of another configuration, input, backend or format than this merge: " + d);
+  }
+  format::StateBtf merged = MergeShards(pipeline.Layout(), shardPaths, shards);
+  shards.clear();
+  const std::uint64_t dropped = deduplicate ? DeduplicateRows(pipeline.Layout(), merged) : 0;
+  pipeline.LoadState(shardPaths[0] + " (merged with the other shards)", merged);
+  std::string entries;
+  for (std::uint32_t i = 1; i < pipeline.NodeCount(); ++i) {
+    if (const auto* book = pipeline.GetNode(i).GetCodebook()) entries += fmt::format(" {}={}", pipeline.Layout().nodes[i].id, book->Rows());
+  }
+  log::Info("merged {} shards of {}; entries:{}{}", shardPaths.size(), config.input, entries,
+            deduplicate ? fmt::format(" ({} equal rows joined)", dropped) : std::string());
+  CompressionResult result;
+  Finish(config, pipeline, inputs, backend, report, result);
+  if (report) report->Set("merge", {{"shards", shardPaths.size()}, {"deduplicate", deduplicate}, {"rows_joined", dropped}});
+  return result;
+}
+
+namespace {
+
+// The backend a config asks for; OpenCL failing at start falls back to the C++ reference.
+struct BackendChoice {
+  std::unique_ptr<opencl::Context> context;
+  std::unique_ptr<Backend> backend;
+};
+
+BackendChoice MakeBackend(const CompressorConfig& config) {
+  BackendChoice b;
+  if (config.compute.useOpenCL) {
+    try {
+      b.context = std::make_unique<opencl::Context>(config.device);
+      b.backend = MakeOpenCLBackend(*b.context, config.compute.minWork);
+    } catch (const Error& e) {
+      // OpenCL failure is not fatal: the C++ references do the same work.
+      log::Warn("OpenCL is not available ({}); running the C++ reference backend", e.what());
+      b.backend.reset();
+    }
+  }
+  if (!b.backend) b.backend = std::make_unique<CpuBackend>();
+  return b;
+}
+
+// compressor merge CONFIG SHARD_0 .. SHARD_N-1 OUT.codeBTF: the config sees the input the shards
+// name as BTFCUT_ARG1 and OUT.codeBTF as BTFCUT_ARG2, as the shards' own runs did.
+int MergeMain(int argc, char** argv) {
+  std::string input;
+  bool deduplicate = false;
+  const auto markerArguments = [&input](const std::vector<std::string>& args) {
+    if (args.size() < 2) throw UsageError("compressor merge CONFIG SHARD_0.stateBTF .. SHARD_N-1.stateBTF OUT.codeBTF");
+    if (input.empty()) input = format::ReadStateBtf(args[0]).shard.input;
+    if (input.empty()) throw DataError(args[0], "shard input", "empty: not a shard's state (give --input IN.onionBTF)");
+    return std::vector<std::string>{input, args.back()};
+  };
+  cli::Tool tool({.name = "compressor-merge",
+                  .summary = "joins the shards of `compressor --shard i/N` into one codeBTF (docs/scale-out.md)",
+                  .arguments = "SHARD_0.stateBTF .. SHARD_N-1.stateBTF OUT.codeBTF",
+                  .configElement = "Compressor",
+                  .usesOpenCL = true,
+                  .markerArguments = markerArguments});
+  tool.App().add_option("--input", input, "the onionBTF the shards compressed (default: the path their states record)")->group("Merge");
+  tool.App().add_flag("--deduplicate", deduplicate, "join rows that several shards created equal (smaller file, same decoded values)")
+      ->group("Merge");
+  return tool.Run(argc, argv, [&](cli::RunContext& ctx) {
+    const std::vector<std::string> shards(ctx.Args().begin(), ctx.Args().end() - 1);
+    CompressorConfig config = ReadCompressorConfig(ctx.ToolConfig(), {input, ctx.Args().back()});
+    config.device = opencl::ApplyDeviceOverrides(config.device, ctx.Options().platform, ctx.Options().device);
+    CheckConfig(config);
+    ctx.FinishConfig();
+    BackendChoice b = MakeBackend(config);
+    Merge(config, shards, deduplicate, *b.backend, &ctx.GetReport());
+  });
+}
+
+}  // namespace
+
 int Main(int argc, char** argv) {
+  if (argc >= 2 && std::string_view(argv[1]) == "merge") return MergeMain(argc - 1, argv + 1);
   cli::Tool tool({.name = "compressor",
-                  .summary = "MLVQ compression of an onionBTF into a codeBTF (thesis 6.3)",
-                  .arguments = "IN.onionBTF OUT.codeBTF",
+                  .summary = "MLVQ compression of an onionBTF into a codeBTF (thesis 6.3); `compressor merge --help` joins shards",
+                  .arguments = "IN.onionBTF OUT.codeBTF (OUT.stateBTF with --seed-only or --shard)",
                   .configElement = "Compressor",
                   .usesOpenCL = true});
-  std::string statePath, resumePath;
+  std::string statePath, resumePath, shardText, seedPath;
+  bool seedOnly = false;
   tool.App().add_option("--state", statePath, "write stateBTF snapshots here (overrides <StateBTF target>)")->group("State");
   tool.App().add_option("--resume", resumePath, "continue the run this stateBTF snapshot belongs to (snapshots go on "
                         "into the same file unless --state names another)")->group("State");
+  const std::string shards = "Shards (docs/scale-out.md)";
+  tool.App().add_flag("--seed-only", seedOnly, "compress every stage but the last and write their stateBTF to OUT "
+                      "(the seed every shard starts from)")->group(shards);
+  tool.App().add_option("--shard", shardText, "i/N: compress share i of N of the last stage and write the shard's "
+                        "stateBTF to OUT (compressor merge joins the N)")->group(shards);
+  tool.App().add_option("--seed", seedPath, "with --shard: the --seed-only stateBTF to start from (default: run the "
+                        "seed stages here)")->group(shards);
   return tool.Run(argc, argv, [&](cli::RunContext& ctx) {
     CompressorConfig config = ReadCompressorConfig(ctx.ToolConfig(), ctx.Args());
     if (!statePath.empty()) config.state.target = statePath;
@@ -415,23 +573,21 @@ int Main(int argc, char** argv) {
       config.state.resume = resumePath;
       if (config.state.target.empty()) config.state.target = resumePath;
     }
+    if (seedOnly && !shardText.empty()) throw UsageError("--seed-only and --shard exclude each other");
+    if (!seedPath.empty() && shardText.empty()) throw UsageError("--seed needs --shard i/N");
+    if (seedOnly || !shardText.empty()) {
+      if (!statePath.empty() || !resumePath.empty()) throw UsageError("--state and --resume do not combine with --seed-only or --shard");
+      // Their output is a state already; snapshots in between would only cost time.
+      config.state.target.clear();
+      config.shard.mode = seedOnly ? ShardConfig::Mode::kSeedOnly : ShardConfig::Mode::kShard;
+      if (!shardText.empty()) std::tie(config.shard.index, config.shard.count) = ParseShard(shardText, "--shard");
+      config.shard.seed = seedPath;
+    }
     config.device = opencl::ApplyDeviceOverrides(config.device, ctx.Options().platform, ctx.Options().device);
     CheckConfig(config);
     ctx.FinishConfig();
-    std::unique_ptr<opencl::Context> context;
-    std::unique_ptr<Backend> backend;
-    if (config.compute.useOpenCL) {
-      try {
-        context = std::make_unique<opencl::Context>(config.device);
-        backend = MakeOpenCLBackend(*context, config.compute.minWork);
-      } catch (const Error& e) {
-        // OpenCL failure is not fatal: the C++ references do the same work.
-        log::Warn("OpenCL is not available ({}); running the C++ reference backend", e.what());
-        backend.reset();
-      }
-    }
-    if (!backend) backend = std::make_unique<CpuBackend>();
-    Compress(config, *backend, &ctx.GetReport());
+    BackendChoice b = MakeBackend(config);
+    Compress(config, *b.backend, &ctx.GetReport());
   });
 }
 

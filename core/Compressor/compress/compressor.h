@@ -57,11 +57,16 @@ class Pipeline;
 CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli::Report* report = nullptr,
                            const std::function<void(Pipeline&, std::uint64_t texel)>& afterTexel = {});
 
+// Joins the stateBTFs of `compressor --shard i/N` (all N, any order) into the codeBTF of
+// config.output (compress/shards.h; docs/scale-out.md); `deduplicate` joins equal rows.
+CompressionResult Merge(const CompressorConfig& config, const std::vector<std::string>& shardPaths, bool deduplicate,
+                        Backend& backend, cli::Report* report = nullptr);
+
 // Opens the materials (a set must fit together) and builds the pipeline without compressing:
 // every config error surfaces here (used before FinishConfig so errors precede the work).
 void CheckConfig(const CompressorConfig& config);
 
-// The executable's body: compressor CONFIG.xml IN.onionBTF OUT.codeBTF.
+// The executable's body: compressor CONFIG.xml IN.onionBTF OUT.codeBTF, and compressor merge.
 int Main(int argc, char** argv);
 
 }  // namespace btf::compress

@@ -157,6 +157,16 @@ struct ComparisonImagesConfig {
   bool Wants(std::uint64_t texel) const;
 };
 
+// One material in shards (compress/shards.h, docs/scale-out.md): the run stops after the seed
+// stages (every stage but the last) and writes their stateBTF, or compresses only share `index` of
+// `count` of the last stage and writes its stateBTF for `compressor merge`. From the command line.
+struct ShardConfig {
+  enum class Mode { kWhole, kSeedOnly, kShard } mode = Mode::kWhole;
+  std::uint32_t index = 0;
+  std::uint32_t count = 1;
+  std::string seed;  // kShard: the --seed-only stateBTF; empty: the seed stages run here first
+};
+
 struct CompressorConfig {
   config::Node where;  // <Compressor>: the resume fingerprint is derived from it (run_fingerprint.h)
   std::string input;   // onionBTF (of materials[0])
@@ -172,6 +182,7 @@ struct CompressorConfig {
   WindowConfig window;
   OutputConfig codeBtf;
   StateConfig state;
+  ShardConfig shard;
   ComparisonImagesConfig comparisonImages;
   bool measureQuality = true;  // <Quality measure="..."/>: decode the output and compare (one pass)
   std::uint64_t sourceViews = 0;   // override of the raw-size convention (0: unknown)

@@ -99,6 +99,7 @@ int Tool::Run(int argc, char** argv, const std::function<void(RunContext&)>& bod
                logOptions.filePath.empty() ? "(none)" : logOptions.filePath);
 
     if (!spec_.configElement.empty()) {
+      if (spec_.markerArguments) context.markers_ = config::Markers::FromEnvironment(spec_.markerArguments(args_));
       context.config_ = config::Document::Load(configPath_, context.markers_);
       if (options_.printConfig) {
         std::fputs(context.config_->EffectiveXml().c_str(), stdout);

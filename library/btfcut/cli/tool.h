@@ -22,6 +22,9 @@ struct ToolSpec {
   std::string configElement;  // the tool's element under <BTFCut>, e.g. "Preprocessor";
                               // empty: the tool takes no config file (e.g. btfinfo)
   bool usesOpenCL = false;    // adds --platform and --device
+  // The values of BTFCUT_ARG1.. when they are not the positional arguments themselves (e.g.
+  // `compressor merge`, whose config reads the input its shards name); may throw btf::Error.
+  std::function<std::vector<std::string>(const std::vector<std::string>&)> markerArguments;
 };
 
 struct CommonOptions {

@@ -45,6 +45,11 @@ void WriteStateBtf(const std::string& path, const StateBtf& state) {
     PutWords(out, n.words);
     PutWords(out, n.extra);
   }
+  out.Put<std::uint32_t>(state.shard.index);
+  out.Put<std::uint32_t>(state.shard.count);
+  out.PutString(state.shard.input);
+  out.Put<std::uint64_t>(state.shard.seedRows.size());
+  for (std::uint64_t rows : state.shard.seedRows) out.Put<std::uint64_t>(rows);
   const std::vector<std::byte>& payload = out.Bytes();
   io::AtomicFile file(path);
   std::byte preamble[kPreambleBytes] = {};
@@ -77,8 +82,8 @@ StateBtf ReadStateBtf(const std::string& path) {
                     "stateBTF version 1 (an older build, whose run fingerprint left out settings that change the "
                     "output) cannot be resumed safely: start the run again");
   }
-  if (words[0] != kStateBtfVersion) {
-    throw DataError(path, "version", fmt::format("stateBTF version {} is not supported (this build reads {})", words[0], kStateBtfVersion));
+  if (words[0] != 2 && words[0] != kStateBtfVersion) {
+    throw DataError(path, "version", fmt::format("stateBTF version {} is not supported (this build reads 2 and {})", words[0], kStateBtfVersion));
   }
   if (size > kMaxPayloadBytes || size != fileSize - kPreambleBytes) {
     throw DataError(path, "payload size", fmt::format("{} bytes claimed, {} in the file", size, fileSize - kPreambleBytes));
@@ -102,6 +107,16 @@ StateBtf ReadStateBtf(const std::string& path) {
       throw DataError(path, "node words", "not a whole number of rows");
     }
     n.extra = GetWords(in, "node extra");
+  }
+  if (words[0] >= 3) {
+    state.shard.index = in.Get<std::uint32_t>("shard index");
+    state.shard.count = in.Get<std::uint32_t>("shard count");
+    if (state.shard.count != 0 && state.shard.index >= state.shard.count) throw DataError(path, "shard index", "not below the shard count");
+    state.shard.input = in.GetString("shard input", 1u << 16);
+    const std::uint64_t seedNodes = in.Get<std::uint64_t>("shard seed rows");
+    if (seedNodes > in.Remaining() / 8) throw DataError(path, "shard seed rows", "runs past the end of the state");
+    state.shard.seedRows.resize(seedNodes);
+    for (std::uint64_t& rows : state.shard.seedRows) rows = in.Get<std::uint64_t>("shard seed rows");
   }
   in.ExpectEnd();
   return state;

@@ -10,7 +10,8 @@ namespace btf::format {
 
 // 2: the fingerprint is derived from the whole effective configuration ("key = value" lines);
 // version 1's hand-kept fingerprint missed settings, so its snapshots are refused, not trusted.
-inline constexpr std::uint32_t kStateBtfVersion = 2;
+// 3: a shard record follows the nodes (compressor --shard i/N; version 2 files read as no shard).
+inline constexpr std::uint32_t kStateBtfVersion = 3;
 
 // One pipeline node's mutable state: its codebook words and whatever else decides later results
 // (Materials: how often each texel was written; compare nodes: the comparison-order cache).
@@ -21,6 +22,17 @@ struct StateBtfNode {
   bool operator==(const StateBtfNode&) const = default;
 };
 
+// What `compressor --shard i/N` adds to its state, so that `compressor merge` can join the
+// shards without the seed state: which share it is, the input it read, and how many rows of each
+// codebook came from the seed (shared by every shard; the rows after them are the shard's own).
+struct StateBtfShard {
+  std::uint32_t index = 0;
+  std::uint32_t count = 0;  // 0: not a shard
+  std::string input;        // the onionBTF, as an absolute path
+  std::vector<std::uint64_t> seedRows;  // by pipeline node index
+  bool operator==(const StateBtfShard&) const = default;
+};
+
 struct StateBtf {
   // Everything that decides the codeBTF (compress/run_fingerprint.h) as text: a resume with
   // anything else is refused, naming the first setting that differs.
@@ -29,6 +41,7 @@ struct StateBtf {
   std::uint64_t stageTexels = 0;     // texels of that stage already compressed
   std::uint64_t texelsDone = 0;      // all texels compressed so far
   std::vector<StateBtfNode> nodes;   // by pipeline node index
+  StateBtfShard shard;
   bool operator==(const StateBtf&) const = default;
 };
 

@@ -60,6 +60,7 @@ TEST(StateBtf, RoundTripAndEveryTruncationOrCorruptionFails) {
   state.stageTexels = 7;
   state.texelsDone = 12;
   state.nodes = {{2, {1, 2, 3, 4}, {1, 0}}, {0, {}, {}}, {3, {9, 8, 7}, {}}};
+  state.shard = {1, 3, "/data/in.onionBTF", {2, 0, 1}};  // version 3: a shard's record
   const std::string path = dir.File("s.stateBTF");
   format::WriteStateBtf(path, state);
   EXPECT_EQ(format::ReadStateBtf(path), state);
