@@ -24,6 +24,8 @@ packages=(
   dpkg-dev file debootstrap
   # previewer MSSIM test: a venv with scikit-image from PyPI (tests/utils/previewer/setup_skimage_venv.sh)
   python3-venv
+  # material libraries on Slurm (scripts/slurm/cluster.sh, tests/workflows: a one-node cluster)
+  slurmctld slurmd slurm-client munge
   # OpenGL rasterizer and previewer_int: libepoxy (GL loader), Mesa's llvmpipe under Xvfb for tests
   libepoxy-dev xvfb xauth libgl1-mesa-dri libglx-mesa0 mesa-utils
 )
