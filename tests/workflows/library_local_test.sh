@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # scripts/library.sh --cores on this machine: a 3-material library of 8x8 materials (one in 2 shards,
-# one broken) through workflows/Snakefile. Checks: the whole material's codeBTF is byte-identical to
-# the hand-run chain's, the broken one fails alone and its row says so, `keep: [codeBTF]` removes the
-# tempBTF/onionBTF, and a re-run without the broken material redoes nothing that exists.
+# one broken) through workflows/Snakefile. Checks: a bad description fails naming its field, the
+# whole material's codeBTF is byte-identical to the hand-run chain's, the broken one fails alone and
+# its row says so, `keep: [codeBTF]` removes the tempBTF/onionBTF, and a re-run without the broken
+# material redoes nothing that exists.
 #   library_local_test.sh ROOT BUILD VENV
 set -euo pipefail
 root=$1 build=$2 venv=$3
@@ -19,6 +20,11 @@ materials:
 keep: [codeBTF]
 YAML
 bash "$root/scripts/library.sh" --help | grep -q "LIBRARY.yaml OUT" || fail "--help"
+# A bad description fails before any work, naming the file and the field.
+printf 'materials:\n  - {name: w, input: raw/weave, layout: bonn}\n' > "$work/bad.yaml"
+if bash "$root/scripts/library.sh" "$work/bad.yaml" "$work/bad" --cores 1 > "$work/bad.log" 2>&1; then fail "a bad layout ran"; fi
+grep -q "bad.yaml: materials\[0\].layout: 'bonn': one of ubo2003, utia, atrium" "$work/bad.log" || fail "bad layout message: $(tail -5 "$work/bad.log")"
+[ ! -e "$work/bad/w.tempBTF" ] || fail "a bad library preprocessed"
 out=$work/out
 status=0
 bash "$root/scripts/library.sh" "$work/library.yaml" "$out" --cores 2 > "$work/run1.log" 2>&1 || status=$?
