@@ -24,7 +24,7 @@ struct ToolSpec {
   bool usesOpenCL = false;    // adds --platform and --device
   // The values of BTFCUT_ARG1.. when they are not the positional arguments themselves (e.g.
   // `compressor merge`, whose config reads the input its shards name); may throw btf::Error.
-  std::function<std::vector<std::string>(const std::vector<std::string>&)> markerArguments;
+  std::function<std::vector<std::string>(const std::vector<std::string>&)> markerArguments = nullptr;
 };
 
 struct CommonOptions {
