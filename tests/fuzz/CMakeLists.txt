@@ -32,6 +32,8 @@ btfcut_fuzz_target(btfraster SOURCES ${CMAKE_SOURCE_DIR}/utils/Previewer/preview
 btfcut_fuzz_target(obj SOURCES ${CMAKE_SOURCE_DIR}/components/RasterizerOpenGL/rasterizer_gl/mesh.cpp
                    INCLUDES ${CMAKE_SOURCE_DIR}/components/RasterizerOpenGL LIBS btfcut::common glm::glm)
 btfcut_fuzz_target(raw_names LIBS btfcut::preprocessor)
+btfcut_fuzz_target(bonn_dfmf LIBS btfcut::preprocessor)
+btfcut_fuzz_target(bonn_bdi LIBS btfcut::preprocessor)
 
 # Writes the seed corpora from the tests' own fixtures and golden files (run by scripts/fuzz.sh
 # --seeds; the output is committed).

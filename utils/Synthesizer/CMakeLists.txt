@@ -6,7 +6,7 @@ file(GLOB synth_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cp
 add_library(btfcut_synth STATIC ${synth_sources})
 add_library(btfcut::synth ALIAS btfcut_synth)
 target_include_directories(btfcut_synth PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(btfcut_synth PUBLIC btfcut::common btfcut::imageio glm::glm
+target_link_libraries(btfcut_synth PUBLIC btfcut::common btfcut::imageio btfcut::pca_baseline glm::glm
                       PRIVATE Threads::Threads btfcut_warnings)
 
 add_executable(synthesizer main.cpp)

@@ -31,6 +31,10 @@ Transfer DefaultTransfer(Layout layout) {
   return Transfer::kLinear;
 }
 
+void ParseReshaper(const config::Node& node, const config::Markers& markers, PreprocessorConfig& result);
+void ParseBonnInput(const config::Node& input, const config::Node& crop, const config::Node& output,
+                    PreprocessorConfig& result);
+
 }  // namespace
 
 PreprocessorConfig ParseConfig(const config::Node& node, const config::Markers& markers) {
@@ -38,8 +42,19 @@ PreprocessorConfig ParseConfig(const config::Node& node, const config::Markers& 
 
   const config::Node input = node.RequiredChild("Input");
   FolderReaderOptions& in = result.input;
-  in.layout = input.GetEnum<Layout>(
-      "layout", {{"ubo2003", Layout::kUbo2003}, {"utia", Layout::kUtia}, {"atrium-hdr", Layout::kAtriumHdr}});
+  constexpr int kBonn = -1;
+  const int layout = input.GetEnum<int>("layout", {{"ubo2003", static_cast<int>(Layout::kUbo2003)},
+                                                   {"utia", static_cast<int>(Layout::kUtia)},
+                                                   {"atrium-hdr", static_cast<int>(Layout::kAtriumHdr)},
+                                                   {"bonn", kBonn}});
+  const config::Node crop = node.Child("Crop");
+  if (layout == kBonn) {
+    ParseBonnInput(input, crop, node.RequiredChild("Output"), result);
+    ParseReshaper(node, markers, result);
+    return result;
+  }
+  if (crop) crop.Fail("<Crop> applies to Bonn .btf files (layout=\"bonn\") only");
+  in.layout = static_cast<Layout>(layout);
   in.directory = input.Get<std::string>("dir");
   in.materialName = input.Get<std::string>("name", "");
   in.transfer = input.GetEnum<Transfer>(
@@ -60,6 +75,13 @@ PreprocessorConfig ParseConfig(const config::Node& node, const config::Markers& 
     output.Fail("sampleType u8 cannot hold XYZ converted to RGB; use f16 or f32");
   }
 
+  ParseReshaper(node, markers, result);
+  return result;
+}
+
+namespace {
+
+void ParseReshaper(const config::Node& node, const config::Markers& markers, PreprocessorConfig& result) {
   ReshapeOptions& reshape = result.reshape;
   const config::Node reshaper = node.Child("Reshaper");
   if (reshaper) {
@@ -72,13 +94,36 @@ PreprocessorConfig ParseConfig(const config::Node& node, const config::Markers& 
   }
   // 0: one per hardware thread, for machines where decoding should take them all.
   if (reshape.decodeThreads == 0) reshape.decodeThreads = std::max(1u, std::thread::hardware_concurrency());
-  return result;
 }
+
+void ParseBonnInput(const config::Node& input, const config::Node& crop, const config::Node& output,
+                    PreprocessorConfig& result) {
+  BonnReaderOptions& bonn = result.bonn.emplace();
+  bonn.file = input.Get<std::string>("file");
+  bonn.materialName = input.Get<std::string>("name", "");
+  bonn.logEpsilon = input.GetInRange<double>("logEpsilon", 1e-30, 1.0, format::bonn::kDefaultLogEpsilon);
+  bonn.logDynamicRange =
+      input.GetEnum<bool>("dynamicRange", {{"linear", false}, {"log", true}}, false);
+  if (crop) {
+    bonn.crop = format::bonn::TexelWindow{crop.Get<std::uint32_t>("x"), crop.Get<std::uint32_t>("y"),
+                                          crop.GetInRange<std::uint32_t>("width", 1u, 1u << 20),
+                                          crop.GetInRange<std::uint32_t>("height", 1u, 1u << 20)};
+  }
+  const config::Node& out = output;
+  result.outputPath = out.Get<std::string>("file");
+  bonn.outputType = out.GetEnum<OutputType>(
+      "sampleType", {{"auto", OutputType::kAuto}, {"f16", OutputType::kF16}, {"f32", OutputType::kF32}},
+      OutputType::kAuto);
+  result.texelsPerBlock = out.GetInRange<unsigned>("texelsPerBlock", 0u, 1u << 24, 0u);
+}
+
+}  // namespace
 
 PreprocessResult RunPreprocessor(const PreprocessorConfig& config, cli::Report* report) {
   const auto start = std::chrono::steady_clock::now();
   cli::Report scratchReport;
   cli::Report& figures = report ? *report : scratchReport;
+  if (config.bonn) return PreprocessBonn(config, figures);
   PreprocessResult result;
 
   std::optional<FolderBtfReader> reader;
@@ -146,8 +191,8 @@ PreprocessResult RunPreprocessor(const PreprocessorConfig& config, cli::Report* 
 int Main(int argc, char** argv) {
   cli::Tool tool(cli::ToolSpec{
       .name = "preprocessor",
-      .summary = "Converts a measured BTF (a folder of images per view) into one tempBTF file.",
-      .arguments = "IN_DIR OUT.tempBTF",
+      .summary = "Converts a measured BTF (a folder of images per view, or a Bonn .btf file) into one tempBTF file.",
+      .arguments = "IN_DIR|IN.btf OUT.tempBTF",
       .configElement = "Preprocessor",
       .usesOpenCL = false,
   });

@@ -2,6 +2,7 @@
 // <Preprocessor> config element parsed into typed options. main.cpp is a thin shell over Main().
 #pragma once
 
+#include "preprocess/bonn_btf_reader.h"
 #include "preprocess/raw_btf_reader.h"
 #include "preprocess/reshaper.h"
 
@@ -9,6 +10,7 @@
 #include "btfcut/formats/temp_btf.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace btf::cli {
@@ -19,6 +21,7 @@ namespace btf::preprocess {
 
 struct PreprocessorConfig {
   FolderReaderOptions input;
+  std::optional<BonnReaderOptions> bonn;  // set: the input is one Bonn .btf file, `input` unused
   std::string outputPath;
   std::uint32_t texelsPerBlock = 0;  // 0: the tempBTF writer's default
   ReshapeOptions reshape;
@@ -38,7 +41,10 @@ struct PreprocessResult {
 // Runs the whole pipeline; the output appears only when complete. `report` may be null.
 PreprocessResult RunPreprocessor(const PreprocessorConfig& config, cli::Report* report);
 
-// The `preprocessor CONFIG.xml IN_DIR OUT.tempBTF` executable; returns the exit code.
+// The Bonn path (bonn_preprocess.cpp): texel-major, so the Reshaper is not involved.
+PreprocessResult PreprocessBonn(const PreprocessorConfig& config, cli::Report& figures);
+
+// The `preprocessor CONFIG.xml IN OUT.tempBTF` executable; returns the exit code.
 int Main(int argc, char** argv);
 
 }  // namespace btf::preprocess

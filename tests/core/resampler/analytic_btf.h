@@ -2,7 +2,9 @@
 // at any (view, light) direction for the Resampler's tests.
 #pragma once
 
+#include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/temp_btf.h"
+#include "btfcut/geometry/onion_slices.h"
 #include "btfcut/geometry/coordinates.h"
 
 #include <cmath>
@@ -33,7 +35,11 @@ inline float AnalyticValue(const SphericalDirection& view, const SphericalDirect
   return static_cast<float>(scale * (0.6 + 0.8 * l.z + 0.3 * v.z + 0.4 * (l.x * v.x + l.y * v.y) + 0.2 * l.x));
 }
 
+using ValueFunction = float (*)(const SphericalDirection& view, const SphericalDirection& light, std::uint64_t texel,
+                                std::uint32_t channel);
+
 struct AnalyticBtf {
+  ValueFunction value = AnalyticValue;
   std::uint32_t width = 3;
   std::uint32_t height = 2;
   std::uint32_t channels = 3;
@@ -61,11 +67,32 @@ inline format::TempBtfHeader WriteAnalyticBtf(const std::string& path, const Ana
     for (std::size_t v = 0; v < spec.views.size(); ++v)
       for (std::size_t l = 0; l < spec.lights.size(); ++l)
         for (std::uint32_t c = 0; c < spec.channels; ++c)
-          record[header.SampleIndex(v, l, c)] = AnalyticValue(spec.views[v], spec.lights[l], t, c);
+          record[header.SampleIndex(v, l, c)] = spec.value(spec.views[v], spec.lights[l], t, c);
     writer.AppendRaw({reinterpret_cast<const std::byte*>(record.data()), record.size() * sizeof(float)});
   }
   writer.Commit();
   return header;
+}
+
+// Calls f(view, light, texel, channel, value) for every value of the onionBTF at `path`, with the
+// grid point's view and light as directions.
+template <typename F>
+void ForEachOnionValue(const std::string& path, F&& f) {
+  format::OnionBtfReader reader(path);
+  const format::OnionBtfHeader& h = reader.Header();
+  const auto& d = h.discretization;
+  std::vector<float> values(h.material.TexelCount() * h.ValuesPerTexel());
+  reader.ReadLinear(0, h.material.TexelCount(), values);
+  for (std::uint64_t t = 0; t < h.material.TexelCount(); ++t)
+    for (std::size_t a = 0; a < d.viewAzimuths.size(); ++a)
+      for (std::size_t e = 0; e < d.viewElevations.size(); ++e)
+        for (std::size_t i = 0; i < d.alphas.size(); ++i)
+          for (std::size_t j = 0; j < d.betas.size(); ++j) {
+            const geometry::Spherical view{d.viewElevations[e], d.viewAzimuths[a]};
+            const geometry::Spherical light = geometry::OnionSlicesToSpherical(view.azimuth, {d.alphas[i], d.betas[j]});
+            for (std::uint32_t c = 0; c < h.material.Channels(); ++c)
+              f(view, light, t, c, values[t * h.ValuesPerTexel() + h.ValueIndex(a, e, i, j, c)]);
+          }
 }
 
 }  // namespace btf::test

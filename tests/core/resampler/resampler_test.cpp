@@ -39,31 +39,19 @@ struct Errors {
 
 // Error of every grid value whose view and light lie inside the measured range (75 deg).
 Errors CompareWithTruth(const std::string& path, const test::AnalyticBtf& spec) {
-  format::OnionBtfReader reader(path);
-  const format::OnionBtfHeader& h = reader.Header();
-  const auto& d = h.discretization;
-  std::vector<float> values(h.material.TexelCount() * h.ValuesPerTexel());
-  reader.ReadLinear(0, h.material.TexelCount(), values);
   const double limit = 75.0 * geometry::kPi / 180.0 + 1e-9;
   double sum = 0, sumTruth = 0, worst = 0;
   std::size_t n = 0;
-  for (std::uint64_t t = 0; t < h.material.TexelCount(); ++t)
-    for (std::size_t a = 0; a < d.viewAzimuths.size(); ++a)
-      for (std::size_t e = 0; e < d.viewElevations.size(); ++e)
-        for (std::size_t i = 0; i < d.alphas.size(); ++i)
-          for (std::size_t j = 0; j < d.betas.size(); ++j) {
-            const geometry::Spherical view{d.viewElevations[e], d.viewAzimuths[a]};
-            const geometry::Spherical light = geometry::OnionSlicesToSpherical(view.azimuth, {d.alphas[i], d.betas[j]});
-            if (view.elevation > limit || light.elevation > limit) continue;
-            for (std::uint32_t c = 0; c < spec.channels; ++c) {
-              const double truth = test::AnalyticValue(view, light, t, c);
-              const double error = double{values[t * h.ValuesPerTexel() + h.ValueIndex(a, e, i, j, c)]} - truth;
-              sum += error * error;
-              sumTruth += truth * truth;
-              worst = std::max(worst, std::abs(error));
-              ++n;
-            }
-          }
+  test::ForEachOnionValue(path, [&](const geometry::Spherical& view, const geometry::Spherical& light,
+                                    std::uint64_t t, std::uint32_t c, float value) {
+    if (view.elevation > limit || light.elevation > limit) return;
+    const double truth = spec.value(view, light, t, c);
+    const double error = double{value} - truth;
+    sum += error * error;
+    sumTruth += truth * truth;
+    worst = std::max(worst, std::abs(error));
+    ++n;
+  });
   return {std::sqrt(sum / static_cast<double>(n)), worst, std::sqrt(sum / sumTruth)};
 }
 

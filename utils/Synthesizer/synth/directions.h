@@ -1,5 +1,5 @@
 // Measurement directions of a synthetic data set: the Direction type, rings of equal elevation and
-// the 81-direction sets of the Bonn UBO2003 / ATRIUM and UTIA gonioreflectometers.
+// the 81-direction sets of the Bonn UBO2003 / ATRIUM and UTIA gonioreflectometers, Bonn's 151 dome.
 // Conventions: elevation from the normal (0 = normal, pi/2 = grazing), azimuth from +x towards +y.
 #pragma once
 
@@ -33,6 +33,10 @@ std::vector<Direction> WithinElevations(const std::vector<Direction>& directions
 
 // The 81 rings of UBO2003 / ATRIUM / UTIA: 0 (1), 15 (6), 30 (12), 45 (18), 60 (20), 75 (24).
 std::vector<Ring> Ubo81Rings();
+
+// The 151 directions of Bonn's dome 1 (UBO2014), ten rings: 0 (1), 11 (6, offset 15), 23.5 (12),
+// 30 (12, 15), 37.5 (12), 45 (18), 52.5 (18, 7.5), 60 (24), 67.5 (24, 7.5), 75 (24). btflib's table.
+std::vector<Ring> Ubo151Rings();
 
 // Whole degrees, as the data sets spell them in file names (rounded; azimuth wrapped into [0, 360)).
 int ElevationDegrees(Direction direction);

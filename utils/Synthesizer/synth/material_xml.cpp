@@ -132,11 +132,11 @@ OutputParams ParseOutput(const Node& n, int channels) {
 std::vector<Ring> ParseRings(const Node& n) {
   const std::vector<Node> rings = n.Children("Ring");
   if (n.Has("preset")) {
-    n.GetEnum<int>("preset", {{"ubo81", 0}});
+    const int preset = n.GetEnum<int>("preset", {{"ubo81", 0}, {"ubo151", 1}});
     if (!rings.empty()) n.Fail("give either preset or <Ring> elements, not both");
-    return Ubo81Rings();
+    return preset == 1 ? Ubo151Rings() : Ubo81Rings();
   }
-  if (rings.empty()) n.Fail("needs preset=\"ubo81\" or at least one <Ring elevation count azimuthOffset>");
+  if (rings.empty()) n.Fail("needs preset=\"ubo81\" or \"ubo151\" or at least one <Ring elevation count azimuthOffset>");
   std::vector<Ring> list;
   for (const Node& r : rings) {
     list.push_back({r.GetInRange("elevation", 0.0, 90.0), r.GetInRange("count", 1, 3600),
