@@ -28,14 +28,14 @@ int main(int argc, char** argv) {
   int colorModel = 0;
   int scalarBytes = 2;
   auto* group = tool.App().add_option_group("Bonn .btf output");
-  group->add_option("--bonn", bonnVariant, "write one Bonn database file instead of images: dfmf or bdi")
-      ->check(CLI::IsMember({"dfmf", "bdi"}));
-  group->add_option("--components", bonnOptions.components, "DFMF components per channel; 0 = full rank")
+  group->add_option("--bonn", bonnVariant, "write one Bonn database file instead of images: dfmf, fmf or bdi")
+      ->check(CLI::IsMember({"dfmf", "fmf", "bdi"}));
+  group->add_option("--components", bonnOptions.components, "(D)FMF components (per channel for DFMF); 0 = full rank")
       ->capture_default_str();
   group->add_option("--color-model", colorModel, "DFMF colour model: 0, 1, 3, 4, 9, 10, 11 or 12 (btflib's numbers)")
       ->check(CLI::IsMember({0, 1, 3, 4, 9, 10, 11, 12}))
       ->capture_default_str();
-  group->add_option("--scalar-bytes", scalarBytes, "DFMF factor scalars: 2 (half), 4 (float) or 8 (double)")
+  group->add_option("--scalar-bytes", scalarBytes, "(D)FMF factor scalars: 2 (half), 4 (float) or 8 (double)")
       ->check(CLI::IsMember({2, 4, 8}))
       ->capture_default_str();
   group->add_flag("--cosine", bonnOptions.cosineFlag, "store radiance times the light's cos(theta), cosine flag set");
@@ -47,7 +47,9 @@ int main(int argc, char** argv) {
     btf::cli::Report& report = context.GetReport();
     report.Set("material", material.name);
     if (!bonnVariant.empty()) {
-      bonnOptions.variant = bonnVariant == "bdi" ? btf::synth::BonnVariant::kBdi : btf::synth::BonnVariant::kDfmf;
+      bonnOptions.variant = bonnVariant == "bdi"   ? btf::synth::BonnVariant::kBdi
+                            : bonnVariant == "fmf" ? btf::synth::BonnVariant::kFmf
+                                                   : btf::synth::BonnVariant::kDfmf;
       bonnOptions.colorModel = static_cast<bonn::ColorModel>(colorModel);
       bonnOptions.scalarBytes = static_cast<std::uint8_t>(scalarBytes);
       btf::synth::WriteBonnFile(material, bonnOptions, context.Args()[0], options.threads);

@@ -49,9 +49,14 @@ BonnBtfReader::BonnBtfReader(BonnReaderOptions options) : options_(std::move(opt
       bonn::CheckWindow(path, header_, window_);
       break;
     case bonn::Variant::kFmf:
+      dfmf_ = bonn::ReadFmf(path, options_.crop);
+      header_ = dfmf_->header;
+      window_ = dfmf_->window;
+      if (dfmf_->logDynamicRange) options_.logDynamicRange = true;
+      break;
     case bonn::Variant::kPvf:
       throw DataError(path, "signature",
-                      fmt::format("{} files are recognised but not read yet (DFMF and BDI are)", ToString(variant_)));
+                      fmt::format("{} files are recognised but not read yet (DFMF, FMF and BDI are)", ToString(variant_)));
   }
   color_.epsilon = options_.logEpsilon;
   color_.logDynamicRange = options_.logDynamicRange;
@@ -82,7 +87,7 @@ BonnBtfReader::BonnBtfReader(BonnReaderOptions options) : options_(std::move(opt
   encoding_.type = options_.outputType == OutputType::kF32 ? SampleType::kF32 : SampleType::kF16;
   log::Info("{}: {} file, {} views x {} lights, {} x {} texels ({} channels){}; window x {} y {} {} x {}{}", path,
             ToString(variant_), views_.size(), lights_.size(), header_.width, header_.height, header_.Channels(),
-            dfmf_ ? fmt::format(", colour model {}", ToString(color_.model)) : "", window_.x, window_.y,
+            dfmf_ && !dfmf_->channelsInRows ? fmt::format(", colour model {}", ToString(color_.model)) : "", window_.x, window_.y,
             window_.width, window_.height, header_.meta.cosineFlag ? ", cosine divided out" : "");
   if (bdi_ && bdi_->storedTexels < std::uint64_t{header_.width} * header_.height) {
     log::Warn("{}: {} of {} texels are absent (sparse BDI); they are written as black", path,
@@ -115,6 +120,10 @@ void BonnBtfReader::Decode(std::uint64_t first, std::uint64_t count, std::span<f
 void BonnBtfReader::DecodeDfmf(std::uint64_t first, std::uint64_t count, std::span<float> out) const {
   const std::uint64_t directions = header_.Directions();
   const std::uint32_t channels = header_.Channels();
+  if (dfmf_->channelsInRows) {
+    DecodeFmf(first, count, out);
+    return;
+  }
   for (std::uint32_t c = 0; c < channels; ++c) {
     const bonn::DfmfChannel& ch = dfmf_->channels[c];
     const Eigen::Index k = ch.components;
@@ -128,6 +137,30 @@ void BonnBtfReader::DecodeDfmf(std::uint64_t first, std::uint64_t count, std::sp
       for (std::uint64_t d = 0; d < directions; ++d) texel[d * channels] = row[d];
     }
   }
+}
+
+// FMF: one product; with (direction, channel) rows it is the tempBTF record itself, with
+// (texel, channel) rows its rows are scattered by channel.
+void BonnBtfReader::DecodeFmf(std::uint64_t first, std::uint64_t count, std::span<float> out) const {
+  const bonn::DfmfChannel& f = dfmf_->channels[0];
+  const std::uint64_t channels = header_.Channels(), directions = header_.Directions();
+  const Eigen::Index k = f.components;
+  const std::uint64_t texelRows = f.directionsInU ? 1 : channels;
+  const std::uint64_t directionRows = f.directionsInU ? directions * channels : directions;
+  const Eigen::Map<const RowMatrix> angular(f.directions.data(), static_cast<Eigen::Index>(directionRows), k);
+  const Eigen::Map<const RowMatrix> spatial(f.texels.data() + first * texelRows * f.components,
+                                            static_cast<Eigen::Index>(count * texelRows), k);
+  if (f.directionsInU) {
+    Eigen::Map<RowMatrix>(out.data(), static_cast<Eigen::Index>(count), static_cast<Eigen::Index>(directionRows)) =
+        spatial * angular.transpose();
+    return;
+  }
+  const RowMatrix product = spatial * angular.transpose();  // (texel, channel) x directions
+  for (std::uint64_t t = 0; t < count; ++t)
+    for (std::uint64_t c = 0; c < channels; ++c)
+      for (std::uint64_t d = 0; d < directions; ++d)
+        out[(t * directions + d) * channels + c] = product(static_cast<Eigen::Index>(t * channels + c),
+                                                           static_cast<Eigen::Index>(d));
 }
 
 void BonnBtfReader::DecodeBdi(std::uint64_t first, std::uint64_t count, std::span<float> out) const {

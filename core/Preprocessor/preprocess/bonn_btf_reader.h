@@ -1,4 +1,4 @@
-// The Preprocessor's reader of Bonn BTF files (DFMF and BDI): decodes texels of a crop window to
+// The Preprocessor's reader of Bonn BTF files (DFMF, FMF and BDI): decodes texels of a crop window to
 // linear samples in the tempBTF order (view, light, channel), undoing the colour model, the
 // dynamic-range reduction and the cosine factor. Texel-major, so no Reshaper is needed.
 #pragma once
@@ -45,11 +45,12 @@ class BonnBtfReader {
 
   // Texels [first, first + count) of the window (row-major in it) as linear floats,
   // count * SamplesPerTexel(). Throws DataError naming the texel for a value that is not finite.
-  // DFMF: safe from several threads; BDI reads the file and serialises.
+  // DFMF and FMF: safe from several threads; BDI reads the file and serialises.
   void Decode(std::uint64_t first, std::uint64_t count, std::span<float> out) const;
 
  private:
   void DecodeDfmf(std::uint64_t first, std::uint64_t count, std::span<float> out) const;
+  void DecodeFmf(std::uint64_t first, std::uint64_t count, std::span<float> out) const;
   void DecodeBdi(std::uint64_t first, std::uint64_t count, std::span<float> out) const;
   void Finish(std::uint64_t first, std::uint64_t count, std::span<float> out) const;
 
@@ -59,7 +60,7 @@ class BonnBtfReader {
   format::bonn::TexelWindow window_;
   format::bonn::ColorDecoding color_;
   std::vector<float> inverseCosine_;  // per light; empty when the cosine flag is off
-  std::optional<format::bonn::DfmfFile> dfmf_;
+  std::optional<format::bonn::DfmfFile> dfmf_;  // DFMF or FMF
   std::optional<format::bonn::BdiLayout> bdi_;
   std::unique_ptr<io::FileCursor> bdiFile_;
   mutable std::mutex bdiMutex_;

@@ -1,5 +1,5 @@
 // The Preprocessor's Bonn path: BonnBtfReader -> TempBtfWriter, texel chunks sized by the memory
-// budget and decoded by `decodeThreads` threads (DFMF); the tempBTF appears only when complete.
+// budget and decoded by `decodeThreads` threads (DFMF, FMF); the tempBTF appears only when complete.
 #include "preprocess/preprocessor.h"
 
 #include "btfcut/cli/progress.h"
@@ -66,7 +66,7 @@ PreprocessResult PreprocessBonn(const PreprocessorConfig& config, cli::Report& f
   }
   const std::uint64_t chunk = std::clamp<std::uint64_t>((budget - held) / perTexel, 1, kMaxChunkTexels);
   const unsigned threads =
-      reader->Variant() == format::bonn::Variant::kDfmf ? std::max(1u, config.reshape.decodeThreads) : 1u;
+      reader->Variant() != format::bonn::Variant::kBdi ? std::max(1u, config.reshape.decodeThreads) : 1u;
 
   figures.Set("input.layout", fmt::format("bonn-{}", ToString(reader->Variant())));
   figures.Set("input.file", options.file);

@@ -53,28 +53,32 @@ void PutScalar(io::ByteWriter& out, float value, std::uint8_t scalarBytes) {
   }
 }
 
-void ReadChannel(io::FileCursor& in, const DfmfFile& file, std::uint32_t c, const TexelWindow& window,
-                 DfmfChannel& channel) {
-  const CommonHeader& h = file.header;
-  const std::string where = fmt::format("channel {}", c);
+// `fold` is 1 for DFMF and the channel count for FMF, whose rows pair a direction or a texel with
+// each channel.
+void ReadFactors(io::FileCursor& in, const CommonHeader& h, std::uint32_t maxComponents, std::uint32_t fold,
+                 const std::string& where, const TexelWindow& window, DfmfChannel& channel) {
   channel.scalarBytes = in.Get<std::uint8_t>("scalar size");
   if (channel.scalarBytes != 2 && channel.scalarBytes != 4 && channel.scalarBytes != 8) {
     throw DataError(in.Path(), "scalar size",
                     fmt::format("{}: is {}, expected 2 (half), 4 (float) or 8 (double)", where, channel.scalarBytes));
   }
-  channel.components = in.GetU32InRange("component count", 1, file.maxComponents);
+  channel.components = in.GetU32InRange("component count", 1, maxComponents);
   const std::uint32_t rows = in.Get<std::uint32_t>("U rows");
   const std::uint32_t cols = in.Get<std::uint32_t>("SxV rows");
   const std::uint64_t directions = h.Directions(), texels = std::uint64_t{h.width} * h.height;
-  if (rows == directions && cols == texels) {
+  std::uint64_t directionRows = directions, rowsPerTexel = 1;
+  if (rows == directions * fold && cols == texels) {
     channel.directionsInU = true;
-  } else if (rows == texels && cols == directions) {
+    directionRows = directions * fold;
+  } else if (rows == texels * fold && cols == directions) {
     channel.directionsInU = false;
+    rowsPerTexel = fold;
   } else {
     throw DataError(in.Path(), "U rows",
-                    fmt::format("{}: U is {} x {}, S*V {} x {}; expected one of them to have {} rows (views x "
-                                "lights) and the other {} (width x height)",
-                                where, rows, channel.components, cols, channel.components, directions, texels));
+                    fmt::format("{}: U has {} rows, S*V {}; expected {} and {} or {} and {} (views x lights{}, "
+                                "width x height)",
+                                where, rows, cols, directions * fold, texels, texels * fold, directions,
+                                fold > 1 ? fmt::format(" x {} channels on one side", fold) : ""));
   }
   const std::uint64_t k = channel.components, sb = channel.scalarBytes;
   in.Need((k + (std::uint64_t{rows} + cols) * k) * sb, "factor matrices");
@@ -83,18 +87,18 @@ void ReadChannel(io::FileCursor& in, const DfmfFile& file, std::uint32_t c, cons
 
   const auto readDirections = [&] {
     channel.directions.clear();
-    channel.directions.reserve(directions * k);
-    ReadScalars(in, directions * k, channel.scalarBytes, "direction factors", channel.directions);
+    channel.directions.reserve(directionRows * k);
+    ReadScalars(in, directionRows * k, channel.scalarBytes, "direction factors", channel.directions);
   };
   const auto readTexels = [&] {
-    const std::uint64_t base = in.Offset();
+    const std::uint64_t base = in.Offset(), rowScalars = rowsPerTexel * k;
     channel.texels.clear();
-    channel.texels.reserve(window.Texels() * k);
+    channel.texels.reserve(window.Texels() * rowScalars);
     for (std::uint32_t y = window.y; y < window.y + window.height; ++y) {
-      in.SeekTo(base + (std::uint64_t{y} * h.width + window.x) * k * sb);
-      ReadScalars(in, window.width * k, channel.scalarBytes, "texel factors", channel.texels);
+      in.SeekTo(base + (std::uint64_t{y} * h.width + window.x) * rowScalars * sb);
+      ReadScalars(in, window.width * rowScalars, channel.scalarBytes, "texel factors", channel.texels);
     }
-    in.SeekTo(base + texels * k * sb);
+    in.SeekTo(base + texels * rowScalars * sb);
   };
   if (channel.directionsInU) {
     readDirections();
@@ -105,12 +109,77 @@ void ReadChannel(io::FileCursor& in, const DfmfFile& file, std::uint32_t c, cons
   }
 }
 
-void ReadBody(io::FileCursor& in, DfmfFile& file, const std::optional<TexelWindow>& requested,
-              std::uint32_t floatsPerRotation) {
-  ReadRotations(in, file.header, floatsPerRotation);
+void ExpectEnd(const io::FileCursor& in) {
+  if (in.Remaining() != 0) {
+    throw DataError(in.Path(), "",
+                    fmt::format("{} bytes follow the last factors (expected the end of the file)", in.Remaining()));
+  }
+}
+
+// Reads the common header up to the rotations, then tries `body` with 9 floats per rotation (what
+// btflib writes) and, if the rest does not fit, with the 3 its readers assume.
+template <typename Body>
+DfmfFile ReadFactorised(const std::string& path, Variant expected, Body&& body) {
+  io::FileCursor in(path);
+  const Signature signature = ReadSignature(in);
+  if (signature.variant != expected) {
+    throw DataError(path, "signature", fmt::format("'{}' is a {} file, expected {}", signature.text,
+                                                   ToString(signature.variant), ToString(expected)));
+  }
+  DfmfFile file;
+  ReadMetaData(in, file.header.meta);
+  ReadSampling(in, file.header);
+  ReadExtent(in, file.header);
+  if (!signature.rotations) {
+    body(in, signature, file);
+    return file;
+  }
+  const std::uint64_t rotationsAt = in.Offset();
+  try {
+    ReadRotations(in, file.header, 9);
+    body(in, signature, file);
+  } catch (const DataError& first) {
+    in.SeekTo(rotationsAt);
+    try {
+      ReadRotations(in, file.header, 3);
+      body(in, signature, file);
+    } catch (const DataError&) {
+      throw first;
+    }
+  }
+  return file;
+}
+
+void PutFactors(io::ByteWriter& out, const DfmfChannel& channel) {
+  const std::uint64_t directionRows = channel.directions.size() / channel.components;
+  const std::uint64_t texelRows = channel.texels.size() / channel.components;
+  out.Put<std::uint8_t>(channel.scalarBytes);
+  out.Put<std::uint32_t>(channel.components);
+  out.Put<std::uint32_t>(static_cast<std::uint32_t>(channel.directionsInU ? directionRows : texelRows));
+  out.Put<std::uint32_t>(static_cast<std::uint32_t>(channel.directionsInU ? texelRows : directionRows));
+  for (float s : channel.singularValues) PutScalar(out, s, channel.scalarBytes);
+  const auto& first = channel.directionsInU ? channel.directions : channel.texels;
+  const auto& second = channel.directionsInU ? channel.texels : channel.directions;
+  for (float v : first) PutScalar(out, v, channel.scalarBytes);
+  for (float v : second) PutScalar(out, v, channel.scalarBytes);
+}
+
+void PutCommonHeader(io::ByteWriter& out, const char* signature, const CommonHeader& header) {
+  out.PutBytes(std::as_bytes(std::span(signature, std::strlen(signature))));
+  PutMetaData(out, header.meta);
+  PutSamplingAndExtent(out, header);
+  PutRotations(out, header);
+}
+
+void Commit(const std::string& path, const io::ByteWriter& out) {
+  io::AtomicFile target(path);
+  target.Write(out.Bytes());
+  target.Commit();
+}
+
+void ReadDfmfBody(io::FileCursor& in, DfmfFile& file, const TexelWindow& window) {
   const CommonHeader& h = file.header;
-  file.window = requested.value_or(TexelWindow{0, 0, h.width, h.height});
-  CheckWindow(in.Path(), h, file.window);
+  file.window = window;
   file.maxComponents = in.GetU32InRange("component count", 1, kMaxComponents);
   file.colorModel = in.Get<std::int32_t>("color model");
   if (!IsSupportedColorModel(file.colorModel)) {
@@ -130,12 +199,35 @@ void ReadBody(io::FileCursor& in, DfmfFile& file, const std::optional<TexelWindo
     if (model == ColorModel::kPca && !std::isfinite(v))
       throw DataError(in.Path(), "color transformation matrix", "holds a value that is not finite");
   file.channels.assign(h.Channels(), {});
-  for (std::uint32_t c = 0; c < h.Channels(); ++c) ReadChannel(in, file, c, file.window, file.channels[c]);
-  if (in.Remaining() != 0) {
-    throw DataError(in.Path(), "",
-                    fmt::format("{} bytes follow the last channel's factors (expected the end of the file)",
-                                in.Remaining()));
+  for (std::uint32_t c = 0; c < h.Channels(); ++c)
+    ReadFactors(in, h, file.maxComponents, 1, fmt::format("channel {}", c), window, file.channels[c]);
+  ExpectEnd(in);
+}
+
+void ReadFmfBody(io::FileCursor& in, const Signature& signature, DfmfFile& file, const TexelWindow& window) {
+  file.window = window;
+  file.channelsInRows = true;
+  file.logDynamicRange = false;
+  if (signature.extraField) {
+    const auto version = in.Get<std::uint8_t>("header version");
+    if (version > 2) throw DataError(in.Path(), "header version", fmt::format("is {}, expected 0..2", version));
+    if (version >= 1) file.logDynamicRange = in.Get<std::uint32_t>("dynamic range reduction") != 0;
+    if (version >= 2) {
+      const std::uint32_t rows = in.GetU32InRange("height map rows", 0, kMaxExtent);
+      const std::uint32_t cols = in.GetU32InRange("height map columns", 0, kMaxExtent);
+      in.Skip(std::uint64_t{rows} * cols * 2, "height map");  // resampled geometry; unused here
+    }
   }
+  file.maxComponents = in.GetU32InRange("component count", 1, kMaxComponents);
+  file.channels.assign(1, {});
+  ReadFactors(in, file.header, file.maxComponents, file.header.Channels(), "factors", window, file.channels[0]);
+  ExpectEnd(in);
+}
+
+TexelWindow WindowOf(const std::string& path, const CommonHeader& h, const std::optional<TexelWindow>& requested) {
+  const TexelWindow window = requested.value_or(TexelWindow{0, 0, h.width, h.height});
+  CheckWindow(path, h, window);
+  return window;
 }
 
 }  // namespace
@@ -150,58 +242,37 @@ void CheckWindow(const std::string& path, const CommonHeader& header, const Texe
 }
 
 DfmfFile ReadDfmf(const std::string& path, std::optional<TexelWindow> window) {
-  io::FileCursor in(path);
-  const Signature signature = ReadSignature(in);
-  if (signature.variant != Variant::kDfmf) {
-    throw DataError(path, "signature", fmt::format("'{}' is a {} file, expected DFMF", signature.text,
-                                                   ToString(signature.variant)));
-  }
-  DfmfFile file;
-  ReadMetaData(in, file.header.meta);
-  ReadSampling(in, file.header);
-  ReadExtent(in, file.header);
-  // btflib writes 9 floats per rotation; if the rest does not fit, try the 3 its readers assume.
-  const std::uint64_t rotationsAt = in.Offset();
-  try {
-    ReadBody(in, file, window, 9);
-  } catch (const DataError& first) {
-    in.SeekTo(rotationsAt);
-    try {
-      ReadBody(in, file, window, 3);
-    } catch (const DataError&) {
-      throw first;
-    }
-  }
-  return file;
+  return ReadFactorised(path, Variant::kDfmf, [&](io::FileCursor& in, const Signature&, DfmfFile& file) {
+    ReadDfmfBody(in, file, WindowOf(path, file.header, window));
+  });
+}
+
+DfmfFile ReadFmf(const std::string& path, std::optional<TexelWindow> window) {
+  return ReadFactorised(path, Variant::kFmf, [&](io::FileCursor& in, const Signature& signature, DfmfFile& file) {
+    ReadFmfBody(in, signature, file, WindowOf(path, file.header, window));
+  });
 }
 
 void WriteDfmf(const std::string& path, const DfmfFile& file) {
   io::ByteWriter out;
-  const char* signature = "!DFMF08FCR";
-  out.PutBytes(std::as_bytes(std::span(signature, std::strlen(signature))));
-  PutMetaData(out, file.header.meta);
-  PutSamplingAndExtent(out, file.header);
-  PutRotations(out, file.header);
+  PutCommonHeader(out, "!DFMF08FCR", file.header);
   out.Put<std::uint32_t>(file.maxComponents);
   out.Put<std::int32_t>(file.colorModel);
   for (float m : file.colorMean) out.Put<float>(m);
   for (float m : file.colorMatrix) out.Put<float>(m);
-  for (const DfmfChannel& channel : file.channels) {
-    const std::uint64_t directions = channel.directions.size() / channel.components;
-    const std::uint64_t texels = channel.texels.size() / channel.components;
-    out.Put<std::uint8_t>(channel.scalarBytes);
-    out.Put<std::uint32_t>(channel.components);
-    out.Put<std::uint32_t>(static_cast<std::uint32_t>(channel.directionsInU ? directions : texels));
-    out.Put<std::uint32_t>(static_cast<std::uint32_t>(channel.directionsInU ? texels : directions));
-    for (float s : channel.singularValues) PutScalar(out, s, channel.scalarBytes);
-    const auto& first = channel.directionsInU ? channel.directions : channel.texels;
-    const auto& second = channel.directionsInU ? channel.texels : channel.directions;
-    for (float v : first) PutScalar(out, v, channel.scalarBytes);
-    for (float v : second) PutScalar(out, v, channel.scalarBytes);
-  }
-  io::AtomicFile target(path);
-  target.Write(out.Bytes());
-  target.Commit();
+  for (const DfmfChannel& channel : file.channels) PutFactors(out, channel);
+  Commit(path, out);
+}
+
+void WriteFmf(const std::string& path, const DfmfFile& file) {
+  BTF_CHECK(file.channelsInRows && file.channels.size() == 1);
+  io::ByteWriter out;
+  PutCommonHeader(out, "!FMF12FCER", file.header);
+  out.Put<std::uint8_t>(1);  // header version: the reduction method follows, no height map
+  out.Put<std::uint32_t>(file.logDynamicRange ? 1 : 0);
+  out.Put<std::uint32_t>(file.maxComponents);
+  PutFactors(out, file.channels[0]);
+  Commit(path, out);
 }
 
 }  // namespace btf::format::bonn

@@ -1,5 +1,7 @@
 // Bonn DFMF files ("!DFMF08FCR"): per decorrelated colour channel, a truncated factorisation of the
-// directions x texels matrix (U, singular values, S*V) in half, single or double floats.
+// directions x texels matrix (U, singular values, S*V) in half, single or double floats; and FMF
+// files ("!FMF12FCER", "!FMF06FCR", "!FMF06FC"): one factorisation with the channel folded into
+// the rows of one of the two factors.
 #pragma once
 
 #include "btfcut/formats/bonn_btf.h"
@@ -36,13 +38,22 @@ struct DfmfFile {
   std::array<float, 9> colorMatrix{1, 0, 0, 0, 1, 0, 0, 0, 1};
   std::vector<DfmfChannel> channels;
   TexelWindow window;  // the texels `texels` holds
+  // FMF: one entry in `channels`; its directions rows are (direction, channel) pairs, channel
+  // fastest, when directionsInU, else its texel rows are (texel, channel) pairs.
+  bool channelsInRows = false;
+  bool logDynamicRange = false;  // FMF12 header version >= 1: a nonzero reduction method
 };
 
 // Reads the header and the factors, of the texels only those inside `window` (default: all).
 // Sizes are checked against the file before anything is allocated.
 DfmfFile ReadDfmf(const std::string& path, std::optional<TexelWindow> window = std::nullopt);
 
+// Reads an FMF file the same way (channelsInRows set; colour model RGB).
+DfmfFile ReadFmf(const std::string& path, std::optional<TexelWindow> window = std::nullopt);
+
 // Writes `file` (window = the whole extent) atomically; each channel in its scalarBytes.
 void WriteDfmf(const std::string& path, const DfmfFile& file);
+// Writes `file` (channelsInRows, one channel) as "!FMF12FCER", header version 1.
+void WriteFmf(const std::string& path, const DfmfFile& file);
 
 }  // namespace btf::format::bonn

@@ -1,4 +1,4 @@
-// The Bonn readers (DFMF, BDI) on files the Synthesizer writes from a known ground truth: round
+// The Bonn readers (DFMF, FMF, BDI) on files the Synthesizer writes from a known ground truth: round
 // trips with half and float factors, every colour model, both factor orientations, the cosine
 // flag, crops, sparse BDI masks; then truncated and corrupted files, which must fail cleanly.
 #include "test_sets.h"
@@ -113,6 +113,20 @@ TEST_F(BonnFiles, DfmfTransposedFactorsDecodeTheSame) {
   EXPECT_LT(FloatError(options), 1e-5);
 }
 
+// FMF: one factorisation of all channels, in both orientations (channel folded into the direction
+// rows, or into the texel rows), and with its log dynamic-range reduction flag.
+TEST_F(BonnFiles, FmfRoundTrips) {
+  for (bool directionsInU : {true, false}) {
+    for (bool log : {false, true}) {
+      synth::BonnOptions options;
+      options.variant = synth::BonnVariant::kFmf;
+      options.directionsInU = directionsInU;
+      options.logDynamicRange = log;
+      EXPECT_LT(FloatError(options), 1e-5) << "directions in U " << directionsInU << ", log " << log;
+    }
+  }
+}
+
 // Every supported colour model through writer and reader, float factors: measured 1.1e-7 to
 // 4.3e-7 of the largest sample; 1e-5 is far below what a wrong matrix or epsilon gives (> 1e-3).
 TEST_F(BonnFiles, DfmfEveryColorModel) {
@@ -151,10 +165,11 @@ TEST_F(BonnFiles, CropKeepsTheWindow) {
   const synth::Material m = TinyMaterial(synth::Layout::kUbo2003, synth::ImageFormat::kJpeg);  // 8x8
   const std::vector<float> truth = synth::RenderTensor(m);
   const std::size_t spt = m.views.size() * m.lights.size() * 3;
-  for (auto variant : {synth::BonnVariant::kDfmf, synth::BonnVariant::kBdi}) {
+  for (auto variant : {synth::BonnVariant::kDfmf, synth::BonnVariant::kFmf, synth::BonnVariant::kBdi}) {
     synth::BonnOptions options;
     options.variant = variant;
     options.scalarBytes = 4;
+    options.directionsInU = variant != synth::BonnVariant::kFmf;  // FMF: (texel, channel) rows
     BonnReaderOptions reader;
     reader.crop = bonn::TexelWindow{2, 3, 5, 4};
     const std::vector<float> decoded = RoundTrip(m, options, &reader);
@@ -169,7 +184,7 @@ TEST_F(BonnFiles, CropKeepsTheWindow) {
           worst = std::max(worst, double(std::abs(decoded[(y * 5 + x) * spt + s] -
                                                   truth[((y + 3) * 8 + x + 2) * spt + s])));
     // BDI stores halves: 2^-11 relative to samples below 1 (measured 2.9e-4); DFMF here floats.
-    EXPECT_LT(worst, 1e-3) << (variant == synth::BonnVariant::kBdi ? "BDI" : "DFMF");
+    EXPECT_LT(worst, 1e-3) << static_cast<int>(variant);
   }
 }
 
@@ -270,7 +285,7 @@ TEST_F(BonnFiles, UnknownAndUnreadSignatures) {
   BonnReaderOptions reader;
   reader.file = file.string();
   for (const auto& [text, field] : {std::pair<std::string, std::string>{"!XYZ0000000000", "signature"},
-                                    {"!FMF06FCR" + std::string(64, '\0'), "signature"},
+                                    {"!PVF06FCR" + std::string(64, '\0'), "signature"},
                                     {"", "signature"}}) {
     std::ofstream(file, std::ios::binary) << text;
     try {
@@ -321,6 +336,16 @@ TEST_F(BonnFiles, DfmfTruncationAndCorruption) {
   synth::Material m = SmallMaterial();
   m.width = m.height = 2;
   synth::BonnOptions options;
+  options.components = 2;
+  synth::WriteBonnFile(m, options, (dir_ / "small.btf").string(), 1);
+  TruncateAndCorrupt(dir_ / "small.btf");
+}
+
+TEST_F(BonnFiles, FmfTruncationAndCorruption) {
+  synth::Material m = SmallMaterial();
+  m.width = m.height = 2;
+  synth::BonnOptions options;
+  options.variant = synth::BonnVariant::kFmf;
   options.components = 2;
   synth::WriteBonnFile(m, options, (dir_ / "small.btf").string(), 1);
   TruncateAndCorrupt(dir_ / "small.btf");

@@ -40,6 +40,27 @@ bonn::CommonHeader HeaderOf(const Material& m, bool cosineFlag) {
   return h;
 }
 
+// One truncated SVD without centring: `x` (rows: texels, or (texel, channel) pairs) ~ (x V) V^T,
+// V = the right singular vectors over the columns (directions, or (direction, channel) pairs).
+bonn::DfmfChannel Factorise(const pca::RowMatrix& x, const BonnOptions& options) {
+  const auto rows = static_cast<std::size_t>(x.rows()), cols = static_cast<std::size_t>(x.cols());
+  const auto rank = static_cast<std::uint32_t>(std::min(rows, cols));
+  const std::uint32_t components = options.components == 0 ? rank : options.components;
+  if (components > rank) throw Error(fmt::format("{} components exceed the rank {} of the BTF matrix", components, rank));
+  const pca::SvdResult svd = pca::TruncatedSvd(x, components, pca::SvdMethod::kAuto);
+  const Eigen::MatrixXf texelFactors = x * svd.basis;  // U S
+  bonn::DfmfChannel channel;
+  channel.scalarBytes = options.scalarBytes;
+  channel.components = components;
+  channel.directionsInU = options.directionsInU;
+  for (std::uint32_t k = 0; k < components; ++k) channel.singularValues.push_back(static_cast<float>(svd.singularValues(k)));
+  for (std::size_t d = 0; d < cols; ++d)
+    for (std::uint32_t k = 0; k < components; ++k) channel.directions.push_back(svd.basis(static_cast<Eigen::Index>(d), k));
+  for (std::size_t t = 0; t < rows; ++t)
+    for (std::uint32_t k = 0; k < components; ++k) channel.texels.push_back(texelFactors(static_cast<Eigen::Index>(t), k));
+  return channel;
+}
+
 }  // namespace
 
 std::vector<float> RenderTensor(const Material& m, int threads) {
@@ -90,6 +111,35 @@ void WriteBonnFile(const Material& m, const BonnOptions& options, const std::str
     return;
   }
 
+  if (options.variant == BonnVariant::kFmf) {
+    if (options.logDynamicRange)
+      for (float& v : tensor) v = std::log(v + static_cast<float>(options.logEpsilon));
+    bonn::DfmfFile file;
+    file.header = header;
+    file.window = {0, 0, header.width, header.height};
+    file.channelsInRows = true;
+    file.logDynamicRange = options.logDynamicRange;
+    // Rows texels, columns (direction, channel) - the tempBTF record - or rows (texel, channel),
+    // columns directions.
+    const std::size_t rows = options.directionsInU ? texels : texels * channels;
+    const std::size_t cols = options.directionsInU ? directions * channels : directions;
+    pca::RowMatrix x(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+    for (std::size_t t = 0; t < texels; ++t)
+      for (std::size_t d = 0; d < directions; ++d)
+        for (std::size_t c = 0; c < channels; ++c) {
+          const float v = tensor[(t * directions + d) * channels + c];
+          if (options.directionsInU) {
+            x(static_cast<Eigen::Index>(t), static_cast<Eigen::Index>(d * channels + c)) = v;
+          } else {
+            x(static_cast<Eigen::Index>(t * channels + c), static_cast<Eigen::Index>(d)) = v;
+          }
+        }
+    file.channels.push_back(Factorise(x, options));
+    file.maxComponents = file.channels[0].components;
+    bonn::WriteFmf(path, file);
+    return;
+  }
+
   const bool threeChannelModel =
       options.colorModel != bonn::ColorModel::kRgb && options.colorModel != bonn::ColorModel::kLogRgb;
   if (threeChannelModel && channels != 3)
@@ -103,12 +153,8 @@ void WriteBonnFile(const Material& m, const BonnOptions& options, const std::str
   }
   bonn::Decorrelate(color, static_cast<std::uint32_t>(channels), tensor);
 
-  const std::uint32_t rank = static_cast<std::uint32_t>(std::min(texels, directions));
-  const std::uint32_t components = options.components == 0 ? rank : options.components;
-  if (components > rank) throw Error(fmt::format("{} components exceed the rank {} of the BTF matrix", components, rank));
   bonn::DfmfFile file;
   file.header = header;
-  file.maxComponents = components;
   file.colorModel = static_cast<std::int32_t>(color.model);
   file.colorMean = color.mean;
   file.colorMatrix = color.matrix;
@@ -117,19 +163,9 @@ void WriteBonnFile(const Material& m, const BonnOptions& options, const std::str
     pca::RowMatrix x(static_cast<Eigen::Index>(texels), static_cast<Eigen::Index>(directions));
     for (std::size_t t = 0; t < texels; ++t)
       for (std::size_t d = 0; d < directions; ++d) x(t, d) = tensor[(t * directions + d) * channels + c];
-    const pca::SvdResult svd = pca::TruncatedSvd(x, components, pca::SvdMethod::kAuto);
-    const Eigen::MatrixXf texelFactors = x * svd.basis;  // U S: texels x components
-    bonn::DfmfChannel channel;
-    channel.scalarBytes = options.scalarBytes;
-    channel.components = components;
-    channel.directionsInU = options.directionsInU;
-    for (std::uint32_t k = 0; k < components; ++k) channel.singularValues.push_back(static_cast<float>(svd.singularValues(k)));
-    for (std::size_t d = 0; d < directions; ++d)
-      for (std::uint32_t k = 0; k < components; ++k) channel.directions.push_back(svd.basis(static_cast<Eigen::Index>(d), k));
-    for (std::size_t t = 0; t < texels; ++t)
-      for (std::uint32_t k = 0; k < components; ++k) channel.texels.push_back(texelFactors(static_cast<Eigen::Index>(t), k));
-    file.channels.push_back(std::move(channel));
+    file.channels.push_back(Factorise(x, options));
   }
+  file.maxComponents = file.channels[0].components;
   bonn::WriteDfmf(path, file);
 }
 

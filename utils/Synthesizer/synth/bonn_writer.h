@@ -1,5 +1,5 @@
 // Writes a synthetic material as a Bonn BTF database file (DFMF through the PCA baseline's
-// truncated SVD, or BDI), so that the Preprocessor's Bonn readers meet files with a known truth.
+// truncated SVD, FMF likewise for all channels at once, or BDI), so that the Preprocessor's Bonn readers meet files with a known truth.
 #pragma once
 
 #include "synth/material.h"
@@ -12,7 +12,7 @@
 
 namespace btf::synth {
 
-enum class BonnVariant { kDfmf, kBdi };
+enum class BonnVariant { kDfmf, kFmf, kBdi };
 
 struct BonnOptions {
   BonnVariant variant = BonnVariant::kDfmf;
@@ -22,7 +22,8 @@ struct BonnOptions {
   format::bonn::ColorModel colorModel = format::bonn::ColorModel::kRgb;
   double logEpsilon = format::bonn::kDefaultLogEpsilon;
   std::uint8_t scalarBytes = 2;  // DFMF factors: 2 (half, as btflib writes), 4 or 8
-  bool directionsInU = true;     // DFMF: which factor holds the directions (btflib reads both)
+  bool directionsInU = true;     // (D)FMF: which factor holds the directions (btflib reads both)
+  bool logDynamicRange = false;  // FMF: factorise log(x + logEpsilon), reduction method set
   bool cosineFlag = false;       // store radiance times the light's cos(theta), flag set
   std::uint32_t scanLinesPerChunk = 4;  // BDI
   std::vector<std::uint8_t> mask;       // BDI: width*height, 0 = texel left out; empty = all stored
