@@ -57,7 +57,9 @@ PreprocessResult PreprocessBonn(const PreprocessorConfig& config, cli::Report& f
   const std::uint64_t texels = header.material.TexelCount();
   const std::uint64_t spt = reader->SamplesPerTexel();
   const std::uint64_t perTexel = spt * (sizeof(float) + BytesPerSample(header.encoding.type));
-  const std::uint64_t held = reader->HeldBytes() + util::CurrentRssBytes();
+  // The resident size already holds the factors just read; HeldBytes() covers a platform where
+  // it cannot be measured (0).
+  const std::uint64_t held = std::max(reader->HeldBytes(), util::CurrentRssBytes());
   const std::uint64_t budget = config.reshape.memoryBudget;
   if (budget < held + perTexel) {
     throw Error(fmt::format("{}: memory budget of {} bytes is too small: the file's factors and the process hold {} "

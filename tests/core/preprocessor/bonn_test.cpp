@@ -332,34 +332,21 @@ void TruncateAndCorrupt(const fs::path& file) {
   EXPECT_GT(decoded, 0) << "no corruption decoded: do the loops test anything but the signature?";
 }
 
-TEST_F(BonnFiles, DfmfTruncationAndCorruption) {
+// 2x2 texels and 2 components keep each file under 1 KB, so every prefix is tried.
+void WriteTinyAndBreak(const fs::path& dir, synth::BonnVariant variant) {
   synth::Material m = SmallMaterial();
   m.width = m.height = 2;
   synth::BonnOptions options;
+  options.variant = variant;
   options.components = 2;
-  synth::WriteBonnFile(m, options, (dir_ / "small.btf").string(), 1);
-  TruncateAndCorrupt(dir_ / "small.btf");
-}
-
-TEST_F(BonnFiles, FmfTruncationAndCorruption) {
-  synth::Material m = SmallMaterial();
-  m.width = m.height = 2;
-  synth::BonnOptions options;
-  options.variant = synth::BonnVariant::kFmf;
-  options.components = 2;
-  synth::WriteBonnFile(m, options, (dir_ / "small.btf").string(), 1);
-  TruncateAndCorrupt(dir_ / "small.btf");
-}
-
-TEST_F(BonnFiles, BdiTruncationAndCorruption) {
-  synth::Material m = SmallMaterial();
-  m.width = m.height = 2;
-  synth::BonnOptions options;
-  options.variant = synth::BonnVariant::kBdi;
   options.scanLinesPerChunk = 1;
-  synth::WriteBonnFile(m, options, (dir_ / "small.btf").string(), 1);
-  TruncateAndCorrupt(dir_ / "small.btf");
+  synth::WriteBonnFile(m, options, (dir / "small.btf").string(), 1);
+  TruncateAndCorrupt(dir / "small.btf");
 }
+
+TEST_F(BonnFiles, DfmfTruncationAndCorruption) { WriteTinyAndBreak(dir_, synth::BonnVariant::kDfmf); }
+TEST_F(BonnFiles, FmfTruncationAndCorruption) { WriteTinyAndBreak(dir_, synth::BonnVariant::kFmf); }
+TEST_F(BonnFiles, BdiTruncationAndCorruption) { WriteTinyAndBreak(dir_, synth::BonnVariant::kBdi); }
 
 // The tools as users run them: the bundled UBO2014-like material through `synthesizer --bonn`,
 // then the bundled preprocess_bonn.xml; the 151 x 151 table arrives with azimuths in [0, 2 pi).
