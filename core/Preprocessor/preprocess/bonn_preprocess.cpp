@@ -19,6 +19,9 @@ namespace btf::preprocess {
 namespace {
 
 constexpr std::uint64_t kMaxChunkTexels = 4096;
+// Kept back for the tempBTF writer's block buffer (about 4 MiB) and the decoders' scratch: without
+// it a 240 MiB budget peaked at 250 MiB resident.
+constexpr std::uint64_t kReserveBytes = std::uint64_t{16} << 20;
 constexpr float kLargestHalf = 65504.0f;
 
 // f16 would clamp silently; name the first value it cannot hold instead.
@@ -59,14 +62,16 @@ PreprocessResult PreprocessBonn(const PreprocessorConfig& config, cli::Report& f
   const std::uint64_t perTexel = spt * (sizeof(float) + BytesPerSample(header.encoding.type));
   // The resident size already holds the factors just read; HeldBytes() covers a platform where
   // it cannot be measured (0).
-  const std::uint64_t held = std::max(reader->HeldBytes(), util::CurrentRssBytes());
+  const std::uint64_t held = std::max(reader->HeldBytes(), util::CurrentRssBytes()) + kReserveBytes;
   const std::uint64_t budget = config.reshape.memoryBudget;
   if (budget < held + perTexel) {
     throw Error(fmt::format("{}: memory budget of {} bytes is too small: the file's factors and the process hold {} "
                             "bytes, one texel needs {} more (raise <Reshaper memoryBudget> or crop)",
                             options.file, budget, held, perTexel));
   }
-  const std::uint64_t chunk = std::clamp<std::uint64_t>((budget - held) / perTexel, 1, kMaxChunkTexels);
+  // Never more than the window: the buffers are touched whole, so their size is resident memory.
+  const std::uint64_t chunk =
+      std::clamp<std::uint64_t>((budget - held) / perTexel, 1, std::min(kMaxChunkTexels, std::max<std::uint64_t>(texels, 1)));
   const unsigned threads =
       reader->Variant() != format::bonn::Variant::kBdi ? std::max(1u, config.reshape.decodeThreads) : 1u;
 
