@@ -4,8 +4,10 @@
 
 #include "btfcut/evaluator.h"
 
+#include <algorithm>
 #include <new>
 #include <string>
+#include <vector>
 
 struct btfcut_material {
   btf::eval::Material material;
@@ -34,6 +36,43 @@ btfcut_status Guard(F&& body) {
     return Fail(BTFCUT_ERROR_INTERNAL, e.what());
   } catch (...) {
     return Fail(BTFCUT_ERROR_INTERNAL, "unknown error");
+  }
+}
+
+// Queries per Evaluate call of btfcut_evaluate_arrays: bounds the staging records (2 MiB) while
+// keeping each OpenCL launch large.
+constexpr std::size_t kArrayChunk = 65536;
+
+bool HasView(const btfcut_query_arrays* q) {
+  return q && q->x && q->y && q->view[0] && q->view[1] && q->view[2];
+}
+
+bool HasLight(const btfcut_query_arrays* q) { return q->light[0] && q->light[1] && q->light[2]; }
+
+// Queries [begin, begin + n) of the arrays as CartesianQuery records (light zero when absent).
+void FillRecords(const btfcut_query_arrays& q, std::size_t begin, std::size_t n,
+                 std::vector<btf::eval::CartesianQuery>& records) {
+  records.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = begin + k;
+    btf::eval::CartesianQuery& r = records[k];
+    r.x = q.x[i];
+    r.y = q.y[i];
+    for (int c = 0; c < 3; ++c) {
+      r.view[c] = q.view[c][i];
+      r.light[c] = q.light[c] ? q.light[c][i] : 0.0f;
+    }
+  }
+}
+
+// Runs body(begin, n, records) over the arrays in chunks of kArrayChunk records.
+template <typename F>
+void ForEachChunk(const btfcut_query_arrays& q, std::size_t count, F&& body) {
+  std::vector<btf::eval::CartesianQuery> records;
+  for (std::size_t begin = 0; begin < count; begin += kArrayChunk) {
+    const std::size_t n = std::min(kArrayChunk, count - begin);
+    FillRecords(q, begin, n, records);
+    body(begin, n, std::span<const btf::eval::CartesianQuery>(records));
   }
 }
 
@@ -128,6 +167,55 @@ btfcut_status btfcut_sample_light(const btfcut_material* material, float x, floa
     const btf::eval::LightSample s = d.Sample(u1, u2);
     for (int k = 0; k < 3; ++k) direction[k] = s.direction[k];
     *pdf = s.pdf;
+  });
+}
+
+btfcut_status btfcut_evaluate_arrays(btfcut_material* material, const btfcut_query_arrays* queries,
+                                     size_t count, int interpolation, int wrap, float* out) {
+  if (!material || (count > 0 && (!HasView(queries) || !HasLight(queries) || !out))) {
+    return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_evaluate_arrays: null argument");
+  }
+  return Guard([&] {
+    btf::eval::EvalSettings s;
+    s.interpolation = static_cast<btf::eval::Interpolation>(interpolation);
+    s.wrap = static_cast<btf::eval::Wrap>(wrap);
+    const std::size_t channels = material->material.Channels();
+    ForEachChunk(*queries, count, [&](std::size_t begin, std::size_t n, auto records) {
+      material->material.Evaluate(records, std::span<float>(out + begin * channels, n * channels), s);
+    });
+  });
+}
+
+btfcut_status btfcut_sample_light_arrays(const btfcut_material* material, const btfcut_query_arrays* queries,
+                                         const float* u1, const float* u2, size_t count, int wrap,
+                                         float* const light_out[3], float* pdf) {
+  if (!material || (count > 0 && (!HasView(queries) || !u1 || !u2 || !light_out || !light_out[0] ||
+                                  !light_out[1] || !light_out[2] || !pdf))) {
+    return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_sample_light_arrays: null argument");
+  }
+  return Guard([&] {
+    std::vector<btf::eval::LightSample> samples;
+    ForEachChunk(*queries, count, [&](std::size_t begin, std::size_t n, auto records) {
+      samples.resize(n);
+      material->material.SampleLights(records, std::span(u1 + begin, n), std::span(u2 + begin, n), samples,
+                                      static_cast<btf::eval::Wrap>(wrap));
+      for (std::size_t k = 0; k < n; ++k) {
+        for (int c = 0; c < 3; ++c) light_out[c][begin + k] = samples[k].direction[c];
+        pdf[begin + k] = samples[k].pdf;
+      }
+    });
+  });
+}
+
+btfcut_status btfcut_light_pdf_arrays(const btfcut_material* material, const btfcut_query_arrays* queries,
+                                      size_t count, int wrap, float* pdf) {
+  if (!material || (count > 0 && (!HasView(queries) || !HasLight(queries) || !pdf))) {
+    return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_light_pdf_arrays: null argument");
+  }
+  return Guard([&] {
+    ForEachChunk(*queries, count, [&](std::size_t begin, std::size_t n, auto records) {
+      material->material.LightPdfs(records, std::span(pdf + begin, n), static_cast<btf::eval::Wrap>(wrap));
+    });
   });
 }
 
