@@ -14,7 +14,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BTFCUT_FUZZ_BUILD_DIR:-$root/build-fuzz}
 corpus=$root/tests/fuzz/corpus
 work=$build/fuzz-work
-targets=(temp_btf onion_btf code_btf state_btf pca_btf btfraster config obj raw_names bonn_dfmf bonn_fmf bonn_bdi)
+targets=(temp_btf onion_btf code_btf state_btf pca_btf btfraster config obj raw_names bonn_dfmf bonn_fmf bonn_pvf bonn_bdi)
 
 usage() { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 

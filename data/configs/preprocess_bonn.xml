@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Preprocessor config for Bonn BTF database files (UBO2014 and later): one binary .btf file in
-     btflib's DFMF ("!DFMF08FCR"), FMF ("!FMF12FCER", "!FMF06FCR", "!FMF06FC") or BDI ("!BDIF06R2!")
-     format; the format is found from the file's signature.
+     btflib's DFMF ("!DFMF08FCR"), FMF ("!FMF12FCER", "!FMF06FCR", "!FMF06FC"), PVF ("!PVF06FCR",
+     "!PVF06FC") or BDI ("!BDIF06R2!") format; the format is found from the file's signature.
      Usage: preprocessor preprocess_bonn.xml IN.btf OUT.tempBTF
      The measured directions (UBO2014: 151 views x 151 lights) are carried into the tempBTF as they
      are; the Resampler interpolates from any such table. -->

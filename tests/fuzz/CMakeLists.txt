@@ -34,6 +34,7 @@ btfcut_fuzz_target(obj SOURCES ${CMAKE_SOURCE_DIR}/components/RasterizerOpenGL/r
 btfcut_fuzz_target(raw_names LIBS btfcut::preprocessor)
 btfcut_fuzz_target(bonn_dfmf LIBS btfcut::preprocessor)
 btfcut_fuzz_target(bonn_fmf LIBS btfcut::preprocessor)
+btfcut_fuzz_target(bonn_pvf LIBS btfcut::preprocessor)
 btfcut_fuzz_target(bonn_bdi LIBS btfcut::preprocessor)
 
 # Writes the seed corpora from the tests' own fixtures and golden files (run by scripts/fuzz.sh

@@ -1,4 +1,4 @@
-// The body of the Bonn fuzz targets (fuzz_bonn_dfmf, fuzz_bonn_bdi): the input follows the
+// The body of the Bonn fuzz targets (fuzz_bonn_dfmf, _fmf, _pvf, _bdi): the input follows the
 // target's signature, so that no execution is spent finding one; then the Preprocessor's reader
 // parses the header, walks the layout and decodes texels, none of which may be NaN or infinite.
 #pragma once

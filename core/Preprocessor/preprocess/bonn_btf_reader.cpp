@@ -1,5 +1,5 @@
-// BonnBtfReader: DFMF texels as products of the two factor matrices (Eigen), BDI texels as the
-// stored half floats; then colour model, dynamic range and cosine, and the finiteness check.
+// BonnBtfReader: DFMF, FMF and PVF texels as products of the two factor matrices (Eigen; PVF per
+// view, plus its mean), BDI texels as the stored half floats; then colour model, dynamic range and cosine, and the finiteness check.
 #include "preprocess/bonn_btf_reader.h"
 
 #include "btfcut/errors.h"
@@ -55,8 +55,10 @@ BonnBtfReader::BonnBtfReader(BonnReaderOptions options) : options_(std::move(opt
       if (dfmf_->logDynamicRange) options_.logDynamicRange = true;
       break;
     case bonn::Variant::kPvf:
-      throw DataError(path, "signature",
-                      fmt::format("{} files are recognised but not read yet (DFMF, FMF and BDI are)", ToString(variant_)));
+      pvf_ = bonn::ReadPvf(path, options_.crop);
+      header_ = pvf_->header;
+      window_ = pvf_->window;
+      break;
   }
   color_.epsilon = options_.logEpsilon;
   color_.logDynamicRange = options_.logDynamicRange;
@@ -102,6 +104,8 @@ std::uint64_t BonnBtfReader::HeldBytes() const {
   std::uint64_t bytes = 0;
   if (dfmf_)
     for (const auto& c : dfmf_->channels) bytes += (c.directions.size() + c.texels.size()) * sizeof(float);
+  if (pvf_)
+    for (const auto& v : pvf_->views) bytes += (v.mean.size() + v.basis.size() + v.weights.size()) * sizeof(float);
   if (bdi_) bytes += bdi_->mask.size() + bdi_->storageIndex.size() * sizeof(std::uint64_t);
   return bytes;
 }
@@ -111,6 +115,8 @@ void BonnBtfReader::Decode(std::uint64_t first, std::uint64_t count, std::span<f
   BTF_CHECK_EQ(out.size(), count * SamplesPerTexel());
   if (dfmf_) {
     DecodeDfmf(first, count, out);
+  } else if (pvf_) {
+    DecodePvf(first, count, out);
   } else {
     DecodeBdi(first, count, out);
   }
@@ -161,6 +167,41 @@ void BonnBtfReader::DecodeFmf(std::uint64_t first, std::uint64_t count, std::spa
       for (std::uint64_t d = 0; d < directions; ++d)
         out[(t * directions + d) * channels + c] = product(static_cast<Eigen::Index>(t * channels + c),
                                                            static_cast<Eigen::Index>(d));
+}
+
+// PVF: per view one product plus the mean. With texels in the weights its rows are the view's
+// (light, channel) block of each texel record; else its rows are (texel, channel) pairs and its
+// columns the lights.
+void BonnBtfReader::DecodePvf(std::uint64_t first, std::uint64_t count, std::span<float> out) const {
+  const std::uint64_t channels = header_.Channels(), lights = header_.lights.size();
+  const std::uint64_t samples = SamplesPerTexel(), block = lights * channels;
+  for (std::size_t v = 0; v < pvf_->views.size(); ++v) {
+    const bonn::PvfView& view = pvf_->views[v];
+    const Eigen::Index k = view.components;
+    if (view.texelsInWeights) {
+      const Eigen::Map<const RowMatrix> basis(view.basis.data(), static_cast<Eigen::Index>(block), k);
+      const Eigen::Map<const RowMatrix> weights(view.weights.data() + first * view.components,
+                                                static_cast<Eigen::Index>(count), k);
+      const RowMatrix product = weights * basis.transpose();  // texels x (light, channel)
+      for (std::uint64_t t = 0; t < count; ++t) {
+        const float* row = product.data() + t * block;
+        float* texel = out.data() + t * samples + v * block;
+        for (std::uint64_t j = 0; j < block; ++j) texel[j] = row[j] + view.mean[j];
+      }
+      continue;
+    }
+    const Eigen::Map<const RowMatrix> basis(view.basis.data() + first * channels * view.components,
+                                            static_cast<Eigen::Index>(count * channels), k);
+    const Eigen::Map<const RowMatrix> weights(view.weights.data(), static_cast<Eigen::Index>(lights), k);
+    const RowMatrix product = basis * weights.transpose();  // (texel, channel) x lights
+    for (std::uint64_t t = 0; t < count; ++t)
+      for (std::uint64_t c = 0; c < channels; ++c) {
+        const float mean = view.mean[(first + t) * channels + c];
+        const float* row = product.data() + (t * channels + c) * lights;
+        float* texel = out.data() + t * samples + v * block + c;
+        for (std::uint64_t l = 0; l < lights; ++l) texel[l * channels] = row[l] + mean;
+      }
+  }
 }
 
 void BonnBtfReader::DecodeBdi(std::uint64_t first, std::uint64_t count, std::span<float> out) const {

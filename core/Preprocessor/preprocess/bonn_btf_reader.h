@@ -1,4 +1,4 @@
-// The Preprocessor's reader of Bonn BTF files (DFMF, FMF and BDI): decodes texels of a crop window to
+// The Preprocessor's reader of Bonn BTF files (DFMF, FMF, PVF and BDI): decodes texels of a crop window to
 // linear samples in the tempBTF order (view, light, channel), undoing the colour model, the
 // dynamic-range reduction and the cosine factor. Texel-major, so no Reshaper is needed.
 #pragma once
@@ -7,6 +7,7 @@
 
 #include "btfcut/formats/bonn_bdi.h"
 #include "btfcut/formats/bonn_dfmf.h"
+#include "btfcut/formats/bonn_pvf.h"
 
 #include <memory>
 #include <mutex>
@@ -40,17 +41,18 @@ class BonnBtfReader {
   const std::vector<SphericalDirection>& Views() const { return views_; }
   const std::vector<SphericalDirection>& Lights() const { return lights_; }
   std::uint64_t SamplesPerTexel() const { return header_.Directions() * header_.Channels(); }
-  // What the reader keeps in memory (the DFMF factors), for the budget.
+  // What the reader keeps in memory (the DFMF, FMF or PVF factors), for the budget.
   std::uint64_t HeldBytes() const;
 
   // Texels [first, first + count) of the window (row-major in it) as linear floats,
   // count * SamplesPerTexel(). Throws DataError naming the texel for a value that is not finite.
-  // DFMF and FMF: safe from several threads; BDI reads the file and serialises.
+  // DFMF, FMF and PVF: safe from several threads; BDI reads the file and serialises.
   void Decode(std::uint64_t first, std::uint64_t count, std::span<float> out) const;
 
  private:
   void DecodeDfmf(std::uint64_t first, std::uint64_t count, std::span<float> out) const;
   void DecodeFmf(std::uint64_t first, std::uint64_t count, std::span<float> out) const;
+  void DecodePvf(std::uint64_t first, std::uint64_t count, std::span<float> out) const;
   void DecodeBdi(std::uint64_t first, std::uint64_t count, std::span<float> out) const;
   void Finish(std::uint64_t first, std::uint64_t count, std::span<float> out) const;
 
@@ -61,6 +63,7 @@ class BonnBtfReader {
   format::bonn::ColorDecoding color_;
   std::vector<float> inverseCosine_;  // per light; empty when the cosine flag is off
   std::optional<format::bonn::DfmfFile> dfmf_;  // DFMF or FMF
+  std::optional<format::bonn::PvfFile> pvf_;
   std::optional<format::bonn::BdiLayout> bdi_;
   std::unique_ptr<io::FileCursor> bdiFile_;
   mutable std::mutex bdiMutex_;

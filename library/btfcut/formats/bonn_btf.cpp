@@ -181,7 +181,7 @@ void PutMetaData(io::ByteWriter& out, const MetaData& meta) {
   out.PutBytes(body.Bytes());
 }
 
-void PutSamplingAndExtent(io::ByteWriter& out, const CommonHeader& header) {
+void PutSampling(io::ByteWriter& out, const CommonHeader& header) {
   out.Put<std::uint32_t>(static_cast<std::uint32_t>(header.views.size()));
   for (const SphericalDirection& view : header.views) {
     out.Put<float>(static_cast<float>(view.elevation));
@@ -192,6 +192,10 @@ void PutSamplingAndExtent(io::ByteWriter& out, const CommonHeader& header) {
       out.Put<float>(static_cast<float>(light.azimuth));
     }
   }
+}
+
+void PutSamplingAndExtent(io::ByteWriter& out, const CommonHeader& header) {
+  PutSampling(out, header);
   out.Put<std::uint32_t>(header.width);
   out.Put<std::uint32_t>(header.height);
 }

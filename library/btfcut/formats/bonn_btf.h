@@ -72,7 +72,8 @@ void ReadExtent(io::FileCursor& in, CommonHeader& header);
 void ReadRotations(io::FileCursor& in, CommonHeader& header, std::uint32_t floatsPerRotation);
 
 void PutMetaData(io::ByteWriter& out, const MetaData& meta);  // always struct version 4
-// The sampling, then width and height (the order every variant stores them in).
+void PutSampling(io::ByteWriter& out, const CommonHeader& header);
+// The sampling, then width and height (the order every variant but legacy PVF stores them in).
 void PutSamplingAndExtent(io::ByteWriter& out, const CommonHeader& header);
 void PutRotations(io::ByteWriter& out, const CommonHeader& header);
 

@@ -1,67 +1,20 @@
 // DFMF reading (header, colour model, per-channel factors; only the texels of a window) and writing.
 #include "btfcut/formats/bonn_dfmf.h"
 
-#include "btfcut/io/atomic_file.h"
-
-#include <Imath/half.h>
+#include "btfcut/formats/bonn_factor_io.h"
 
 #include <cmath>
-#include <cstring>
 
 namespace btf::format::bonn {
 namespace {
 
 constexpr std::uint32_t kMaxComponents = 100000;
 
-float ScalarAt(const std::byte* p, std::uint8_t scalarBytes) {
-  switch (scalarBytes) {
-    case 2: {
-      std::uint16_t bits;
-      std::memcpy(&bits, p, 2);
-      Imath::half h;
-      h.setBits(bits);
-      return static_cast<float>(h);
-    }
-    case 4: {
-      float f;
-      std::memcpy(&f, p, 4);
-      return f;
-    }
-    default: {
-      double d;
-      std::memcpy(&d, p, 8);
-      return static_cast<float>(d);
-    }
-  }
-}
-
-// Appends `count` scalars read at the cursor to `out`.
-void ReadScalars(io::FileCursor& in, std::uint64_t count, std::uint8_t scalarBytes, const char* field,
-                 std::vector<float>& out) {
-  std::vector<std::byte> raw(count * scalarBytes);
-  in.ReadBytes(raw, field);
-  for (std::uint64_t i = 0; i < count; ++i) out.push_back(ScalarAt(raw.data() + i * scalarBytes, scalarBytes));
-}
-
-void PutScalar(io::ByteWriter& out, float value, std::uint8_t scalarBytes) {
-  if (scalarBytes == 2) {
-    out.Put<std::uint16_t>(Imath::half(value).bits());
-  } else if (scalarBytes == 4) {
-    out.Put<float>(value);
-  } else {
-    out.Put<double>(value);
-  }
-}
-
 // `fold` is 1 for DFMF and the channel count for FMF, whose rows pair a direction or a texel with
 // each channel.
 void ReadFactors(io::FileCursor& in, const CommonHeader& h, std::uint32_t maxComponents, std::uint32_t fold,
                  const std::string& where, const TexelWindow& window, DfmfChannel& channel) {
-  channel.scalarBytes = in.Get<std::uint8_t>("scalar size");
-  if (channel.scalarBytes != 2 && channel.scalarBytes != 4 && channel.scalarBytes != 8) {
-    throw DataError(in.Path(), "scalar size",
-                    fmt::format("{}: is {}, expected 2 (half), 4 (float) or 8 (double)", where, channel.scalarBytes));
-  }
+  channel.scalarBytes = GetScalarSize(in, where);
   channel.components = in.GetU32InRange("component count", 1, maxComponents);
   const std::uint32_t rows = in.Get<std::uint32_t>("U rows");
   const std::uint32_t cols = in.Get<std::uint32_t>("SxV rows");
@@ -109,44 +62,13 @@ void ReadFactors(io::FileCursor& in, const CommonHeader& h, std::uint32_t maxCom
   }
 }
 
-void ExpectEnd(const io::FileCursor& in) {
-  if (in.Remaining() != 0) {
-    throw DataError(in.Path(), "",
-                    fmt::format("{} bytes follow the last factors (expected the end of the file)", in.Remaining()));
-  }
-}
-
-// Reads the common header up to the rotations, then tries `body` with 9 floats per rotation (what
-// btflib writes) and, if the rest does not fit, with the 3 its readers assume.
+// The signature (of `expected`), the common header, then `body`.
 template <typename Body>
 DfmfFile ReadFactorised(const std::string& path, Variant expected, Body&& body) {
   io::FileCursor in(path);
-  const Signature signature = ReadSignature(in);
-  if (signature.variant != expected) {
-    throw DataError(path, "signature", fmt::format("'{}' is a {} file, expected {}", signature.text,
-                                                   ToString(signature.variant), ToString(expected)));
-  }
+  const Signature signature = ExpectSignature(in, expected);
   DfmfFile file;
-  ReadMetaData(in, file.header.meta);
-  ReadSampling(in, file.header);
-  ReadExtent(in, file.header);
-  if (!signature.rotations) {
-    body(in, signature, file);
-    return file;
-  }
-  const std::uint64_t rotationsAt = in.Offset();
-  try {
-    ReadRotations(in, file.header, 9);
-    body(in, signature, file);
-  } catch (const DataError& first) {
-    in.SeekTo(rotationsAt);
-    try {
-      ReadRotations(in, file.header, 3);
-      body(in, signature, file);
-    } catch (const DataError&) {
-      throw first;
-    }
-  }
+  ReadCommonHeaderAndBody(in, signature, file.header, [&] { body(in, signature, file); });
   return file;
 }
 
@@ -162,19 +84,6 @@ void PutFactors(io::ByteWriter& out, const DfmfChannel& channel) {
   const auto& second = channel.directionsInU ? channel.texels : channel.directions;
   for (float v : first) PutScalar(out, v, channel.scalarBytes);
   for (float v : second) PutScalar(out, v, channel.scalarBytes);
-}
-
-void PutCommonHeader(io::ByteWriter& out, const char* signature, const CommonHeader& header) {
-  out.PutBytes(std::as_bytes(std::span(signature, std::strlen(signature))));
-  PutMetaData(out, header.meta);
-  PutSamplingAndExtent(out, header);
-  PutRotations(out, header);
-}
-
-void Commit(const std::string& path, const io::ByteWriter& out) {
-  io::AtomicFile target(path);
-  target.Write(out.Bytes());
-  target.Commit();
 }
 
 void ReadDfmfBody(io::FileCursor& in, DfmfFile& file, const TexelWindow& window) {
@@ -224,13 +133,13 @@ void ReadFmfBody(io::FileCursor& in, const Signature& signature, DfmfFile& file,
   ExpectEnd(in);
 }
 
+}  // namespace
+
 TexelWindow WindowOf(const std::string& path, const CommonHeader& h, const std::optional<TexelWindow>& requested) {
   const TexelWindow window = requested.value_or(TexelWindow{0, 0, h.width, h.height});
   CheckWindow(path, h, window);
   return window;
 }
-
-}  // namespace
 
 void CheckWindow(const std::string& path, const CommonHeader& header, const TexelWindow& w) {
   if (w.width == 0 || w.height == 0 || std::uint64_t{w.x} + w.width > header.width ||
@@ -261,7 +170,7 @@ void WriteDfmf(const std::string& path, const DfmfFile& file) {
   for (float m : file.colorMean) out.Put<float>(m);
   for (float m : file.colorMatrix) out.Put<float>(m);
   for (const DfmfChannel& channel : file.channels) PutFactors(out, channel);
-  Commit(path, out);
+  CommitBytes(path, out);
 }
 
 void WriteFmf(const std::string& path, const DfmfFile& file) {
@@ -272,7 +181,7 @@ void WriteFmf(const std::string& path, const DfmfFile& file) {
   out.Put<std::uint32_t>(file.logDynamicRange ? 1 : 0);
   out.Put<std::uint32_t>(file.maxComponents);
   PutFactors(out, file.channels[0]);
-  Commit(path, out);
+  CommitBytes(path, out);
 }
 
 }  // namespace btf::format::bonn

@@ -18,6 +18,8 @@ struct TexelWindow {
 };
 // Throws DataError (`path`, field "crop") unless the window lies inside `header`'s texels.
 void CheckWindow(const std::string& path, const CommonHeader& header, const TexelWindow& window);
+// `requested`, or every texel when it is empty; checked as above.
+TexelWindow WindowOf(const std::string& path, const CommonHeader& header, const std::optional<TexelWindow>& requested);
 
 struct DfmfChannel {
   std::uint8_t scalarBytes = 2;  // 2 (half), 4 (float), 8 (double) on disk

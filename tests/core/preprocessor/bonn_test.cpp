@@ -1,6 +1,7 @@
-// The Bonn readers (DFMF, FMF, BDI) on files the Synthesizer writes from a known ground truth: round
-// trips with half and float factors, every colour model, both factor orientations, the cosine
-// flag, crops, sparse BDI masks; then truncated and corrupted files, which must fail cleanly.
+// The Bonn readers (DFMF, FMF, PVF, BDI) on files the Synthesizer writes from a known ground truth:
+// round trips with half and float factors, every colour model, both factor orientations, the
+// cosine flag, the legacy PVF header, crops, sparse BDI masks; then truncated and corrupted files,
+// which must fail cleanly.
 #include "test_sets.h"
 
 #include "btfcut/errors.h"
@@ -127,6 +128,52 @@ TEST_F(BonnFiles, FmfRoundTrips) {
   }
 }
 
+// PVF: a centred PCA per view, in both orientations (weights per texel or per light), with the
+// current and the legacy header; float factors of full rank, so only float rounding remains.
+TEST_F(BonnFiles, PvfRoundTrips) {
+  for (bool texelsInWeights : {true, false}) {
+    for (bool legacy : {false, true}) {
+      synth::BonnOptions options;
+      options.variant = synth::BonnVariant::kPvf;
+      options.directionsInU = texelsInWeights;
+      options.legacyHeader = legacy;
+      EXPECT_LT(FloatError(options), 1e-5) << "texels in weights " << texelsInWeights << ", legacy " << legacy;
+    }
+  }
+  synth::BonnOptions cosine;
+  cosine.variant = synth::BonnVariant::kPvf;
+  cosine.cosineFlag = true;
+  EXPECT_LT(FloatError(cosine), 1e-5) << "cosine flag";
+}
+
+// Half factors: mean, components and weights each rounded to 11 bits. Measured 2.7e-4 of the
+// largest sample; 2e-3 bounds it as for DFMF.
+TEST_F(BonnFiles, PvfHalfWithinHalfPrecision) {
+  const synth::Material m = SmallMaterial();
+  synth::BonnOptions options;
+  options.variant = synth::BonnVariant::kPvf;
+  const double half = RelativeError(RoundTrip(m, options), synth::RenderTensor(m));
+  EXPECT_LT(half, 2e-3);
+  EXPECT_GT(half, 0.0) << "half factors cannot be exact: were floats written?";
+  format::TempBtfReader header((dir_ / "set.tempBTF").string());
+  EXPECT_EQ(header.Header().material.source.rfind("bonn-PVF", 0), 0u) << header.Header().material.source;
+}
+
+// Component counts: with weights per texel each view's texels x (light, channel) matrix is, after
+// centring, of rank one here (an albedo mixed from two colours times one shading per light), so
+// one component is exact - only with the mean added back. With weights per light, the 5 centred
+// lights span 4 dimensions: one component must cost accuracy (measured 3.4e-2), four are exact.
+TEST_F(BonnFiles, PvfComponentCounts) {
+  synth::BonnOptions options;
+  options.variant = synth::BonnVariant::kPvf;
+  options.components = 1;
+  EXPECT_LT(FloatError(options), 1e-5) << "weights per texel, one component";
+  options.directionsInU = false;
+  EXPECT_GT(FloatError(options), 1e-2) << "weights per light, one component";
+  options.components = 4;
+  EXPECT_LT(FloatError(options), 1e-5) << "weights per light, four components";
+}
+
 // Every supported colour model through writer and reader, float factors: measured 1.1e-7 to
 // 4.3e-7 of the largest sample; 1e-5 is far below what a wrong matrix or epsilon gives (> 1e-3).
 TEST_F(BonnFiles, DfmfEveryColorModel) {
@@ -165,11 +212,15 @@ TEST_F(BonnFiles, CropKeepsTheWindow) {
   const synth::Material m = TinyMaterial(synth::Layout::kUbo2003, synth::ImageFormat::kJpeg);  // 8x8
   const std::vector<float> truth = synth::RenderTensor(m);
   const std::size_t spt = m.views.size() * m.lights.size() * 3;
-  for (auto variant : {synth::BonnVariant::kDfmf, synth::BonnVariant::kFmf, synth::BonnVariant::kBdi}) {
+  // FMF with (texel, channel) rows and PVF with (texel, channel) components exercise the window
+  // on a factor whose rows pair texels with channels.
+  for (const auto& [variant, directionsInU] :
+       {std::pair{synth::BonnVariant::kDfmf, true}, {synth::BonnVariant::kFmf, false},
+        {synth::BonnVariant::kPvf, true}, {synth::BonnVariant::kPvf, false}, {synth::BonnVariant::kBdi, true}}) {
     synth::BonnOptions options;
     options.variant = variant;
     options.scalarBytes = 4;
-    options.directionsInU = variant != synth::BonnVariant::kFmf;  // FMF: (texel, channel) rows
+    options.directionsInU = directionsInU;
     BonnReaderOptions reader;
     reader.crop = bonn::TexelWindow{2, 3, 5, 4};
     const std::vector<float> decoded = RoundTrip(m, options, &reader);
@@ -184,7 +235,7 @@ TEST_F(BonnFiles, CropKeepsTheWindow) {
           worst = std::max(worst, double(std::abs(decoded[(y * 5 + x) * spt + s] -
                                                   truth[((y + 3) * 8 + x + 2) * spt + s])));
     // BDI stores halves: 2^-11 relative to samples below 1 (measured 2.9e-4); DFMF here floats.
-    EXPECT_LT(worst, 1e-3) << static_cast<int>(variant);
+    EXPECT_LT(worst, 1e-3) << static_cast<int>(variant) << " directions in U " << directionsInU;
   }
 }
 
@@ -280,12 +331,12 @@ TEST_F(BonnFiles, RotationsOfThreeOrNineFloats) {
   EXPECT_EQ(nine.channels[2].texels, fewer.channels[2].texels);
 }
 
-TEST_F(BonnFiles, UnknownAndUnreadSignatures) {
+TEST_F(BonnFiles, UnknownSignatureAndEmptyHeader) {
   const fs::path file = dir_ / "x.btf";
   BonnReaderOptions reader;
   reader.file = file.string();
   for (const auto& [text, field] : {std::pair<std::string, std::string>{"!XYZ0000000000", "signature"},
-                                    {"!PVF06FCR" + std::string(64, '\0'), "signature"},
+                                    {"!PVF06FCR" + std::string(64, '\0'), "meta data version"},
                                     {"", "signature"}}) {
     std::ofstream(file, std::ios::binary) << text;
     try {
@@ -333,11 +384,14 @@ void TruncateAndCorrupt(const fs::path& file) {
 }
 
 // 2x2 texels and 2 components keep each file under 1 KB, so every prefix is tried.
-void WriteTinyAndBreak(const fs::path& dir, synth::BonnVariant variant) {
+void WriteTinyAndBreak(const fs::path& dir, synth::BonnVariant variant, bool directionsInU = true,
+                       bool legacyHeader = false) {
   synth::Material m = SmallMaterial();
   m.width = m.height = 2;
   synth::BonnOptions options;
   options.variant = variant;
+  options.directionsInU = directionsInU;
+  options.legacyHeader = legacyHeader;
   options.components = 2;
   options.scanLinesPerChunk = 1;
   synth::WriteBonnFile(m, options, (dir / "small.btf").string(), 1);
@@ -346,6 +400,11 @@ void WriteTinyAndBreak(const fs::path& dir, synth::BonnVariant variant) {
 
 TEST_F(BonnFiles, DfmfTruncationAndCorruption) { WriteTinyAndBreak(dir_, synth::BonnVariant::kDfmf); }
 TEST_F(BonnFiles, FmfTruncationAndCorruption) { WriteTinyAndBreak(dir_, synth::BonnVariant::kFmf); }
+TEST_F(BonnFiles, PvfTruncationAndCorruption) {
+  WriteTinyAndBreak(dir_, synth::BonnVariant::kPvf);
+  WriteTinyAndBreak(dir_, synth::BonnVariant::kPvf, false);
+  WriteTinyAndBreak(dir_, synth::BonnVariant::kPvf, true, true);
+}
 TEST_F(BonnFiles, BdiTruncationAndCorruption) { WriteTinyAndBreak(dir_, synth::BonnVariant::kBdi); }
 
 // The tools as users run them: the bundled UBO2014-like material through `synthesizer --bonn`,

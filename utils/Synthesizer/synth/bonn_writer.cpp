@@ -1,5 +1,6 @@
 // Bonn file writer of the Synthesizer: render the tensor, (cosine, colour model), then either
-// factorise each channel (DFMF: V = right singular vectors, texel factors = X V) or chunk it (BDI).
+// factorise each channel (DFMF: V = right singular vectors, texel factors = X V), all channels
+// (FMF), each view after centring (PVF), or chunk it (BDI).
 #include "synth/bonn_writer.h"
 
 #include "synth/renderer.h"
@@ -7,7 +8,8 @@
 #include "btfcut/errors.h"
 #include "btfcut/formats/bonn_bdi.h"
 #include "btfcut/formats/bonn_dfmf.h"
-#include "pca/truncated_svd.h"
+#include "btfcut/formats/bonn_pvf.h"
+#include "pca/bonn_factorise.h"
 
 #include <Imath/half.h>
 
@@ -40,25 +42,67 @@ bonn::CommonHeader HeaderOf(const Material& m, bool cosineFlag) {
   return h;
 }
 
-// One truncated SVD without centring: `x` (rows: texels, or (texel, channel) pairs) ~ (x V) V^T,
-// V = the right singular vectors over the columns (directions, or (direction, channel) pairs).
-bonn::DfmfChannel Factorise(const pca::RowMatrix& x, const BonnOptions& options) {
-  const auto rows = static_cast<std::size_t>(x.rows()), cols = static_cast<std::size_t>(x.cols());
-  const auto rank = static_cast<std::uint32_t>(std::min(rows, cols));
-  const std::uint32_t components = options.components == 0 ? rank : options.components;
-  if (components > rank) throw Error(fmt::format("{} components exceed the rank {} of the BTF matrix", components, rank));
+pca::BonnFactorOptions FactorOptionsOf(const BonnOptions& options) {
+  return {.components = options.components, .scalarBytes = options.scalarBytes, .directionsInU = options.directionsInU};
+}
+
+// A PCA of one view's matrix `x` (rows: the observations, texels or lights): mean over the rows,
+// truncated SVD of the centred rows, weights = the centred rows' projections onto the basis.
+bonn::PvfView PrincipalComponents(pca::RowMatrix x, const BonnOptions& options) {
+  const std::uint32_t components =
+      pca::ComponentsWithin(options.components, static_cast<std::size_t>(x.rows()), static_cast<std::size_t>(x.cols()));
+  const Eigen::RowVectorXf mean = x.colwise().mean();
+  x.rowwise() -= mean;
   const pca::SvdResult svd = pca::TruncatedSvd(x, components, pca::SvdMethod::kAuto);
-  const Eigen::MatrixXf texelFactors = x * svd.basis;  // U S
-  bonn::DfmfChannel channel;
-  channel.scalarBytes = options.scalarBytes;
-  channel.components = components;
-  channel.directionsInU = options.directionsInU;
-  for (std::uint32_t k = 0; k < components; ++k) channel.singularValues.push_back(static_cast<float>(svd.singularValues(k)));
-  for (std::size_t d = 0; d < cols; ++d)
-    for (std::uint32_t k = 0; k < components; ++k) channel.directions.push_back(svd.basis(static_cast<Eigen::Index>(d), k));
-  for (std::size_t t = 0; t < rows; ++t)
-    for (std::uint32_t k = 0; k < components; ++k) channel.texels.push_back(texelFactors(static_cast<Eigen::Index>(t), k));
-  return channel;
+  const Eigen::MatrixXf weights = x * svd.basis;
+  bonn::PvfView view;
+  view.scalarBytes = options.scalarBytes;
+  view.components = components;
+  view.texelsInWeights = options.directionsInU;
+  const double observations = std::max<double>(1.0, static_cast<double>(x.rows() - 1));
+  for (std::uint32_t k = 0; k < components; ++k) {
+    const double s = svd.singularValues(k);
+    view.eigenvalues.push_back(static_cast<float>(s * s / observations));
+  }
+  view.mean.assign(mean.data(), mean.data() + mean.size());
+  for (Eigen::Index r = 0; r < svd.basis.rows(); ++r)
+    for (std::uint32_t k = 0; k < components; ++k) view.basis.push_back(svd.basis(r, k));
+  for (Eigen::Index r = 0; r < weights.rows(); ++r)
+    for (std::uint32_t k = 0; k < components; ++k) view.weights.push_back(weights(r, k));
+  return view;
+}
+
+void WritePvfFile(const std::vector<float>& tensor, const bonn::CommonHeader& header, const BonnOptions& options,
+                  const std::string& path) {
+  const std::size_t texels = std::size_t{header.width} * header.height;
+  const std::size_t channels = header.Channels(), lights = header.lights.size(), views = header.views.size();
+  const std::size_t directions = header.Directions();
+  if (options.legacyHeader && header.meta.channelNames != std::vector<std::string>{"R", "G", "B"})
+    throw Error("the legacy PVF header has no channel names: it holds RGB only");
+  if (options.legacyHeader && header.meta.cosineFlag) throw Error("the legacy PVF header has no cosine flag");
+  bonn::PvfFile file;
+  file.header = header;
+  file.legacy = options.legacyHeader;
+  file.window = {0, 0, header.width, header.height};
+  for (std::size_t v = 0; v < views; ++v) {
+    // Rows texels, columns (light, channel); or rows lights, columns (texel, channel).
+    const bool texelRows = options.directionsInU;
+    pca::RowMatrix x(static_cast<Eigen::Index>(texelRows ? texels : lights),
+                     static_cast<Eigen::Index>(texelRows ? lights * channels : texels * channels));
+    for (std::size_t t = 0; t < texels; ++t)
+      for (std::size_t l = 0; l < lights; ++l)
+        for (std::size_t c = 0; c < channels; ++c) {
+          const float value = tensor[(t * directions + v * lights + l) * channels + c];
+          if (texelRows) {
+            x(static_cast<Eigen::Index>(t), static_cast<Eigen::Index>(l * channels + c)) = value;
+          } else {
+            x(static_cast<Eigen::Index>(l), static_cast<Eigen::Index>(t * channels + c)) = value;
+          }
+        }
+    file.views.push_back(PrincipalComponents(std::move(x), options));
+    file.maxComponents = std::max(file.maxComponents, file.views.back().components);
+  }
+  bonn::WritePvf(path, file);
 }
 
 }  // namespace
@@ -111,6 +155,11 @@ void WriteBonnFile(const Material& m, const BonnOptions& options, const std::str
     return;
   }
 
+  if (options.variant == BonnVariant::kPvf) {
+    WritePvfFile(tensor, header, options, path);
+    return;
+  }
+
   if (options.variant == BonnVariant::kFmf) {
     if (options.logDynamicRange)
       for (float& v : tensor) v = std::log(v + static_cast<float>(options.logEpsilon));
@@ -134,7 +183,7 @@ void WriteBonnFile(const Material& m, const BonnOptions& options, const std::str
             x(static_cast<Eigen::Index>(t * channels + c), static_cast<Eigen::Index>(d)) = v;
           }
         }
-    file.channels.push_back(Factorise(x, options));
+    file.channels.push_back(pca::FactoriseBtfMatrix(x, FactorOptionsOf(options)));
     file.maxComponents = file.channels[0].components;
     bonn::WriteFmf(path, file);
     return;
@@ -153,19 +202,10 @@ void WriteBonnFile(const Material& m, const BonnOptions& options, const std::str
   }
   bonn::Decorrelate(color, static_cast<std::uint32_t>(channels), tensor);
 
-  bonn::DfmfFile file;
-  file.header = header;
+  bonn::DfmfFile file = pca::FactoriseDfmf(header, tensor, FactorOptionsOf(options));
   file.colorModel = static_cast<std::int32_t>(color.model);
   file.colorMean = color.mean;
   file.colorMatrix = color.matrix;
-  file.window = {0, 0, header.width, header.height};
-  for (std::size_t c = 0; c < channels; ++c) {
-    pca::RowMatrix x(static_cast<Eigen::Index>(texels), static_cast<Eigen::Index>(directions));
-    for (std::size_t t = 0; t < texels; ++t)
-      for (std::size_t d = 0; d < directions; ++d) x(t, d) = tensor[(t * directions + d) * channels + c];
-    file.channels.push_back(Factorise(x, options));
-  }
-  file.maxComponents = file.channels[0].components;
   bonn::WriteDfmf(path, file);
 }
 
