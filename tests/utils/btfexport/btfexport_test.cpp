@@ -6,6 +6,7 @@
 #include "support/temp_dir.h"
 
 #include "btfcut/formats/bonn_dfmf.h"
+#include "btfcut/geometry/onion_slices.h"
 #include "btfcut/mlvq/texel_decoder.h"
 #include "preprocess/bonn_btf_reader.h"
 
@@ -164,6 +165,54 @@ TEST_F(BtfexportTest, FourHalfComponentsWithinNoiseAndHalfPrecision) {
   // Per channel U 300 directions x 4 and S*V 64 texels x 4 in f16 (2.9 KB) against 230 KB of f32
   // records (measured: 11.8 KB against 231 KB); the header's sampling table is most of the rest.
   EXPECT_LT(std::filesystem::file_size(out), std::filesystem::file_size(onion_) / 4);
+}
+
+// Off the nodes (view azimuths pi/2 and 3 pi/2): records linear in alpha and beta are what bilinear
+// interpolation reproduces exactly, so each Bonn sample must equal that function at the (alpha,
+// beta) its light has at its view - computed here from the file's light directions. Lights that
+// fall outside the grid (clamped to its edge) are skipped: 198 of the 300 (view, light) pairs are
+// checked. Measured max error 6.7e-7 (values near 1).
+TEST_F(BtfexportTest, OffNodeViewsInterpolateInTheirSlice) {
+  const format::OnionDiscretization& g = header_.discretization;
+  const auto linear = [](std::size_t view, double alpha, double beta, std::uint32_t channel) {
+    return 1.0 + 0.2 * alpha + 0.1 * beta + 0.01 * double(view) + 0.05 * channel;
+  };
+  std::vector<float> values(values_.size());
+  const std::size_t perTexel = header_.ValuesPerTexel();
+  for (std::size_t t = 0; t < header_.material.TexelCount(); ++t)
+    for (std::size_t v = 0; v < g.viewAzimuths.size() * g.viewElevations.size(); ++v)
+      for (std::size_t a = 0; a < g.alphas.size(); ++a)
+        for (std::size_t b = 0; b < g.betas.size(); ++b)
+          for (std::uint32_t c = 0; c < 3; ++c)
+            values[t * perTexel + ((v * g.alphas.size() + a) * g.betas.size() + b) * 3 + c] =
+                static_cast<float>(linear(v, g.alphas[a], g.betas[b], c));
+  const std::string linearOnion = dir_.File("linear.onionBTF"), out = dir_.File("linear.btf");
+  {
+    format::OnionBtfWriter writer(linearOnion, header_);
+    writer.AppendLinear(values);
+    writer.Commit();
+  }
+  ASSERT_EQ(Export(linearOnion, out, "--components 0").exitCode, 0);
+  preprocess::BonnReaderOptions options;
+  options.file = out;
+  const preprocess::BonnBtfReader reader(options);
+  const Decoded d = ReadBack(out);
+  double worst = 0;
+  std::size_t checked = 0;
+  for (std::size_t v = 0; v < d.views; ++v)
+    for (std::size_t l = 0; l < d.lights; ++l) {
+      const geometry::OnionSlices at = geometry::SphericalToOnionSlices(reader.Views()[v].azimuth, reader.Lights()[l]);
+      if (at.alpha < g.alphas.front() || at.alpha > g.alphas.back() || at.beta < g.betas.front() ||
+          at.beta > g.betas.back())
+        continue;
+      for (std::uint32_t c = 0; c < 3; ++c) {
+        const double got = d.values[(v * d.lights + l) * 3 + c];  // texel 0
+        worst = std::max(worst, std::abs(got - linear(v, at.alpha, at.beta, c)));
+        ++checked;
+      }
+    }
+  EXPECT_GT(checked, d.views * d.lights * 3 / 2);  // most pairs lie inside the grid
+  EXPECT_LT(worst, 1e-5);
 }
 
 // A codeBTF is decoded by the reference texel decoder first: the export must reproduce those

@@ -6,7 +6,21 @@
 
 namespace btf::exporter {
 
-OnionRecords::OnionRecords(const std::string& path) : kind_(format::DetectKind(path)) {
+namespace {
+
+// DetectKind's own message lists every btfcut format; btfexport reads two of them.
+format::Kind KindOf(const std::string& path) {
+  try {
+    return format::DetectKind(path);
+  } catch (const DataError& e) {
+    if (e.Field() != "magic") throw;
+    throw DataError(path, "magic", "is not a btfcut file: btfexport reads an onionBTF or a codeBTF");
+  }
+}
+
+}  // namespace
+
+OnionRecords::OnionRecords(const std::string& path) : kind_(KindOf(path)) {
   switch (kind_) {
     case format::Kind::kOnionBtf:
       onion_.emplace(path);
