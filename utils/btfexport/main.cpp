@@ -1,9 +1,10 @@
-// btfexport IN.onionBTF|IN.codeBTF OUT.btf [--components K] [--half]: writes a Bonn DFMF file; a
-// thin front end over btfcut::btfexport (export/exporter.h).
+// btfexport IN.onionBTF|IN.codeBTF OUT.btf [--components K] [--half] [--memory-budget SIZE]: writes
+// a Bonn DFMF file; a thin front end over btfcut::btfexport (export/exporter.h).
 #include "export/exporter.h"
 
 #include "btfcut/cli/report.h"
 #include "btfcut/cli/tool.h"
+#include "btfcut/config/value_parsing.h"
 #include "btfcut/errors.h"
 
 int main(int argc, char** argv) {
@@ -21,7 +22,15 @@ int main(int argc, char** argv) {
                  "factors per channel; 0 = full rank (lossless but for the scalars)")
       ->capture_default_str();
   app.add_flag("--half", options.half, "store the factors as f16, as btflib writes them (default f32)");
+  std::string memoryBudget = "4GiB";
+  app.add_option("--memory-budget", memoryBudget,
+                 "the most memory the resampled samples may take (they are held whole for the SVD)")
+      ->capture_default_str();
   return tool.Run(argc, argv, [&](btf::cli::RunContext& context) {
+    btf::config::ByteSize budget;
+    if (const std::string error = btf::config::ParseValue(memoryBudget, budget); !error.empty())
+      throw btf::UsageError("--memory-budget: " + error);
+    options.memoryBudget = budget.bytes;
     const btf::exporter::ExportResult r = btf::exporter::Export(options);
     btf::cli::Report& report = context.GetReport();
     report.Set("input.file", options.input);

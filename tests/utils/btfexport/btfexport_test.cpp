@@ -254,7 +254,8 @@ TEST_F(BtfexportTest, BadInputsFailCleanlyWithoutOutput) {
   for (const auto& [in, flags, expect] : {std::tuple<std::string, std::string, std::string>{temp, "", "small.tempBTF"},
                                           {truncated, "", "truncated.onionBTF"},
                                           {dir_.File("missing.codeBTF"), "", "missing.codeBTF"},
-                                          {onion_, "--components 100000", "components"}}) {
+                                          {onion_, "--components 100000", "components"},
+                                          {onion_, "--memory-budget 64KiB", "--memory-budget"}}) {
     const auto r = Export(in, outDir + "/x.btf", flags);
     EXPECT_EQ(r.exitCode, 1) << in << ": " << r.err;
     EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;

@@ -70,6 +70,13 @@ ExportResult Export(const ExportOptions& options) {
   const MaterialInfo& material = records.Material();
   const std::uint32_t channels = material.Channels();
   const std::uint64_t texels = material.TexelCount(), directions = sampling.taps.size();
+  const std::uint64_t rank = std::min(texels, directions);
+  if (options.components > rank) {
+    throw Error(
+        fmt::format("{}: --components {} exceeds the rank {} of its texels x (view, light) matrix ({} texels, "
+                    "{} directions); use at most {}, or 0 for full rank",
+                    options.input, options.components, rank, texels, directions, rank));
+  }
   const std::uint32_t components = pca::ComponentsWithin(options.components, texels, directions);
   log::Info(
       "{}: {} x {} texels, {} views x {} lights (Onion-Slices grid {} x {} x {} x {}), {} channels; {} "
@@ -78,6 +85,13 @@ ExportResult Export(const ExportOptions& options) {
       records.Grid().viewAzimuths.size(), records.Grid().viewElevations.size(), records.Grid().alphas.size(),
       records.Grid().betas.size(), channels, components, options.half ? "f16" : "f32",
       static_cast<double>(texels * directions * channels * sizeof(float)) / (1 << 20));
+  const std::uint64_t needed = texels * directions * (channels + 1) * sizeof(float);
+  if (needed > options.memoryBudget) {
+    throw Error(fmt::format(
+        "{}: exporting needs {:.1f} MiB in memory (texels x views x lights x channels floats, "
+        "plus one channel's matrix), above the budget of {:.1f} MiB (--memory-budget)",
+        options.input, static_cast<double>(needed) / (1 << 20), static_cast<double>(options.memoryBudget) / (1 << 20)));
+  }
   if (sampling.clampedTaps > 0) {
     log::Warn("{}: {} of {} (view, light) pairs fall outside the (alpha, beta) grid and take its edge values",
               options.input, sampling.clampedTaps, sampling.taps.size());

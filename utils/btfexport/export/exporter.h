@@ -13,6 +13,9 @@ struct ExportOptions {
   std::string output;             // .btf
   std::uint32_t components = 32;  // per channel; 0 = full rank (min(texels, views x lights))
   bool half = false;              // f16 factors, as btflib writes them; default f32
+  // The resampled samples and one channel's matrix are held whole (the SVD needs them): above this
+  // the export is refused before anything is allocated.
+  std::uint64_t memoryBudget = std::uint64_t{4} << 30;
 };
 
 struct ExportResult {
@@ -28,7 +31,7 @@ struct ExportResult {
 };
 
 // Throws DataError naming the input file and field for an unreadable input, btf::Error for an
-// impossible option (more components than the rank). Nothing appears at `output` on failure.
+// impossible option (more components than the rank) or a material beyond the memory budget. Nothing appears at `output` on failure.
 ExportResult Export(const ExportOptions& options);
 
 }  // namespace btf::exporter
