@@ -99,6 +99,20 @@ TEST(Faults, AReadOnlyOutputFolderFailsBeforeAnyWork) {
   EXPECT_FALSE(std::filesystem::exists(state)) << "a snapshot means the search ran before the output path was checked";
 }
 
+// A synthetic onionBTF long enough to act on mid-way, its uninterrupted codeBTF, and a config that
+// snapshots every texel (so "mid-way" is visible as the snapshot's existence).
+struct MidRunCase {
+  test::TempDir dir;
+  std::string in = dir.File("in.onionBTF"), whole = dir.File("whole.codeBTF"), out = dir.File("o.codeBTF");
+  std::string state = dir.File("s.stateBTF"), config;
+  test::ToolResult wholeRun;
+  MidRunCase() {
+    test::WriteSyntheticOnion(in, 24, 24, kCounts);
+    config = WriteConfig(dir, state);
+    wholeRun = Shell(dir, Compressor(config, in, whole, "--state " + dir.File("w.stateBTF")));
+  }
+};
+
 // Compresses IN into OUT and runs the shell command ACTION on IN once the first snapshot exists
 // (so the run is mid-way, its input open); returns the compressor's result.
 test::ToolResult CompressWhileActingOnTheInput(const test::TempDir& dir, const std::string& config, const std::string& in,
@@ -112,39 +126,31 @@ test::ToolResult CompressWhileActingOnTheInput(const test::TempDir& dir, const s
 TEST(Faults, AnInputDeletedMidRunGivesTheSameBytesAndItsResumeAClearError) {
   // The compressor reads its input through a descriptor it keeps open, so deleting the file
   // (a cleanup script, a user's rm) cannot change the result; only a later resume misses it.
-  test::TempDir dir;
-  const std::string in = dir.File("in.onionBTF"), whole = dir.File("whole.codeBTF");
-  test::WriteSyntheticOnion(in, 24, 24, kCounts);  // long enough a run to act on it mid-way
-  const std::string state = dir.File("s.stateBTF"), config = WriteConfig(dir, state);
-  ASSERT_EQ(Shell(dir, Compressor(config, in, whole, "--state " + dir.File("w.stateBTF"))).exitCode, 0);
-  const std::string out = dir.File("o.codeBTF");
-  const test::ToolResult r = CompressWhileActingOnTheInput(dir, config, in, out, state, "rm");
-  ASSERT_FALSE(std::filesystem::exists(in));
+  const MidRunCase c;
+  ASSERT_EQ(c.wholeRun.exitCode, 0) << c.wholeRun.err;
+  const test::ToolResult r = CompressWhileActingOnTheInput(c.dir, c.config, c.in, c.out, c.state, "rm");
+  ASSERT_FALSE(std::filesystem::exists(c.in));
   EXPECT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(test::Slurp(out), test::Slurp(whole));
-  const test::ToolResult resumed = Shell(dir, Compressor(config, in, dir.File("r.codeBTF"), "--resume '" + state + "'"));
+  EXPECT_EQ(test::Slurp(c.out), test::Slurp(c.whole));
+  const test::ToolResult resumed = Shell(c.dir, Compressor(c.config, c.in, c.dir.File("r.codeBTF"), "--resume '" + c.state + "'"));
   EXPECT_EQ(resumed.exitCode, 1);
-  EXPECT_NE(resumed.err.find(in), std::string::npos) << "the error must name the missing input: " << resumed.err;
-  EXPECT_FALSE(std::filesystem::exists(dir.File("r.codeBTF")));
+  EXPECT_NE(resumed.err.find(c.in), std::string::npos) << "the error must name the missing input: " << resumed.err;
+  EXPECT_FALSE(std::filesystem::exists(c.dir.File("r.codeBTF")));
 }
 
 TEST(Faults, AnInputCutShortMidRunGivesAClearErrorOrTheSameBytes) {
   // Truncating the file in place (another tool rewriting it) does reach the open descriptor: the
   // run must then stop with an error naming the input, never crash or write a codeBTF of
   // something else; if everything had been read before the cut, the bytes are the whole run's.
-  test::TempDir dir;
-  const std::string in = dir.File("in.onionBTF"), whole = dir.File("whole.codeBTF");
-  test::WriteSyntheticOnion(in, 24, 24, kCounts);  // long enough a run to act on it mid-way
-  const std::string state = dir.File("s.stateBTF"), config = WriteConfig(dir, state);
-  ASSERT_EQ(Shell(dir, Compressor(config, in, whole, "--state " + dir.File("w.stateBTF"))).exitCode, 0);
-  const std::string out = dir.File("o.codeBTF");
-  const test::ToolResult r = CompressWhileActingOnTheInput(dir, config, in, out, state, "truncate -s 4096");
+  const MidRunCase c;
+  ASSERT_EQ(c.wholeRun.exitCode, 0) << c.wholeRun.err;
+  const test::ToolResult r = CompressWhileActingOnTheInput(c.dir, c.config, c.in, c.out, c.state, "truncate -s 4096");
   if (r.exitCode == 0) {
-    EXPECT_EQ(test::Slurp(out), test::Slurp(whole));
+    EXPECT_EQ(test::Slurp(c.out), test::Slurp(c.whole));
   } else {
     EXPECT_EQ(r.exitCode, 1) << "a crash, not an error: " << r.err;
-    EXPECT_NE(r.err.find(in), std::string::npos) << r.err;
-    EXPECT_FALSE(std::filesystem::exists(out));
+    EXPECT_NE(r.err.find(c.in), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(c.out));
   }
 }
 
