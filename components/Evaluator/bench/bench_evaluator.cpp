@@ -19,7 +19,10 @@
 #include <numbers>
 #include <optional>
 #include <random>
+#include <string>
+#include <string_view>
 #include <thread>
+#include <vector>
 
 namespace {
 
@@ -95,12 +98,25 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_flag("!--no-side-by-side", sideBySide,
                "skip the precise-math OpenCL build that otherwise runs alternately with the default");
+  // Filters: a figure of interest without paying for the others (the JSON keys stay the same).
+  std::vector<std::string> modeFilter = {"nearest", "4d", "6d"}, backendFilter = {"opencl", "cpu"};
+  app.add_option("--mode", modeFilter, "interpolation modes to run (repeatable)")
+      ->check(CLI::IsMember({"nearest", "4d", "6d"}))
+      ->capture_default_str();
+  app.add_option("--backend", backendFilter, "backends to run (repeatable; opencl includes the precise-math build)")
+      ->check(CLI::IsMember({"opencl", "cpu"}))
+      ->capture_default_str();
   return tool.Run(argc, argv, [&](btf::cli::RunContext& run) {
     nlohmann::json out;
     out["file"] = path;
     const double before = ResidentMiB();
     btf::eval::Options options;
-    options.backend = btf::eval::Backend::kAuto;
+    const auto wanted = [](const std::vector<std::string>& filter, std::string_view name) {
+      return std::find(filter.begin(), filter.end(), name) != filter.end();
+    };
+    const bool wantOpencl = wanted(backendFilter, "opencl"), wantCpu = wanted(backendFilter, "cpu");
+    // C++ only: no OpenCL device is touched (nor its build time paid).
+    options.backend = wantOpencl ? btf::eval::Backend::kAuto : btf::eval::Backend::kCpu;
     if (run.Options().platform) options.platform = *run.Options().platform;
     if (run.Options().device) options.device = *run.Options().device;
     auto start = std::chrono::steady_clock::now();
@@ -126,7 +142,7 @@ int main(int argc, char** argv) {
     // the default one: the machine is shared and noisy, so the two alternate repetition by
     // repetition and the ratio of their medians is what to quote.
     std::optional<btf::eval::Material> precise;
-    if (sideBySide && material.UsesOpenCL()) {
+    if (wantOpencl && sideBySide && material.UsesOpenCL()) {
       btf::eval::Options p = options;
       p.backend = btf::eval::Backend::kOpenCL;
       p.extraBuildOptions = (p.extraBuildOptions.empty() ? "" : p.extraBuildOptions + " ") + "-DBTF_EVAL_PRECISE_MATH";
@@ -146,14 +162,15 @@ int main(int argc, char** argv) {
       std::size_t n;
     };
     std::vector<Contender> contenders;
-    if (material.UsesOpenCL()) contenders.push_back({"opencl", &material, true, clQueries});
+    if (wantOpencl && material.UsesOpenCL()) contenders.push_back({"opencl", &material, true, clQueries});
     if (precise) contenders.push_back({"opencl_precise_math", &*precise, true, clQueries});
-    contenders.push_back({"cpu", &material, false, cpuQueries});
+    if (wantCpu) contenders.push_back({"cpu", &material, false, cpuQueries});
     std::map<std::size_t, std::pair<std::vector<Query>, std::vector<Query>>> sets;
     for (const auto& c : contenders) {
       if (!sets.count(c.n)) sets[c.n] = {RandomQueries(c.n), CoherentQueries(c.n)};
     }
     for (const auto& [modeName, mode] : modes) {
+      if (!wanted(modeFilter, modeName)) continue;
       for (const char* setName : {"random", "coherent"}) {
         const bool random = std::string(setName) == "random";
         std::vector<std::vector<double>> walls(contenders.size()), kernels(contenders.size());
@@ -214,7 +231,7 @@ int main(int argc, char** argv) {
         }
       }
     }
-    out["cpu"]["threads"] = std::thread::hardware_concurrency();
+    if (wantCpu) out["cpu"]["threads"] = std::thread::hardware_concurrency();
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     out["peak_resident_mib"] = static_cast<double>(usage.ru_maxrss) / 1024.0;

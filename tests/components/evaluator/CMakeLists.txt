@@ -24,3 +24,11 @@ set_tests_properties(evaluator_example_find_package PROPERTIES TIMEOUT 300)
 add_test(NAME evaluator_library_contents
   COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:btfcut_evaluator> -DNM=${CMAKE_NM} -DSTRINGS=strings
           -P ${CMAKE_CURRENT_SOURCE_DIR}/library_contents.cmake)
+
+# bench_evaluator's --mode/--backend filters keep the JSON keys and run only what was asked.
+if(TARGET bench_evaluator)
+  add_test(NAME bench_evaluator_filters
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_filters_test.py $<TARGET_FILE:bench_evaluator>
+            ${CMAKE_CURRENT_SOURCE_DIR}/golden/ldr_hfm10.codeBTF)
+  set_tests_properties(bench_evaluator_filters PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "filters: ok")
+endif()
