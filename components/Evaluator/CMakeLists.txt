@@ -33,4 +33,9 @@ install(TARGETS btfcut_evaluator EXPORT btfcutTargets
 if(BTFCUT_BUILD_BENCHMARKS)
   add_executable(bench_evaluator bench/bench_evaluator.cpp)
   target_link_libraries(bench_evaluator PRIVATE btfcut::Evaluator btfcut::tools btfcut_warnings)
+  # The machine's memory latency, parallelism and bandwidth: the limit the decode rates are read
+  # against (docs/evaluator.md, "The limit").
+  find_package(benchmark REQUIRED)  # libbenchmark-dev
+  add_executable(bench_memory_limits bench/bench_memory_limits.cpp)
+  target_link_libraries(bench_memory_limits PRIVATE benchmark::benchmark btfcut_warnings)
 endif()
