@@ -4,7 +4,7 @@
 
 #include "btfcut/cli/report.h"
 #include "btfcut/cli/tool.h"
-#include "btfcut/config/value_parsing.h"
+#include "btfcut/config/config.h"
 #include "btfcut/errors.h"
 
 int main(int argc, char** argv) {

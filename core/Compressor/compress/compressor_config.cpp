@@ -6,8 +6,6 @@
 #include "common/color_transforms.h"
 
 #include <algorithm>
-#include <clocale>
-#include <cstdlib>
 
 namespace btf::compress {
 
@@ -119,11 +117,9 @@ std::vector<StageConfig> ReadStagesConfig(const config::Node& element) {
       c.amount = StageConfig::Amount::kRest;
     } else {
       const bool percent = !texels.empty() && texels.back() == '%';
-      const std::string number = percent ? texels.substr(0, texels.size() - 1) : texels;
-      char* end = nullptr;
-      std::setlocale(LC_NUMERIC, "C");
-      const double value = std::strtod(number.c_str(), &end);
-      if (number.empty() || end != number.c_str() + number.size() || !(value >= 0)) {
+      const std::string_view number = std::string_view(texels).substr(0, texels.size() - (percent ? 1 : 0));
+      double value = 0;
+      if (!config::ParseValue(number, value).empty() || !(value >= 0)) {
         s.Fail("attribute 'texels' of <Stage>: expected a count (\"100\"), a percentage (\"1.25%\") or \"rest\", got \"" +
                texels + "\"");
       }
@@ -200,32 +196,15 @@ ComparisonImagesConfig ReadComparisonImages(const config::Node& e) {
     e.Fail("attribute 'texels' of <ComparisonImages>: expected \"all\", \"every N\" (N >= 1) or a list of texel "
            "indices \"0,5,17\", got \"" + texels + "\"");
   };
-  const auto number = [&](const std::string& text) {
-    std::size_t used = 0;
-    std::uint64_t v = 0;
-    try {
-      v = std::stoull(text, &used);
-    } catch (const std::exception&) {
-      bad();
-    }
-    if (used != text.size() || text.empty() || text[0] == '-' || text[0] == '+') bad();
-    return v;
-  };
   if (texels == "all") {
     c.select = ComparisonImagesConfig::Select::kAll;
   } else if (texels.rfind("every ", 0) == 0) {
     c.select = ComparisonImagesConfig::Select::kEvery;
-    c.every = number(texels.substr(6));
-    if (c.every == 0) bad();
+    if (!config::ParseValue(std::string_view(texels).substr(6), c.every).empty() || c.every == 0) bad();
   } else {
     c.select = ComparisonImagesConfig::Select::kList;
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t comma = texels.find(',', start);
-      c.texels.push_back(number(texels.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
+    c.texels = e.GetList<std::uint64_t>("texels");
+    if (c.texels.empty()) bad();
   }
   return c;
 }

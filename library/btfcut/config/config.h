@@ -46,6 +46,12 @@ struct ByteSize {
   auto operator<=>(const ByteSize&) const = default;
 };
 
+// The parser behind Node::Get<T>, for a value that a caller takes apart itself (the number of
+// "1.25%"): stores the value of `text` in `out` and returns an empty string, or returns what was
+// wrong ("expected a number, got 'x'") for the caller to locate with Node::Fail. Same types as Get.
+template <typename T>
+std::string ParseValue(std::string_view text, T& out);
+
 class Document;
 struct DocumentState;
 
@@ -102,6 +108,17 @@ class Node {
   // Trimmed text content (markers substituted). Text() throws when empty.
   std::string Text() const;
   template <typename T> T TextAs() const;
+
+  // Lists, the one list syntax of every config: items separated by a comma, by white space, or by
+  // a comma with white space around it ("0.8 0.5 0.3", "0,5,17", "0, 5, 17"). Each item parses as
+  // Get<T> parses a single value, so lists too ignore the process locale. A blank attribute is an
+  // empty list (callers that need items say so); an empty item (",,", a leading or trailing comma)
+  // is an error, and so is a bad item, named with its position: "file:line: attribute 'drop' of
+  // <Directions>: item 2 of '0 x': expected an integer, got 'x'". T: int, unsigned, std::uint64_t,
+  // float, double, std::string (names; a name cannot contain a comma). TextAsList() reads the text,
+  // which like Text() must not be empty.
+  template <typename T> std::vector<T> GetList(std::string_view attribute) const;
+  template <typename T> std::vector<T> TextAsList() const;
 
   // XPath 1.0 queries relative to this element; results and their ancestors are marked used. An
   // attribute or text result is marked used and yields its element. Attributes that appear only in

@@ -1,6 +1,8 @@
-// Typed attribute and text access of Node (Get, Find, GetInRange, TextAs) over value_parsing.
-// Explicitly instantiated for the supported types so the parsers stay out of the header.
+// Typed attribute and text access of Node (Get, Find, GetInRange, TextAs, GetList, TextAsList)
+// over value_parsing and list_parsing. Explicitly instantiated for the supported types so the
+// parsers stay out of the header.
 #include "btfcut/config/config.h"
+#include "btfcut/config/list_parsing.h"
 #include "btfcut/config/value_parsing.h"
 
 #include <fmt/format.h>
@@ -52,6 +54,22 @@ T Node::TextAs() const {
   return value;
 }
 
+template <typename T>
+std::vector<T> Node::GetList(std::string_view attribute) const {
+  std::vector<T> values;
+  const std::string error = ParseList(RawAttribute(attribute), values);
+  if (!error.empty()) FailAttribute(attribute, error);
+  return values;
+}
+
+template <typename T>
+std::vector<T> Node::TextAsList() const {
+  std::vector<T> values;
+  const std::string error = ParseList(Text(), values);
+  if (!error.empty()) Fail(fmt::format("text of <{}>: {}", Name(), error));
+  return values;
+}
+
 #define BTF_CONFIG_INSTANTIATE_GET(T)                              \
   template T Node::Get<T>(std::string_view) const;                 \
   template T Node::Get<T>(std::string_view, T) const;              \
@@ -78,7 +96,19 @@ BTF_CONFIG_INSTANTIATE_RANGE(float)
 BTF_CONFIG_INSTANTIATE_RANGE(double)
 BTF_CONFIG_INSTANTIATE_RANGE(ByteSize)
 
+#define BTF_CONFIG_INSTANTIATE_LIST(T)                              \
+  template std::vector<T> Node::GetList<T>(std::string_view) const; \
+  template std::vector<T> Node::TextAsList<T>() const;
+
+BTF_CONFIG_INSTANTIATE_LIST(int)
+BTF_CONFIG_INSTANTIATE_LIST(unsigned)
+BTF_CONFIG_INSTANTIATE_LIST(std::uint64_t)
+BTF_CONFIG_INSTANTIATE_LIST(float)
+BTF_CONFIG_INSTANTIATE_LIST(double)
+BTF_CONFIG_INSTANTIATE_LIST(std::string)
+
 #undef BTF_CONFIG_INSTANTIATE_GET
+#undef BTF_CONFIG_INSTANTIATE_LIST
 #undef BTF_CONFIG_INSTANTIATE_RANGE
 
 }  // namespace btf::config

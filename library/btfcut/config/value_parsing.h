@@ -1,5 +1,5 @@
-// Internal: strict, locale-independent conversion of config text to typed values.
-// Each parser returns an error phrase ("expected a number, got 'abc'") that callers locate.
+// Internal: the formatting half of config values; ParseValue (config.h) is the parsing half,
+// public because callers that take a value apart themselves need it too.
 #pragma once
 
 #include "btfcut/config/config.h"
@@ -8,12 +8,6 @@
 #include <string_view>
 
 namespace btf::config {
-
-// Stores the value of `text` in `out` and returns an empty string, or returns what was wrong.
-// Defined for bool, int, std::int64_t, unsigned, std::uint64_t, float, double, std::string,
-// ByteSize.
-template <typename T>
-std::string ParseValue(std::string_view text, T& out);
 
 // The value as it would appear in a config, for range messages.
 template <typename T>

@@ -4,7 +4,6 @@
 
 #include "btfcut/errors.h"
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <string_view>
@@ -15,22 +14,10 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 std::vector<double> Numbers(const config::Node& node, std::string_view attribute, std::size_t count) {
-  const std::string text = node.Get<std::string>(attribute);
-  std::vector<double> values;
-  const char* p = text.data();
-  const char* end = p + text.size();
-  while (true) {
-    while (p < end && (*p == ' ' || *p == '\t' || *p == ',')) ++p;
-    if (p == end) break;
-    double v = 0.0;
-    const auto [next, ec] = std::from_chars(p, end, v);
-    if (ec != std::errc() || !std::isfinite(v))
-      node.Fail(fmt::format("attribute '{}' of <{}>: '{}' is not a list of {} numbers", attribute, node.Name(), text, count));
-    values.push_back(v);
-    p = next;
-  }
+  const std::vector<double> values = node.GetList<double>(attribute);
   if (values.size() != count)
-    node.Fail(fmt::format("attribute '{}' of <{}>: '{}' has {} numbers, {} expected", attribute, node.Name(), text, values.size(), count));
+    node.Fail(fmt::format("attribute '{}' of <{}>: '{}' has {} numbers, {} expected", attribute, node.Name(),
+                          node.Get<std::string>(attribute), values.size(), count));
   return values;
 }
 

@@ -1,40 +1,26 @@
 // Parsing of the material XML. Degrees in the file, radians in Material; lists of per-channel
-// values are space-separated attributes ("0.8 0.5 0.3", or one value for every channel).
+// values are config lists ("0.8 0.5 0.3", or one value for every channel).
 #include "synth/material_xml.h"
 
 #include "btfcut/errors.h"
 #include "synth/material_check.h"
 
 #include <algorithm>
-#include <charconv>
 #include <filesystem>
-#include <sstream>
 
 namespace btf::synth {
 namespace {
 
 using config::Node;
 
-std::vector<std::string> Words(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<std::string> words;
-  for (std::string w; in >> w;) words.push_back(w);
-  return words;
-}
-
 // Per-channel values: `channels` numbers, or one number meaning all channels.
 std::vector<float> Channels(const Node& node, std::string_view attribute, int channels, float fallback) {
   if (!node.Has(attribute)) return std::vector<float>(channels, fallback);
-  const std::vector<std::string> words = Words(node.Get<std::string>(attribute));
-  if (words.size() != 1 && static_cast<int>(words.size()) != channels)
-    node.Fail(fmt::format("attribute '{}' needs 1 or {} values (one per channel), got {}", attribute, channels, words.size()));
-  std::vector<float> values;
-  for (const std::string& w : words) {
-    float value = 0.0f;
-    const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);  // C locale by definition
-    if (ec != std::errc() || end != w.data() + w.size() || !(value >= 0.0f) || value > 1e6f)
-      node.Fail(fmt::format("attribute '{}': '{}' is not a number in 0..1e6", attribute, w));
-    values.push_back(value);
+  std::vector<float> values = node.GetList<float>(attribute);
+  if (values.size() != 1 && static_cast<int>(values.size()) != channels)
+    node.Fail(fmt::format("attribute '{}' needs 1 or {} values (one per channel), got {}", attribute, channels, values.size()));
+  for (const float value : values) {
+    if (!(value >= 0.0f) || value > 1e6f) node.Fail(fmt::format("attribute '{}': {} is not a number in 0..1e6", attribute, value));
   }
   if (values.size() == 1) values.assign(channels, values[0]);
   return values;
@@ -121,7 +107,7 @@ OutputParams ParseOutput(const Node& n, int channels) {
   if (o.format == ImageFormat::kJpeg) o.gamma = n.GetInRange("gamma", 0.1, 10.0, 2.2);
   if (o.format == ImageFormat::kExr) {
     o.colorSpace = n.GetEnum("colorSpace", {{"rgb", ColorSpace::kRgb}, {"xyz", ColorSpace::kXyz}}, ColorSpace::kRgb);
-    if (n.Has("channelNames")) o.channelNames = Words(n.Get<std::string>("channelNames"));
+    if (n.Has("channelNames")) o.channelNames = n.GetList<std::string>("channelNames");
   }
   o.intensity = n.GetInRange("intensity", 1e-12, 1e12, 1.0);
   o.exposure = n.GetInRange("exposure", -60.0, 60.0, 0.0);
@@ -158,11 +144,9 @@ std::vector<Direction> ParseDirections(const Node& n) {
   if (set.empty()) n.Fail(fmt::format("no direction of the set lies within elevations {}..{} degrees", lo, hi));
   if (n.Has("drop")) {
     std::vector<int> drop;
-    for (const std::string& w : Words(n.Get<std::string>("drop"))) {
-      int index = -1;
-      const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), index);
-      if (ec != std::errc() || end != w.data() + w.size() || index < 0 || index >= static_cast<int>(set.size()))
-        n.Fail(fmt::format("drop: '{}' is not a direction index in 0..{}", w, set.size() - 1));
+    for (const int index : n.GetList<int>("drop")) {
+      if (index < 0 || index >= static_cast<int>(set.size()))
+        n.Fail(fmt::format("drop: {} is not a direction index in 0..{}", index, set.size() - 1));
       if (std::find(drop.begin(), drop.end(), index) != drop.end()) n.Fail(fmt::format("drop: index {} given twice", index));
       drop.push_back(index);
     }
