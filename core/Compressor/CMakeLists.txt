@@ -1,6 +1,7 @@
 # core/Compressor: onionBTF -> codeBTF by the run-time assembled MLVQ pipeline (spec 6.3).
 # btfcut::compressor holds all logic (the tests link it); `compressor` is the thin executable.
-file(GLOB compressor_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compress/*.cpp)
+file(GLOB compressor_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compress/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/compress/nodes/*.cpp)
 add_library(btfcut_compressor STATIC ${compressor_sources})
 add_library(btfcut::compressor ALIAS btfcut_compressor)
 target_include_directories(btfcut_compressor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)

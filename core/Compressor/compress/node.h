@@ -149,7 +149,7 @@ class CompareNode : public Node {
 };
 
 using NodeMaker = std::unique_ptr<Node> (*)(PipelineState&, std::uint32_t index, const NodeConfig*, CompareUnit*);
-// The factory table (nodes.cpp): one line per node type; nullptr when the type has no maker.
+// The factory table (nodes/node_factory.cpp): one line per node type; nullptr when the type has no maker.
 NodeMaker FindNodeType(mlvq::NodeType type);
 
 // The automatic root (6.3.5.5): one token per texel, written when the texel is compressed. A set

@@ -1,10 +1,9 @@
-// Every node type of 6.3.5 and the factory table. Each type implements the four steps of
-// 6.3.3.5; nodes with a compare unit share search, locking and caching in CompareNode.
-#include "compress/node.h"
+// CompareNode: what every node with a compare unit shares (6.3.6): the search over the codebook,
+// locking, the cache of reconstructed rows, the comparison order and the snapshot of all that.
+#include "compress/nodes/node_makers.h"
 
 #include "btfcut/errors.h"
 #include "btfcut/log.h"
-#include "common/color_transforms.h"
 
 #include <algorithm>
 
@@ -13,18 +12,12 @@ namespace btf::compress {
 using mlvq::FloatToWord;
 using mlvq::WordToFloat;
 
-// ---------------------------------------------------------------------------------------------
-// CompareNode
-
 CompareNode::CompareNode(PipelineState& state, std::uint32_t index, CompareUnit& unit, const NodeSettings& settings)
     : Node(state, index), unit_(unit), settings_(settings), variants_(Variants::For(Layout(), state.counts)) {
   codebook_.columns = static_cast<std::uint32_t>(Layout().entry.size());
   candidateIndex_ = unit_.MakeIndex(state_.BlockSamples(Layout().depth), Layout().channelCount, index);
 }
 
-namespace {
-
-// Restores a codebook from a snapshot: the row width must be the layout's.
 void LoadCodebook(const std::string& path, const mlvq::NodeLayout& node, const format::StateBtfNode& state,
                   mlvq::Codebook& codebook) {
   if (state.columns != node.entry.size()) {
@@ -34,8 +27,6 @@ void LoadCodebook(const std::string& path, const mlvq::NodeLayout& node, const f
   codebook.columns = state.columns;
   codebook.words = state.words;
 }
-
-}  // namespace
 
 void CompareNode::SaveState(format::StateBtfNode& state) const {
   state.columns = codebook_.columns;
@@ -361,314 +352,6 @@ void CompareNode::Reconstruct(std::span<const ReconTask> tasks, std::span<const 
       for (std::uint32_t c = 0; c < node.channelCount; ++c) v[c] = factors[i] * v[c];
     }
   }
-}
-
-namespace {
-
-// ---------------------------------------------------------------------------------------------
-// FindOrSave (6.3.5.2): terminal; a new entry is the raw block of the centre texel.
-
-class FindOrSaveNode final : public CompareNode {
- public:
-  using CompareNode::CompareNode;
-
- protected:
-  void CreateEntry(Task task) override {
-    const mlvq::NodeLayout& node = Layout();
-    const std::uint64_t samples = state_.BlockSamples(node.depth);
-    const Window& w = state_.window;
-    for (std::uint64_t s = 0; s < samples; ++s) {
-      const float* x = w.At(node.plane, w.centre, task.offset + s) + node.channelFirst;
-      for (std::uint32_t c = 0; c < node.channelCount; ++c) codebook_.words.push_back(FloatToWord(x[c]));
-    }
-  }
-  void ReconstructRows(std::span<const std::uint32_t> rows, std::span<const ReconTask> tasks,
-                       const ReconTarget& target) override {
-    const mlvq::NodeLayout& node = Layout();
-    const std::uint64_t samples = state_.BlockSamples(node.depth);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const auto row = codebook_.Row(rows[i]);
-      for (std::uint64_t s = 0; s < samples; ++s) {
-        float* v = target.At(tasks[i].slot, tasks[i].offset + s) + node.channelFirst;
-        for (std::uint32_t c = 0; c < node.channelCount; ++c) v[c] = WordToFloat(row[s * node.channelCount + c]);
-      }
-    }
-  }
-};
-
-// FindOrPass (6.3.5.1): a new entry is the child's token for the whole block.
-class FindOrPassNode final : public CompareNode {
- public:
-  using CompareNode::CompareNode;
-
- protected:
-  void CreateEntry(Task task) override {
-    const Task one[1] = {task};
-    Child(0).Compress(one, codebook_.words);
-  }
-  void ReconstructRows(std::span<const std::uint32_t> rows, std::span<const ReconTask> tasks,
-                       const ReconTarget& target) override {
-    std::vector<std::uint32_t> childTokens;
-    for (std::uint32_t r : rows) {
-      const auto row = codebook_.Row(r);
-      childTokens.insert(childTokens.end(), row.begin(), row.end());
-    }
-    Child(0).Reconstruct(tasks, childTokens, target);
-  }
-};
-
-// FindOrSplit (6.3.5.3): a new entry is the child's tokens of the n sub-blocks along the
-// dimension of this node's depth (thetaV, phiV, alpha, beta in that order).
-class FindOrSplitNode final : public CompareNode {
- public:
-  using CompareNode::CompareNode;
-
- protected:
-  void CreateEntry(Task task) override {
-    const mlvq::NodeLayout& node = Layout();
-    const std::uint64_t sub = state_.BlockSamples(node.depth + 1);
-    std::vector<Task> subTasks(state_.counts[node.depth]);
-    for (std::uint32_t i = 0; i < subTasks.size(); ++i) subTasks[i].offset = static_cast<std::uint32_t>(task.offset + i * sub);
-    Child(0).Compress(subTasks, codebook_.words);
-  }
-  void ReconstructRows(std::span<const std::uint32_t> rows, std::span<const ReconTask> tasks,
-                       const ReconTarget& target) override {
-    const mlvq::NodeLayout& node = Layout();
-    const std::uint64_t sub = state_.BlockSamples(node.depth + 1);
-    const std::uint32_t n = state_.counts[node.depth];
-    std::vector<ReconTask> childTasks;
-    std::vector<std::uint32_t> childTokens;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const auto row = codebook_.Row(rows[i]);
-      childTokens.insert(childTokens.end(), row.begin(), row.end());
-      for (std::uint32_t j = 0; j < n; ++j) childTasks.push_back({tasks[i].slot, static_cast<std::uint32_t>(tasks[i].offset + j * sub)});
-    }
-    Child(0).Reconstruct(childTasks, childTokens, target);
-  }
-};
-
-// ---------------------------------------------------------------------------------------------
-// Lookup (6.3.5.4): transparent on the way down, stores every child token on the way up.
-
-class LookupNode final : public Node {
- public:
-  LookupNode(PipelineState& state, std::uint32_t index) : Node(state, index) {
-    codebook_.columns = static_cast<std::uint32_t>(Layout().entry.size());
-  }
-  void Compress(std::span<const Task> tasks, std::vector<std::uint32_t>& tokens) override {
-    stats_.tasks += tasks.size();
-    std::vector<std::uint32_t> childTokens;
-    Child(0).Compress(tasks, childTokens);  // compression forward: the tasks as they are
-    for (std::size_t i = 0; i < tasks.size(); ++i) {  // compression return: one row per token
-      tokens.push_back(static_cast<std::uint32_t>(codebook_.Rows()));
-      codebook_.words.insert(codebook_.words.end(), childTokens.begin() + static_cast<std::ptrdiff_t>(i * codebook_.columns),
-                             childTokens.begin() + static_cast<std::ptrdiff_t>((i + 1) * codebook_.columns));
-      ++stats_.created;
-    }
-  }
-  void Reconstruct(std::span<const ReconTask> tasks, std::span<const std::uint32_t> tokens,
-                   const ReconTarget& target) override {
-    std::vector<std::uint32_t> childTokens;
-    for (std::size_t i = 0; i < tasks.size(); ++i) {
-      const auto row = codebook_.Row(tokens[i]);
-      childTokens.insert(childTokens.end(), row.begin(), row.end());
-    }
-    Child(0).Reconstruct(tasks, childTokens, target);
-  }
-  const mlvq::Codebook* GetCodebook() const override { return &codebook_; }
-  void SaveState(format::StateBtfNode& state) const override {
-    state.columns = codebook_.columns;
-    state.words = codebook_.words;
-  }
-  void LoadState(const std::string& path, const format::StateBtfNode& state) override {
-    LoadCodebook(path, Layout(), state, codebook_);
-  }
-
- private:
-  mlvq::Codebook codebook_;
-};
-
-// SplitChannels (6.3.5.6): the same tasks to every child, their tokens concatenated.
-class SplitChannelsNode final : public Node {
- public:
-  using Node::Node;
-  void Compress(std::span<const Task> tasks, std::vector<std::uint32_t>& tokens) override {
-    stats_.tasks += tasks.size();
-    const auto& children = Layout().children;
-    std::vector<std::vector<std::uint32_t>> parts(children.size());
-    for (std::size_t k = 0; k < children.size(); ++k) Child(k).Compress(tasks, parts[k]);
-    for (std::size_t i = 0; i < tasks.size(); ++i) {
-      for (std::size_t k = 0; k < children.size(); ++k) {
-        const std::size_t w = Child(k).TokenWords();
-        tokens.insert(tokens.end(), parts[k].begin() + static_cast<std::ptrdiff_t>(i * w),
-                      parts[k].begin() + static_cast<std::ptrdiff_t>((i + 1) * w));
-      }
-    }
-  }
-  void Reconstruct(std::span<const ReconTask> tasks, std::span<const std::uint32_t> tokens,
-                   const ReconTarget& target) override {
-    const std::size_t width = TokenWords();
-    std::size_t at = 0;
-    for (std::size_t k = 0; k < Layout().children.size(); ++k) {
-      const std::size_t w = Child(k).TokenWords();
-      std::vector<std::uint32_t> part;
-      for (std::size_t i = 0; i < tasks.size(); ++i) {
-        part.insert(part.end(), tokens.begin() + static_cast<std::ptrdiff_t>(i * width + at),
-                    tokens.begin() + static_cast<std::ptrdiff_t>(i * width + at + w));
-      }
-      Child(k).Reconstruct(tasks, part, target);
-      at += w;
-    }
-  }
-};
-
-// Transform (6.3.5.7): forward on the window (lazily, once per texel, every sample of its
-// channels), backward on reconstructed blocks.
-class TransformNode final : public Node {
- public:
-  using Node::Node;
-  void Compress(std::span<const Task> tasks, std::vector<std::uint32_t>& tokens) override {
-    stats_.tasks += tasks.size();
-    const mlvq::NodeLayout& node = Layout();
-    Window& w = state_.window;
-    Window::Plane& out = w.planes[node.outputPlane];
-    if (out.generation != w.generation) {
-      const Window::Plane& in = w.planes[node.plane];
-      out.channels = node.outputChannels;
-      out.data.resize(std::uint64_t{w.texels} * w.samples * out.channels);
-      const std::uint64_t pixels = std::uint64_t{w.texels} * w.samples;
-      if (node.transform == BTF_TRANSFORM_IDENTITY) {
-        for (std::uint64_t p = 0; p < pixels; ++p) {
-          std::copy_n(&in.data[p * in.channels + node.channelFirst], node.channelCount, &out.data[p * out.channels]);
-        }
-      } else {
-        TransformInput t{in.data, pixels, in.channels, node.channelFirst, out.channels, 0, node.transform, false};
-        state_.backend->Transform(t, out.data);
-      }
-      out.generation = w.generation;
-    }
-    Child(0).Compress(tasks, tokens);
-  }
-  void Reconstruct(std::span<const ReconTask> tasks, std::span<const std::uint32_t> tokens,
-                   const ReconTarget& target) override {
-    const mlvq::NodeLayout& node = Layout();
-    const std::uint64_t samples = state_.BlockSamples(node.depth);
-    std::vector<float> temp(std::uint64_t{target.slots} * target.slotSamples * node.outputChannels, 0.0f);
-    const ReconTarget childTarget{temp.data(), target.slots, target.slotSamples, node.outputChannels};
-    Child(0).Reconstruct(tasks, tokens, childTarget);
-    for (const ReconTask& task : tasks) {  // reconstruction return: back to the parent's space
-      const float* src = childTarget.At(task.slot, task.offset);
-      float* dst = target.At(task.slot, task.offset);
-      if (node.transform == BTF_TRANSFORM_IDENTITY) {
-        for (std::uint64_t s = 0; s < samples; ++s) {
-          std::copy_n(src + s * node.outputChannels, node.channelCount, dst + s * target.planeChannels + node.channelFirst);
-        }
-        continue;
-      }
-      TransformInput t{std::span<const float>(src, samples * node.outputChannels), samples, node.outputChannels, 0,
-                       target.planeChannels, node.channelFirst, node.transform, true};
-      state_.backend->Transform(t, std::span<float>(dst, (samples - 1) * target.planeChannels + node.channelFirst + 3));
-    }
-  }
-};
-
-template <typename T>
-std::unique_ptr<Node> MakeCompareNode(PipelineState& state, std::uint32_t index, const NodeConfig* config, CompareUnit* unit) {
-  return std::make_unique<T>(state, index, *unit, config->settings);
-}
-
-}  // namespace
-
-// ---------------------------------------------------------------------------------------------
-// Materials (6.3.5.5)
-
-MaterialsNode::MaterialsNode(PipelineState& state, std::uint64_t texels) : Node(state, 0) {
-  codebook_.columns = static_cast<std::uint32_t>(Layout().entry.size());
-  SetMaterials({texels});
-}
-
-void MaterialsNode::SetMaterials(const std::vector<std::uint64_t>& texels) {
-  offsets_.assign(1, 0);
-  for (std::uint64_t t : texels) offsets_.push_back(offsets_.back() + t);
-  current_ = 0;
-  codebook_.words.assign(offsets_.back() * codebook_.columns, 0);
-  written_.assign(offsets_.back(), 0);
-}
-
-mlvq::Codebook MaterialsNode::MaterialCodebook(std::size_t material) const {
-  mlvq::Codebook book;
-  book.columns = codebook_.columns;
-  const auto first = static_cast<std::ptrdiff_t>(offsets_.at(material) * codebook_.columns);
-  const auto last = static_cast<std::ptrdiff_t>(offsets_.at(material + 1) * codebook_.columns);
-  book.words.assign(codebook_.words.begin() + first, codebook_.words.begin() + last);
-  return book;
-}
-
-void MaterialsNode::Compress(std::span<const Task>, std::vector<std::uint32_t>&) {
-  throw InternalError("Materials is the root: use CompressTexel");
-}
-
-void MaterialsNode::CompressTexel(std::uint64_t texel) {
-  std::vector<std::uint32_t> tokens;
-  const Task whole[1] = {{0}};
-  Child(0).Compress(whole, tokens);
-  if (tokens.size() != codebook_.columns) throw InternalError("Materials: the child returned a token of the wrong size");
-  const std::uint64_t row = RowOf(texel);
-  std::copy(tokens.begin(), tokens.end(), codebook_.words.begin() + static_cast<std::ptrdiff_t>(row * codebook_.columns));
-  ++written_.at(row);
-  ++stats_.tasks;
-}
-
-void MaterialsNode::Reconstruct(std::span<const ReconTask> tasks, std::span<const std::uint32_t> tokens,
-                                const ReconTarget& target) {
-  std::vector<std::uint32_t> childTokens;
-  for (std::size_t i = 0; i < tasks.size(); ++i) {
-    const auto row = codebook_.Row(RowOf(tokens[i]));
-    childTokens.insert(childTokens.end(), row.begin(), row.end());
-  }
-  Child(0).Reconstruct(tasks, childTokens, target);
-}
-
-void MaterialsNode::SaveState(format::StateBtfNode& state) const {
-  state.columns = codebook_.columns;
-  state.words = codebook_.words;
-  state.extra = written_;
-}
-
-void MaterialsNode::LoadState(const std::string& path, const format::StateBtfNode& state) {
-  if (state.words.size() != codebook_.words.size() || state.extra.size() != written_.size() ||
-      state.columns != codebook_.columns) {
-    throw DataError(path, "node 'Materials'", "the state is for a material of another size");
-  }
-  for (std::uint32_t w : state.extra) {
-    if (w > 1) throw DataError(path, "node 'Materials'", "a texel was compressed more than once");
-  }
-  codebook_.words = state.words;
-  written_ = state.extra;
-}
-
-NodeMaker FindNodeType(mlvq::NodeType type) {
-  using mlvq::NodeType;
-  // The factory table: one line per node type (Materials is created by the Pipeline itself).
-  switch (type) {
-    case NodeType::kFindOrSave: return &MakeCompareNode<FindOrSaveNode>;
-    case NodeType::kFindOrPass: return &MakeCompareNode<FindOrPassNode>;
-    case NodeType::kFindOrSplit: return &MakeCompareNode<FindOrSplitNode>;
-    case NodeType::kLookup:
-      return [](PipelineState& s, std::uint32_t i, const NodeConfig*, CompareUnit*) -> std::unique_ptr<Node> {
-        return std::make_unique<LookupNode>(s, i);
-      };
-    case NodeType::kSplitChannels:
-      return [](PipelineState& s, std::uint32_t i, const NodeConfig*, CompareUnit*) -> std::unique_ptr<Node> {
-        return std::make_unique<SplitChannelsNode>(s, i);
-      };
-    case NodeType::kTransform:
-      return [](PipelineState& s, std::uint32_t i, const NodeConfig*, CompareUnit*) -> std::unique_ptr<Node> {
-        return std::make_unique<TransformNode>(s, i);
-      };
-    case NodeType::kMaterials: return nullptr;
-  }
-  return nullptr;
 }
 
 }  // namespace btf::compress
