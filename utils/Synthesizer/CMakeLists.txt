@@ -11,3 +11,7 @@ target_link_libraries(btfcut_synth PUBLIC btfcut::tools btfcut::imageio btfcut::
 
 add_executable(synthesizer main.cpp)
 target_link_libraries(synthesizer PRIVATE btfcut::synth CLI11::CLI11 btfcut_warnings)
+
+if(BTFCUT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
