@@ -48,4 +48,16 @@ Kind DetectKind(const std::string& path) {
   throw DataError(path, "magic", "not a btfcut file (expected tempBTF, onionBTF, codeBTF or stateBTF)");
 }
 
+std::uint32_t FileVersion(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) ThrowErrno(path, "cannot open");
+  unsigned char bytes[12] = {};
+  const std::size_t got = std::fread(bytes, 1, sizeof(bytes), file);
+  std::fclose(file);
+  if (got != sizeof(bytes)) throw DataError(path, "version", "the file ends before its version");
+  std::uint32_t version = 0;
+  std::memcpy(&version, bytes + 8, sizeof(version));
+  return version;
+}
+
 }  // namespace btf::format

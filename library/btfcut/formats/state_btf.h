@@ -11,7 +11,9 @@ namespace btf::format {
 // 2: the fingerprint is derived from the whole effective configuration ("key = value" lines);
 // version 1's hand-kept fingerprint missed settings, so its snapshots are refused, not trusted.
 // 3: a shard record follows the nodes (compressor --shard i/N; version 2 files read as no shard).
-inline constexpr std::uint32_t kStateBtfVersion = 3;
+// 4: the checked preamble and header of the other formats (checked_header.h), the nodes after the
+// header with their own CRC; versions 2 and 3 still read.
+inline constexpr std::uint32_t kStateBtfVersion = 4;
 
 // One pipeline node's mutable state: its codebook words and whatever else decides later results
 // (Materials: how often each texel was written; compare nodes: the comparison-order cache).
@@ -47,7 +49,8 @@ struct StateBtf {
 
 // Writes atomically (io::AtomicFile): a killed writer leaves the previous snapshot intact.
 void WriteStateBtf(const std::string& path, const StateBtf& state);
-// Magic "BTFCUTSB", version, sizes and one CRC over the payload; DataError naming the field.
+// Magic "BTFCUTSB", version, header size and CRC, node bytes and CRC, every count against the
+// bytes left; DataError naming the field. Reads versions 2..4, refuses 1 saying why.
 StateBtf ReadStateBtf(const std::string& path);
 
 }  // namespace btf::format

@@ -23,6 +23,9 @@ const char* Magic(Kind kind);        // "BTFCUTTB", "BTFCUTOB", "BTFCUTCB", "BTF
 const char* KindName(Kind kind);     // "tempBTF", ...
 // Identifies a file by its magic; throws DataError if it is none of ours.
 Kind DetectKind(const std::string& path);
+// The format version a file of ours states (the u32 after the magic, in every format and version);
+// DataError when the file is shorter than that.
+std::uint32_t FileVersion(const std::string& path);
 
 struct TexelLayout {
   std::uint64_t texelCount = 0;      // records in the file

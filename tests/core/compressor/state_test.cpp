@@ -6,6 +6,7 @@
 #include "compress/compressor.h"
 #include "compress/pipeline.h"
 #include "btfcut/errors.h"
+#include "support/corrupted_copies.h"
 #include "support/run_tool.h"
 #include "support/temp_dir.h"
 #include "test_data.h"
@@ -66,17 +67,8 @@ TEST(StateBtf, RoundTripAndEveryTruncationOrCorruptionFails) {
   EXPECT_EQ(format::ReadStateBtf(path), state);
   const std::string bytes = Bytes(path);
   EXPECT_EQ(bytes.substr(0, 8), "BTFCUTSB");
-  const std::string bad = dir.File("bad.stateBTF");
-  for (std::size_t n = 0; n < bytes.size(); ++n) {
-    std::ofstream(bad, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(n));
-    EXPECT_THROW(format::ReadStateBtf(bad), Error) << "prefix " << n;
-  }
-  for (std::size_t i = 0; i < bytes.size(); ++i) {
-    std::string flipped = bytes;
-    flipped[i] = static_cast<char>(flipped[i] ^ 0x21);
-    std::ofstream(bad, std::ios::binary | std::ios::trunc).write(flipped.data(), static_cast<std::streamsize>(flipped.size()));
-    EXPECT_THROW(format::ReadStateBtf(bad), Error) << "byte " << i;
-  }
+  test::ExpectEveryTruncationAndFlipFails(bytes, dir.File("bad.stateBTF"),
+                                          [](const std::string& bad) { format::ReadStateBtf(bad); });
 }
 
 TEST(StateBtf, ResumingAfterAnyTexelGivesTheSameCodeBtf) {
