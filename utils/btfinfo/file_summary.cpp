@@ -5,10 +5,12 @@
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/code_btf_writer.h"
 #include "btfcut/formats/onion_btf.h"
+#include "btfcut/formats/pca_btf.h"
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/formats/temp_btf.h"
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 namespace btf::info {
@@ -53,6 +55,23 @@ nlohmann::json Container(const format::TexelFileReader& reader) {
           {"texel_bytes", layout.texelBytes},
           {"texels_per_block", layout.texelsPerBlock},
           {"blocks", layout.BlockCount()}};
+}
+
+using Line = std::function<void(const std::string& key, const std::string& value)>;
+
+// The opening lines of the compressed formats' text (codeBTF, pcaBTF): what they share.
+void CompressedOpening(const nlohmann::json& summary, const Line& line) {
+  const auto& m = summary["material"];
+  const auto& n = summary["discretization"]["counts"];
+  line("file", summary["file"].get<std::string>());
+  line("format", summary["format"].get<std::string>());
+  line("version", std::to_string(summary["container"]["version"].get<int>()));
+  line("file size", fmt::format("{} bytes", summary["container"]["file_bytes"].get<std::uint64_t>()));
+  line("material", m["name"].get<std::string>());
+  line("texels", fmt::format("{} x {}, {} channels, {}", m["width"].get<unsigned>(), m["height"].get<unsigned>(),
+                             m["channels"].get<unsigned>(), m["dynamic_range"].get<std::string>()));
+  line("discretization", fmt::format("{} x {} x {} x {}", n[0].get<int>(), n[1].get<int>(), n[2].get<int>(), n[3].get<int>()));
+  line("compressor", summary["compressor"].get<std::string>());
 }
 
 }  // namespace
@@ -161,6 +180,26 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
       summary["fingerprint"] = state.fingerprint;
       break;
     }
+    case format::Kind::kPcaBtf: {
+      // Reading checks every field, size and section checksum, so --verify adds nothing here.
+      const format::PcaBtf pca = format::ReadPcaBtf(path);
+      summary["container"] = {{"version", format::FileVersion(path)}, {"file_bytes", format::PcaBtfFileBytes(pca)}};
+      summary["material"] = Material(pca.material);
+      const auto& d = pca.discretization;
+      summary["discretization"] = {{"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(), d.betas.size()}}};
+      summary["compressor"] = pca.compressor;
+      summary["source_directions"] = {{"views", pca.sourceViews}, {"lights", pca.sourceLights}};
+      summary["transform"] = pca.transform;
+      summary["bits"] = pca.bits;
+      nlohmann::json channels = nlohmann::json::array();
+      for (std::size_t c = 0; c < pca.channels.size(); ++c) {
+        channels.push_back({{"name", pca.material.channelNames[c]},
+                            {"components", pca.channels[c].components},
+                            {"value_range", {pca.channels[c].values.minimum, pca.channels[c].values.maximum}}});
+      }
+      summary["channels"] = channels;
+      break;
+    }
   }
   if (verify) summary["verified"] = true;
   return summary;
@@ -170,16 +209,7 @@ std::string SummaryText(const nlohmann::json& summary) {
   std::string text;
   const auto line = [&](const std::string& key, const std::string& value) { text += fmt::format("{:<22} {}\n", key + ":", value); };
   if (summary["format"] == "codeBTF") {
-    const auto& m = summary["material"];
-    const auto& n = summary["discretization"]["counts"];
-    line("file", summary["file"].get<std::string>());
-    line("format", "codeBTF");
-    line("file size", fmt::format("{} bytes", summary["container"]["file_bytes"].get<std::uint64_t>()));
-    line("material", m["name"].get<std::string>());
-    line("texels", fmt::format("{} x {}, {} channels, {}", m["width"].get<unsigned>(), m["height"].get<unsigned>(),
-                               m["channels"].get<unsigned>(), m["dynamic_range"].get<std::string>()));
-    line("discretization", fmt::format("{} x {} x {} x {}", n[0].get<int>(), n[1].get<int>(), n[2].get<int>(), n[3].get<int>()));
-    line("compressor", summary["compressor"].get<std::string>());
+    CompressedOpening(summary, line);
     if (summary["materials"].size() > 1) {
       for (const auto& mat : summary["materials"]) {
         line(fmt::format("material {}", mat["index"].get<std::size_t>()),
@@ -212,6 +242,16 @@ std::string SummaryText(const nlohmann::json& summary) {
     }
     const std::string f = summary["fingerprint"].get<std::string>();
     line("fingerprint", fmt::format("{} bytes, starts '{}'", f.size(), f.substr(0, std::min<std::size_t>(f.find('\n'), 60))));
+    return text;
+  }
+  if (summary["format"] == "pcaBTF") {
+    CompressedOpening(summary, line);
+    line("transform", std::to_string(summary["transform"].get<unsigned>()));
+    line("bits per code", std::to_string(summary["bits"].get<unsigned>()));
+    for (const auto& c : summary["channels"]) {
+      line("channel " + c["name"].get<std::string>(), fmt::format("{} components", c["components"].get<std::uint32_t>()));
+    }
+    if (summary.contains("verified")) line("checks", "every field, size and section checksum");
     return text;
   }
   const auto list = [](const nlohmann::json& values) {

@@ -10,7 +10,7 @@
 
 int main(int argc, char** argv) {
   btf::cli::Tool tool({.name = "btfinfo",
-                       .summary = "Prints the header of a tempBTF, onionBTF, codeBTF or stateBTF file, "
+                       .summary = "Prints the header of a tempBTF, onionBTF, codeBTF, stateBTF or pcaBTF file, "
                                   "or dumps one texel's angular data as CSV.",
                        .arguments = "",
                        .configElement = "",

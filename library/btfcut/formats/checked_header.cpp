@@ -29,7 +29,7 @@ CheckedFile::CheckedFile(const std::string& path, const char* magic, const char*
     std::byte preamble[kPreambleBytes];
     Read(preamble, "the preamble");
     if (std::memcmp(preamble, magic, 8) != 0) {
-      for (Kind other : {Kind::kTempBtf, Kind::kOnionBtf, Kind::kCodeBtf, Kind::kStateBtf}) {
+      for (Kind other : kAllKinds) {
         if (std::memcmp(preamble, Magic(other), 8) == 0) {
           throw DataError(path, "magic", fmt::format("is a {} file, expected a {}", KindName(other), kind));
         }

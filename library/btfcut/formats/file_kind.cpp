@@ -10,8 +10,6 @@
 namespace btf::format {
 namespace {
 
-constexpr Kind kAllKinds[] = {Kind::kTempBtf, Kind::kOnionBtf, Kind::kCodeBtf, Kind::kStateBtf};
-
 }  // namespace
 
 const char* Magic(Kind kind) {
@@ -20,6 +18,7 @@ const char* Magic(Kind kind) {
     case Kind::kOnionBtf: return "BTFCUTOB";
     case Kind::kCodeBtf: return "BTFCUTCB";
     case Kind::kStateBtf: return "BTFCUTSB";
+    case Kind::kPcaBtf: return "BTFCUTPB";
   }
   return "????????";
 }
@@ -30,6 +29,7 @@ const char* KindName(Kind kind) {
     case Kind::kOnionBtf: return "onionBTF";
     case Kind::kCodeBtf: return "codeBTF";
     case Kind::kStateBtf: return "stateBTF";
+    case Kind::kPcaBtf: return "pcaBTF";
   }
   return "?";
 }
@@ -45,7 +45,7 @@ Kind DetectKind(const std::string& path) {
       if (std::memcmp(magic, Magic(kind), 8) == 0) return kind;
     }
   }
-  throw DataError(path, "magic", "not a btfcut file (expected tempBTF, onionBTF, codeBTF or stateBTF)");
+  throw DataError(path, "magic", "not a btfcut file (expected tempBTF, onionBTF, codeBTF, stateBTF or pcaBTF)");
 }
 
 std::uint32_t FileVersion(const std::string& path) {

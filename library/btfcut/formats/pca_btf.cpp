@@ -112,13 +112,13 @@ void WritePcaBtf(const std::string& path, const PcaBtf& pca) {
   const std::vector<std::byte> header = EncodeHeader(pca, true);
   if (header.size() > kMaxHeaderBytes) throw InternalError("pcaBTF header exceeds 64 MiB");
   io::AtomicFile file(path);
-  WriteCheckedHeader(file, kPcaBtfMagic, kPcaBtfVersion, header);
+  WriteCheckedHeader(file, Magic(Kind::kPcaBtf), kPcaBtfVersion, header);
   for (const PcaChannel& c : pca.channels) file.Write(SectionBytes(pca, c));
   file.Commit();
 }
 
 PcaBtf ReadPcaBtf(const std::string& path) {
-  CheckedFile file(path, kPcaBtfMagic, "pcaBTF", kPcaBtfVersion, kPcaBtfVersion);
+  CheckedFile file(path, Magic(Kind::kPcaBtf), "pcaBTF", kPcaBtfVersion, kPcaBtfVersion);
   const std::vector<std::byte>& payload = file.Header();
   const std::uint64_t fileSize = file.FileSize();
   io::ByteReader in(payload, path);

@@ -13,7 +13,6 @@
 namespace btf::format {
 
 inline constexpr std::uint32_t kPcaBtfVersion = 1;
-inline constexpr char kPcaBtfMagic[] = "BTFCUTPB";
 
 // The value range of one quantized vector: code q of b bits decodes as
 // minimum + q / (2^b - 1) * (maximum - minimum), as the codeBTF's quantized floats do.

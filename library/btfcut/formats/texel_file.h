@@ -18,9 +18,10 @@ namespace btf::format {
 class CheckedFile;
 
 // The 8-byte magic of each of our formats (the first 8 bytes of the file).
-enum class Kind : std::uint8_t { kTempBtf, kOnionBtf, kCodeBtf, kStateBtf };
-const char* Magic(Kind kind);        // "BTFCUTTB", "BTFCUTOB", "BTFCUTCB", "BTFCUTSB"
+enum class Kind : std::uint8_t { kTempBtf, kOnionBtf, kCodeBtf, kStateBtf, kPcaBtf };
+const char* Magic(Kind kind);        // "BTFCUTTB", "BTFCUTOB", "BTFCUTCB", "BTFCUTSB", "BTFCUTPB"
 const char* KindName(Kind kind);     // "tempBTF", ...
+inline constexpr Kind kAllKinds[] = {Kind::kTempBtf, Kind::kOnionBtf, Kind::kCodeBtf, Kind::kStateBtf, Kind::kPcaBtf};
 // Identifies a file by its magic; throws DataError if it is none of ours.
 Kind DetectKind(const std::string& path);
 // The format version a file of ours states (the u32 after the magic, in every format and version);

@@ -3,6 +3,7 @@
 
 #include "btfcut/errors.h"
 #include "btfcut/formats/onion_btf.h"
+#include "btfcut/formats/pca_btf.h"
 #include "btfcut/formats/temp_btf.h"
 
 #include <cmath>
@@ -46,6 +47,30 @@ inline format::OnionBtfHeader SmallOnionHeader(SampleType type) {
   h.sourceLights = 80;
   h.texelsPerBlock = 4;
   return h;
+}
+
+// A pcaBTF of SmallOnionHeader's material and discretization (4 channels of 3 x 2 texels, 36
+// samples): channel c has c components (an empty channel too), fixed-seed codes.
+inline format::PcaBtf SmallPcaBtf(std::uint8_t bits) {
+  const format::OnionBtfHeader h = SmallOnionHeader(SampleType::kF32);
+  format::PcaBtf pca;
+  pca.material = h.material;
+  pca.discretization = h.discretization;
+  pca.compressor = "fixture";
+  pca.sourceViews = h.sourceViews;
+  pca.sourceLights = h.sourceLights;
+  pca.bits = bits;
+  std::mt19937 rng(13);
+  for (std::uint32_t c = 0; c < h.material.Channels(); ++c) {
+    format::PcaChannel channel;
+    channel.components = c;
+    channel.values = {-1.0f, 2.0f};
+    for (std::uint32_t r = 0; r < 1 + 2 * c; ++r) channel.ranges.push_back({-0.5f * float(r), 0.25f + float(r)});
+    channel.codes.resize(pca.ChannelCodes(c));
+    for (auto& code : channel.codes) code = static_cast<std::uint16_t>(rng() % (1u << bits));
+    pca.channels.push_back(channel);
+  }
+  return pca;
 }
 
 inline std::vector<float> RandomValues(std::size_t count, float lo, float hi, unsigned seed = 7) {

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <sstream>
 
 namespace btf {
@@ -103,6 +104,33 @@ TEST_F(BtfinfoTest, DumpsAnOnionBtfTexelWithAlphaBetaAndTheLightTheyStandFor) {
   EXPECT_NEAR(std::stod(row[3]), light.azimuth * 180 / M_PI, 1e-3);
   const std::uint64_t texel = 1 * 3 + 1;
   EXPECT_FLOAT_EQ(std::stof(row[9]), values[texel * h.ValuesPerTexel() + h.ValueIndex(1, 2, 0, 1, 3)]);
+}
+
+TEST_F(BtfinfoTest, KnowsAPcaBtfAndVerifiesIt) {
+  const std::string pca = dir_.File("small.pcaBTF");
+  format::WritePcaBtf(pca, test::SmallPcaBtf(16));
+  const test::ToolResult json = test::RunTool("btfinfo", pca + " --json --verify", dir_.Path().string());
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["format"], "pcaBTF");
+  EXPECT_EQ(j["container"]["version"], format::kPcaBtfVersion);
+  EXPECT_EQ(j["container"]["file_bytes"], std::filesystem::file_size(pca));
+  EXPECT_EQ(j["material"]["channel_names"], (std::vector<std::string>{"Y", "Cb", "Cr", "IR"}));
+  EXPECT_EQ(j["discretization"]["counts"], (std::vector<int>{2, 3, 3, 2}));
+  EXPECT_EQ(j["bits"], 16);
+  EXPECT_EQ(j["channels"][3]["components"], 3);
+  EXPECT_EQ(j["verified"], true);
+  const test::ToolResult text = test::RunTool("btfinfo", pca, dir_.Path().string());
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("pcaBTF"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("channel IR"), std::string::npos) << text.out;
+  // A damaged code section: --verify (reading already checks every section) fails naming it.
+  std::vector<char> bytes = test::ReadAll(pca);
+  bytes.back() ^= 0x10;
+  test::WriteAll(pca, bytes);
+  const test::ToolResult bad = test::RunTool("btfinfo", pca + " --verify", dir_.Path().string());
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.err.find("channel 3 section"), std::string::npos) << bad.err;
 }
 
 TEST_F(BtfinfoTest, ExitCodesSeparateUsageFromFailure) {
