@@ -70,13 +70,19 @@ void CheckedFile::ReadAt(std::uint64_t offset, std::span<std::byte> out, const s
   Read(out, what);
 }
 
-void GetMaterialAndDiscretization(io::ByteReader& in, const std::string& path, MaterialInfo& material,
-                                  OnionDiscretization& discretization) {
-  material = GetMaterial(in);
+OnionDiscretization GetDiscretization(io::ByteReader& in) {
+  OnionDiscretization discretization;
   discretization.viewAzimuths = GetDoubles(in, "view azimuths", kMaxDiscretizationSteps);
   discretization.viewElevations = GetDoubles(in, "view elevations", kMaxDiscretizationSteps);
   discretization.alphas = GetDoubles(in, "alphas", kMaxDiscretizationSteps);
   discretization.betas = GetDoubles(in, "betas", kMaxDiscretizationSteps);
+  return discretization;
+}
+
+void GetMaterialAndDiscretization(io::ByteReader& in, const std::string& path, MaterialInfo& material,
+                                  OnionDiscretization& discretization) {
+  material = GetMaterial(in);
+  discretization = GetDiscretization(in);
   OnionBtfHeader check;  // the same discretization and material rules as the onionBTF
   check.material = material;
   check.discretization = discretization;

@@ -46,8 +46,15 @@ class CheckedFile {
   std::vector<std::byte> header_;
 };
 
-// The material and its onion discretization at the start of such a header, checked by the
-// onionBTF's rules (ValidateOnionBtfHeader).
+// The four value lists of an onion discretization, unchecked (the onionBTF puts its sample
+// encoding between its material and these; the other formats write them right after the material).
+void PutDiscretization(io::ByteWriter& out, const OnionDiscretization& discretization);
+OnionDiscretization GetDiscretization(io::ByteReader& in);
+
+// The material and its onion discretization at the start of a codeBTF or pcaBTF header; the
+// reader checks them by the onionBTF's rules (ValidateOnionBtfHeader).
+void PutMaterialAndDiscretization(io::ByteWriter& out, const MaterialInfo& material,
+                                  const OnionDiscretization& discretization);
 void GetMaterialAndDiscretization(io::ByteReader& in, const std::string& path, MaterialInfo& material,
                                   OnionDiscretization& discretization);
 

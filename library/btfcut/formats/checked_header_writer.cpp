@@ -1,5 +1,6 @@
 // Writing the checked preamble and header (the reading half: checked_header.cpp).
 #include "btfcut/formats/checked_header.h"
+#include "btfcut/formats/material_codec.h"
 
 #include "btfcut/errors.h"
 #include "btfcut/io/atomic_file.h"
@@ -17,6 +18,19 @@ void WriteCheckedHeader(io::AtomicFile& file, const char* magic, std::uint32_t v
   std::memcpy(preamble + 8, words, sizeof(words));
   file.Write(std::span<const std::byte>(preamble, kPreambleBytes));
   file.Write(header);
+}
+
+void PutDiscretization(io::ByteWriter& out, const OnionDiscretization& discretization) {
+  PutDoubles(out, discretization.viewAzimuths);
+  PutDoubles(out, discretization.viewElevations);
+  PutDoubles(out, discretization.alphas);
+  PutDoubles(out, discretization.betas);
+}
+
+void PutMaterialAndDiscretization(io::ByteWriter& out, const MaterialInfo& material,
+                                  const OnionDiscretization& discretization) {
+  PutMaterial(out, material);
+  PutDiscretization(out, discretization);
 }
 
 }  // namespace btf::format

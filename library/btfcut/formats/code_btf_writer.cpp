@@ -45,11 +45,7 @@ void PutPacked(io::ByteWriter& out, const mlvq::PackedCodebook& cb) {
 
 std::vector<std::byte> EncodeHeader(const CodeBtf& code) {
   io::ByteWriter out;
-  PutMaterial(out, code.material);
-  PutDoubles(out, code.discretization.viewAzimuths);
-  PutDoubles(out, code.discretization.viewElevations);
-  PutDoubles(out, code.discretization.alphas);
-  PutDoubles(out, code.discretization.betas);
+  PutMaterialAndDiscretization(out, code.material, code.discretization);
   out.PutString(code.compressor);
   out.Put<std::uint64_t>(code.sourceSamplesPerTexel);
   const auto& p = code.pipeline;

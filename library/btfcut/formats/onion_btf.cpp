@@ -1,6 +1,7 @@
 // onionBTF header layout and the reader/writer on top of the shared texel container.
 #include "btfcut/formats/onion_btf.h"
 
+#include "btfcut/formats/checked_header.h"
 #include "btfcut/formats/material_codec.h"
 #include "btfcut/formats/sample_codec.h"
 
@@ -21,10 +22,7 @@ std::vector<std::byte> EncodeOnionBtfHeader(const OnionBtfHeader& header) {
   io::ByteWriter out;
   PutMaterial(out, header.material);
   PutEncoding(out, header.encoding);
-  PutDoubles(out, header.discretization.viewAzimuths);
-  PutDoubles(out, header.discretization.viewElevations);
-  PutDoubles(out, header.discretization.alphas);
-  PutDoubles(out, header.discretization.betas);
+  PutDiscretization(out, header.discretization);
   out.PutString(header.resampler);
   out.Put(header.sourceViews);
   out.Put(header.sourceLights);
@@ -37,10 +35,7 @@ OnionBtfHeader DecodeOnionBtfHeader(const std::string& path, std::span<const std
   OnionBtfHeader header;
   header.material = GetMaterial(in);
   header.encoding = GetEncoding(in);
-  header.discretization.viewAzimuths = GetDoubles(in, "view azimuths", kMaxDiscretizationSteps);
-  header.discretization.viewElevations = GetDoubles(in, "view elevations", kMaxDiscretizationSteps);
-  header.discretization.alphas = GetDoubles(in, "alphas", kMaxDiscretizationSteps);
-  header.discretization.betas = GetDoubles(in, "betas", kMaxDiscretizationSteps);
+  header.discretization = GetDiscretization(in);
   header.resampler = in.GetString("resampler", 1u << 16);
   header.sourceViews = in.GetU32InRange("source views", 0, kMaxDirections);
   header.sourceLights = in.GetU32InRange("source lights", 0, kMaxDirections);

@@ -37,11 +37,7 @@ std::vector<std::byte> SectionBytes(const PcaBtf& pca, const PcaChannel& channel
 // `withSections`: the CRCs are computed from the codes (writing); without, zeros (sizing only).
 std::vector<std::byte> EncodeHeader(const PcaBtf& pca, bool withSections) {
   io::ByteWriter out;
-  PutMaterial(out, pca.material);
-  PutDoubles(out, pca.discretization.viewAzimuths);
-  PutDoubles(out, pca.discretization.viewElevations);
-  PutDoubles(out, pca.discretization.alphas);
-  PutDoubles(out, pca.discretization.betas);
+  PutMaterialAndDiscretization(out, pca.material, pca.discretization);
   out.PutString(pca.compressor);
   out.Put<std::uint32_t>(pca.sourceViews);
   out.Put<std::uint32_t>(pca.sourceLights);
