@@ -57,6 +57,30 @@ nlohmann::json Container(const format::TexelFileReader& reader) {
           {"blocks", layout.BlockCount()}};
 }
 
+// The modifiers byte of a codeBTF node (docs/formats.md), by name.
+nlohmann::json Modifiers(const mlvq::NodeLayout& node) {
+  nlohmann::json names = nlohmann::json::array();
+  if (node.scaling) names.push_back("scaling");
+  if (node.rotate) names.push_back("rotation");
+  if (node.mirror) names.push_back("mirror");
+  return names;
+}
+
+// "scaling on A, B; rotation on R" over the nodes' modifiers, or "none".
+std::string ModifierText(const nlohmann::json& pipeline) {
+  std::string text;
+  for (const char* modifier : {"scaling", "rotation", "mirror"}) {
+    std::string nodes;
+    for (const auto& n : pipeline) {
+      for (const auto& m : n["modifiers"]) {
+        if (m == modifier) nodes += (nodes.empty() ? "" : ", ") + n["id"].get<std::string>();
+      }
+    }
+    if (!nodes.empty()) text += fmt::format("{}{} on {}", text.empty() ? "" : "; ", modifier, nodes);
+  }
+  return text.empty() ? "none" : text;
+}
+
 using Line = std::function<void(const std::string& key, const std::string& value)>;
 
 // The opening lines of the compressed formats' text (codeBTF, pcaBTF): what they share.
@@ -116,7 +140,7 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
     case format::Kind::kCodeBtf: {
       // The whole file is validated on reading (sizes, structure, every section's checksum).
       const format::CodeBtf code = format::ReadCodeBtf(path);
-      summary["container"] = {{"version", format::kCodeBtfVersion}, {"file_bytes", format::CodeBtfFileBytes(code)}};
+      summary["container"] = {{"version", format::FileVersion(path)}, {"file_bytes", format::CodeBtfFileBytes(code)}};
       summary["material"] = Material(code.material);
       const auto& d = code.discretization;
       summary["discretization"] = {{"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(), d.betas.size()}}};
@@ -127,7 +151,8 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
         nlohmann::json children = nlohmann::json::array();
         for (std::uint32_t c : n.children) children.push_back(code.pipeline.nodes[c].id);
         nodes.push_back({{"id", n.id}, {"type", mlvq::ToString(n.type)}, {"children", children}, {"depth", n.depth},
-                         {"channels", {n.channelFirst, n.channelCount}}, {"scaling", n.scaling}});
+                         {"channels", {n.channelFirst, n.channelCount}}, {"scaling", n.scaling},
+                         {"modifiers", Modifiers(n)}});
       }
       summary["pipeline"] = nodes;
       nlohmann::json books = nlohmann::json::array();
@@ -161,7 +186,7 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
     case format::Kind::kStateBtf: {
       // Reading checks magic, version, sizes and the payload CRC, so --verify adds nothing here.
       const format::StateBtf state = format::ReadStateBtf(path);
-      summary["container"] = {{"version", format::kStateBtfVersion}};
+      summary["container"] = {{"version", format::FileVersion(path)}};
       summary["stage"] = state.stage;
       summary["stage_texels"] = state.stageTexels;
       summary["texels_done"] = state.texelsDone;
@@ -218,6 +243,7 @@ std::string SummaryText(const nlohmann::json& summary) {
       }
     }
     line("pipeline nodes", std::to_string(summary["pipeline"].size()));
+    line("modifiers", ModifierText(summary["pipeline"]));
     for (const auto& b : summary["codebooks"]) {
       line("codebook " + b["node"].get<std::string>(),
            fmt::format("{} entries x {} columns, {} bits per entry, {} bytes ({})", b["entries"].get<std::uint64_t>(),

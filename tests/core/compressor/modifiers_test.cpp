@@ -335,6 +335,22 @@ TEST(Modifiers, BundledConfigFindsTheVariantsThroughTheExecutable) {
   EXPECT_GE(json["modifiers"][0]["modified"].get<int>(), 24);
   const format::CodeBtf code = format::ReadCodeBtf(out);
   EXPECT_EQ(format::UnpackCodebooks(out, code)[1].Rows(), 3u);
+  // btfinfo names each modifier and the nodes that carry it, as the pipeline config sets them.
+  const test::ToolResult info = test::RunTool("btfinfo", "'" + out + "' --json", dir.Path().string());
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  const auto summary = nlohmann::json::parse(info.out);
+  EXPECT_EQ(summary["container"]["version"], format::kCodeBtfVersion);
+  ASSERT_EQ(summary["pipeline"].size(), code.pipeline.nodes.size());
+  for (std::size_t i = 0; i < code.pipeline.nodes.size(); ++i) {
+    const auto& node = summary["pipeline"][i];
+    const mlvq::NodeLayout& layout = code.pipeline.nodes[i];
+    const auto has = [&](const char* m) { return std::count(node["modifiers"].begin(), node["modifiers"].end(), m) == 1; };
+    EXPECT_EQ(has("rotation"), layout.rotate) << node["id"];
+    EXPECT_EQ(has("mirror"), layout.mirror) << node["id"];
+    EXPECT_EQ(has("scaling"), layout.scaling) << node["id"];
+  }
+  const test::ToolResult text = test::RunTool("btfinfo", "'" + out + "'", dir.Path().string());
+  EXPECT_NE(text.out.find("rotation on P4; mirror on P4, P3, M"), std::string::npos) << text.out;
   // Everything below P4 is random and mostly stored: the error is the 8-bit quantization and the
   // 0.97 threshold of the few lower-level matches (measured 0.012; deterministic).
   EXPECT_LT(json["quality"]["relative_rmse"].get<double>(), 0.02);

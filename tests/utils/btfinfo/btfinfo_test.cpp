@@ -133,6 +133,28 @@ TEST_F(BtfinfoTest, KnowsAPcaBtfAndVerifiesIt) {
   EXPECT_NE(bad.err.find("channel 3 section"), std::string::npos) << bad.err;
 }
 
+// The version each file states, not the newest this build writes: the golden files of every
+// version we read (tests/library/formats/golden, and the Evaluator's codeBTF version 2).
+TEST_F(BtfinfoTest, PrintsEachFilesOwnVersion) {
+  const std::string golden = BTFCUT_FORMATS_GOLDEN_DIR;
+  const std::pair<std::string, int> files[] = {
+      {golden + "/small_v1.tempBTF", 1},    {golden + "/small_v1.onionBTF", 1},
+      {golden + "/small_v1.pcaBTF", 1},     {golden + "/ldr_hfm10_v3.codeBTF", 3},
+      {std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF", 2},
+      {golden + "/state_v2.stateBTF", 2},   {golden + "/state_v3.stateBTF", 3},
+      {golden + "/state_v4.stateBTF", 4}};
+  for (const auto& [path, version] : files) {
+    const test::ToolResult json = test::RunTool("btfinfo", path + " --json", dir_.Path().string());
+    ASSERT_EQ(json.exitCode, 0) << path << ": " << json.err;
+    EXPECT_EQ(nlohmann::json::parse(json.out)["container"]["version"], version) << path;
+    const test::ToolResult text = test::RunTool("btfinfo", path, dir_.Path().string());
+    EXPECT_NE(text.out.find(fmt::format("version:               {}\n", version)), std::string::npos) << text.out;
+  }
+  // The codeBTF's modifiers (here scaling only; rotation and mirror: tests/core/compressor/modifiers_test.cpp).
+  const test::ToolResult code = test::RunTool("btfinfo", golden + "/ldr_hfm10_v3.codeBTF", dir_.Path().string());
+  EXPECT_NE(code.out.find("modifiers:             scaling on "), std::string::npos) << code.out;
+}
+
 TEST_F(BtfinfoTest, ExitCodesSeparateUsageFromFailure) {
   EXPECT_EQ(test::RunTool("btfinfo", "--help", dir_.Path().string()).exitCode, 0);
   EXPECT_EQ(test::RunTool("btfinfo", "", dir_.Path().string()).exitCode, 2) << "missing FILE";
