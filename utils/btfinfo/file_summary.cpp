@@ -5,10 +5,12 @@
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/code_btf_writer.h"
 #include "btfcut/formats/onion_btf.h"
+#include "btfcut/formats/pca_btf.h"
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/formats/temp_btf.h"
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 namespace btf::info {
@@ -55,6 +57,47 @@ nlohmann::json Container(const format::TexelFileReader& reader) {
           {"blocks", layout.BlockCount()}};
 }
 
+// The modifiers byte of a codeBTF node (docs/formats.md), by name.
+nlohmann::json Modifiers(const mlvq::NodeLayout& node) {
+  nlohmann::json names = nlohmann::json::array();
+  if (node.scaling) names.push_back("scaling");
+  if (node.rotate) names.push_back("rotation");
+  if (node.mirror) names.push_back("mirror");
+  return names;
+}
+
+// "scaling on A, B; rotation on R" over the nodes' modifiers, or "none".
+std::string ModifierText(const nlohmann::json& pipeline) {
+  std::string text;
+  for (const char* modifier : {"scaling", "rotation", "mirror"}) {
+    std::string nodes;
+    for (const auto& n : pipeline) {
+      for (const auto& m : n["modifiers"]) {
+        if (m == modifier) nodes += (nodes.empty() ? "" : ", ") + n["id"].get<std::string>();
+      }
+    }
+    if (!nodes.empty()) text += fmt::format("{}{} on {}", text.empty() ? "" : "; ", modifier, nodes);
+  }
+  return text.empty() ? "none" : text;
+}
+
+using Line = std::function<void(const std::string& key, const std::string& value)>;
+
+// The opening lines of the compressed formats' text (codeBTF, pcaBTF): what they share.
+void CompressedOpening(const nlohmann::json& summary, const Line& line) {
+  const auto& m = summary["material"];
+  const auto& n = summary["discretization"]["counts"];
+  line("file", summary["file"].get<std::string>());
+  line("format", summary["format"].get<std::string>());
+  line("version", std::to_string(summary["container"]["version"].get<int>()));
+  line("file size", fmt::format("{} bytes", summary["container"]["file_bytes"].get<std::uint64_t>()));
+  line("material", m["name"].get<std::string>());
+  line("texels", fmt::format("{} x {}, {} channels, {}", m["width"].get<unsigned>(), m["height"].get<unsigned>(),
+                             m["channels"].get<unsigned>(), m["dynamic_range"].get<std::string>()));
+  line("discretization", fmt::format("{} x {} x {} x {}", n[0].get<int>(), n[1].get<int>(), n[2].get<int>(), n[3].get<int>()));
+  line("compressor", summary["compressor"].get<std::string>());
+}
+
 }  // namespace
 
 nlohmann::json Summarize(const std::string& path, bool verify) {
@@ -97,7 +140,7 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
     case format::Kind::kCodeBtf: {
       // The whole file is validated on reading (sizes, structure, every section's checksum).
       const format::CodeBtf code = format::ReadCodeBtf(path);
-      summary["container"] = {{"version", format::kCodeBtfVersion}, {"file_bytes", format::CodeBtfFileBytes(code)}};
+      summary["container"] = {{"version", format::FileVersion(path)}, {"file_bytes", format::CodeBtfFileBytes(code)}};
       summary["material"] = Material(code.material);
       const auto& d = code.discretization;
       summary["discretization"] = {{"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(), d.betas.size()}}};
@@ -108,7 +151,8 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
         nlohmann::json children = nlohmann::json::array();
         for (std::uint32_t c : n.children) children.push_back(code.pipeline.nodes[c].id);
         nodes.push_back({{"id", n.id}, {"type", mlvq::ToString(n.type)}, {"children", children}, {"depth", n.depth},
-                         {"channels", {n.channelFirst, n.channelCount}}, {"scaling", n.scaling}});
+                         {"channels", {n.channelFirst, n.channelCount}}, {"scaling", n.scaling},
+                         {"modifiers", Modifiers(n)}});
       }
       summary["pipeline"] = nodes;
       nlohmann::json books = nlohmann::json::array();
@@ -142,7 +186,7 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
     case format::Kind::kStateBtf: {
       // Reading checks magic, version, sizes and the payload CRC, so --verify adds nothing here.
       const format::StateBtf state = format::ReadStateBtf(path);
-      summary["container"] = {{"version", format::kStateBtfVersion}};
+      summary["container"] = {{"version", format::FileVersion(path)}};
       summary["stage"] = state.stage;
       summary["stage_texels"] = state.stageTexels;
       summary["texels_done"] = state.texelsDone;
@@ -161,6 +205,26 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
       summary["fingerprint"] = state.fingerprint;
       break;
     }
+    case format::Kind::kPcaBtf: {
+      // Reading checks every field, size and section checksum, so --verify adds nothing here.
+      const format::PcaBtf pca = format::ReadPcaBtf(path);
+      summary["container"] = {{"version", format::FileVersion(path)}, {"file_bytes", format::PcaBtfFileBytes(pca)}};
+      summary["material"] = Material(pca.material);
+      const auto& d = pca.discretization;
+      summary["discretization"] = {{"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(), d.betas.size()}}};
+      summary["compressor"] = pca.compressor;
+      summary["source_directions"] = {{"views", pca.sourceViews}, {"lights", pca.sourceLights}};
+      summary["transform"] = pca.transform;
+      summary["bits"] = pca.bits;
+      nlohmann::json channels = nlohmann::json::array();
+      for (std::size_t c = 0; c < pca.channels.size(); ++c) {
+        channels.push_back({{"name", pca.material.channelNames[c]},
+                            {"components", pca.channels[c].components},
+                            {"value_range", {pca.channels[c].values.minimum, pca.channels[c].values.maximum}}});
+      }
+      summary["channels"] = channels;
+      break;
+    }
   }
   if (verify) summary["verified"] = true;
   return summary;
@@ -170,16 +234,7 @@ std::string SummaryText(const nlohmann::json& summary) {
   std::string text;
   const auto line = [&](const std::string& key, const std::string& value) { text += fmt::format("{:<22} {}\n", key + ":", value); };
   if (summary["format"] == "codeBTF") {
-    const auto& m = summary["material"];
-    const auto& n = summary["discretization"]["counts"];
-    line("file", summary["file"].get<std::string>());
-    line("format", "codeBTF");
-    line("file size", fmt::format("{} bytes", summary["container"]["file_bytes"].get<std::uint64_t>()));
-    line("material", m["name"].get<std::string>());
-    line("texels", fmt::format("{} x {}, {} channels, {}", m["width"].get<unsigned>(), m["height"].get<unsigned>(),
-                               m["channels"].get<unsigned>(), m["dynamic_range"].get<std::string>()));
-    line("discretization", fmt::format("{} x {} x {} x {}", n[0].get<int>(), n[1].get<int>(), n[2].get<int>(), n[3].get<int>()));
-    line("compressor", summary["compressor"].get<std::string>());
+    CompressedOpening(summary, line);
     if (summary["materials"].size() > 1) {
       for (const auto& mat : summary["materials"]) {
         line(fmt::format("material {}", mat["index"].get<std::size_t>()),
@@ -188,6 +243,7 @@ std::string SummaryText(const nlohmann::json& summary) {
       }
     }
     line("pipeline nodes", std::to_string(summary["pipeline"].size()));
+    line("modifiers", ModifierText(summary["pipeline"]));
     for (const auto& b : summary["codebooks"]) {
       line("codebook " + b["node"].get<std::string>(),
            fmt::format("{} entries x {} columns, {} bits per entry, {} bytes ({})", b["entries"].get<std::uint64_t>(),
@@ -212,6 +268,16 @@ std::string SummaryText(const nlohmann::json& summary) {
     }
     const std::string f = summary["fingerprint"].get<std::string>();
     line("fingerprint", fmt::format("{} bytes, starts '{}'", f.size(), f.substr(0, std::min<std::size_t>(f.find('\n'), 60))));
+    return text;
+  }
+  if (summary["format"] == "pcaBTF") {
+    CompressedOpening(summary, line);
+    line("transform", std::to_string(summary["transform"].get<unsigned>()));
+    line("bits per code", std::to_string(summary["bits"].get<unsigned>()));
+    for (const auto& c : summary["channels"]) {
+      line("channel " + c["name"].get<std::string>(), fmt::format("{} components", c["components"].get<std::uint32_t>()));
+    }
+    if (summary.contains("verified")) line("checks", "every field, size and section checksum");
     return text;
   }
   const auto list = [](const nlohmann::json& values) {

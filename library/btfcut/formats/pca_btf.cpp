@@ -37,11 +37,7 @@ std::vector<std::byte> SectionBytes(const PcaBtf& pca, const PcaChannel& channel
 // `withSections`: the CRCs are computed from the codes (writing); without, zeros (sizing only).
 std::vector<std::byte> EncodeHeader(const PcaBtf& pca, bool withSections) {
   io::ByteWriter out;
-  PutMaterial(out, pca.material);
-  PutDoubles(out, pca.discretization.viewAzimuths);
-  PutDoubles(out, pca.discretization.viewElevations);
-  PutDoubles(out, pca.discretization.alphas);
-  PutDoubles(out, pca.discretization.betas);
+  PutMaterialAndDiscretization(out, pca.material, pca.discretization);
   out.PutString(pca.compressor);
   out.Put<std::uint32_t>(pca.sourceViews);
   out.Put<std::uint32_t>(pca.sourceLights);
@@ -112,13 +108,13 @@ void WritePcaBtf(const std::string& path, const PcaBtf& pca) {
   const std::vector<std::byte> header = EncodeHeader(pca, true);
   if (header.size() > kMaxHeaderBytes) throw InternalError("pcaBTF header exceeds 64 MiB");
   io::AtomicFile file(path);
-  WriteCheckedHeader(file, kPcaBtfMagic, kPcaBtfVersion, header);
+  WriteCheckedHeader(file, Magic(Kind::kPcaBtf), kPcaBtfVersion, header);
   for (const PcaChannel& c : pca.channels) file.Write(SectionBytes(pca, c));
   file.Commit();
 }
 
 PcaBtf ReadPcaBtf(const std::string& path) {
-  CheckedFile file(path, kPcaBtfMagic, "pcaBTF", kPcaBtfVersion, kPcaBtfVersion);
+  CheckedFile file(path, Magic(Kind::kPcaBtf), "pcaBTF", kPcaBtfVersion, kPcaBtfVersion);
   const std::vector<std::byte>& payload = file.Header();
   const std::uint64_t fileSize = file.FileSize();
   io::ByteReader in(payload, path);
