@@ -11,6 +11,7 @@ weights 1 / (angle to the view + angle to the light). measuredbtf samples a fixe
 baseline samples the cosine lobe (both ignore the data)."""
 
 import math
+import threading
 import time
 
 import numpy as np
@@ -99,11 +100,13 @@ def register(mi, progress=print):
     import btfcut.mitsuba
 
     tables = {}  # one table per file, shared by the scene's BSDFs as btfcut's plugin shares its Material
+    lock = threading.Lock()  # Mitsuba makes a scene's BSDFs on several threads at once
 
     def open_raw(filename, props, interpolation, backend):
-        if filename not in tables:
-            with btfcut.Material(filename, interpolation="nearest", backend=backend) as material:
-                tables[filename] = RawNearestBtf(material, progress)
-        return tables[filename]
+        with lock:
+            if filename not in tables:
+                with btfcut.Material(filename, interpolation="nearest", backend=backend) as material:
+                    tables[filename] = RawNearestBtf(material, progress)
+            return tables[filename]
 
     return btfcut.mitsuba.register("raw_nn_btf", open_material=open_raw)

@@ -11,6 +11,7 @@ the horizon: the Previewer's rule (utils/Previewer/preview/sampler.h).
 """
 
 import math
+import threading
 import time
 
 import numpy as np
@@ -43,8 +44,11 @@ def to_btf_frame(rows):
 
 
 # BSDFs of one scene that name the same material (a sphere and a plane with different uv_scale)
-# share one Material: one copy of the codebooks, one OpenCL program build.
+# share one Material: one copy of the codebooks, one OpenCL program build. Mitsuba builds a scene's
+# objects on several threads at once, so the check and the open are one locked step (without the
+# lock two BSDFs could both open the file).
 _materials = {}
+_materials_lock = threading.Lock()
 
 
 def _open_btfcut(filename, props, interpolation, backend):
@@ -52,9 +56,10 @@ def _open_btfcut(filename, props, interpolation, backend):
     if isinstance(material, str) and material.isdigit():
         material = int(material)
     key = (filename, interpolation, backend, material)
-    if key not in _materials:
-        _materials[key] = Material(filename, interpolation=interpolation, backend=backend, material=material)
-    return _materials[key]
+    with _materials_lock:
+        if key not in _materials:
+            _materials[key] = Material(filename, interpolation=interpolation, backend=backend, material=material)
+        return _materials[key]
 
 
 def _make_plugin_class(mi, dr, open_material):
