@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <mutex>
 #include <optional>
 
 #include "btfcut/log.h"
@@ -107,6 +108,11 @@ DeviceInfo QueryDeviceInfo(const cl::Device& device, std::size_t platformIndex,
 }
 
 std::vector<AvailableDevice> ListDevices() {
+  // The ICD loader and the driver initialise on a process's first platform query, and that first
+  // query is not safe from several threads at once here (ocl-icd + PoCL 3.1: a renderer loading
+  // materials in parallel saw "no platform" on some threads). One discovery at a time.
+  static std::mutex discovery;
+  const std::lock_guard lock(discovery);
   std::vector<cl::Platform> platforms;
   try {
     cl::Platform::get(&platforms);
