@@ -25,6 +25,17 @@ void TexelDecoder::DecodeTexel(std::uint32_t x, std::uint32_t y, std::span<float
   std::copy(planes_[0].begin(), planes_[0].end(), out.begin());
 }
 
+std::vector<float> TexelDecoder::DecodeAllTexels() {
+  const std::uint64_t per = ValuesPerTexel();
+  std::vector<float> out(code_.material.TexelCount() * per);
+  for (std::uint32_t y = 0; y < code_.material.height; ++y) {
+    for (std::uint32_t x = 0; x < code_.material.width; ++x) {
+      DecodeTexel(x, y, std::span(out).subspan((std::uint64_t{y} * code_.material.width + x) * per, per));
+    }
+  }
+  return out;
+}
+
 void TexelDecoder::Decode(std::uint32_t index, std::span<const std::uint32_t> token, std::uint64_t offset) {
   const NodeLayout& node = code_.pipeline.nodes[index];
   std::vector<float>& plane = planes_[node.plane];

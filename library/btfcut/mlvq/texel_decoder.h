@@ -19,6 +19,8 @@ class TexelDecoder {
   // Values per texel: [thetaV][phiV][alpha][beta][channel], as in the onionBTF.
   std::uint64_t ValuesPerTexel() const { return samples_ * channels_; }
   void DecodeTexel(std::uint32_t x, std::uint32_t y, std::span<float> out);
+  // Every texel, row by row (texel y * width + x), each ValuesPerTexel() values as DecodeTexel's.
+  std::vector<float> DecodeAllTexels();
 
  private:
   void Decode(std::uint32_t node, std::span<const std::uint32_t> token, std::uint64_t offset);

@@ -59,15 +59,7 @@ compress::CompressionResult CompressSet(
 // Material `index` of a codeBTF decoded texel by texel (the reference decoder).
 std::vector<float> Decode(const std::string& path, std::size_t index) {
   const format::CodeBtf code = format::SelectMaterial(format::ReadCodeBtf(path), index);
-  mlvq::TexelDecoder decoder(code, path);
-  std::vector<float> out(code.material.TexelCount() * decoder.ValuesPerTexel());
-  for (std::uint32_t y = 0; y < code.material.height; ++y)
-    for (std::uint32_t x = 0; x < code.material.width; ++x)
-      decoder.DecodeTexel(
-          x, y,
-          std::span<float>(out).subspan((std::uint64_t{y} * code.material.width + x) * decoder.ValuesPerTexel(),
-                                        decoder.ValuesPerTexel()));
-  return out;
+  return mlvq::TexelDecoder(code, path).DecodeAllTexels();
 }
 
 double RelativeRms(const std::vector<float>& a, const std::vector<float>& b) {

@@ -222,14 +222,7 @@ TEST_F(BtfexportTest, CodeBtfRoundTripMatchesTheDecodedRecords) {
   const auto r = Export(code, out, "--components 0");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const format::CodeBtf file = format::ReadCodeBtf(code);
-  mlvq::TexelDecoder decoder(file, code);
-  std::vector<float> records(file.material.TexelCount() * decoder.ValuesPerTexel());
-  for (std::uint32_t y = 0; y < file.material.height; ++y)
-    for (std::uint32_t x = 0; x < file.material.width; ++x)
-      decoder.DecodeTexel(
-          x, y,
-          std::span(records).subspan((std::uint64_t{y} * file.material.width + x) * decoder.ValuesPerTexel(),
-                                     decoder.ValuesPerTexel()));
+  const std::vector<float> records = mlvq::TexelDecoder(file, code).DecodeAllTexels();
   const Comparison c = CompareOnNodes(ReadBack(out), file.discretization, file.material.Channels(), records);
   EXPECT_GT(c.samples, 0u);
   EXPECT_LT(c.relativeMax, 1e-5) << "rmse " << c.relativeRmse;
