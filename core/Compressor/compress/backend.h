@@ -37,6 +37,12 @@ struct CompareInput {
   // Optional N x M: pairs with a non-zero entry are not compared (candidate pruning); their
   // similarity is written as -2 and the compare unit puts its bound there.
   std::span<const std::uint8_t> skip;
+  // Optional, instead of `candidates`: candidate m's E values start at candidateRows[m] (rows of
+  // the Compressor's cache, compared where they are instead of copied together first).
+  std::span<const float* const> candidateRows;
+  const float* Candidate(std::uint32_t m) const {
+    return candidateRows.empty() ? candidates.data() + std::uint64_t{m} * elements : candidateRows[m];
+  }
 };
 
 // Job j: target[targetOffset[j] + s * targetStride + c] = factor[j] * source[sourceOffset[j] + t * channels + c]

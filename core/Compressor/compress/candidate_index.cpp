@@ -3,6 +3,7 @@
 #include "compress/candidate_index.h"
 
 #include "btfcut/errors.h"
+#include "btfcut/util/thread_pool.h"
 
 #include <flann/flann.hpp>
 
@@ -15,6 +16,7 @@ namespace btf::compress {
 namespace {
 
 constexpr std::uint32_t kChunkRows = 1024;
+constexpr std::uint64_t kProjectionChunk = 2048;  // elements per partial sum of the projection
 
 // N(0, 1) by Box-Muller on mt19937_64 (std::normal_distribution is not the same on every standard
 // library; the projection must be, or a stateBTF would resume with another index).
@@ -66,41 +68,67 @@ CandidateIndex::~CandidateIndex() = default;
 void CandidateIndex::Describe(const float* block, float* descriptor) const {
   const std::uint64_t n = samples_;
   const std::uint32_t k = channels_;
+  // Per channel sum and sum of squares in double, one pass (the variance only scales the
+  // descriptor; double keeps E[y^2] - mu^2 exact enough for blocks of up to 10^6 values).
+  std::vector<double> sum(k, 0.0), sum2(k, 0.0);
+  for (std::uint64_t s = 0; s < n; ++s) {
+    for (std::uint32_t c = 0; c < k; ++c) {
+      const double v = block[s * k + c];
+      sum[c] += v;
+      sum2[c] += v * v;
+    }
+  }
   double scale = 1.0;
   if (scaling_) {
-    double sum = 0;
-    for (std::uint64_t i = 0; i < n * k; ++i) sum += block[i];
-    const double mean = sum / static_cast<double>(n * k);
+    double all = 0;
+    for (std::uint32_t c = 0; c < k; ++c) all += sum[c];
+    const double mean = all / static_cast<double>(n * k);
     if (mean > 1e-12) scale = 1.0 / mean;
   }
   const double c1 = std::max(c1_ * scale * scale, 1e-30), c2 = c2_ * scale * scale;
-  std::vector<float> structure(n * k);
   const std::uint32_t structureDims = dimensions_ - k;
+  // u_s = (scale x_s - mu) / norm = a x_s + b per channel.
+  std::vector<float> a(k), b(k);
   for (std::uint32_t c = 0; c < k; ++c) {
-    double sum = 0;
-    for (std::uint64_t s = 0; s < n; ++s) sum += block[s * k + c];
-    const double mu = scale * sum / static_cast<double>(n);
-    double var = 0;
-    for (std::uint64_t s = 0; s < n; ++s) var += (scale * block[s * k + c] - mu) * (scale * block[s * k + c] - mu);
-    var /= static_cast<double>(n);
+    const double mu = scale * sum[c] / static_cast<double>(n);
+    const double var = std::max(0.0, scale * scale * sum2[c] / static_cast<double>(n) - mu * mu);
     const double norm = std::sqrt(static_cast<double>(n) * (2 * var + c2) * k);
-    for (std::uint64_t s = 0; s < n; ++s) {
-      structure[s * k + c] = norm > 0 ? static_cast<float>((scale * block[s * k + c] - mu) / norm) : 0.0f;
-    }
+    a[c] = norm > 0 ? static_cast<float>(scale / norm) : 0.0f;
+    b[c] = norm > 0 ? static_cast<float>(-mu / norm) : 0.0f;
     descriptor[structureDims + c] = static_cast<float>(std::asinh(mu * std::sqrt(2.0 / c1)) / std::sqrt(2.0 * k));
   }
   if (projection_.empty()) {
-    std::copy(structure.begin(), structure.end(), descriptor);
+    for (std::uint64_t s = 0; s < n; ++s) {
+      for (std::uint32_t c = 0; c < k; ++c) descriptor[s * k + c] = a[c] * block[s * k + c] + b[c];
+    }
     return;
   }
-  // Element-major projection: the inner loop runs over the output dimensions, contiguous, so it
-  // vectorises without reassociating a reduction (a fifth of the run time before).
+  // Element-major projection (the inner loop runs over the output dimensions, contiguous, so it
+  // vectorises), in chunks of kProjectionChunk elements whose partial sums are added in chunk
+  // order: the descriptor is the same on any number of threads.
+  const std::uint64_t elements = n * k;
+  const std::uint64_t chunks = (elements + kProjectionChunk - 1) / kProjectionChunk;
+  std::vector<float> partial(chunks * structureDims, 0.0f);
+  const auto project = [&](std::size_t first, std::size_t last) {
+    for (std::size_t chunk = first; chunk < last; ++chunk) {
+      float* out = &partial[chunk * structureDims];
+      const std::uint64_t end = std::min(elements, (chunk + 1) * kProjectionChunk);
+      std::uint32_t c = static_cast<std::uint32_t>((chunk * kProjectionChunk) % k);
+      for (std::uint64_t i = chunk * kProjectionChunk; i < end; ++i, c = c + 1 == k ? 0 : c + 1) {
+        const float u = a[c] * block[i] + b[c];
+        const float* p = &projection_[i * structureDims];
+        for (std::uint32_t d = 0; d < structureDims; ++d) out[d] += p[d] * u;
+      }
+    }
+  };
+  if (chunks >= 4) {
+    util::ParallelFor(chunks, project);
+  } else {
+    project(0, chunks);
+  }
   std::fill(descriptor, descriptor + structureDims, 0.0f);
-  for (std::uint64_t i = 0; i < n * k; ++i) {
-    const float u = structure[i];
-    if (u == 0.0f) continue;
-    const float* p = &projection_[i * structureDims];
-    for (std::uint32_t d = 0; d < structureDims; ++d) descriptor[d] += p[d] * u;
+  for (std::uint64_t chunk = 0; chunk < chunks; ++chunk) {
+    for (std::uint32_t d = 0; d < structureDims; ++d) descriptor[d] += partial[chunk * structureDims + d];
   }
 }
 

@@ -4,11 +4,13 @@
 
 #include "compress/shards.h"
 #include "btfcut/cli/tool.h"
+#include "btfcut/config/config.h"
 #include "btfcut/errors.h"
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/io/atomic_file.h"
 #include "btfcut/log.h"
 #include "btfcut/opencl/context.h"
+#include "btfcut/util/thread_pool.h"
 
 #include <memory>
 #include <string_view>
@@ -89,6 +91,13 @@ int Main(int argc, char** argv) {
                   .usesOpenCL = true});
   std::string statePath, resumePath, shardText, seedPath;
   bool seedOnly = false;
+  unsigned threads = 0;
+  std::string memoryBudget;
+  tool.App().add_option("--memory-budget", memoryBudget, "e.g. 8GiB: the row caches shrink to stay below it, and the "
+                        "run stops with an error rather than exceed it (overrides <Memory budget>; 0: none; default "
+                        "three quarters of the machine's memory)");
+  tool.App().add_option("--threads", threads, "threads of the search, the refinement and the quality pass (default 0: one "
+                        "per core); the codeBTF is the same for every count")->check(CLI::Range(0u, 1024u));
   tool.App().add_option("--state", statePath, "write stateBTF snapshots here (overrides <StateBTF target>)")->group("State");
   tool.App().add_option("--resume", resumePath, "continue the run this stateBTF snapshot belongs to (snapshots go on "
                         "into the same file unless --state names another)")->group("State");
@@ -120,6 +129,14 @@ int Main(int argc, char** argv) {
     CheckConfig(config);
     ctx.FinishConfig();
     CheckOutputsCreatable(config);
+    if (!memoryBudget.empty()) {
+      config::ByteSize budget;
+      if (const std::string error = config::ParseValue(memoryBudget, budget); !error.empty()) throw UsageError("--memory-budget: " + error);
+      config.memoryBudget = budget.bytes;
+    }
+    util::SetThreads(threads);
+    log::Info("{} thread{} (--threads)", util::Pool().Threads(), util::Pool().Threads() == 1 ? "" : "s");
+    ctx.GetReport().Set("threads", util::Pool().Threads());
     BackendChoice b = MakeBackend(config);
     Compress(config, *b.backend, &ctx.GetReport());
   });

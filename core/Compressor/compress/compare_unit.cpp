@@ -175,11 +175,46 @@ std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, c
   return prepared;
 }
 
-void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<const std::uint32_t> which,
+void CompareUnit::CompareRows(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
+                              std::span<const float* const> rows, std::uint32_t elements, std::uint32_t firstRow,
+                              double threshold, bool terminateEarly, std::span<SearchResult> results) {
+  std::vector<float> together(rows.size() * std::size_t{elements});
+  for (std::size_t m = 0; m < rows.size(); ++m) std::copy_n(rows[m], elements, together.begin() + static_cast<std::ptrdiff_t>(m * elements));
+  Compare(prepared, which, together, static_cast<std::uint32_t>(rows.size()), firstRow, threshold, terminateEarly, results);
+}
+
+void SsimCompareUnit::Compare(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
                               std::span<const float> candidates, std::uint32_t count, std::uint32_t firstRow,
                               double threshold, bool terminateEarly, std::span<SearchResult> results) {
+  CompareCandidates(prepared, which, candidates, {}, count, firstRow, threshold, terminateEarly, results);
+}
+
+void SsimCompareUnit::CompareRows(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
+                                  std::span<const float* const> rows, std::uint32_t elements, std::uint32_t firstRow,
+                                  double threshold, bool terminateEarly, std::span<SearchResult> results) {
+  if (elements != dynamic_cast<const SsimPrepared&>(prepared).elements) throw InternalError("CompareRows: rows of another block size");
+  CompareCandidates(prepared, which, {}, rows, static_cast<std::uint32_t>(rows.size()), firstRow, threshold, terminateEarly,
+                    results);
+}
+
+void SsimCompareUnit::CompareCandidates(const PreparedBlocks& preparedBlocks, std::span<const std::uint32_t> which,
+                                        std::span<const float> candidates, std::span<const float* const> rows,
+                                        std::uint32_t count, std::uint32_t firstRow, double threshold, bool terminateEarly,
+                                        std::span<SearchResult> results) {
   if (which.empty() || count == 0) return;
   const auto& prepared = dynamic_cast<const SsimPrepared&>(preparedBlocks);
+  // With an index the candidates are the nearest rows: the bound (two passes over each candidate)
+  // would cost more than the comparisons it saves.
+  const bool pruning = block_ && prune_ && !index_.enabled && terminateEarly;
+  if (!rows.empty() && (domain_ != CompareDomain::kStored || pruning)) {
+    // Both read the candidates back to back.
+    gathered_.resize(std::size_t{count} * prepared.elements);
+    for (std::uint32_t m = 0; m < count; ++m) {
+      std::copy_n(rows[m], prepared.elements, gathered_.begin() + static_cast<std::ptrdiff_t>(std::size_t{m} * prepared.elements));
+    }
+    candidates = gathered_;
+    rows = {};
+  }
   if (domain_ != CompareDomain::kStored) {
     // The candidates in the domain Prepare put the input in (channel fastest).
     domainCandidates_.resize(std::size_t{count} * prepared.elements);
@@ -199,42 +234,62 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
   const std::uint32_t variants = prepared.variants;
   const std::size_t nv = n * variants;
   const std::uint32_t k = prepared.channels;
-  if (block_) {
-    subStats_.resize(nv * k * 2);
-    for (std::size_t i = 0; i < nv; ++i) {
-      std::copy_n(prepared.blockStats.begin() + static_cast<std::ptrdiff_t>(which[i / variants] * k * 2), k * 2,
-                  subStats_.begin() + static_cast<std::ptrdiff_t>(i * k * 2));
-    }
+  // The tasks' input side: slices of the prepared arrays when `which` is one run of tasks without
+  // variants (the indexed search asks for one task at a time), else copied together.
+  bool run = variants == 1;
+  for (std::size_t i = 1; run && i < n; ++i) run = which[i] == which[0] + i;
+  std::span<const float> stats, centre, mean;
+  if (run) {
+    const std::size_t w = which.front();
+    stats = block_ ? std::span<const float>(prepared.blockStats).subspan(w * k * 2, n * k * 2)
+                   : std::span<const float>(stats_).subspan(w * elements_ * 4, n * elements_ * 4);
+    centre = std::span<const float>(centre_).subspan(w * elements_, n * elements_);
+    mean = std::span<const float>(mean_).subspan(w, n);
   } else {
-    subStats_.resize(nv * elements_ * 4);
-  }
-  subCentre_.resize(nv * elements_);
-  subMean_.resize(nv);
-  cutoff_.assign(nv, terminateEarly ? static_cast<float>(threshold) : -2.0f);
-  for (std::size_t i = 0; i < nv; ++i) {
-    const std::size_t from = std::size_t{which[i / variants]} * variants + i % variants;
-    if (!block_) {
-      std::copy_n(stats_.begin() + static_cast<std::ptrdiff_t>(from * elements_ * 4), elements_ * 4,
-                  subStats_.begin() + static_cast<std::ptrdiff_t>(i * elements_ * 4));
+    if (block_) {
+      subStats_.resize(nv * k * 2);
+      for (std::size_t i = 0; i < nv; ++i) {
+        std::copy_n(prepared.blockStats.begin() + static_cast<std::ptrdiff_t>(which[i / variants] * k * 2), k * 2,
+                    subStats_.begin() + static_cast<std::ptrdiff_t>(i * k * 2));
+      }
+    } else {
+      subStats_.resize(nv * elements_ * 4);
     }
-    std::copy_n(centre_.begin() + static_cast<std::ptrdiff_t>(from * elements_), elements_,
-                subCentre_.begin() + static_cast<std::ptrdiff_t>(i * elements_));
-    subMean_[i] = mean_[which[i / variants]];
+    subCentre_.resize(nv * elements_);
+    subMean_.resize(nv);
+    for (std::size_t i = 0; i < nv; ++i) {
+      const std::size_t from = std::size_t{which[i / variants]} * variants + i % variants;
+      if (!block_) {
+        std::copy_n(stats_.begin() + static_cast<std::ptrdiff_t>(from * elements_ * 4), elements_ * 4,
+                    subStats_.begin() + static_cast<std::ptrdiff_t>(i * elements_ * 4));
+      }
+      std::copy_n(centre_.begin() + static_cast<std::ptrdiff_t>(from * elements_), elements_,
+                  subCentre_.begin() + static_cast<std::ptrdiff_t>(i * elements_));
+      subMean_[i] = mean_[which[i / variants]];
+    }
+    stats = subStats_;
+    centre = subCentre_;
+    mean = subMean_;
   }
+  cutoff_.assign(nv, terminateEarly ? static_cast<float>(threshold) : -2.0f);
   similarity_.resize(nv * count);
   scale_.resize(nv * count);
   CompareInput in;
   if (block_) {
     in.mode = CompareMode::kBlock;
-    in.blockStats = subStats_;
+    in.blockStats = stats;
     in.channels = k;
   } else {
-    in.stats = subStats_;
+    in.stats = stats;
   }
-  in.centre = subCentre_;
-  in.inputMean = subMean_;
+  in.centre = centre;
+  in.inputMean = mean;
   in.cutoff = cutoff_;
-  in.candidates = candidates.first(std::uint64_t{count} * elements_);
+  if (rows.empty()) {
+    in.candidates = candidates.first(std::uint64_t{count} * elements_);
+  } else {
+    in.candidateRows = rows;
+  }
   in.tasks = static_cast<std::uint32_t>(nv);
   in.candidateCount = count;
   in.elements = elements_;
@@ -243,9 +298,6 @@ void SsimCompareUnit::Compare(const PreparedBlocks& preparedBlocks, std::span<co
   in.c2 = c2_;
   // Outside the stored domain the coefficient stays 1 (compare_range.h: it multiplies stored values).
   in.scaling = scaling_ && domain_ == CompareDomain::kStored;
-  // With an index the candidates are the nearest rows: the bound (two passes over each candidate)
-  // would cost more than the comparisons it saves.
-  const bool pruning = block_ && prune_ && !index_.enabled && terminateEarly;
   if (pruning) {
     PruneByBound(prepared, which, candidates, count, threshold);
     if (variants > 1) SpreadOverVariants(n, count, variants);

@@ -71,6 +71,11 @@ class CompareUnit {
   virtual void Compare(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
                        std::span<const float> candidates, std::uint32_t count, std::uint32_t firstRow, double threshold,
                        bool terminateEarly, std::span<SearchResult> results) = 0;
+  // The same with candidate m at rows[m] (rows of the node's cache, not copied together);
+  // results name candidates by position firstRow + m as above.
+  virtual void CompareRows(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
+                           std::span<const float* const> rows, std::uint32_t elements, std::uint32_t firstRow,
+                           double threshold, bool terminateEarly, std::span<SearchResult> results);
   // The candidate index for a node's codebook of blocks of `samples` x `channels` values, when
   // the unit is configured with one (block units only); null means exhaustive search.
   virtual std::unique_ptr<CandidateIndex> MakeIndex(std::uint64_t /*samples*/, std::uint32_t /*channels*/,
@@ -107,8 +112,15 @@ class SsimCompareUnit final : public CompareUnit {
   void Compare(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::span<const float> candidates,
                std::uint32_t count, std::uint32_t firstRow, double threshold, bool terminateEarly,
                std::span<SearchResult> results) override;
+  void CompareRows(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
+                   std::span<const float* const> rows, std::uint32_t elements, std::uint32_t firstRow, double threshold,
+                   bool terminateEarly, std::span<SearchResult> results) override;
 
  private:
+  // Compare and CompareRows: candidates back to back, or (rows non-empty) where they are.
+  void CompareCandidates(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
+                         std::span<const float> candidates, std::span<const float* const> rows, std::uint32_t count,
+                         std::uint32_t firstRow, double threshold, bool terminateEarly, std::span<SearchResult> results);
   void PruneByBound(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::span<const float> candidates,
                     std::uint32_t count, double threshold);
   void SpreadOverVariants(std::size_t tasks, std::uint32_t count, std::uint32_t variants);
@@ -122,7 +134,7 @@ class SsimCompareUnit final : public CompareUnit {
   std::vector<std::uint8_t> skip_;
   std::vector<float> bound_;
   float c1_, c2_;
-  std::vector<float> subStats_, subCentre_, subMean_, cutoff_, similarity_, scale_, domainCandidates_;
+  std::vector<float> subStats_, subCentre_, subMean_, cutoff_, similarity_, scale_, domainCandidates_, gathered_;
 };
 
 using CompareUnitMaker = std::function<std::unique_ptr<CompareUnit>(const CompareUnitConfig&, Backend&)>;

@@ -2,14 +2,18 @@
 // codebooks) stage by stage (or a seed, or one shard of it), then the finish that merged shards share.
 #include "compress/compressor.h"
 
+#include "compress/texel_groups.h"
+
 #include "compress/cells.h"
 #include "compress/comparison_images.h"
 #include "compress/leaf_refinement.h"
 #include "compress/material_set.h"
+#include "compress/memory_budget.h"
 #include "compress/modifier_use.h"
 #include "compress/pipeline.h"
 #include "compress/run_fingerprint.h"
 #include "compress/shards.h"
+#include "compress/texel_groups.h"
 #include "compress/window.h"
 #include "btfcut/cli/progress.h"
 #include "btfcut/errors.h"
@@ -19,6 +23,7 @@
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/log.h"
 #include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/util/memory.h"
 
 #include <algorithm>
 #include <chrono>
@@ -46,51 +51,65 @@ struct QualitySums {
   }
 };
 
-// `code` is the material's view (format::SelectMaterial) of the file at `codePath`.
-QualitySums MeasureQuality(const format::CodeBtf& code, const std::string& codePath, format::OnionBtfReader& reader) {
-  mlvq::TexelDecoder decoder(code, codePath);
+// `code` is the material's view (format::SelectMaterial) of the file at `codePath`. The texels in
+// kTexelGroups groups on the process's threads, the groups' sums added in order.
+QualitySums MeasureQuality(const format::CodeBtf& code, const std::string& codePath, format::OnionBtfReader& onion) {
+  SharedTexelReader reader(onion);
   const auto& header = reader.Header();
   const std::uint64_t perTexel = header.ValuesPerTexel();
   const std::uint32_t channels = header.material.Channels();
   const std::uint64_t samples = perTexel / channels;
-  std::vector<float> input(perTexel), decoded(perTexel);
+  const std::uint64_t texels = header.material.TexelCount();
   // L of the SSIM constants: the input's largest value (1 for LDR data in 0..1).
-  double peak = 0;
-  for (std::uint64_t t = 0; t < header.material.TexelCount(); ++t) {
-    reader.ReadLinear(t, 1, input);
-    for (float v : input) peak = std::max(peak, static_cast<double>(v));
-  }
+  std::vector<double> peaks(kTexelGroups, 0.0);
+  ForTexelGroups([&](std::size_t firstGroup, std::size_t lastGroup) {
+    for (std::size_t g = firstGroup; g < lastGroup; ++g) {
+      reader.Visit(TexelGroup(texels, g), [&](std::uint64_t, std::span<const float> input) {
+        for (float v : input) peaks[g] = std::max(peaks[g], static_cast<double>(v));
+      });
+    }
+  });
+  double peak = *std::max_element(peaks.begin(), peaks.end());
   // An all-black input has no scale of its own; constants of 0 would make every SSIM 0 / 0 (NaN in
   // the report). The nominal LDR range keeps a black reconstruction at SSIM 1.
   if (!(peak > 0)) peak = 1;
   const double c1 = (0.01 * peak) * (0.01 * peak), c2 = (0.03 * peak) * (0.03 * peak);
-  QualitySums q;
-  for (std::uint64_t t = 0; t < header.material.TexelCount(); ++t) {
-    reader.ReadLinear(t, 1, input);
-    decoder.DecodeTexel(static_cast<std::uint32_t>(t % header.material.width), static_cast<std::uint32_t>(t / header.material.width), decoded);
-    for (std::uint32_t c = 0; c < channels; ++c) {
-      double mx = 0, my = 0;
-      for (std::uint64_t s = 0; s < samples; ++s) {
-        mx += input[s * channels + c];
-        my += decoded[s * channels + c];
-      }
-      mx /= static_cast<double>(samples);
-      my /= static_cast<double>(samples);
-      double vx = 0, vy = 0, cxy = 0;
-      for (std::uint64_t s = 0; s < samples; ++s) {
-        const double x = input[s * channels + c], y = decoded[s * channels + c];
-        vx += (x - mx) * (x - mx);
-        vy += (y - my) * (y - my);
-        cxy += (x - mx) * (y - my);
-        q.error += (x - y) * (x - y);
-        q.energy += x * x;
-      }
-      vx /= static_cast<double>(samples);
-      vy /= static_cast<double>(samples);
-      cxy /= static_cast<double>(samples);
-      q.ssim += ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2));
+  std::vector<QualitySums> groups(kTexelGroups);
+  ForTexelGroups([&](std::size_t firstGroup, std::size_t lastGroup) {
+    mlvq::TexelDecoder decoder(code, codePath);
+    std::vector<float> decoded(perTexel);
+    for (std::size_t g = firstGroup; g < lastGroup; ++g) {
+      QualitySums& q = groups[g];
+      reader.Visit(TexelGroup(texels, g), [&](std::uint64_t t, std::span<const float> input) {
+        decoder.DecodeTexel(static_cast<std::uint32_t>(t % header.material.width),
+                            static_cast<std::uint32_t>(t / header.material.width), decoded);
+        for (std::uint32_t c = 0; c < channels; ++c) {
+          double mx = 0, my = 0;
+          for (std::uint64_t s = 0; s < samples; ++s) {
+            mx += input[s * channels + c];
+            my += decoded[s * channels + c];
+          }
+          mx /= static_cast<double>(samples);
+          my /= static_cast<double>(samples);
+          double vx = 0, vy = 0, cxy = 0;
+          for (std::uint64_t s = 0; s < samples; ++s) {
+            const double x = input[s * channels + c], y = decoded[s * channels + c];
+            vx += (x - mx) * (x - mx);
+            vy += (y - my) * (y - my);
+            cxy += (x - mx) * (y - my);
+            q.error += (x - y) * (x - y);
+            q.energy += x * x;
+          }
+          vx /= static_cast<double>(samples);
+          vy /= static_cast<double>(samples);
+          cxy /= static_cast<double>(samples);
+          q.ssim += ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2));
+        }
+      });
     }
-  }
+  });
+  QualitySums q;
+  for (const QualitySums& g : groups) q.Add(g);
   q.values = static_cast<double>(perTexel) * static_cast<double>(header.material.TexelCount());
   q.ssimTerms = static_cast<double>(channels) * static_cast<double>(header.material.TexelCount());
   return q;
@@ -275,6 +294,10 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
   root.SetMaterials(texelCounts);
 
   CompressionResult result;
+  MemoryBudget budget(config.memoryBudget.value_or(DefaultMemoryBudget()), config.window.cacheBytes);
+  log::Info("memory budget {} ({}); peak so far {:.2f} GiB", budget.Bytes() ? fmt::format("{:.2f} GiB", static_cast<double>(budget.Bytes()) / (1ull << 30)) : "none",
+            config.memoryBudget ? "<Memory budget> / --memory-budget" : "three quarters of the machine's memory",
+            static_cast<double>(util::PeakRssBytes()) / (1ull << 30));
   log::Info("compressing {} ({} x {} texels, {} channels, discretization {} x {} x {} x {}) on the {} backend{}",
             inputs[0].name, header.material.width, header.material.height, header.material.Channels(),
             header.discretization.viewAzimuths.size(), header.discretization.viewElevations.size(),
@@ -413,6 +436,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
           ++sinceSnapshot;
           if (snapshotDue()) snapshot(step, i + 1);
           if (afterTexel) afterTexel(pipeline, texel);
+          budget.Check(pipeline);
           progress.Advance();
         }
       }
@@ -454,6 +478,18 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
               shard.count, shardTexels, config.output, shard.count);
     ReportStages(report, result, pipeline);
     return result;
+  }
+  // Nothing after the search reads the row caches: the refinement and the quality pass get their memory.
+  const std::uint64_t cacheBytes = pipeline.CacheBytes();
+  pipeline.DropCaches();
+  log::Info("memory: search done at {:.2f} GiB peak; {:.2f} GiB of row caches freed{}", static_cast<double>(util::PeakRssBytes()) / (1ull << 30),
+            static_cast<double>(cacheBytes) / (1ull << 30),
+            budget.Frozen() ? fmt::format(" (the budget froze them, and freed {} during the search)", budget.Dropped()) : "");
+  if (report) {
+    report->Set("memory.budget_bytes", budget.Bytes());
+    report->Set("memory.search_peak_rss_bytes", util::PeakRssBytes());
+    report->Set("memory.caches_frozen", budget.Frozen());
+    report->Set("memory.caches_freed_during_search", budget.Dropped());
   }
   Finish(config, pipeline, inputs, backend, report, result);
   return result;

@@ -185,6 +185,8 @@ struct CompressorConfig {
   ShardConfig shard;
   ComparisonImagesConfig comparisonImages;
   bool measureQuality = true;  // <Quality measure="..."/>: decode the output and compare (one pass)
+  // <Memory budget="8GiB"/> or --memory-budget (0: none); unset: compress/memory_budget.h's default.
+  std::optional<std::uint64_t> memoryBudget;
   std::uint64_t sourceViews = 0;   // override of the raw-size convention (0: unknown)
   std::uint64_t sourceLights = 0;
 };

@@ -1,55 +1,93 @@
-// C++ references of the Compressor's kernels: the same shared functions, the same order of
-// floating-point operations per work-item, so kernel and reference agree to rounding.
+// C++ references of the Compressor's kernels: the same shared functions, and for the window SSIM,
+// gathers and transforms the same order of floating-point operations per work-item, so kernel and
+// reference agree to rounding. The block SSIM here is the CPU path of the default search (one pass
+// in double on the process's threads); the kernel keeps two float passes, agreeing to rounding.
 #include "compress/backend.h"
 
 #include "btfcut/errors.h"
+#include "btfcut/util/thread_pool.h"
 #include "common/color_transforms.h"
 #include "common/mlvq_ssim.h"
 #include "compressor/block_ssim.h"
 
+#include <algorithm>
+
 namespace btf::compress {
 namespace {
 
-// Block SSIM per pair, in the operation order of BlockSsimCompare (ssim_compare.cl). No early
-// termination: one channel's SSIM bounds nothing about the others before all are done, and the
-// blocks this mode is used on are small.
+// Block SSIM of one pair (task, candidate m) in one pass over the candidate: per channel the sums
+// of y, y^2 and x_c y in double (the kernel's float needs two passes: one-pass float moments
+// cancel on bright, flat blocks; double does not at these block sizes, <= 10^6 values of <= 10^6).
+// sigma_xy = f (sum x_c y) / n - mu_y mean(x_c): x_c is centred, so the second term is rounding.
+// Agrees with BlockSsimCompare (ssim_compare.cl) to float rounding
+// (Kernels.BlockSsimCompareMatchesTheReference). Which of the two runs a call is decided by the
+// call's size (minWork), so one config gives the same bytes on every run and thread count.
+template <std::uint32_t kChannels>
+void ComparePair(const CompareInput& in, std::uint32_t task, std::uint32_t m, std::uint32_t channels, float& similarity,
+                 float& scale) {
+  const std::uint32_t k = kChannels ? kChannels : channels;
+  const std::uint32_t e = in.elements, samples = e / k;
+  const float* xc = in.centre.data() + std::uint64_t{task} * e;
+  const float* bs = in.blockStats.data() + std::uint64_t{task} * k * 2;
+  const float* y = in.Candidate(m);
+  double sy[4] = {}, syy[4] = {}, sxy[4] = {}, sx[4] = {};
+  for (std::uint32_t s = 0; s < samples; ++s) {
+    for (std::uint32_t c = 0; c < k; ++c) {
+      const double v = y[s * k + c], x = xc[s * k + c];
+      sy[c] += v;
+      syy[c] += v * v;
+      sxy[c] += x * v;
+      sx[c] += x;
+    }
+  }
+  float f = 1.0f;
+  if (in.scaling) {
+    double all = 0;
+    for (std::uint32_t c = 0; c < k; ++c) all += sy[c];
+    f = shared::BtfScalingCoefficient(in.inputMean[task], static_cast<float>(all / e));
+  }
+  const double n = samples, fd = f;
+  float total = 0.0f;
+  for (std::uint32_t c = 0; c < k; ++c) {
+    const double mean = sy[c] / n;
+    const double muY = fd * mean;
+    const double varY = std::max(0.0, fd * fd * (syy[c] / n - mean * mean));
+    const double covXY = fd * sxy[c] / n - muY * (sx[c] / n);
+    total += shared::BtfBlockSsimFromMoments(bs[2 * c], bs[2 * c + 1], static_cast<float>(muY), static_cast<float>(varY),
+                                             static_cast<float>(covXY), in.c1, in.c2);
+  }
+  similarity = total / static_cast<float>(k);
+  scale = f;
+}
+
+// Every pair on its own (so the result does not depend on how the pairs are shared out), on the
+// process's threads when there is enough work to pay for waking them.
 void CompareBlocks(const CompareInput& in, std::span<float> similarity, std::span<float> scale) {
-  const std::uint32_t e = in.elements, k = in.channels;
-  const std::uint32_t samples = e / k;
-  for (std::uint32_t task = 0; task < in.tasks; ++task) {
-    const float* xc = in.centre.data() + std::uint64_t{task} * e;
-    const float* bs = in.blockStats.data() + std::uint64_t{task} * k * 2;
-    for (std::uint32_t m = 0; m < in.candidateCount; ++m) {
-      const std::uint64_t pair = std::uint64_t{task} * in.candidateCount + m;
+  const std::uint32_t k = in.channels;
+  if (k == 0 || k > 4 || in.elements % k != 0) throw InternalError("Compare: 1 to 4 channels per block expected");
+  const std::uint64_t pairs = std::uint64_t{in.tasks} * in.candidateCount;
+  const auto run = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t pair = begin; pair < end; ++pair) {
+      const auto task = static_cast<std::uint32_t>(pair / in.candidateCount);
+      const auto m = static_cast<std::uint32_t>(pair % in.candidateCount);
       if (!in.skip.empty() && in.skip[pair]) {
         similarity[pair] = -2.0f;
         scale[pair] = 1.0f;
         continue;
       }
-      const float* y = in.candidates.data() + std::uint64_t{m} * e;
-      float f = 1.0f;
-      if (in.scaling) {
-        float sum = 0.0f;
-        for (std::uint32_t i = 0; i < e; ++i) sum += y[i];
-        f = shared::BtfScalingCoefficient(in.inputMean[task], sum / static_cast<float>(e));
+      switch (k) {
+        case 1: ComparePair<1>(in, task, m, k, similarity[pair], scale[pair]); break;
+        case 2: ComparePair<2>(in, task, m, k, similarity[pair], scale[pair]); break;
+        case 3: ComparePair<3>(in, task, m, k, similarity[pair], scale[pair]); break;
+        default: ComparePair<0>(in, task, m, k, similarity[pair], scale[pair]); break;
       }
-      float total = 0.0f;
-      for (std::uint32_t c = 0; c < k; ++c) {
-        float sumY = 0.0f;
-        for (std::uint32_t s = 0; s < samples; ++s) sumY += f * y[s * k + c];
-        const float muY = sumY / static_cast<float>(samples);
-        float syy = 0.0f, sxy = 0.0f;
-        for (std::uint32_t s = 0; s < samples; ++s) {
-          const float d = f * y[s * k + c] - muY;
-          syy += d * d;
-          sxy += xc[s * k + c] * d;
-        }
-        total += shared::BtfBlockSsimFromMoments(bs[2 * c], bs[2 * c + 1], muY, syy / static_cast<float>(samples),
-                                                 sxy / static_cast<float>(samples), in.c1, in.c2);
-      }
-      similarity[std::uint64_t{task} * in.candidateCount + m] = total / static_cast<float>(k);
-      scale[std::uint64_t{task} * in.candidateCount + m] = f;
     }
+  };
+  constexpr std::uint64_t kValuesPerThread = 1u << 15;  // below this, waking a worker costs more than it saves
+  if (pairs > 1 && pairs * in.elements >= 2 * kValuesPerThread) {
+    util::ParallelFor(pairs, run);
+  } else {
+    run(0, pairs);
   }
 }
 
@@ -66,7 +104,7 @@ void CpuBackend::Compare(const CompareInput& in, std::span<float> similarity, st
     const float* centre = in.centre.data() + std::uint64_t{task} * e;
     const float limit = in.cutoff[task] * static_cast<float>(e);
     for (std::uint32_t m = 0; m < in.candidateCount; ++m) {
-      const float* y = in.candidates.data() + std::uint64_t{m} * e;
+      const float* y = in.Candidate(m);
       float k = 1.0f;
       if (in.scaling) {
         float sum = 0.0f;

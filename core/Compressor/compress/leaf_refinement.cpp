@@ -3,6 +3,8 @@
 // and the decoded blocks upwards, and sums per parameter sum(w g t d) and sum(w g^2 d^2).
 #include "compress/leaf_refinement.h"
 
+#include "compress/texel_groups.h"
+
 #include "btfcut/errors.h"
 #include "common/color_transforms.h"
 
@@ -223,31 +225,53 @@ bool HoldsScalesOf(std::uint32_t scaled, const std::vector<mlvq::Field>& fields)
 }
 
 
-// One pass over every input: sums for the leaves, or for node `scaled`'s scale words.
+// One pass over every input: sums for the leaves, or for node `scaled`'s scale words. The texels
+// in kTexelGroups groups on the process's threads, each group with sums of its own, added in group
+// order (texel_groups.h): the refined codebooks do not depend on the thread count.
 std::vector<Sums> Accumulate(const mlvq::PipelineLayout& layout, const std::uint32_t (&counts)[mlvq::kDimensions],
                              std::span<const RefinementInput> inputs, std::span<const mlvq::Codebook* const> books,
                              bool leaves, std::uint32_t scaled, double& objective) {
-  std::vector<Sums> sums(books.size());
-  for (std::size_t b = 0; b < books.size(); ++b) {
-    if (!books[b]) continue;
-    const bool wanted = leaves ? (b < layout.nodes.size() && layout.nodes[b].type == mlvq::NodeType::kFindOrSave)
-                               : HoldsScalesOf(scaled, RowFields(layout, b));
-    if (!wanted) continue;
-    sums[b].numerator.assign(books[b]->words.size(), 0.0);
-    sums[b].denominator.assign(books[b]->words.size(), 0.0);
-  }
-  Walker walker(layout, counts, books, leaves, scaled, sums);
+  const auto emptySums = [&] {
+    std::vector<Sums> sums(books.size());
+    for (std::size_t b = 0; b < books.size(); ++b) {
+      if (!books[b]) continue;
+      const bool wanted = leaves ? (b < layout.nodes.size() && layout.nodes[b].type == mlvq::NodeType::kFindOrSave)
+                                 : HoldsScalesOf(scaled, RowFields(layout, b));
+      if (!wanted) continue;
+      sums[b].numerator.assign(books[b]->words.size(), 0.0);
+      sums[b].denominator.assign(books[b]->words.size(), 0.0);
+    }
+    return sums;
+  };
+  std::vector<std::vector<Sums>> groupSums(kTexelGroups);
+  std::vector<double> groupObjective(kTexelGroups, 0.0);
   for (std::size_t m = 0; m < inputs.size(); ++m) {
     const RefinementInput& in = inputs[m];
-    const std::uint64_t texels = in.reader->Header().material.TexelCount();
+    SharedTexelReader reader(*in.reader);
+    const std::uint64_t texels = reader.Header().material.TexelCount();
     if (in.root->Rows() != texels) throw InternalError("RefineCodebooks: one root token per texel");
-    std::vector<float> texel(in.reader->Header().ValuesPerTexel());
-    for (std::uint64_t t = 0; t < texels; ++t) {
-      in.reader->ReadLinear(t, 1, texel);
-      walker.Texel(texel, static_cast<std::uint32_t>(layout.nodes.size() + m), t);
-    }
+    const auto root = static_cast<std::uint32_t>(layout.nodes.size() + m);
+    ForTexelGroups([&](std::size_t firstGroup, std::size_t lastGroup) {
+      for (std::size_t g = firstGroup; g < lastGroup; ++g) {
+        if (groupSums[g].empty()) groupSums[g] = emptySums();
+        Walker walker(layout, counts, books, leaves, scaled, groupSums[g]);
+        reader.Visit(TexelGroup(texels, g), [&](std::uint64_t t, std::span<const float> texel) { walker.Texel(texel, root, t); });
+        groupObjective[g] += walker.objective;
+      }
+    });
   }
-  objective = walker.objective;
+  std::vector<Sums> sums = std::move(groupSums[0]);
+  objective = groupObjective[0];
+  for (std::size_t g = 1; g < kTexelGroups; ++g) {
+    for (std::size_t b = 0; b < sums.size(); ++b) {
+      for (std::size_t w = 0; w < sums[b].numerator.size(); ++w) {
+        sums[b].numerator[w] += groupSums[g][b].numerator[w];
+        sums[b].denominator[w] += groupSums[g][b].denominator[w];
+      }
+    }
+    groupSums[g].clear();
+    objective += groupObjective[g];
+  }
   return sums;
 }
 

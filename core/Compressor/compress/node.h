@@ -14,6 +14,7 @@
 #include "btfcut/mlvq/pipeline_layout.h"
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -108,6 +109,12 @@ class CompareNode : public Node {
   const NodeSettings& Settings() const { return settings_; }
   void SaveState(format::StateBtfNode& state) const override;
   void LoadState(const std::string& path, const format::StateBtfNode& state) override;
+  // The row cache under a memory budget (Pipeline::ShedMemory): its bytes; no more rows from now
+  // on; none at all. Rows past the cache are reconstructed from the children when needed, to the
+  // same values, so the codeBTF does not change.
+  std::uint64_t CacheBytes() const;
+  void FreezeCache();
+  void DropCache();
 
  protected:
   // A block no entry matched: compression forward, the children's compression, compression
@@ -130,6 +137,13 @@ class CompareNode : public Node {
                      std::vector<SearchResult>& results);
   // Candidate blocks of arbitrary rows, back to back (into ordered_).
   std::span<const float> CandidateRows(std::span<const std::uint32_t> rows);
+  // Where each of `rows` is: in cache_, or reconstructed into uncached_ (rows past the cache).
+  std::span<const float* const> RowPointers(std::span<const std::uint32_t> rows);
+  // Reconstructs `rows` (or rows first..last-1) into `out`, packed (samples x node channels each).
+  void ReconstructInto(std::span<const std::uint32_t> rows, float* out);
+  void ReconstructRange(std::uint32_t first, std::uint32_t last, float* out);
+  // Extends the cache to min(rows, cacheLimit_) rows when the stage caches.
+  void CacheUpTo(std::uint32_t rows);
   void Touch(std::uint32_t row);  // `row` was just used: it goes to the front of order_
   // Task i's search through the candidate index: the rows created since the last query join it,
   // then the exact comparison runs on the nearest rows only (compress/candidate_index.h).
@@ -139,12 +153,16 @@ class CompareNode : public Node {
   NodeSettings settings_;
   std::vector<float> cache_;  // reconstructed rows (6.3.6.2), while the stage enables it
   std::uint32_t cachedRows_ = 0;
+  std::uint32_t cacheLimit_ = std::numeric_limits<std::uint32_t>::max();  // rows past it are never cached
+  std::vector<float> uncached_;
+  std::vector<std::uint32_t> uncachedRows_;
   std::vector<float> candidates_, scratch_, ordered_;
   std::vector<std::uint32_t> order_;  // every row, most recently used first (kept always)
   Variants variants_;  // the rotating/mirroring modifiers' variants (one without modifiers)
   std::unique_ptr<CandidateIndex> candidateIndex_;  // null: exhaustive search
   std::vector<float> query_;
   std::vector<std::uint32_t> nearest_, variantNearest_;
+  std::vector<const float*> rowPointers_;  // nearest_'s rows in cache_
   std::vector<SearchResult> local_;
 };
 

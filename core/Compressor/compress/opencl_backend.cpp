@@ -9,6 +9,7 @@
 
 #include <CL/opencl.hpp>
 
+#include <algorithm>
 #include <vector>
 
 namespace btf::compress {
@@ -46,6 +47,10 @@ class OpenCLBackend final : public Backend {
     const std::uint64_t pairs = std::uint64_t{in.tasks} * in.candidateCount;
     if (pairs == 0) return;
     if (pairs * in.elements < minWork_) return cpu_.Compare(in, similarity, scale);
+    // Rows in place are the candidate index's few nearest rows of one task, scattered through the
+    // host cache: copying them together and to the device costs more than comparing them here
+    // (measured: the kernel took 15 % of a 32 x 32 run this way, the CPU path less than half that).
+    if (!in.candidateRows.empty()) return cpu_.Compare(in, similarity, scale);
     if (in.mode == CompareMode::kBlock) return CompareBlocks(in, similarity, scale);
     const auto& q = context_.Queue();
     cl::Buffer& stats = Upload(0, in.stats);

@@ -207,6 +207,37 @@ void Pipeline::LoadState(const std::string& path, const format::StateBtf& state)
 
 void Pipeline::CompressTexel(std::uint64_t texel) { materials_->CompressTexel(texel); }
 
+std::uint64_t Pipeline::CacheBytes() const {
+  std::uint64_t bytes = 0;
+  for (const auto& node : state_.nodes) {
+    if (const auto* c = dynamic_cast<const CompareNode*>(node.get())) bytes += c->CacheBytes();
+  }
+  return bytes;
+}
+
+void Pipeline::FreezeCaches() {
+  for (const auto& node : state_.nodes) {
+    if (auto* c = dynamic_cast<CompareNode*>(node.get())) c->FreezeCache();
+  }
+}
+
+std::string Pipeline::DropLargestCache() {
+  CompareNode* largest = nullptr;
+  for (const auto& node : state_.nodes) {
+    auto* c = dynamic_cast<CompareNode*>(node.get());
+    if (c && c->CacheBytes() > 0 && (!largest || c->CacheBytes() > largest->CacheBytes())) largest = c;
+  }
+  if (!largest) return {};
+  largest->DropCache();
+  return largest->Layout().id;
+}
+
+void Pipeline::DropCaches() {
+  for (const auto& node : state_.nodes) {
+    if (auto* c = dynamic_cast<CompareNode*>(node.get())) c->DropCache();
+  }
+}
+
 void Pipeline::ReconstructTexel(std::uint64_t texel, std::span<float> out) {
   const std::uint64_t samples = state_.BlockSamples(0);
   const std::uint32_t channels = state_.layout.nodes[0].planeChannels;

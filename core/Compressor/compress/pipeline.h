@@ -47,6 +47,14 @@ class Pipeline {
   void SaveState(format::StateBtf& state) const;
   void LoadState(const std::string& path, const format::StateBtf& state);
 
+  // The row caches (6.3.6.2) under a memory budget (compress/memory_budget.h): their bytes; no new
+  // cached rows in any node; the largest remaining cache freed (its node id, or empty when none is
+  // left); all freed (after the search, nothing reads them). None of it changes the codeBTF.
+  std::uint64_t CacheBytes() const;
+  void FreezeCaches();
+  std::string DropLargestCache();
+  void DropCaches();
+
   // Pairs decided by candidate pruning so far, over every compare unit.
   std::uint64_t PrunedPairs() const {
     std::uint64_t total = 0;

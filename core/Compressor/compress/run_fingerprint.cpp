@@ -83,7 +83,8 @@ const std::vector<std::string_view>& ResumeFreeSettings() {
   static const std::vector<std::string_view> kFree = {
       "Compressor/StateBTF@target",  "Compressor/StateBTF@texels",        "Compressor/StateBTF@seconds",
       "Compressor/OnionBTF/Source#text", "Compressor/CodeBTF/Target#text", "Compressor/Materials/Material@file",
-      "Compressor/ComparisonImages@directory", "Compressor/WindowManager/Cache@size"};
+      "Compressor/ComparisonImages@directory", "Compressor/WindowManager/Cache@size",
+      "Compressor/Memory@budget"};
   return kFree;
 }
 

@@ -59,36 +59,65 @@ void CompareNode::ApplySettings(const NodeSettings& settings) {
   }
 }
 
-std::span<const float> CompareNode::Candidates(std::uint32_t first, std::uint32_t last) {
+namespace {
+
+// The node's channels of `samples` reconstructed samples of its plane, packed (channel fastest).
+// One bulk copy when the node reads the whole plane; a copy_n per sample cost as much as the
+// reconstruction (3 floats per call).
+void CopyNodeChannels(const float* plane, std::uint64_t samples, const mlvq::NodeLayout& node, float* out) {
+  if (node.channelFirst == 0 && node.channelCount == node.planeChannels) {
+    std::copy_n(plane, samples * node.channelCount, out);
+    return;
+  }
+  for (std::uint64_t s = 0; s < samples; ++s) {
+    const float* from = plane + s * node.planeChannels + node.channelFirst;
+    float* to = out + s * node.channelCount;
+    for (std::uint32_t c = 0; c < node.channelCount; ++c) to[c] = from[c];
+  }
+}
+
+}  // namespace
+
+void CompareNode::ReconstructInto(std::span<const std::uint32_t> rows, float* out) {
   const mlvq::NodeLayout& node = Layout();
   const std::uint64_t samples = state_.BlockSamples(node.depth);
-  const std::uint64_t block = samples * node.channelCount;
-  // Rows to reconstruct now: the uncached tail when caching, else the requested range.
-  const std::uint32_t from = settings_.cache ? cachedRows_ : first;
-  const std::uint32_t to = last;
-  if (from < to) {
-    std::vector<std::uint32_t> rows(to - from);
-    std::vector<ReconTask> tasks(to - from);
-    for (std::uint32_t i = 0; i < to - from; ++i) {
-      rows[i] = from + i;
-      tasks[i] = {i, 0};
-    }
-    scratch_.assign((to - from) * samples * node.planeChannels, 0.0f);
-    ReconstructRows(rows, tasks, ReconTarget{scratch_.data(), to - from, samples, node.planeChannels});
-    std::vector<float>& dst = settings_.cache ? cache_ : candidates_;
-    const std::uint64_t base = settings_.cache ? std::uint64_t{cachedRows_} * block : 0;
-    dst.resize(base + (to - from) * block);
-    for (std::uint64_t r = 0; r < to - from; ++r) {
-      for (std::uint64_t s = 0; s < samples; ++s) {
-        const float* src = &scratch_[(r * samples + s) * node.planeChannels + node.channelFirst];
-        std::copy_n(src, node.channelCount, &dst[base + (r * samples + s) * node.channelCount]);
-      }
-    }
-    if (settings_.cache) cachedRows_ = to;
+  std::vector<ReconTask> tasks(rows.size());
+  for (std::uint32_t i = 0; i < rows.size(); ++i) tasks[i] = {i, 0};
+  scratch_.assign(rows.size() * samples * node.planeChannels, 0.0f);
+  ReconstructRows(rows, tasks, ReconTarget{scratch_.data(), static_cast<std::uint32_t>(rows.size()), samples, node.planeChannels});
+  CopyNodeChannels(scratch_.data(), rows.size() * samples, node, out);
+}
+
+void CompareNode::ReconstructRange(std::uint32_t first, std::uint32_t last, float* out) {
+  std::vector<std::uint32_t> rows(last - first);
+  for (std::uint32_t i = 0; i < rows.size(); ++i) rows[i] = first + i;
+  ReconstructInto(rows, out);
+}
+
+void CompareNode::CacheUpTo(std::uint32_t rows) {
+  const std::uint32_t to = std::min(rows, cacheLimit_);
+  if (!settings_.cache || cachedRows_ >= to) return;
+  const std::uint64_t block = state_.BlockSamples(Layout().depth) * Layout().channelCount;
+  cache_.resize(std::uint64_t{to} * block);
+  ReconstructRange(cachedRows_, to, cache_.data() + std::uint64_t{cachedRows_} * block);
+  cachedRows_ = to;
+}
+
+std::span<const float> CompareNode::Candidates(std::uint32_t first, std::uint32_t last) {
+  const std::uint64_t block = state_.BlockSamples(Layout().depth) * Layout().channelCount;
+  CacheUpTo(last);
+  if (settings_.cache && last <= cachedRows_) {
+    return std::span<const float>(cache_).subspan(std::uint64_t{first} * block, std::uint64_t{last - first} * block);
   }
-  const std::vector<float>& source = settings_.cache ? cache_ : candidates_;
-  const std::uint64_t start = settings_.cache ? first * block : 0;
-  return std::span<const float>(source).subspan(start, (last - first) * block);
+  // Rows past the cache (or no cache): the cached head copied, the rest reconstructed.
+  candidates_.resize(std::uint64_t{last - first} * block);
+  const std::uint32_t cached = settings_.cache ? std::clamp(cachedRows_, first, last) : first;
+  if (cached > first) {
+    std::copy(cache_.begin() + static_cast<std::ptrdiff_t>(std::uint64_t{first} * block),
+              cache_.begin() + static_cast<std::ptrdiff_t>(std::uint64_t{cached} * block), candidates_.begin());
+  }
+  if (cached < last) ReconstructRange(cached, last, candidates_.data() + std::uint64_t{cached - first} * block);
+  return candidates_;
 }
 
 void CompareNode::Search(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::uint32_t first,
@@ -98,30 +127,39 @@ void CompareNode::Search(const PreparedBlocks& prepared, std::span<const std::ui
   unit_.Compare(prepared, which, Candidates(first, last), last - first, first, settings_.threshold, terminateEarly, results);
 }
 
+std::span<const float* const> CompareNode::RowPointers(std::span<const std::uint32_t> rows) {
+  const std::uint64_t block = state_.BlockSamples(Layout().depth) * Layout().channelCount;
+  CacheUpTo(*std::max_element(rows.begin(), rows.end()) + 1);
+  uncachedRows_.clear();
+  for (const std::uint32_t row : rows) {
+    if (!settings_.cache || row >= cachedRows_) uncachedRows_.push_back(row);
+  }
+  uncached_.resize(uncachedRows_.size() * block);
+  if (!uncachedRows_.empty()) ReconstructInto(uncachedRows_, uncached_.data());
+  rowPointers_.resize(rows.size());
+  for (std::size_t j = 0, u = 0; j < rows.size(); ++j) {
+    rowPointers_[j] = settings_.cache && rows[j] < cachedRows_ ? cache_.data() + rows[j] * block : uncached_.data() + (u++) * block;
+  }
+  return rowPointers_;
+}
+
 std::span<const float> CompareNode::CandidateRows(std::span<const std::uint32_t> rows) {
-  const mlvq::NodeLayout& node = Layout();
-  const std::uint64_t samples = state_.BlockSamples(node.depth);
-  const std::uint64_t block = samples * node.channelCount;
+  const std::uint64_t block = state_.BlockSamples(Layout().depth) * Layout().channelCount;
+  const std::span<const float* const> pointers = RowPointers(rows);
   ordered_.resize(rows.size() * block);
-  if (settings_.cache) {
-    const std::uint32_t top = *std::max_element(rows.begin(), rows.end()) + 1;
-    if (cachedRows_ < top) Candidates(cachedRows_, top);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      std::copy_n(cache_.begin() + static_cast<std::ptrdiff_t>(rows[i] * block), block, ordered_.begin() + static_cast<std::ptrdiff_t>(i * block));
-    }
-    return ordered_;
-  }
-  std::vector<ReconTask> tasks(rows.size());
-  for (std::uint32_t i = 0; i < rows.size(); ++i) tasks[i] = {i, 0};
-  scratch_.assign(rows.size() * samples * node.planeChannels, 0.0f);
-  ReconstructRows(rows, tasks, ReconTarget{scratch_.data(), static_cast<std::uint32_t>(rows.size()), samples, node.planeChannels});
-  for (std::uint64_t r = 0; r < rows.size(); ++r) {
-    for (std::uint64_t s = 0; s < samples; ++s) {
-      std::copy_n(&scratch_[(r * samples + s) * node.planeChannels + node.channelFirst], node.channelCount,
-                  &ordered_[(r * samples + s) * node.channelCount]);
-    }
-  }
+  for (std::size_t i = 0; i < rows.size(); ++i) std::copy_n(pointers[i], block, ordered_.begin() + static_cast<std::ptrdiff_t>(i * block));
   return ordered_;
+}
+
+std::uint64_t CompareNode::CacheBytes() const { return cache_.capacity() * sizeof(float); }
+
+void CompareNode::FreezeCache() { cacheLimit_ = std::min(cacheLimit_, cachedRows_); }
+
+void CompareNode::DropCache() {
+  cacheLimit_ = 0;
+  cachedRows_ = 0;
+  cache_.clear();
+  cache_.shrink_to_fit();
 }
 
 void CompareNode::SearchInOrder(const PreparedBlocks& prepared, std::size_t taskCount, bool terminateEarly,
@@ -172,9 +210,7 @@ void CompareNode::SearchIndexed(const PreparedBlocks& prepared, Task task, std::
   }
   query_.resize(samples * node.channelCount);
   const float* x = state_.window.At(node.plane, state_.window.centre, task.offset);
-  for (std::uint64_t s = 0; s < samples; ++s) {
-    std::copy_n(x + s * node.planeChannels + node.channelFirst, node.channelCount, &query_[s * node.channelCount]);
-  }
+  CopyNodeChannels(x, samples, node, query_.data());
   const std::uint32_t k = candidateIndex_->Config().candidates;
   if (variants_.count == 1) {
     candidateIndex_->Nearest(query_, k, nearest_);
@@ -196,8 +232,9 @@ void CompareNode::SearchIndexed(const PreparedBlocks& prepared, Task task, std::
   local_[i] = SearchResult{};
   const std::uint32_t one[1] = {i};
   stats_.comparisons += std::uint64_t{nearest_.size()} * variants_.count;
-  unit_.Compare(prepared, one, CandidateRows(nearest_), static_cast<std::uint32_t>(nearest_.size()), 0,
-                settings_.threshold, terminateEarly, local_);
+  // Compared where they are in the cache: copying 16 rows together cost as much as comparing.
+  unit_.CompareRows(prepared, one, RowPointers(nearest_), static_cast<std::uint32_t>(samples * node.channelCount), 0,
+                    settings_.threshold, terminateEarly, local_);
   // Positions in nearest_ (nearest first) back to rows: the first match is the nearest row
   // reaching the threshold.
   SearchResult& r = results[i];
@@ -326,9 +363,9 @@ void CompareNode::Reconstruct(std::span<const ReconTask> tasks, std::span<const 
     if (node.HasSymmetry()) variants[i] = variants_.IndexOf(mlvq::TokenSymmetry(node, tokens.subspan(i * width, width)));
     maxRow = std::max(maxRow, rows[i] + 1);
   }
-  if (settings_.cache) {
+  CacheUpTo(maxRow);
+  if (settings_.cache && maxRow <= cachedRows_) {
     // Reconstruction return from the cache: a gather times each token's coefficient.
-    if (cachedRows_ < maxRow) Candidates(cachedRows_, maxRow);
     std::vector<std::uint32_t> sourceOffset(tasks.size()), targetOffset(tasks.size());
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       sourceOffset[i] = static_cast<std::uint32_t>(rows[i] * samples * node.channelCount);

@@ -1,0 +1,45 @@
+// The whole-material passes after the search (refinement sums, the quality figures) split the
+// texels into a fixed number of groups of consecutive texels, sum each group on its own and add
+// the groups in order: what they compute does not depend on the thread count, only on kTexelGroups.
+#pragma once
+
+#include "btfcut/formats/onion_btf.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <span>
+
+namespace btf::compress {
+
+// Up to this many threads share these passes. Each group of the refinement holds sums as large as
+// the codebooks it refines (at 256 x 256 texels about 130 MB for the scales of P3), hence not more.
+inline constexpr std::size_t kTexelGroups = 4;
+
+// Texels [first, last) of group g of `texels`.
+struct TexelRange {
+  std::uint64_t first = 0, last = 0;
+};
+TexelRange TexelGroup(std::uint64_t texels, std::size_t group);
+
+// body(firstGroup, lastGroup) over [0, kTexelGroups) on the process's threads (util::ParallelFor);
+// a body sets up its scratch (decoders, walkers) once for its groups.
+void ForTexelGroups(const std::function<void(std::size_t firstGroup, std::size_t lastGroup)>& body);
+
+// An onionBTF reader the groups share, one read at a time. The reader keeps one checksummed block
+// (texel_file.h), so groups taking turns texel by texel would load every block once per texel:
+// Visit reads a block's worth of a group's texels per turn.
+class SharedTexelReader {
+ public:
+  explicit SharedTexelReader(format::OnionBtfReader& reader) : reader_(reader) {}
+  const format::OnionBtfHeader& Header() const { return reader_.Header(); }
+  // visit(texel, values) for every texel of `range` in order.
+  void Visit(TexelRange range, const std::function<void(std::uint64_t texel, std::span<const float> values)>& visit);
+
+ private:
+  format::OnionBtfReader& reader_;
+  std::mutex mutex_;
+};
+
+}  // namespace btf::compress
