@@ -56,7 +56,8 @@ class CandidateIndex {
   CandidateIndexConfig config_;
   std::uint64_t seed_;
   std::uint32_t dimensions_;
-  std::vector<float> projection_;  // (samples x channels) x config_.dimensions, element-major, N(0, 1/D)
+  std::vector<std::int8_t> projection_;  // (samples x channels) x config_.dimensions, element-major, +-1
+  float projectionScale_ = 1;            // 1/sqrt(D)
   // FLANN keeps pointers to the rows it indexes: descriptors live in chunks that never move.
   std::vector<std::unique_ptr<float[]>> chunks_;
   std::uint32_t rows_ = 0;
