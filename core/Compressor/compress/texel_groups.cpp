@@ -17,16 +17,22 @@ void ForTexelGroups(const std::function<void(std::size_t, std::size_t)>& body) {
 
 void SharedTexelReader::Visit(TexelRange range,
                               const std::function<void(std::uint64_t, std::span<const float>)>& visit) {
-  const std::uint64_t perTexel = Header().ValuesPerTexel();
-  const std::uint64_t perBlock = std::max<std::uint64_t>(1, reader_.Container().Layout().texelsPerBlock);
+  format::TexelFileReader& file = reader_.Container();
+  const std::uint64_t perTexel = Header().ValuesPerTexel(), texelBytes = file.Layout().texelBytes;
+  const std::uint64_t perBlock = std::max<std::uint64_t>(1, file.Layout().texelsPerBlock);
+  std::vector<std::byte> raw;
   std::vector<float> values;
   for (std::uint64_t t = range.first; t < range.last;) {
-    const std::uint64_t end = std::min(range.last, (t / perBlock + 1) * perBlock);
-    values.resize((end - t) * perTexel);
+    const std::uint64_t block = t / perBlock;
+    const std::uint64_t end = std::min(range.last, (block + 1) * perBlock);
     {
-      std::lock_guard lock(mutex_);
-      reader_.ReadLinear(t, end - t, values);
+      std::lock_guard lock(mutex_);  // the file position only: the checksum and decoding run outside
+      file.ReadBlockUnverified(block, raw);
     }
+    file.VerifyBlock(block, raw);
+    values.resize((end - t) * perTexel);
+    reader_.DecodeLinear(std::span<const std::byte>(raw).subspan((t - block * perBlock) * texelBytes, (end - t) * texelBytes), t,
+                         values);
     for (std::uint64_t i = t; i < end; ++i) {
       visit(i, std::span<const float>(values).subspan((i - t) * perTexel, perTexel));
     }

@@ -27,9 +27,8 @@ TexelRange TexelGroup(std::uint64_t texels, std::size_t group);
 // a body sets up its scratch (decoders, walkers) once for its groups.
 void ForTexelGroups(const std::function<void(std::size_t firstGroup, std::size_t lastGroup)>& body);
 
-// An onionBTF reader the groups share, one read at a time. The reader keeps one checksummed block
-// (texel_file.h), so groups taking turns texel by texel would load every block once per texel:
-// Visit reads a block's worth of a group's texels per turn.
+// An onionBTF reader the groups share. Visit reads a whole checksummed block (texel_file.h) per
+// turn, one group at a time; its checksum, decoding and finite check run on the group's thread.
 class SharedTexelReader {
  public:
   explicit SharedTexelReader(format::OnionBtfReader& reader) : reader_(reader) {}

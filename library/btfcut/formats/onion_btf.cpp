@@ -6,6 +6,7 @@
 #include "btfcut/formats/sample_codec.h"
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 namespace btf::format {
@@ -81,17 +82,32 @@ OnionBtfReader::OnionBtfReader(const std::string& path) {
 void OnionBtfReader::ReadLinear(std::uint64_t firstTexel, std::uint64_t count, std::span<float> out) {
   if (header_.encoding.type == SampleType::kF32) {
     reader_->Read(firstTexel, count, std::as_writable_bytes(out));
+    CheckFinite(firstTexel, out.first(count * header_.ValuesPerTexel()));
   } else {
     scratch_.resize(count * header_.TexelBytes());
     reader_->Read(firstTexel, count, scratch_);
-    DecodeToLinear(header_.encoding, scratch_, out);
+    DecodeLinear(scratch_, firstTexel, out);
   }
+}
+
+void OnionBtfReader::DecodeLinear(std::span<const std::byte> records, std::uint64_t firstTexel, std::span<float> out) const {
+  const std::uint64_t count = records.size() / header_.TexelBytes();
+  if (out.size() < count * header_.ValuesPerTexel()) throw InternalError("OnionBtfReader::DecodeLinear: output too small");
+  if (header_.encoding.type == SampleType::kF32) {
+    std::memcpy(out.data(), records.data(), count * header_.TexelBytes());
+  } else {
+    DecodeToLinear(header_.encoding, records, out);
+  }
+  CheckFinite(firstTexel, out.first(count * header_.ValuesPerTexel()));
+}
+
+void OnionBtfReader::CheckFinite(std::uint64_t firstTexel, std::span<const float> values) const {
   if (header_.encoding.type == SampleType::kU8) return;  // a u8 code cannot encode one
-  if (const auto bad = FirstNonFinite(out.first(count * header_.ValuesPerTexel()))) {
+  if (const auto bad = FirstNonFinite(values)) {
     const std::uint64_t t = firstTexel + *bad / header_.ValuesPerTexel();
     throw DataError(reader_->Path(), "samples",
                     fmt::format("texel {} (x {}, y {}), value {} is {}", t, t % header_.material.width,
-                                t / header_.material.width, *bad % header_.ValuesPerTexel(), out[*bad]));
+                                t / header_.material.width, *bad % header_.ValuesPerTexel(), values[*bad]));
   }
 }
 

@@ -72,9 +72,13 @@ class OnionBtfReader {
   explicit OnionBtfReader(const std::string& path);
   const OnionBtfHeader& Header() const { return header_; }
   void ReadLinear(std::uint64_t firstTexel, std::uint64_t count, std::span<float> out);
+  // The records of texels firstTexel.. (raw, e.g. a verified block of Container()) as linear floats,
+  // with ReadLinear's checks; safe on several threads at once.
+  void DecodeLinear(std::span<const std::byte> records, std::uint64_t firstTexel, std::span<float> out) const;
   TexelFileReader& Container() { return *reader_; }
 
  private:
+  void CheckFinite(std::uint64_t firstTexel, std::span<const float> values) const;
   OnionBtfHeader header_;
   std::unique_ptr<TexelFileReader> reader_;
   std::vector<std::byte> scratch_;

@@ -130,20 +130,27 @@ TexelFileReader::TexelFileReader(const std::string& path, Kind kind, std::uint32
 
 TexelFileReader::~TexelFileReader() = default;
 
-void TexelFileReader::LoadBlock(std::uint64_t block) {
-  if (block == cachedBlock_) return;
+void TexelFileReader::ReadBlockUnverified(std::uint64_t block, std::vector<std::byte>& raw) {
+  if (block >= layout_.BlockCount()) throw InternalError(fmt::format("TexelFileReader: block {} of {}", block, layout_.BlockCount()));
   const std::uint64_t fullBytes = BlockBytes(layout_);
   const std::uint64_t firstTexel = block * layout_.texelsPerBlock;
   const std::uint64_t texels = std::min<std::uint64_t>(layout_.texelsPerBlock, layout_.texelCount - firstTexel);
-  const std::uint64_t bytes = texels * layout_.texelBytes;
-  block_.resize(bytes + 4);
-  const std::uint64_t offset = dataOffset_ + block * (fullBytes + 4);
-  cachedBlock_ = ~std::uint64_t{0};
-  file_->ReadAt(offset, block_, fmt::format("block {}", block));
-  if (io::ChecksumMismatch(io::Crc32(std::span(block_.data(), bytes)), GetU32(block_.data() + bytes))) {
-    cachedBlock_ = ~std::uint64_t{0};
+  raw.resize(texels * layout_.texelBytes + 4);
+  file_->ReadAt(dataOffset_ + block * (fullBytes + 4), raw, fmt::format("block {}", block));
+}
+
+void TexelFileReader::VerifyBlock(std::uint64_t block, std::span<const std::byte> raw) const {
+  const std::uint64_t bytes = raw.size() - 4;
+  if (io::ChecksumMismatch(io::Crc32(raw.first(bytes)), GetU32(raw.data() + bytes))) {
     throw DataError(path_, fmt::format("block {}", block), "checksum mismatch: the data are corrupt");
   }
+}
+
+void TexelFileReader::LoadBlock(std::uint64_t block) {
+  if (block == cachedBlock_) return;
+  cachedBlock_ = ~std::uint64_t{0};
+  ReadBlockUnverified(block, block_);
+  VerifyBlock(block, block_);
   cachedBlock_ = block;
 }
 

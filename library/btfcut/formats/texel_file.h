@@ -81,6 +81,10 @@ class TexelFileReader {
   void Read(std::uint64_t first, std::uint64_t count, std::span<std::byte> out);
   // Reads and verifies every block (btfinfo --verify).
   void VerifyAll();
+  // Read in two steps, for readers on several threads: the bytes of block `block` (its records
+  // and checksum; one caller at a time), then their check (any thread; DataError as Read).
+  void ReadBlockUnverified(std::uint64_t block, std::vector<std::byte>& raw);
+  void VerifyBlock(std::uint64_t block, std::span<const std::byte> raw) const;
 
  private:
   void LoadBlock(std::uint64_t block);
