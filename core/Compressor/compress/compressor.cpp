@@ -216,12 +216,11 @@ void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vecto
   refined.books.clear();
   refined.roots.clear();
   result.refinement = std::move(refined);
-  format::WriteCodeBtf(config.output, code);
-  const double postSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - postStart).count();
+  double postSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - postStart).count();
   result.codeBtfBytes = format::CodeBtfFileBytes(code);
   result.ratio = static_cast<double>(result.rawBytes) / static_cast<double>(result.codeBtfBytes);
   log::Info("codebooks (postprocessing {}):\n{}", config.codeBtf.optimize ? "on" : "off", SizesTable(result.codebooks));
-  log::Info("wrote {} ({} bytes); raw size {} bytes; compression ratio 1:{:.1f}", config.output, result.codeBtfBytes,
+  log::Info("codeBTF of {} bytes; raw size {} bytes; compression ratio 1:{:.1f}", result.codeBtfBytes,
             result.rawBytes, result.ratio);
   log::Info("raw size basis: {}", result.rawBasis);
   LogModifierUse(pipeline);
@@ -245,6 +244,12 @@ void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vecto
               std::chrono::duration<double>(std::chrono::steady_clock::now() - qualityStart).count(), result.meanSsim,
               result.rmse, result.relativeRmse);
   }
+  // Written last: the quality pass reads the input once more, and an input that fails it (cut short
+  // by another program meanwhile) must not leave a codeBTF behind an error.
+  const auto writeStart = std::chrono::steady_clock::now();
+  format::WriteCodeBtf(config.output, code);
+  postSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - writeStart).count();
+  log::Info("wrote {} ({} bytes)", config.output, result.codeBtfBytes);
 
   ReportStages(report, result, pipeline);
   if (report) {

@@ -8,6 +8,7 @@
 #include "compress/compare_unit.h"
 #include "compress/compressor_config.h"
 #include "compress/modifiers.h"
+#include "compress/row_cache.h"
 #include "compress/window.h"
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/mlvq/codebook.h"
@@ -144,6 +145,9 @@ class CompareNode : public Node {
   void ReconstructRange(std::uint32_t first, std::uint32_t last, float* out);
   // Extends the cache to min(rows, cacheLimit_) rows when the stage caches.
   void CacheUpTo(std::uint32_t rows);
+  // The end of the run of rows from `first` (before `last`) that lie back to back in the cache;
+  // `first` when row `first` is not cached.
+  std::uint32_t CachedRun(std::uint32_t first, std::uint32_t last) const;
   void Touch(std::uint32_t row);  // `row` was just used: it goes to the front of order_
   // Task i's search through the candidate index: the rows created since the last query join it,
   // then the exact comparison runs on the nearest rows only (compress/candidate_index.h).
@@ -151,8 +155,7 @@ class CompareNode : public Node {
                      std::vector<SearchResult>& results);
   CompareUnit& unit_;
   NodeSettings settings_;
-  std::vector<float> cache_;  // reconstructed rows (6.3.6.2), while the stage enables it
-  std::uint32_t cachedRows_ = 0;
+  RowCache cache_;  // reconstructed rows (6.3.6.2), while the stage enables it
   std::uint32_t cacheLimit_ = std::numeric_limits<std::uint32_t>::max();  // rows past it are never cached
   std::vector<float> uncached_;
   std::vector<std::uint32_t> uncachedRows_;

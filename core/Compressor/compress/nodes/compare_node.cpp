@@ -16,6 +16,7 @@ CompareNode::CompareNode(PipelineState& state, std::uint32_t index, CompareUnit&
     : Node(state, index), unit_(unit), settings_(settings), variants_(Variants::For(Layout(), state.counts)) {
   codebook_.columns = static_cast<std::uint32_t>(Layout().entry.size());
   candidateIndex_ = unit_.MakeIndex(state_.BlockSamples(Layout().depth), Layout().channelCount, index);
+  cache_.Reset(state_.BlockSamples(Layout().depth) * Layout().channelCount);
 }
 
 void LoadCodebook(const std::string& path, const mlvq::NodeLayout& node, const format::StateBtfNode& state,
@@ -45,18 +46,13 @@ void CompareNode::LoadState(const std::string& path, const format::StateBtfNode&
   order_ = state.extra;
   // Reconstructed rows depend only on the (append-only) codebooks: rebuilt on demand, and so is
   // the candidate index (it depends only on the rows).
-  cache_.clear();
-  cachedRows_ = 0;
+  cache_.Clear();
   candidateIndex_ = unit_.MakeIndex(state_.BlockSamples(Layout().depth), Layout().channelCount, index_);
 }
 
 void CompareNode::ApplySettings(const NodeSettings& settings) {
   settings_ = settings;
-  if (!settings_.cache) {
-    cache_.clear();
-    cache_.shrink_to_fit();
-    cachedRows_ = 0;
-  }
+  if (!settings_.cache) cache_.Clear();
 }
 
 namespace {
@@ -96,27 +92,33 @@ void CompareNode::ReconstructRange(std::uint32_t first, std::uint32_t last, floa
 
 void CompareNode::CacheUpTo(std::uint32_t rows) {
   const std::uint32_t to = std::min(rows, cacheLimit_);
-  if (!settings_.cache || cachedRows_ >= to) return;
-  const std::uint64_t block = state_.BlockSamples(Layout().depth) * Layout().channelCount;
-  cache_.resize(std::uint64_t{to} * block);
-  ReconstructRange(cachedRows_, to, cache_.data() + std::uint64_t{cachedRows_} * block);
-  cachedRows_ = to;
+  if (!settings_.cache) return;
+  while (cache_.Rows() < to) {
+    float* at = nullptr;
+    const std::uint32_t n = cache_.Room(to - cache_.Rows(), at);
+    ReconstructRange(cache_.Rows(), cache_.Rows() + n, at);
+    cache_.Commit(n);
+  }
+}
+
+std::uint32_t CompareNode::CachedRun(std::uint32_t first, std::uint32_t last) const {
+  if (!settings_.cache || first >= cache_.Rows()) return first;
+  std::uint32_t end = first + 1;
+  while (end < std::min(last, cache_.Rows()) && cache_.Row(end) == cache_.Row(end - 1) + cache_.Values()) ++end;
+  return end;
 }
 
 std::span<const float> CompareNode::Candidates(std::uint32_t first, std::uint32_t last) {
   const std::uint64_t block = state_.BlockSamples(Layout().depth) * Layout().channelCount;
   CacheUpTo(last);
-  if (settings_.cache && last <= cachedRows_) {
-    return std::span<const float>(cache_).subspan(std::uint64_t{first} * block, std::uint64_t{last - first} * block);
-  }
-  // Rows past the cache (or no cache): the cached head copied, the rest reconstructed.
+  if (first < last && CachedRun(first, last) == last) return std::span<const float>(cache_.Row(first), std::uint64_t{last - first} * block);
+  // Rows across chunks or past the cache (or no cache): cached rows copied, the rest reconstructed.
   candidates_.resize(std::uint64_t{last - first} * block);
-  const std::uint32_t cached = settings_.cache ? std::clamp(cachedRows_, first, last) : first;
-  if (cached > first) {
-    std::copy(cache_.begin() + static_cast<std::ptrdiff_t>(std::uint64_t{first} * block),
-              cache_.begin() + static_cast<std::ptrdiff_t>(std::uint64_t{cached} * block), candidates_.begin());
+  std::uint32_t row = first;
+  for (; row < last && settings_.cache && row < cache_.Rows(); ++row) {
+    std::copy_n(cache_.Row(row), block, candidates_.begin() + static_cast<std::ptrdiff_t>(std::uint64_t{row - first} * block));
   }
-  if (cached < last) ReconstructRange(cached, last, candidates_.data() + std::uint64_t{cached - first} * block);
+  if (row < last) ReconstructRange(row, last, candidates_.data() + std::uint64_t{row - first} * block);
   return candidates_;
 }
 
@@ -124,7 +126,15 @@ void CompareNode::Search(const PreparedBlocks& prepared, std::span<const std::ui
                          std::uint32_t last, bool terminateEarly, std::vector<SearchResult>& results) {
   if (first >= last || which.empty()) return;
   stats_.comparisons += std::uint64_t{which.size()} * (last - first) * variants_.count;
-  unit_.Compare(prepared, which, Candidates(first, last), last - first, first, settings_.threshold, terminateEarly, results);
+  CacheUpTo(last);
+  // A call per run of rows that lie together in the cache (per chunk), the rest in one call: the
+  // results merge in row order, so the first and best rows are those of one call over all.
+  for (std::uint32_t from = first; from < last;) {
+    const std::uint32_t run = CachedRun(from, last);
+    const std::uint32_t to = run > from ? run : last;
+    unit_.Compare(prepared, which, Candidates(from, to), to - from, from, settings_.threshold, terminateEarly, results);
+    from = to;
+  }
 }
 
 std::span<const float* const> CompareNode::RowPointers(std::span<const std::uint32_t> rows) {
@@ -132,13 +142,13 @@ std::span<const float* const> CompareNode::RowPointers(std::span<const std::uint
   CacheUpTo(*std::max_element(rows.begin(), rows.end()) + 1);
   uncachedRows_.clear();
   for (const std::uint32_t row : rows) {
-    if (!settings_.cache || row >= cachedRows_) uncachedRows_.push_back(row);
+    if (!settings_.cache || row >= cache_.Rows()) uncachedRows_.push_back(row);
   }
   uncached_.resize(uncachedRows_.size() * block);
   if (!uncachedRows_.empty()) ReconstructInto(uncachedRows_, uncached_.data());
   rowPointers_.resize(rows.size());
   for (std::size_t j = 0, u = 0; j < rows.size(); ++j) {
-    rowPointers_[j] = settings_.cache && rows[j] < cachedRows_ ? cache_.data() + rows[j] * block : uncached_.data() + (u++) * block;
+    rowPointers_[j] = settings_.cache && rows[j] < cache_.Rows() ? cache_.Row(rows[j]) : uncached_.data() + (u++) * block;
   }
   return rowPointers_;
 }
@@ -151,15 +161,13 @@ std::span<const float> CompareNode::CandidateRows(std::span<const std::uint32_t>
   return ordered_;
 }
 
-std::uint64_t CompareNode::CacheBytes() const { return cache_.capacity() * sizeof(float); }
+std::uint64_t CompareNode::CacheBytes() const { return cache_.Bytes(); }
 
-void CompareNode::FreezeCache() { cacheLimit_ = std::min(cacheLimit_, cachedRows_); }
+void CompareNode::FreezeCache() { cacheLimit_ = std::min(cacheLimit_, cache_.Rows()); }
 
 void CompareNode::DropCache() {
   cacheLimit_ = 0;
-  cachedRows_ = 0;
-  cache_.clear();
-  cache_.shrink_to_fit();
+  cache_.Clear();
 }
 
 void CompareNode::SearchInOrder(const PreparedBlocks& prepared, std::size_t taskCount, bool terminateEarly,
@@ -363,16 +371,17 @@ void CompareNode::Reconstruct(std::span<const ReconTask> tasks, std::span<const 
     if (node.HasSymmetry()) variants[i] = variants_.IndexOf(mlvq::TokenSymmetry(node, tokens.subspan(i * width, width)));
     maxRow = std::max(maxRow, rows[i] + 1);
   }
-  CacheUpTo(maxRow);
-  if (settings_.cache && maxRow <= cachedRows_) {
-    // Reconstruction return from the cache: a gather times each token's coefficient.
+  if (settings_.cache) {
+    // Reconstruction return from the cache: the tasks' rows together, a gather times each token's
+    // coefficient (rows past a frozen cache are reconstructed into the same place).
+    const std::span<const float> source = CandidateRows(rows);
     std::vector<std::uint32_t> sourceOffset(tasks.size()), targetOffset(tasks.size());
     for (std::size_t i = 0; i < tasks.size(); ++i) {
-      sourceOffset[i] = static_cast<std::uint32_t>(rows[i] * samples * node.channelCount);
+      sourceOffset[i] = static_cast<std::uint32_t>(i * samples * node.channelCount);
       targetOffset[i] = static_cast<std::uint32_t>((tasks[i].slot * target.slotSamples + tasks[i].offset) *
                                                        target.planeChannels + node.channelFirst);
     }
-    GatherInput in{cache_, sourceOffset, factors, targetOffset, static_cast<std::uint32_t>(samples), node.channelCount,
+    GatherInput in{source, sourceOffset, factors, targetOffset, static_cast<std::uint32_t>(samples), node.channelCount,
                    target.planeChannels, variants_.source, variants};
     state_.backend->Gather(in, std::span<float>(target.data, std::uint64_t{target.slots} * target.slotSamples * target.planeChannels));
     return;
