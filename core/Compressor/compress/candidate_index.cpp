@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 namespace btf::compress {
@@ -16,6 +17,14 @@ namespace {
 
 constexpr std::uint32_t kChunkRows = 1024;
 constexpr std::uint64_t kProjectionChunk = 2048;  // elements per partial sum of the projection
+
+// N(0, 1) by Box-Muller on mt19937_64 (std::normal_distribution is not the same on every standard
+// library; the projection must be, or a stateBTF would resume with another index).
+double Gaussian(std::mt19937_64& random) {
+  const double u1 = (static_cast<double>(random() >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
+  const double u2 = static_cast<double>(random() >> 11) * 0x1.0p-53;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
 
 // SplitMix64: a well-mixed seed for the rebuild that follows row `row`.
 unsigned int RebuildSeed(std::uint64_t seed, std::uint64_t row) {
@@ -39,18 +48,13 @@ CandidateIndex::CandidateIndex(std::uint64_t samples, std::uint32_t channels, bo
     dimensions_ = static_cast<std::uint32_t>(elements) + channels_;
   } else {
     dimensions_ = config_.dimensions + channels_;
-    // Random signs (Achlioptas 2003: +-1 entries keep the Johnson-Lindenstrauss bound of Gaussian
-    // ones), scaled by 1/sqrt(D) at the end. One byte an entry instead of a float: P4's matrix
-    // (40,656 x 32) is 1.3 MB instead of 5.2, and streaming it was what a descriptor cost. The bits
-    // come from mt19937_64 directly, the same on every standard library (stateBTF resumes).
+    // Gaussian entries N(0, 1/D). Cheaper ones were tried on the default weave at 64 x 64 and lost:
+    // random signs (Achlioptas 2003, the same JL bound) +18 % bytes, Gaussians rounded to bytes
+    // +4 % (docs/compressor.md, "Threads").
     std::mt19937_64 random(seed_);
     projection_.resize(std::uint64_t{config_.dimensions} * elements);
-    std::uint64_t bits = 0;
-    for (std::size_t i = 0; i < projection_.size(); ++i, bits >>= 1) {
-      if (i % 64 == 0) bits = random();
-      projection_[i] = (bits & 1) ? std::int8_t{1} : std::int8_t{-1};
-    }
-    projectionScale_ = static_cast<float>(1.0 / std::sqrt(static_cast<double>(config_.dimensions)));
+    const double sd = 1.0 / std::sqrt(static_cast<double>(config_.dimensions));
+    for (float& p : projection_) p = static_cast<float>(sd * Gaussian(random));
   }
   query_.resize(dimensions_);
 }
@@ -115,8 +119,8 @@ void CandidateIndex::Describe(const float* block, float* descriptor) const {
       std::uint32_t c = static_cast<std::uint32_t>((chunk * kProjectionChunk) % k);
       for (std::uint64_t i = chunk * kProjectionChunk; i < end; ++i, c = c + 1 == k ? 0 : c + 1) {
         const float u = a[c] * block[i] + b[c];
-        const std::int8_t* p = &projection_[i * structureDims];
-        for (std::uint32_t d = 0; d < structureDims; ++d) out[d] += static_cast<float>(p[d]) * u;
+        const float* p = &projection_[i * structureDims];
+        for (std::uint32_t d = 0; d < structureDims; ++d) out[d] += p[d] * u;
       }
     }
   };
@@ -129,7 +133,6 @@ void CandidateIndex::Describe(const float* block, float* descriptor) const {
   for (std::uint64_t chunk = 0; chunk < chunks; ++chunk) {
     for (std::uint32_t d = 0; d < structureDims; ++d) descriptor[d] += partial[chunk * structureDims + d];
   }
-  for (std::uint32_t d = 0; d < structureDims; ++d) descriptor[d] *= projectionScale_;
 }
 
 float* CandidateIndex::NewRow() {

@@ -56,8 +56,7 @@ class CandidateIndex {
   CandidateIndexConfig config_;
   std::uint64_t seed_;
   std::uint32_t dimensions_;
-  std::vector<std::int8_t> projection_;  // (samples x channels) x config_.dimensions, element-major, +-1
-  float projectionScale_ = 1;            // 1/sqrt(D)
+  std::vector<float> projection_;  // (samples x channels) x config_.dimensions, element-major, N(0, 1/D)
   // FLANN keeps pointers to the rows it indexes: descriptors live in chunks that never move.
   std::vector<std::unique_ptr<float[]>> chunks_;
   std::uint32_t rows_ = 0;
