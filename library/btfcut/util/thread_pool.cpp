@@ -2,6 +2,8 @@
 // an atomic counter (so a slow core does not hold the others up), the last piece wakes the caller.
 #include "btfcut/util/thread_pool.h"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
@@ -15,6 +17,14 @@ namespace btf::util {
 namespace {
 
 thread_local bool insidePiece = false;
+
+// The processors this process may run on (a Slurm job's or taskset's share), not the machine's:
+// hardware_concurrency counts every core of the node.
+unsigned UsableCores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return static_cast<unsigned>(CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 
 }  // namespace
 
@@ -66,7 +76,7 @@ struct ThreadPool::Shared {
 };
 
 ThreadPool::ThreadPool(unsigned threads)
-    : threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())), shared_(new Shared) {
+    : threads_(threads ? threads : UsableCores()), shared_(new Shared) {
   for (unsigned t = 1; t < threads_; ++t) shared_->workers.emplace_back([s = shared_] { s->Worker(); });
 }
 

@@ -13,7 +13,8 @@ namespace btf::util {
 
 class ThreadPool {
  public:
-  // `threads` counts the calling thread: 1 runs everything inline, 0 means one per core.
+  // `threads` counts the calling thread: 1 runs everything inline, 0 means one per core the
+  // process may run on (its CPU affinity: a Slurm job's cores, not the node's).
   explicit ThreadPool(unsigned threads);
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 
 namespace btf {
 namespace {
@@ -113,6 +114,10 @@ TEST(MemoryBudget, BelowWhatMustStayResidentTheRunStopsNamingTheBudget) {
 TEST(ThreadPool, EveryIndexOnceAndTheFirstExceptionRethrown) {
   util::ThreadPool pool(3);
   EXPECT_EQ(pool.Threads(), 3u);
+  // 0: the cores this process may use (its affinity), at least 1, at most the machine's.
+  const unsigned usable = util::ThreadPool(0).Threads();
+  EXPECT_GE(usable, 1u);
+  EXPECT_LE(usable, std::max(1u, std::thread::hardware_concurrency()));
   for (const std::size_t count : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{1000}}) {
     std::vector<std::atomic<int>> hits(count);
     pool.ParallelFor(count, [&](std::size_t begin, std::size_t end) {
