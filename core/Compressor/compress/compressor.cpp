@@ -23,7 +23,6 @@
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/log.h"
 #include "btfcut/mlvq/texel_decoder.h"
-#include "btfcut/util/memory.h"
 
 #include <algorithm>
 #include <chrono>
@@ -300,9 +299,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
 
   CompressionResult result;
   MemoryBudget budget(config.memoryBudget.value_or(DefaultMemoryBudget()), config.window.cacheBytes);
-  log::Info("memory budget {} ({}); peak so far {:.2f} GiB", budget.Bytes() ? fmt::format("{:.2f} GiB", static_cast<double>(budget.Bytes()) / (1ull << 30)) : "none",
-            config.memoryBudget ? "<Memory budget> / --memory-budget" : "three quarters of the machine's memory",
-            static_cast<double>(util::PeakRssBytes()) / (1ull << 30));
+  budget.LogStart(config.memoryBudget.has_value());
   log::Info("compressing {} ({} x {} texels, {} channels, discretization {} x {} x {} x {}) on the {} backend{}",
             inputs[0].name, header.material.width, header.material.height, header.material.Channels(),
             header.discretization.viewAzimuths.size(), header.discretization.viewElevations.size(),
@@ -484,18 +481,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     ReportStages(report, result, pipeline);
     return result;
   }
-  // Nothing after the search reads the row caches: the refinement and the quality pass get their memory.
-  const std::uint64_t cacheBytes = pipeline.CacheBytes();
-  pipeline.DropCaches();
-  log::Info("memory: search done at {:.2f} GiB peak; {:.2f} GiB of row caches freed{}", static_cast<double>(util::PeakRssBytes()) / (1ull << 30),
-            static_cast<double>(cacheBytes) / (1ull << 30),
-            budget.Frozen() ? fmt::format(" (the budget froze them, and freed {} during the search)", budget.Dropped()) : "");
-  if (report) {
-    report->Set("memory.budget_bytes", budget.Bytes());
-    report->Set("memory.search_peak_rss_bytes", util::PeakRssBytes());
-    report->Set("memory.caches_frozen", budget.Frozen());
-    report->Set("memory.caches_freed_during_search", budget.Dropped());
-  }
+  budget.SearchDone(pipeline, report);
   Finish(config, pipeline, inputs, backend, report, result);
   return result;
 }

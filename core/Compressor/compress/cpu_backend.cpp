@@ -23,27 +23,26 @@ namespace {
 // Agrees with BlockSsimCompare (ssim_compare.cl) to float rounding
 // (Kernels.BlockSsimCompareMatchesTheReference). Which of the two runs a call is decided by the
 // call's size (minWork), so one config gives the same bytes on every run and thread count.
-// `sums`: 4 x channels doubles of scratch (kChannels 0: any channel count, e.g. spectral data).
+// `sums`: 3 x channels doubles of scratch (kChannels 0: any channel count, e.g. spectral data);
+// `sx`: the task's sum of x_c per channel (CentreSums).
 template <std::uint32_t kChannels>
 void ComparePair(const CompareInput& in, std::uint32_t task, std::uint32_t m, std::uint32_t channels, double* sums,
-                 float& similarity, float& scale) {
+                 const double* sx, float& similarity, float& scale) {
   const std::uint32_t k = kChannels ? kChannels : channels;
   const std::uint32_t e = in.elements, samples = e / k;
   const float* xc = in.centre.data() + std::uint64_t{task} * e;
   const float* bs = in.blockStats.data() + std::uint64_t{task} * k * 2;
   const float* y = in.Candidate(m);
-  std::fill_n(sums, 4 * k, 0.0);
+  std::fill_n(sums, 3 * k, 0.0);
   double* sy = sums;
   double* syy = sums + k;
   double* sxy = sums + 2 * k;
-  double* sx = sums + 3 * k;
   for (std::uint32_t s = 0; s < samples; ++s) {
     for (std::uint32_t c = 0; c < k; ++c) {
       const double v = y[s * k + c], x = xc[s * k + c];
       sy[c] += v;
       syy[c] += v * v;
       sxy[c] += x * v;
-      sx[c] += x;
     }
   }
   float f = 1.0f;
@@ -66,14 +65,30 @@ void ComparePair(const CompareInput& in, std::uint32_t task, std::uint32_t m, st
   scale = f;
 }
 
+// Per task and channel the sum of the centred input x_c (rounding away from 0): the same for
+// every candidate, so once per task.
+std::vector<double> CentreSums(const CompareInput& in) {
+  const std::uint32_t k = in.channels, samples = in.elements / k;
+  std::vector<double> sums(std::size_t{in.tasks} * k, 0.0);
+  for (std::uint32_t task = 0; task < in.tasks; ++task) {
+    const float* xc = in.centre.data() + std::uint64_t{task} * in.elements;
+    double* sx = &sums[std::size_t{task} * k];
+    for (std::uint32_t s = 0; s < samples; ++s) {
+      for (std::uint32_t c = 0; c < k; ++c) sx[c] += xc[s * k + c];
+    }
+  }
+  return sums;
+}
+
 // Every pair on its own (so the result does not depend on how the pairs are shared out), on the
 // process's threads when there is enough work to pay for waking them.
 void CompareBlocks(const CompareInput& in, std::span<float> similarity, std::span<float> scale) {
   const std::uint32_t k = in.channels;
   if (k == 0 || in.elements % k != 0) throw InternalError("Compare: blocks of whole samples expected");
   const std::uint64_t pairs = std::uint64_t{in.tasks} * in.candidateCount;
+  const std::vector<double> centreSums = CentreSums(in);
   const auto run = [&](std::size_t begin, std::size_t end) {
-    std::vector<double> sums(4 * std::size_t{k});
+    std::vector<double> sums(3 * std::size_t{k});
     for (std::size_t pair = begin; pair < end; ++pair) {
       const auto task = static_cast<std::uint32_t>(pair / in.candidateCount);
       const auto m = static_cast<std::uint32_t>(pair % in.candidateCount);
@@ -83,10 +98,10 @@ void CompareBlocks(const CompareInput& in, std::span<float> similarity, std::spa
         continue;
       }
       switch (k) {
-        case 1: ComparePair<1>(in, task, m, k, sums.data(), similarity[pair], scale[pair]); break;
-        case 2: ComparePair<2>(in, task, m, k, sums.data(), similarity[pair], scale[pair]); break;
-        case 3: ComparePair<3>(in, task, m, k, sums.data(), similarity[pair], scale[pair]); break;
-        default: ComparePair<0>(in, task, m, k, sums.data(), similarity[pair], scale[pair]); break;
+        case 1: ComparePair<1>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair], scale[pair]); break;
+        case 2: ComparePair<2>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair], scale[pair]); break;
+        case 3: ComparePair<3>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair], scale[pair]); break;
+        default: ComparePair<0>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair], scale[pair]); break;
       }
     }
   };

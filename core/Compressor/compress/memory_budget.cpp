@@ -1,6 +1,7 @@
 #include "compress/memory_budget.h"
 
 #include "compress/pipeline.h"
+#include "btfcut/cli/report.h"
 #include "btfcut/errors.h"
 #include "btfcut/log.h"
 #include "btfcut/util/memory.h"
@@ -8,8 +9,6 @@
 #include <fmt/format.h>
 
 #include <malloc.h>
-
-#include <cstdio>
 
 namespace btf::compress {
 namespace {
@@ -22,16 +21,24 @@ std::string GiB(std::uint64_t bytes) { return fmt::format("{:.2f} GiB", static_c
 
 }  // namespace
 
-std::uint64_t DefaultMemoryBudget() {
-  std::FILE* file = std::fopen("/proc/meminfo", "r");
-  if (!file) return 0;
-  unsigned long long kb = 0;
-  char line[256];
-  while (std::fgets(line, sizeof line, file)) {
-    if (std::sscanf(line, "MemTotal: %llu kB", &kb) == 1) break;
-  }
-  std::fclose(file);
-  return kb * 1024 / 4 * 3;
+std::uint64_t DefaultMemoryBudget() { return util::PhysicalMemoryBytes() / 4 * 3; }
+
+void MemoryBudget::LogStart(bool configured) const {
+  log::Info("memory budget {} ({}); peak so far {}", bytes_ ? GiB(bytes_) : "none",
+            configured ? "<Memory budget> / --memory-budget" : "three quarters of the machine's memory",
+            GiB(util::PeakRssBytes()));
+}
+
+void MemoryBudget::SearchDone(Pipeline& pipeline, cli::Report* report) const {
+  const std::uint64_t cacheBytes = pipeline.CacheBytes();
+  pipeline.DropCaches();
+  log::Info("memory: search done at {} peak; {} of row caches freed{}", GiB(util::PeakRssBytes()), GiB(cacheBytes),
+            frozen_ ? fmt::format(" (the budget froze them, and freed {} during the search)", dropped_) : "");
+  if (!report) return;
+  report->Set("memory.budget_bytes", bytes_);
+  report->Set("memory.search_peak_rss_bytes", util::PeakRssBytes());
+  report->Set("memory.caches_frozen", frozen_);
+  report->Set("memory.caches_freed_during_search", dropped_);
 }
 
 void MemoryBudget::Check(Pipeline& pipeline) {

@@ -8,6 +8,10 @@
 
 #include <cstdint>
 
+namespace btf::cli {
+class Report;
+}
+
 namespace btf::compress {
 
 class Pipeline;
@@ -23,9 +27,11 @@ class MemoryBudget {
   // After each texel: compares the resident set with the budget and acts as above. Throws Error
   // when the budget is exceeded and no cache is left.
   void Check(Pipeline& pipeline);
-  // What Check did, for the log and the report.
-  bool Frozen() const { return frozen_; }
-  unsigned Dropped() const { return dropped_; }
+  // The budget and where it came from (`configured`: the config or the option), in the log.
+  void LogStart(bool configured) const;
+  // After the search: frees every row cache (nothing later reads them, so the refinement and the
+  // quality pass get their memory), logs the search's peak and what the budget did, and reports it.
+  void SearchDone(Pipeline& pipeline, cli::Report* report) const;
 
  private:
   std::uint64_t bytes_, windowCacheBytes_;

@@ -207,35 +207,35 @@ void Pipeline::LoadState(const std::string& path, const format::StateBtf& state)
 
 void Pipeline::CompressTexel(std::uint64_t texel) { materials_->CompressTexel(texel); }
 
+template <typename F>
+void Pipeline::ForEachCompareNode(F&& f) const {
+  for (const auto& node : state_.nodes) {
+    if (auto* c = dynamic_cast<CompareNode*>(node.get())) f(*c);
+  }
+}
+
 std::uint64_t Pipeline::CacheBytes() const {
   std::uint64_t bytes = 0;
-  for (const auto& node : state_.nodes) {
-    if (const auto* c = dynamic_cast<const CompareNode*>(node.get())) bytes += c->CacheBytes();
-  }
+  ForEachCompareNode([&](CompareNode& c) { bytes += c.CacheBytes(); });
   return bytes;
 }
 
 void Pipeline::FreezeCaches() {
-  for (const auto& node : state_.nodes) {
-    if (auto* c = dynamic_cast<CompareNode*>(node.get())) c->FreezeCache();
-  }
+  ForEachCompareNode([](CompareNode& c) { c.FreezeCache(); });
 }
 
 std::string Pipeline::DropLargestCache() {
   CompareNode* largest = nullptr;
-  for (const auto& node : state_.nodes) {
-    auto* c = dynamic_cast<CompareNode*>(node.get());
-    if (c && c->CacheBytes() > 0 && (!largest || c->CacheBytes() > largest->CacheBytes())) largest = c;
-  }
+  ForEachCompareNode([&](CompareNode& c) {
+    if (c.CacheBytes() > 0 && (!largest || c.CacheBytes() > largest->CacheBytes())) largest = &c;
+  });
   if (!largest) return {};
   largest->DropCache();
   return largest->Layout().id;
 }
 
 void Pipeline::DropCaches() {
-  for (const auto& node : state_.nodes) {
-    if (auto* c = dynamic_cast<CompareNode*>(node.get())) c->DropCache();
-  }
+  ForEachCompareNode([](CompareNode& c) { c.DropCache(); });
 }
 
 void Pipeline::ReconstructTexel(std::uint64_t texel, std::span<float> out) {

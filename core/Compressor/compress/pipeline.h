@@ -63,6 +63,9 @@ class Pipeline {
   }
 
  private:
+  // f(CompareNode&) for every node with a compare unit, in node order.
+  template <typename F>
+  void ForEachCompareNode(F&& f) const;
   PipelineState state_;
   std::vector<std::unique_ptr<CompareUnit>> units_;
 

@@ -1,4 +1,4 @@
-// Reads VmHWM / VmRSS from /proc/self/status.
+// Reads VmHWM / VmRSS from /proc/self/status and MemTotal from /proc/meminfo.
 #include "btfcut/util/memory.h"
 
 #include <cstdio>
@@ -7,8 +7,8 @@
 namespace btf::util {
 namespace {
 
-std::uint64_t StatusKilobytes(const char* key) {
-  std::FILE* file = std::fopen("/proc/self/status", "r");
+std::uint64_t KilobytesOf(const char* path, const char* key) {
+  std::FILE* file = std::fopen(path, "r");
   if (!file) return 0;
   char line[256];
   std::uint64_t kb = 0;
@@ -26,7 +26,8 @@ std::uint64_t StatusKilobytes(const char* key) {
 
 }  // namespace
 
-std::uint64_t PeakRssBytes() { return StatusKilobytes("VmHWM:"); }
-std::uint64_t CurrentRssBytes() { return StatusKilobytes("VmRSS:"); }
+std::uint64_t PeakRssBytes() { return KilobytesOf("/proc/self/status", "VmHWM:"); }
+std::uint64_t CurrentRssBytes() { return KilobytesOf("/proc/self/status", "VmRSS:"); }
+std::uint64_t PhysicalMemoryBytes() { return KilobytesOf("/proc/meminfo", "MemTotal:"); }
 
 }  // namespace btf::util

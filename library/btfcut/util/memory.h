@@ -9,5 +9,7 @@ namespace btf::util {
 std::uint64_t PeakRssBytes();
 // Current resident set size (VmRSS), 0 if unknown.
 std::uint64_t CurrentRssBytes();
+// The machine's memory (MemTotal), 0 if unknown.
+std::uint64_t PhysicalMemoryBytes();
 
 }  // namespace btf::util
