@@ -7,6 +7,7 @@
 #include "btfcut/formats/material_codec.h"
 #include "btfcut/io/byte_codec.h"
 #include "btfcut/io/checksum.h"
+#include "btfcut/mlvq/decoded_bounds.h"
 #include "btfcut/mlvq/symmetry.h"
 
 #include <cmath>
@@ -325,6 +326,9 @@ std::vector<mlvq::Codebook> UnpackCodebooks(const std::string& path, const CodeB
         }
       }
     }
+  }
+  if (const auto problem = mlvq::CheckDecodedBounds(code, books)) {
+    throw DataError(path, fmt::format("codebook of node '{}'", nodes[problem->node].id), problem->message);
   }
   return books;
 }
