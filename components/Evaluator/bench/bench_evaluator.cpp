@@ -103,8 +103,10 @@ int main(int argc, char** argv) {
   app.add_option("--mode", modeFilter, "interpolation modes to run (repeatable)")
       ->check(CLI::IsMember({"nearest", "4d", "6d"}))
       ->capture_default_str();
-  app.add_option("--backend", backendFilter, "backends to run (repeatable; opencl includes the precise-math build)")
-      ->check(CLI::IsMember({"opencl", "cpu"}))
+  app.add_option("--backend", backendFilter,
+                 "backends to run (repeatable; opencl includes the precise-math build; cpu_reference: the C++ path "
+                 "one query at a time, as before the batched path, run alternately with cpu)")
+      ->check(CLI::IsMember({"opencl", "cpu", "cpu_reference"}))
       ->capture_default_str();
   return tool.Run(argc, argv, [&](btf::cli::RunContext& run) {
     nlohmann::json out;
@@ -115,6 +117,7 @@ int main(int argc, char** argv) {
       return std::find(filter.begin(), filter.end(), name) != filter.end();
     };
     const bool wantOpencl = wanted(backendFilter, "opencl"), wantCpu = wanted(backendFilter, "cpu");
+    const bool wantReference = wanted(backendFilter, "cpu_reference");
     // C++ only: no OpenCL device is touched (nor its build time paid).
     options.backend = wantOpencl ? btf::eval::Backend::kAuto : btf::eval::Backend::kCpu;
     if (run.Options().platform) options.platform = *run.Options().platform;
@@ -148,6 +151,13 @@ int main(int argc, char** argv) {
       p.extraBuildOptions = (p.extraBuildOptions.empty() ? "" : p.extraBuildOptions + " ") + "-DBTF_EVAL_PRECISE_MATH";
       precise = btf::eval::Material::Load(path, p);
     }
+    std::optional<btf::eval::Material> reference;
+    if (wantReference) {
+      btf::eval::Options r = options;
+      r.backend = btf::eval::Backend::kCpu;
+      r.cpuReferencePath = true;
+      reference = btf::eval::Material::Load(path, r);
+    }
     const std::pair<const char*, Interpolation> modes[] = {
         {"nearest", Interpolation::kNearest}, {"4d", Interpolation::kAngular4D}, {"6d", Interpolation::kFull6D}};
     const auto median = [](std::vector<double> v) {
@@ -165,6 +175,7 @@ int main(int argc, char** argv) {
     if (wantOpencl && material.UsesOpenCL()) contenders.push_back({"opencl", &material, true, clQueries});
     if (precise) contenders.push_back({"opencl_precise_math", &*precise, true, clQueries});
     if (wantCpu) contenders.push_back({"cpu", &material, false, cpuQueries});
+    if (reference) contenders.push_back({"cpu_reference", &*reference, false, cpuQueries});
     std::map<std::size_t, std::pair<std::vector<Query>, std::vector<Query>>> sets;
     for (const auto& c : contenders) {
       if (!sets.count(c.n)) sets[c.n] = {RandomQueries(c.n), CoherentQueries(c.n)};
@@ -228,6 +239,10 @@ int main(int argc, char** argv) {
         }
         if (precise) {
           out["opencl"][modeName][setName]["speedup_over_precise_math"] = median(walls[1]) / median(walls[0]);
+        }
+        if (wantCpu && reference) {
+          const std::size_t cpu = contenders.size() - 2, ref = contenders.size() - 1;
+          out["cpu"][modeName][setName]["speedup_over_reference"] = median(walls[ref]) / median(walls[cpu]);
         }
       }
     }

@@ -2,7 +2,6 @@
 // change here needs the same change there (the equality test on PoCL catches a mismatch).
 #include "cpu_decoder.h"
 
-#include "common/azimuth_symmetry.h"
 #include "common/color_transforms.h"
 
 #include <cstring>
@@ -35,19 +34,6 @@ CpuDecoder::CpuDecoder(const Model& model) : model_(model) {
   }
 }
 
-Coords CpuDecoder::MapCoords(const Coords& query, const mlvq::NodeLayout& node, const std::uint32_t* token) const {
-  Coords c = query;
-  const unsigned rotation = node.rotate ? token[node.RotationWord()] : 0u;
-  const unsigned mirror = node.mirror ? token[node.MirrorWord()] : 0u;
-  if (node.depth == 0) {
-    c.d[0].i0 = shared::BtfAzimuthSource(c.d[0].i0, model_.counts[0], rotation, mirror);
-    c.d[0].i1 = shared::BtfAzimuthSource(c.d[0].i1, model_.counts[0], rotation, mirror);
-  }
-  c.d[2].i0 = shared::BtfAlphaSource(c.d[2].i0, model_.counts[2], mirror);
-  c.d[2].i1 = shared::BtfAlphaSource(c.d[2].i1, model_.counts[2], mirror);
-  return c;
-}
-
 void CpuDecoder::Evaluate(const Coords& c, int interpolation, float* out, float* scratch) const {
   std::memset(out, 0, sizeof(float) * model_.channels);
   Eval(0, nullptr, c, interpolation, out, scratch);
@@ -59,7 +45,7 @@ void CpuDecoder::Eval(std::uint32_t index, const std::uint32_t* token, const Coo
   // The rotating and mirroring modifiers: this node and its subtree read the stored block through
   // the token's symmetry, i.e. at the mapped taps (common/azimuth_symmetry.h).
   Coords mapped;
-  if (node.HasSymmetry()) mapped = MapCoords(query, node, token);
+  if (node.HasSymmetry()) mapped = MapCoords(model_, query, node, token);
   const Coords& c = node.HasSymmetry() ? mapped : query;
   const NodeInfo& info = info_[index];
   const std::uint32_t first = node.channelFirst;

@@ -25,8 +25,6 @@ class CpuDecoder {
   };
   void Eval(std::uint32_t node, const std::uint32_t* token, const Coords& query, int interpolation,
             float* out, float* scratch) const;
-  // The taps a node with modifiers reads its stored block at (token: its own token).
-  Coords MapCoords(const Coords& query, const mlvq::NodeLayout& node, const std::uint32_t* token) const;
 
   const Model& model_;
   std::vector<NodeInfo> info_;

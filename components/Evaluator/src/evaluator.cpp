@@ -2,6 +2,7 @@
 // choice with fallback, threading of the C++ path, and btf:: errors mapped to eval::Error.
 #include "btfcut/evaluator.h"
 
+#include "batch_decoder.h"
 #include "cpu_decoder.h"
 #include "model.h"
 #include "opencl_path.h"
@@ -86,6 +87,7 @@ struct Material::Impl {
   Options options;
   Model model;
   std::unique_ptr<CpuDecoder> cpu;
+  std::unique_ptr<BatchDecoder> batches[3];  // by BTF_INTERP_* mode
   std::unique_ptr<OpenClPath> cl;
   MaterialInfo info;
   std::vector<float> luminance;
@@ -95,24 +97,34 @@ struct Material::Impl {
   void RunCpu(const float* records, std::size_t count, bool cartesian, int mode, int wrap,
               float* out) const {
     const std::uint32_t channels = model.channels;
+    const auto coordsOf = [&](std::size_t i) {
+      const float* q = records + i * (cartesian ? 8 : 6);
+      float viewAzimuth, viewElevation;
+      shared::BtfOnionSlicesF light;
+      if (cartesian) {
+        viewAzimuth = shared::BtfVectorAzimuth(q[2], q[3]);
+        viewElevation = shared::BtfVectorElevation(q[2], q[3], q[4]);
+        light = shared::BtfLightToOnionSlicesF(viewAzimuth, shared::BtfDirectionF{q[5], q[6], q[7]});
+      } else {
+        viewAzimuth = q[2];
+        viewElevation = q[3];
+        light = shared::BtfSphericalToOnionSlicesF(q[2], q[5], q[4]);
+      }
+      return MakeCoords(model, q[0], q[1], viewAzimuth, viewElevation, light.alpha, light.beta, mode, wrap);
+    };
     const auto work = [&](std::size_t begin, std::size_t end) {
-      std::vector<float> scratch(cpu->ScratchSize());
-      for (std::size_t i = begin; i < end; ++i) {
-        const float* q = records + i * (cartesian ? 8 : 6);
-        float viewAzimuth, viewElevation;
-        shared::BtfOnionSlicesF light;
-        if (cartesian) {
-          viewAzimuth = shared::BtfVectorAzimuth(q[2], q[3]);
-          viewElevation = shared::BtfVectorElevation(q[2], q[3], q[4]);
-          light = shared::BtfLightToOnionSlicesF(viewAzimuth, shared::BtfDirectionF{q[5], q[6], q[7]});
-        } else {
-          viewAzimuth = q[2];
-          viewElevation = q[3];
-          light = shared::BtfSphericalToOnionSlicesF(q[2], q[5], q[4]);
-        }
-        const Coords c = MakeCoords(model, q[0], q[1], viewAzimuth, viewElevation, light.alpha,
-                                    light.beta, mode, wrap);
-        cpu->Evaluate(c, mode, out + i * channels, scratch.data());
+      if (options.cpuReferencePath) {
+        std::vector<float> scratch(cpu->ScratchSize());
+        for (std::size_t i = begin; i < end; ++i) cpu->Evaluate(coordsOf(i), mode, out + i * channels, scratch.data());
+        return;
+      }
+      const BatchDecoder& batch = *batches[static_cast<std::size_t>(mode)];
+      BatchDecoder::Scratch scratch = batch.MakeScratch();
+      Coords coords[BatchDecoder::kBatch];
+      for (std::size_t i = begin; i < end; i += BatchDecoder::kBatch) {
+        const std::size_t n = std::min(BatchDecoder::kBatch, end - i);
+        for (std::size_t k = 0; k < n; ++k) coords[k] = coordsOf(i + k);
+        batch.Evaluate(coords, n, out + i * channels, scratch);
       }
     };
     unsigned threads = options.cpuThreads ? options.cpuThreads : std::thread::hardware_concurrency();
@@ -144,6 +156,9 @@ Material Material::Load(const std::string& path, const Options& options) {
     const auto start = std::chrono::steady_clock::now();
     impl->model = LoadModel(path, options.materialName, options.materialIndex);
     impl->cpu = std::make_unique<CpuDecoder>(impl->model);
+    for (int mode : {BTF_INTERP_NEAREST, BTF_INTERP_ANGULAR, BTF_INTERP_FULL}) {
+      impl->batches[mode] = std::make_unique<BatchDecoder>(impl->model, mode);
+    }
     impl->loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Model& m = impl->model;
     MaterialInfo& info = impl->info;

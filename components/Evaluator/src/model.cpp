@@ -3,6 +3,7 @@
 #include "model.h"
 
 #include "btfcut/errors.h"
+#include "common/azimuth_symmetry.h"
 
 #include <cmath>
 #include <limits>
@@ -110,6 +111,19 @@ Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float vie
   for (int k = 0; k < 4; ++k) {
     c.d[k] = shared::BtfAxisTaps(m.axes[k].data(), m.counts[k], values[k], k == 0, nearest);
   }
+  return c;
+}
+
+Coords MapCoords(const Model& m, const Coords& query, const mlvq::NodeLayout& node, const std::uint32_t* token) {
+  Coords c = query;
+  const unsigned rotation = node.rotate ? token[node.RotationWord()] : 0u;
+  const unsigned mirror = node.mirror ? token[node.MirrorWord()] : 0u;
+  if (node.depth == 0) {
+    c.d[0].i0 = shared::BtfAzimuthSource(c.d[0].i0, m.counts[0], rotation, mirror);
+    c.d[0].i1 = shared::BtfAzimuthSource(c.d[0].i1, m.counts[0], rotation, mirror);
+  }
+  c.d[2].i0 = shared::BtfAlphaSource(c.d[2].i0, m.counts[2], mirror);
+  c.d[2].i1 = shared::BtfAlphaSource(c.d[2].i1, m.counts[2], mirror);
   return c;
 }
 

@@ -40,4 +40,8 @@ struct Coords {
 Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float viewElevation, float alpha, float beta,
                   int interpolation, int wrap);
 
+// The taps a node with the rotating or mirroring modifier, and its subtree, read its stored block
+// at (token: the node's own token; common/azimuth_symmetry.h).
+Coords MapCoords(const Model& m, const Coords& query, const mlvq::NodeLayout& node, const std::uint32_t* token);
+
 }  // namespace btf::eval

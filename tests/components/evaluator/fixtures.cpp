@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <numbers>
 #include <unistd.h>
@@ -133,6 +134,44 @@ std::string SplitLayoutPipeline(int splits) {
       "<Pipeline root=\"{}\"><CompareUnit id=\"ssim\" type=\"SSIM\"/>"
       "<CompareUnit id=\"ssimScaling\" type=\"SSIMScaling\"/>{}</Pipeline>",
       parentChild, nodes);
+}
+
+void ExpectBatchedPathEqualsReference(const std::string& path, std::size_t count, std::uint32_t seed) {
+  eval::Options fast;
+  fast.backend = eval::Backend::kCpu;
+  fast.cpuThreads = 2;
+  eval::Options reference = fast;
+  reference.cpuReferencePath = true;
+  reference.cpuThreads = 1;
+  const eval::Material batched = eval::Material::Load(path, fast), one = eval::Material::Load(path, reference);
+  const std::vector<eval::Query> spherical = RandomQueries(count, seed, 2.0f);
+  const std::vector<eval::CartesianQuery> cartesian = ToCartesian(spherical);
+  const std::size_t values = count * batched.Channels();
+  std::vector<float> a(values), b(values);
+  for (auto mode : {eval::Interpolation::kNearest, eval::Interpolation::kAngular4D, eval::Interpolation::kFull6D}) {
+    for (auto wrap : {eval::Wrap::kTile, eval::Wrap::kClamp}) {
+      for (bool isCartesian : {false, true}) {
+        SCOPED_TRACE(fmt::format("mode {}, wrap {}, {}", static_cast<int>(mode), static_cast<int>(wrap),
+                                 isCartesian ? "Cartesian" : "spherical"));
+        if (isCartesian) {
+          batched.EvaluateCpu(cartesian, a, {mode, wrap});
+          one.EvaluateCpu(cartesian, b, {mode, wrap});
+        } else {
+          batched.EvaluateCpu(spherical, a, {mode, wrap});
+          one.EvaluateCpu(spherical, b, {mode, wrap});
+        }
+        std::size_t differ = 0, first = values;
+        for (std::size_t i = 0; i < values; ++i) {
+          if (std::memcmp(&a[i], &b[i], sizeof(float)) != 0) {
+            ++differ;
+            first = std::min(first, i);
+          }
+        }
+        EXPECT_EQ(differ, 0u) << "first at value " << first << ": " << (first < values ? a[first] : 0.0f) << " vs "
+                              << (first < values ? b[first] : 0.0f);
+      }
+    }
+  }
 }
 
 std::vector<eval::Query> RandomQueries(std::size_t n, std::uint32_t seed, float spread) {

@@ -42,6 +42,12 @@ eval::Query SampleQuery(const format::CodeBtf& code, std::uint32_t tx, std::uint
 void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval::Interpolation mode,
                       eval::Wrap wrap, bool cartesian);
 
+// The batched C++ path against the one-query reference (Options::cpuReferencePath) on `path`:
+// every mode, wrap and input form, `count` random queries on 2 threads against 1 (so that batches
+// end short of 64 and thread chunks split them). Tolerance none: the same float operations in the
+// same order (the build enables no FMA contraction), so the floats must be equal bit for bit.
+void ExpectBatchedPathEqualsReference(const std::string& path, std::size_t count = 10007, std::uint32_t seed = 7);
+
 std::vector<eval::Query> RandomQueries(std::size_t n, std::uint32_t seed, float spread = 1.0f);
 std::vector<eval::CartesianQuery> ToCartesian(const std::vector<eval::Query>& q);
 

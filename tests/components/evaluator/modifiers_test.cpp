@@ -105,5 +105,9 @@ TEST(EvaluatorModifiers, OpenCLEqualsCppInEveryModeWrapAndInputForm) {
   }
 }
 
+TEST(EvaluatorModifiers, TheBatchedCppPathEqualsTheReferenceWithRotationsAndMirrors) {
+  test::ExpectBatchedPathEqualsReference(Shared().codePath);
+}
+
 }  // namespace
 }  // namespace btf

@@ -62,6 +62,9 @@ struct Options {
   std::string dumpDirectory;
   std::string extraBuildOptions;  // appended to the OpenCL build options (e.g. "-cl-mad-enable")
   unsigned cpuThreads = 0;        // C++ path threads; 0: hardware concurrency
+  // The C++ path one query at a time: the reference the batched path is tested against (same
+  // results, several times slower); for checks and debugging, never needed for correctness.
+  bool cpuReferencePath = false;
   // Which material of a set (several materials sharing one codeBTF's codebooks, format version 3):
   // the one called `materialName` when that is not empty, else number `materialIndex` (0-based;
   // 0, the first, by default). A material the file does not hold is kInvalidArgument.

@@ -1,0 +1,320 @@
+// Two passes over the visit plan per batch: down (pre-order) every visit's token pointer for every
+// query, prefetching the rows its node reads; up (reverse pre-order) every visit's values from its
+// children's, with CpuDecoder::Eval's arithmetic in its order (lerp a + w (b - a), corners summed
+// from 0 in corner order, the scale last), so that both paths give the same floats.
+#include "batch_decoder.h"
+
+#include "btfcut/errors.h"
+#include "common/color_transforms.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace btf::eval {
+
+using mlvq::NodeType;
+
+namespace {
+
+float WordFloat(std::uint32_t word) {
+  float f;
+  std::memcpy(&f, &word, sizeof f);
+  return f;
+}
+
+void Prefetch(const void* address) { __builtin_prefetch(address, 0, 3); }
+
+}  // namespace
+
+BatchDecoder::BatchDecoder(const Model& model, int interpolation) : model_(model), interpolation_(interpolation) {
+  const auto& nodes = model.code.pipeline.nodes;
+  childWidth_.resize(nodes.size());
+  strides_.resize(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const auto& n = nodes[i];
+    if (!n.children.empty()) childWidth_[i] = static_cast<std::uint32_t>(nodes[n.children[0]].token.size());
+    std::uint64_t stride = 1;
+    for (int k = 3; k >= 0; --k) {
+      strides_[i][k] = stride;
+      if (static_cast<std::uint32_t>(k) >= n.depth) stride *= model.counts[k];
+    }
+  }
+  if (nodes.empty() || nodes[0].type != NodeType::kMaterials || nodes[0].channelFirst != 0 ||
+      nodes[0].channelCount != model.channels) {
+    throw InternalError("BatchDecoder: the root must be Materials over every channel");
+  }
+  Plan(0, -1, Source::kNone, 0, 0, -1);
+}
+
+std::uint32_t BatchDecoder::Plan(std::uint32_t node, std::int32_t parent, Source source, std::uint32_t tap,
+                                 std::uint32_t offset, std::int64_t valueAt) {
+  const auto& nodes = model_.code.pipeline.nodes;
+  const mlvq::NodeLayout& n = nodes[node];
+  const auto index = static_cast<std::uint32_t>(visits_.size());
+  const std::uint32_t inherited = parent < 0 ? 0 : visits_[static_cast<std::size_t>(parent)].slot;
+  Visit v{.node = node, .parent = parent, .source = source, .tap = tap, .offset = offset,
+          .slot = n.HasSymmetry() ? slots_++ : inherited};
+  if (valueAt >= 0) {
+    v.value = static_cast<std::uint32_t>(valueAt);  // the parent's block (or its channels): combined in place
+  } else {
+    v.value = valueFloats_;
+    valueFloats_ += n.channelCount * static_cast<std::uint32_t>(kBatch);
+  }
+  visits_.push_back(v);
+  // Children whose values the parent keeps as they are (or changes in place) write into its block.
+  const std::int64_t shared = v.value;
+  std::vector<std::uint32_t> children;
+  const bool interpolate = interpolation_ != BTF_INTERP_NEAREST;
+  switch (n.type) {
+    case NodeType::kMaterials: {
+      const std::uint32_t corners = interpolation_ == BTF_INTERP_FULL ? 4 : 1;
+      for (std::uint32_t k = 0; k < corners; ++k) {
+        children.push_back(Plan(n.children[0], index, Source::kTexel, k, 0, k == 0 ? shared : -1));
+      }
+      break;
+    }
+    case NodeType::kFindOrPass:
+    case NodeType::kLookup: children.push_back(Plan(n.children[0], index, Source::kRow, 0, 0, shared)); break;
+    case NodeType::kFindOrSplit:
+      children.push_back(Plan(n.children[0], index, Source::kSplit, 0, 0, shared));
+      if (interpolate) children.push_back(Plan(n.children[0], index, Source::kSplit, 1, 0, -1));
+      break;
+    case NodeType::kFindOrSave: break;
+    case NodeType::kSplitChannels: {
+      std::uint32_t at = 0;
+      for (std::uint32_t child : n.children) {
+        const std::int64_t channels = nodes[child].channelFirst - n.channelFirst;
+        children.push_back(Plan(child, index, Source::kOffset, 0, at, shared + channels * std::int64_t{kBatch}));
+        at += static_cast<std::uint32_t>(nodes[child].token.size());
+      }
+      break;
+    }
+    case NodeType::kTransform:
+      // In place per query: all three inputs are read before the outputs are written.
+      children.push_back(Plan(n.children[0], index, Source::kSame, 0, 0, n.outputChannels == n.channelCount ? shared : -1));
+      break;
+  }
+  visits_[index].children = std::move(children);
+  return index;
+}
+
+BatchDecoder::Scratch BatchDecoder::MakeScratch() const {
+  Scratch s;
+  s.tokens.resize(visits_.size() * kBatch);
+  s.coords.resize(std::size_t{slots_} * kBatch);
+  s.values.resize(valueFloats_);
+  return s;
+}
+
+void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n, Scratch& s) const {
+  const auto& nodes = model_.code.pipeline.nodes;
+  const mlvq::NodeLayout& node = nodes[v.node];
+  const std::uint32_t** tokens = s.tokens.data() + std::size_t{index} * kBatch;
+  const Coords* coords = s.coords.data() + std::size_t{v.slot} * kBatch;
+  if (v.parent >= 0) {
+    const Visit& p = visits_[static_cast<std::size_t>(v.parent)];
+    const std::uint32_t** parentTokens = s.tokens.data() + static_cast<std::size_t>(v.parent) * kBatch;
+    const Coords* parentCoords = s.coords.data() + std::size_t{p.slot} * kBatch;
+    const mlvq::Codebook& book = model_.books[p.node];
+    const std::uint32_t* words = book.words.data();
+    const std::uint64_t columns = book.columns;
+    switch (v.source) {
+      case Source::kNone: break;
+      case Source::kTexel:
+        for (std::size_t q = 0; q < n; ++q) {
+          const Coords& c = parentCoords[q];
+          const std::uint32_t tx = (v.tap & 1u) ? c.x.i1 : c.x.i0, ty = (v.tap & 2u) ? c.y.i1 : c.y.i0;
+          tokens[q] = words + (std::uint64_t{ty} * model_.width + tx) * columns;
+        }
+        break;
+      case Source::kRow:
+        for (std::size_t q = 0; q < n; ++q) tokens[q] = words + std::uint64_t{parentTokens[q][0]} * columns;
+        break;
+      case Source::kSplit: {
+        const std::uint32_t depth = nodes[p.node].depth, width = childWidth_[p.node];
+        for (std::size_t q = 0; q < n; ++q) {
+          const shared::BtfTaps& t = parentCoords[q].d[depth];
+          tokens[q] = words + std::uint64_t{parentTokens[q][0]} * columns + std::uint64_t{v.tap ? t.i1 : t.i0} * width;
+        }
+        break;
+      }
+      case Source::kOffset:
+        for (std::size_t q = 0; q < n; ++q) tokens[q] = parentTokens[q] + v.offset;
+        break;
+      case Source::kSame:
+        for (std::size_t q = 0; q < n; ++q) tokens[q] = parentTokens[q];
+        break;
+    }
+    if (node.HasSymmetry()) {
+      Coords* mapped = s.coords.data() + std::size_t{v.slot} * kBatch;
+      for (std::size_t q = 0; q < n; ++q) mapped[q] = MapCoords(model_, parentCoords[q], node, tokens[q]);
+    }
+  }
+  // The rows this node reads, requested now: its children (or its values) need them next.
+  const mlvq::Codebook& own = model_.books[v.node];
+  const std::uint64_t columns = own.columns;
+  switch (node.type) {
+    case NodeType::kFindOrPass:
+    case NodeType::kLookup:
+      for (std::size_t q = 0; q < n; ++q) Prefetch(own.words.data() + std::uint64_t{tokens[q][0]} * columns);
+      break;
+    case NodeType::kFindOrSplit: {
+      const std::uint32_t width = childWidth_[v.node];
+      for (std::size_t q = 0; q < n; ++q) {
+        const std::uint32_t* row = own.words.data() + std::uint64_t{tokens[q][0]} * columns;
+        const shared::BtfTaps& t = coords[q].d[node.depth];
+        Prefetch(row + std::uint64_t{t.i0} * width);
+        Prefetch(row + std::uint64_t{t.i1} * width);
+      }
+      break;
+    }
+    case NodeType::kFindOrSave: {
+      const std::uint32_t dims = 4 - node.depth;
+      for (std::size_t q = 0; q < n; ++q) {
+        const std::uint32_t* row = own.words.data() + std::uint64_t{tokens[q][0]} * columns;
+        std::uint64_t low = 0, high = 0;
+        for (std::uint32_t j = 0; j < dims; ++j) {
+          const shared::BtfTaps& t = coords[q].d[node.depth + j];
+          low += std::uint64_t{t.i0} * strides_[v.node][node.depth + j];
+          high += std::uint64_t{t.i1} * strides_[v.node][node.depth + j];
+        }
+        Prefetch(row + low * node.channelCount);
+        Prefetch(row + high * node.channelCount);
+      }
+      break;
+    }
+    default: break;
+  }
+}
+
+namespace {
+
+// One query's FindOrSave block: the corners' weighted values summed from 0 in corner order, then
+// scaled (CpuDecoder's order). kChannels > 0: that many channels in registers; 0: `count`.
+template <std::uint32_t kChannels>
+void SumCorners(const std::uint32_t* row, const Coords& c, std::uint32_t depth, std::uint32_t count,
+                const std::array<std::uint64_t, 4>& strides, bool interpolate, const float* scale, float* out,
+                float* acc) {
+  const std::uint32_t channels = kChannels > 0 ? kChannels : count;
+  const std::uint32_t dims = 4 - depth;
+  const std::uint32_t corners = interpolate ? 1u << dims : 1u;
+  float local[kChannels > 0 ? kChannels : 1];
+  float* sum = kChannels > 0 ? local : acc;
+  for (std::uint32_t k = 0; k < channels; ++k) sum[k] = 0.0f;
+  for (std::uint32_t corner = 0; corner < corners; ++corner) {
+    float weight = 1.0f;
+    std::uint64_t sample = 0;
+    for (std::uint32_t j = 0; j < dims; ++j) {
+      const shared::BtfTaps& t = c.d[depth + j];
+      const bool upper = (corner >> j) & 1u;
+      sample += std::uint64_t{upper ? t.i1 : t.i0} * strides[depth + j];
+      if (interpolate) weight = weight * (upper ? t.w : 1.0f - t.w);
+    }
+    const std::uint32_t* values = row + sample * channels;
+    for (std::uint32_t k = 0; k < channels; ++k) sum[k] = sum[k] + weight * WordFloat(values[k]);
+  }
+  for (std::uint32_t k = 0; k < channels; ++k) out[k * BatchDecoder::kBatch] = scale ? sum[k] * *scale : sum[k];
+}
+
+}  // namespace
+
+void BatchDecoder::LeafValues(const Visit& v, std::uint32_t index, std::size_t n, Scratch& s) const {
+  const mlvq::NodeLayout& node = model_.code.pipeline.nodes[v.node];
+  const std::uint32_t* const* tokens = s.tokens.data() + std::size_t{index} * kBatch;
+  const Coords* coords = s.coords.data() + std::size_t{v.slot} * kBatch;
+  float* out = s.values.data() + v.value;
+  const mlvq::Codebook& book = model_.books[v.node];
+  const std::uint32_t count = node.channelCount;
+  const bool interpolate = interpolation_ != BTF_INTERP_NEAREST;
+  const auto& strides = strides_[v.node];
+  std::vector<float> wide(count);
+  const auto each = [&](auto sum) {
+    for (std::size_t q = 0; q < n; ++q) {
+      const std::uint32_t* row = book.words.data() + std::uint64_t{tokens[q][0]} * book.columns;
+      float scale = 1.0f;
+      if (node.scaling) scale = WordFloat(tokens[q][1]);
+      sum(row, coords[q], node.depth, count, strides, interpolate, node.scaling ? &scale : nullptr, out + q, wide.data());
+    }
+  };
+  switch (count) {
+    case 1: each(SumCorners<1>); break;
+    case 2: each(SumCorners<2>); break;
+    case 3: each(SumCorners<3>); break;
+    default: each(SumCorners<0>); break;
+  }
+}
+
+void BatchDecoder::Combine(const Visit& v, std::uint32_t index, std::size_t n, Scratch& s) const {
+  const mlvq::NodeLayout& node = model_.code.pipeline.nodes[v.node];
+  const std::uint32_t* const* tokens = s.tokens.data() + std::size_t{index} * kBatch;
+  const Coords* coords = s.coords.data() + std::size_t{v.slot} * kBatch;
+  float* out = s.values.data() + v.value;
+  const std::uint32_t count = node.channelCount;
+  const auto child = [&](std::size_t k) { return s.values.data() + visits_[v.children[k]].value; };
+  const auto scale = [&] {
+    if (!node.scaling) return;
+    for (std::size_t q = 0; q < n; ++q) {
+      const float f = WordFloat(tokens[q][1]);
+      for (std::uint32_t k = 0; k < count; ++k) out[k * kBatch + q] = out[k * kBatch + q] * f;
+    }
+  };
+  // a + w (b - a) into `into`, per channel, w per query.
+  const auto lerp = [&](float* into, const float* a, const float* b, auto weight) {
+    for (std::uint32_t k = 0; k < count; ++k) {
+      for (std::size_t q = 0; q < n; ++q) {
+        const float x = a[k * kBatch + q];
+        into[k * kBatch + q] = x + weight(q) * (b[k * kBatch + q] - x);
+      }
+    }
+  };
+  // The first child (and SplitChannels' every child) wrote into this visit's block (Plan).
+  switch (node.type) {
+    case NodeType::kMaterials:
+      if (v.children.size() == 4) {
+        // Reference: out = c0; lerp(out, c1, x.w); lerp(c2, c3, x.w); lerp(out, c2, y.w).
+        lerp(out, out, child(1), [&](std::size_t q) { return coords[q].x.w; });
+        lerp(child(2), child(2), child(3), [&](std::size_t q) { return coords[q].x.w; });
+        lerp(out, out, child(2), [&](std::size_t q) { return coords[q].y.w; });
+      }
+      break;
+    case NodeType::kFindOrPass:
+    case NodeType::kLookup: scale(); break;
+    case NodeType::kFindOrSplit:
+      if (v.children.size() == 2) lerp(out, out, child(1), [&](std::size_t q) { return coords[q].d[node.depth].w; });
+      scale();
+      break;
+    case NodeType::kFindOrSave: LeafValues(v, index, n, s); break;
+    case NodeType::kSplitChannels: break;
+    case NodeType::kTransform: {
+      const float* in = child(0);
+      if (node.transform == BTF_TRANSFORM_IDENTITY) {
+        if (in != out) {
+          for (std::uint32_t k = 0; k < count; ++k) std::memcpy(out + k * kBatch, in + k * kBatch, n * sizeof(float));
+        }
+        break;
+      }
+      for (std::size_t q = 0; q < n; ++q) {
+        const shared::BtfColor3 c = shared::BtfApplyTransform(
+            node.transform, 1, shared::BtfMakeColor3(in[q], in[kBatch + q], in[2 * kBatch + q]));
+        out[q] = c.c0;
+        out[kBatch + q] = c.c1;
+        out[2 * kBatch + q] = c.c2;
+      }
+      break;
+    }
+  }
+}
+
+void BatchDecoder::Evaluate(const Coords* coords, std::size_t n, float* out, Scratch& s) const {
+  if (n > kBatch) throw InternalError("BatchDecoder::Evaluate: more queries than a batch");
+  std::copy(coords, coords + n, s.coords.begin());
+  for (std::uint32_t i = 0; i < visits_.size(); ++i) FindTokens(visits_[i], i, n, s);
+  for (std::uint32_t i = static_cast<std::uint32_t>(visits_.size()); i-- > 0;) Combine(visits_[i], i, n, s);
+  const float* root = s.values.data() + visits_[0].value;
+  const std::uint32_t channels = model_.channels;
+  for (std::size_t q = 0; q < n; ++q) {
+    for (std::uint32_t k = 0; k < channels; ++k) out[q * channels + k] = root[k * kBatch + q];
+  }
+}
+
+}  // namespace btf::eval
