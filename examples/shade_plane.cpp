@@ -28,8 +28,8 @@ int main(int argc, char** argv) {
     for (float v : rgb) mean += v;
     mean /= static_cast<double>(rgb.size());
     const auto light = material.LightDistributionAt(0.5f, 0.5f, 0.3f, 0.6f).Sample(0.5f, 0.5f);
-    std::printf("channels %u mean %.6f light %.4f %.4f %.4f pdf %.4f\n", material.Channels(), mean,
-                light.direction[0], light.direction[1], light.direction[2], light.pdf);
+    std::printf("channels %u mean %.6f light %.4f %.4f %.4f pdf %.4f\n", material.Channels(), mean, light.direction[0],
+                light.direction[1], light.direction[2], light.pdf);
     return 0;
   } catch (const btf::eval::Error& e) {
     std::fprintf(stderr, "shade_plane: %s\n", e.what());

@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # fuzzing (scripts/fuzz.sh, tests/fuzz): clang with libFuzzer and the sanitizer runtimes, llvm-symbolizer
   clang libclang-rt-14-dev llvm
+  clang-format  # scripts/format.sh and ctest format_check (.clang-format)
   # scripts (benchmark and study drivers)
   python3
   # Debian packages (scripts/package.sh: CPack runs dpkg-shlibdeps and file) and their test in a

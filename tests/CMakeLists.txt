@@ -30,3 +30,8 @@ function(btfcut_add_gtest name)
 endfunction()
 
 btfcut_add_subdirectories()
+
+# Every tracked C, C++ and OpenCL source as .clang-format has it (issue 16.6): scripts/format.sh
+# rewrites them, this test lists the files that differ.
+add_test(NAME format_check COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/format.sh --check)
+set_tests_properties(format_check PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "files match .clang-format")

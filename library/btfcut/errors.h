@@ -87,18 +87,17 @@ class InternalError : public Error {
 }  // namespace btf
 
 // BTF_CHECK(cond) guards internal invariants; failure is a bug, reported with the location.
-#define BTF_CHECK(cond)                                                                        \
-  do {                                                                                         \
-    if (!(cond)) throw ::btf::InternalError(fmt::format("{}:{}: check failed: {}", __FILE__, \
-                                                        __LINE__, #cond));                     \
+#define BTF_CHECK(cond)                                                                                         \
+  do {                                                                                                          \
+    if (!(cond)) throw ::btf::InternalError(fmt::format("{}:{}: check failed: {}", __FILE__, __LINE__, #cond)); \
   } while (0)
 
 // BTF_CHECK_EQ(a, b) prints both values on failure.
-#define BTF_CHECK_EQ(a, b)                                                                  \
-  do {                                                                                      \
-    const auto& btfA_ = (a);                                                                \
-    const auto& btfB_ = (b);                                                                \
-    if (!(btfA_ == btfB_))                                                                  \
-      throw ::btf::InternalError(fmt::format("{}:{}: check failed: {} == {} ({} vs {})",   \
-                                             __FILE__, __LINE__, #a, #b, btfA_, btfB_));    \
+#define BTF_CHECK_EQ(a, b)                                                                                    \
+  do {                                                                                                        \
+    const auto& btfA_ = (a);                                                                                  \
+    const auto& btfB_ = (b);                                                                                  \
+    if (!(btfA_ == btfB_))                                                                                    \
+      throw ::btf::InternalError(                                                                             \
+          fmt::format("{}:{}: check failed: {} == {} ({} vs {})", __FILE__, __LINE__, #a, #b, btfA_, btfB_)); \
   } while (0)

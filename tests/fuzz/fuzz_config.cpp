@@ -13,14 +13,35 @@ namespace {
 void ReadEverything(const btf::config::Node& node) {
   using btf::config::ByteSize;
   for (const char* name : {"id", "size", "threshold", "texels", "seed", "src", "value", "bits"}) {
-    try { (void)node.Find<double>(name); } catch (const btf::ConfigError&) {}
-    try { (void)node.Find<std::int64_t>(name); } catch (const btf::ConfigError&) {}
-    try { (void)node.Find<unsigned>(name); } catch (const btf::ConfigError&) {}
-    try { (void)node.Find<ByteSize>(name); } catch (const btf::ConfigError&) {}
-    try { (void)node.Find<bool>(name); } catch (const btf::ConfigError&) {}
-    try { (void)node.GetInRange<float>(name, -1.0f, 1.0f, 0.0f); } catch (const btf::ConfigError&) {}
+    try {
+      (void)node.Find<double>(name);
+    } catch (const btf::ConfigError&) {
+    }
+    try {
+      (void)node.Find<std::int64_t>(name);
+    } catch (const btf::ConfigError&) {
+    }
+    try {
+      (void)node.Find<unsigned>(name);
+    } catch (const btf::ConfigError&) {
+    }
+    try {
+      (void)node.Find<ByteSize>(name);
+    } catch (const btf::ConfigError&) {
+    }
+    try {
+      (void)node.Find<bool>(name);
+    } catch (const btf::ConfigError&) {
+    }
+    try {
+      (void)node.GetInRange<float>(name, -1.0f, 1.0f, 0.0f);
+    } catch (const btf::ConfigError&) {
+    }
   }
-  try { (void)node.Text(); } catch (const btf::ConfigError&) {}
+  try {
+    (void)node.Text();
+  } catch (const btf::ConfigError&) {
+  }
   for (const btf::config::Node& child : node.Children()) ReadEverything(child);
 }
 
@@ -36,7 +57,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view more = second == std::string_view::npos ? std::string_view() : rest.substr(second + 1);
   btf::fuzz::WriteInput("inc.xml", reinterpret_cast<const std::uint8_t*>(include.data()), include.size());
   btf::fuzz::WriteInput("more.xml", reinterpret_cast<const std::uint8_t*>(more.data()), more.size());
-  const std::string path = btf::fuzz::WriteInput("top.xml", reinterpret_cast<const std::uint8_t*>(top.data()), top.size());
+  const std::string path =
+      btf::fuzz::WriteInput("top.xml", reinterpret_cast<const std::uint8_t*>(top.data()), top.size());
   try {
     btf::config::Markers markers;
     markers.dataDir = "/data";
@@ -47,7 +69,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     BTF_FUZZ_ASSERT(!doc.EffectiveXml().empty());
     const btf::config::Node root = doc.Root();
     (void)root.Flatten();
-    try { (void)root.Select("//*[@id]"); } catch (const btf::ConfigError&) {}
+    try {
+      (void)root.Select("//*[@id]");
+    } catch (const btf::ConfigError&) {
+    }
     ReadEverything(root);
     root.CheckAllUsed();
   } catch (const btf::Error&) {

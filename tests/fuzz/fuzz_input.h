@@ -17,7 +17,8 @@ namespace btf::fuzz {
 // A folder of this process's own, removed at exit; `name` inside it holds the input.
 inline std::string ScratchFolder() {
   static const std::string folder = [] {
-    const std::filesystem::path base = std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
+    const std::filesystem::path base =
+        std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
     const std::filesystem::path dir = base / ("btfcut-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     static const std::string kept = dir.string();
@@ -38,12 +39,12 @@ inline std::string WriteInput(const std::string& name, const std::uint8_t* data,
 }
 
 // A property that must hold for every input (not a rejected one): a crash libFuzzer reports.
-#define BTF_FUZZ_ASSERT(condition)                                                                  \
-  do {                                                                                              \
-    if (!(condition)) {                                                                             \
+#define BTF_FUZZ_ASSERT(condition)                                                                 \
+  do {                                                                                             \
+    if (!(condition)) {                                                                            \
       std::fprintf(stderr, "fuzz assertion failed: %s (%s:%d)\n", #condition, __FILE__, __LINE__); \
-      std::abort();                                                                                 \
-    }                                                                                               \
+      std::abort();                                                                                \
+    }                                                                                              \
   } while (0)
 
 }  // namespace btf::fuzz

@@ -7,7 +7,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = btf::fuzz::WriteInput("in.stateBTF", data, size);
   try {
     const btf::format::StateBtf state = btf::format::ReadStateBtf(path);
-    for (const auto& n : state.nodes) BTF_FUZZ_ASSERT(n.columns == 0 ? n.words.empty() : n.words.size() % n.columns == 0);
+    for (const auto& n : state.nodes)
+      BTF_FUZZ_ASSERT(n.columns == 0 ? n.words.empty() : n.words.size() % n.columns == 0);
   } catch (const btf::Error&) {
   }
   return 0;

@@ -31,7 +31,8 @@ std::string ReadText(const fs::path& path) {
 void TempSeeds(const fs::path& dir) {
   fs::create_directories(dir);
   for (SampleType type : {SampleType::kU8, SampleType::kF16}) {
-    format::TempBtfHeader h = test::SmallTempHeader(type, type == SampleType::kU8 ? Transfer::kGamma : Transfer::kLinear);
+    format::TempBtfHeader h =
+        test::SmallTempHeader(type, type == SampleType::kU8 ? Transfer::kGamma : Transfer::kLinear);
     const std::string path = (dir / (type == SampleType::kU8 ? "u8_gamma.tempBTF" : "f16.tempBTF")).string();
     format::TempBtfWriter writer(path, h);
     std::vector<std::byte> records(h.material.TexelCount() * h.TexelBytes());
@@ -80,7 +81,8 @@ void PcaSeeds(const fs::path& dir) {
       ch.values = {0.0f, 1.0f};
       ch.ranges.assign(3, {-1.0f, 1.0f});
       ch.codes.resize(pca.ChannelCodes(1));
-      for (std::size_t i = 0; i < ch.codes.size(); ++i) ch.codes[i] = static_cast<std::uint16_t>((i * 53) % (bits == 8 ? 256 : 65536));
+      for (std::size_t i = 0; i < ch.codes.size(); ++i)
+        ch.codes[i] = static_cast<std::uint16_t>((i * 53) % (bits == 8 ? 256 : 65536));
       pca.channels.push_back(ch);
     }
     format::WritePcaBtf((dir / fmt::format("k1_{}bit.pcaBTF", bits)).string(), pca);
@@ -89,7 +91,8 @@ void PcaSeeds(const fs::path& dir) {
 
 void RasterSeeds(const fs::path& dir) {
   fs::create_directories(dir);
-  preview::RasterFileWriter writer((dir / "two_subimages.btfraster").string(), 2, 2, {"directional", "environment"}, {1, 2});
+  preview::RasterFileWriter writer((dir / "two_subimages.btfraster").string(), 2, 2, {"directional", "environment"},
+                                   {1, 2});
   for (int pass = 0; pass < 3; ++pass) {
     preview::LightPass p;
     p.raster.Resize(2, 2);
@@ -122,13 +125,15 @@ void ConfigSeeds(const fs::path& source, const fs::path& dir) {
       from = (*it)[0].second;
     }
     top.append(from, original.cend());
-    WriteText(dir / (fs::path(name).stem().string() + ".xml"), top + std::string(1, '\0') + files[0] + std::string(1, '\0') + files[1]);
+    WriteText(dir / (fs::path(name).stem().string() + ".xml"),
+              top + std::string(1, '\0') + files[0] + std::string(1, '\0') + files[1]);
   }
   WriteText(dir / "markers_and_override.xml",
             "<BTFCut version=\"1.0\"><Tool a=\"BTFCUT_ARG1\"><Window src=\"inc.xml\" size=\"5\"/>"
-            "<Path>BTFCUT_TEMP_DIR/x_BTFCUT_ARG2</Path><Size size=\"1.5GiB\"/></Tool></BTFCut>" + std::string(1, '\0') +
-                "<Window size=\"3\" sigma=\"1.5\" threshold=\"0.97\"><Inner src=\"more.xml\"/></Window>" + std::string(1, '\0') +
-                "<Inner id=\"x\" value=\"1\"/>");
+            "<Path>BTFCUT_TEMP_DIR/x_BTFCUT_ARG2</Path><Size size=\"1.5GiB\"/></Tool></BTFCut>" +
+                std::string(1, '\0') +
+                "<Window size=\"3\" sigma=\"1.5\" threshold=\"0.97\"><Inner src=\"more.xml\"/></Window>" +
+                std::string(1, '\0') + "<Inner id=\"x\" value=\"1\"/>");
 }
 
 void ObjSeeds(const fs::path& dir) {
@@ -141,10 +146,11 @@ void ObjSeeds(const fs::path& dir) {
 
 void RawNameSeeds(const fs::path& dir) {
   // Names from tests/core/preprocessor/names_test.cpp, one layout each, and a view folder.
-  const std::vector<std::pair<std::string, std::string>> names = {
-      {"ubo2003", "00008 tl015 pl120 tv030 pv330.jpg"}, {"ubo2003_short", "1 tl0 pl0 tv0 pv0.JPEG"},
-      {"atrium_hdr", "00008 tl000 pl000 tv075 pv345.hdr"}, {"utia", "tl075_pl345_tv060_pv018.exr"},
-      {"view_folder", "tv090_pv000"}};
+  const std::vector<std::pair<std::string, std::string>> names = {{"ubo2003", "00008 tl015 pl120 tv030 pv330.jpg"},
+                                                                  {"ubo2003_short", "1 tl0 pl0 tv0 pv0.JPEG"},
+                                                                  {"atrium_hdr", "00008 tl000 pl000 tv075 pv345.hdr"},
+                                                                  {"utia", "tl075_pl345_tv060_pv018.exr"},
+                                                                  {"view_folder", "tv090_pv000"}};
   for (const auto& [file, name] : names) WriteText(dir / file, name);
 }
 

@@ -70,8 +70,8 @@ std::string Quote(const std::string& path) { return "'" + path + "'"; }
 bool RunStage(ChainResult& result, const std::string& tool, const std::string& arguments, const TempDir& dir) {
   const auto start = std::chrono::steady_clock::now();
   const ToolResult r = RunTool(tool, arguments + " --quiet", dir.Path().string());
-  result.stages.push_back({tool, r.exitCode, r.err,
-                           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+  result.stages.push_back(
+      {tool, r.exitCode, r.err, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
   return r.exitCode == 0;
 }
 
@@ -172,7 +172,8 @@ std::string ConfigPath(const std::string& config) {
 Stage Preprocess(const std::string& preprocessConfig, const TempDir& dir) {
   ChainResult result;
   RunStage(result, "preprocessor",
-           Quote(ConfigPath(preprocessConfig)) + " " + Quote(dir.File("raw")) + " " + Quote(dir.File("m.tempBTF")), dir);
+           Quote(ConfigPath(preprocessConfig)) + " " + Quote(dir.File("raw")) + " " + Quote(dir.File("m.tempBTF")),
+           dir);
   return result.stages.back();
 }
 
@@ -206,8 +207,8 @@ ChainResult RunChain(const std::string& material, const std::string& preprocessC
 }
 
 double WorstExcessOverTruth(const std::string& material, const std::string& tempBtf, double absolute, double relative) {
-  const synth::Renderer truth(
-      synth::LoadMaterial(DataDir() + "/materials/hard/" + material + ".xml", config::Markers::FromEnvironment({"raw"})));
+  const synth::Renderer truth(synth::LoadMaterial(DataDir() + "/materials/hard/" + material + ".xml",
+                                                  config::Markers::FromEnvironment({"raw"})));
   format::TempBtfReader reader(tempBtf);
   const format::TempBtfHeader& h = reader.Header();
   const std::uint64_t texels = h.material.TexelCount();
@@ -279,7 +280,8 @@ void PrintFigures(const std::string& name, const ChainResult& r) {
       name.c_str(), r.tempBtf.min, r.tempBtf.max, r.onionBtf.min, r.onionBtf.max, r.decoded.min, r.decoded.max,
       q["mean_ssim"].get<double>(), q["relative_rmse"].get<double>(), q["rmse"].get<double>(),
       r.compress["compression_ratio"].get<double>(), r.decodedRelativeRmse, c["mssim"].get<double>(),
-      c["psnr"].is_string() ? c["psnr"].get<std::string>().c_str() : fmt::format("{:.2f}", c["psnr"].get<double>()).c_str(),
+      c["psnr"].is_string() ? c["psnr"].get<std::string>().c_str()
+                            : fmt::format("{:.2f}", c["psnr"].get<double>()).c_str(),
       c["linearRmse"].get<double>(), stages.c_str(), r.Seconds());
 }
 

@@ -35,9 +35,9 @@ struct ValueStats {
 };
 
 struct ChainResult {
-  std::vector<Stage> stages;  // in order, up to and including the first that failed
-  nlohmann::json compress;    // compressor --report
-  nlohmann::json compare;     // previewer compare.xml --report
+  std::vector<Stage> stages;         // in order, up to and including the first that failed
+  nlohmann::json compress;           // compressor --report
+  nlohmann::json compare;            // previewer compare.xml --report
   format::TempBtfHeader tempHeader;  // the measured directions as the Preprocessor read them
   ValueStats tempBtf, onionBtf;
   // The codeBTF decoded by the Evaluator (C++ path, nearest) at every onionBTF grid point of every

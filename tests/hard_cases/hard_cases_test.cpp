@@ -15,8 +15,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <span>
 #include <regex>
+#include <span>
 
 namespace btf::test::hard {
 namespace {
@@ -44,11 +44,11 @@ nlohmann::json CompareAtExposure(const TempDir& dir, int stops) {
   xml = std::regex_replace(xml, std::regex("exposure=\"0\""), "exposure=\"" + std::to_string(stops) + "\"");
   xml = std::regex_replace(xml, std::regex("src=\"\\.\\./scenes/"), "src=\"" + DataDir() + "/scenes/");
   std::ofstream(dir.File("compare_exposed.xml")) << xml;
-  const ToolResult r = RunTool("previewer",
-                               "'" + dir.File("compare_exposed.xml") + "' '" + dir.File("m.tempBTF") + "' '" +
-                                   dir.File("m.codeBTF") + "' '" + dir.File("exposed") + "' --quiet --report '" +
-                                   dir.File("exposed.json") + "'",
-                               dir.Path().string());
+  const ToolResult r =
+      RunTool("previewer",
+              "'" + dir.File("compare_exposed.xml") + "' '" + dir.File("m.tempBTF") + "' '" + dir.File("m.codeBTF") +
+                  "' '" + dir.File("exposed") + "' --quiet --report '" + dir.File("exposed.json") + "'",
+              dir.Path().string());
   EXPECT_EQ(r.exitCode, 0) << r.err;
   return r.exitCode == 0 ? nlohmann::json::parse(Slurp(dir.File("exposed.json"))) : nlohmann::json();
 }
@@ -201,7 +201,8 @@ TEST_F(HardCases, BeyondHalfFloatAsF32Completes) {
   WriteF32Config(dir_);
   if (!Completes("beyond_half", dir_.File("preprocess_f32.xml"))) return;
   EXPECT_GT(r_.tempBtf.max, 1e5);
-  EXPECT_LE(WorstExcessOverTruth("beyond_half", dir_.File("m.tempBTF"), 0.0, 0.0), 0.0) << "f32 stores the EXR's floats";
+  EXPECT_LE(WorstExcessOverTruth("beyond_half", dir_.File("m.tempBTF"), 0.0, 0.0), 0.0)
+      << "f32 stores the EXR's floats";
   ExpectLogLuvQuality(r_, 0.042);
 }
 
@@ -213,7 +214,8 @@ TEST_F(HardCases, NonFiniteSampleStopsThePreprocessor) {
   const std::string damaged = dir_.File("raw/tv030_pv090/tl030_pl045_tv030_pv090.exr");
   ASSERT_TRUE(std::filesystem::exists(damaged));
   const float pixel[3] = {0.1f, std::numeric_limits<float>::quiet_NaN(), 0.1f};
-  image::Write(damaged, 1, 1, 3, image::PixelType::kF32, std::as_bytes(std::span(pixel)), {.jpegQuality = 95, .channelNames = {"R", "G", "B"}});
+  image::Write(damaged, 1, 1, 3, image::PixelType::kF32, std::as_bytes(std::span(pixel)),
+               {.jpegQuality = 95, .channelNames = {"R", "G", "B"}});
   const Stage s = Preprocess("preprocess_utia.xml", dir_);
   std::printf("[ figures ] non-finite sample: preprocessor exit %d: %s", s.exitCode, s.err.c_str());
   EXPECT_EQ(s.exitCode, 1);

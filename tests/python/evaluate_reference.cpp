@@ -31,9 +31,9 @@ int main(int argc, char** argv) {
       options.backend = btf::eval::Backend::kCpu;
       const auto material = btf::eval::Material::Load(argv[1], options);
       const auto& i = material.Info();
-      std::cout << "{\"width\": " << i.width << ", \"height\": " << i.height << ", \"channels\": "
-                << material.Channels() << ", \"hdr\": " << (i.hdr ? "true" : "false") << ", \"counts\": ["
-                << i.counts[0] << ", " << i.counts[1] << ", " << i.counts[2] << ", " << i.counts[3]
+      std::cout << "{\"width\": " << i.width << ", \"height\": " << i.height
+                << ", \"channels\": " << material.Channels() << ", \"hdr\": " << (i.hdr ? "true" : "false")
+                << ", \"counts\": [" << i.counts[0] << ", " << i.counts[1] << ", " << i.counts[2] << ", " << i.counts[3]
                 << "], \"materials\": " << i.materials.size() << "}\n";
       return 0;
     } catch (const btf::eval::Error& e) {

@@ -2,11 +2,11 @@
 // stdout and stderr, so tests check the tools exactly as users run them.
 #pragma once
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <sys/wait.h>
 
 namespace btf::test {
 

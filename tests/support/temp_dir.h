@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 namespace btf::test {
 
@@ -18,8 +18,8 @@ class TempDir {
     const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
     // The pid keeps apart the processes ctest runs in parallel, which matters where a suite-level
     // fixture (no current test) makes its folder.
-    std::string name = (info ? std::string(info->test_suite_name()) + "." + info->name() : "suite") + "." +
-                       std::to_string(getpid());
+    std::string name =
+        (info ? std::string(info->test_suite_name()) + "." + info->name() : "suite") + "." + std::to_string(getpid());
     for (char& c : name) {
       if (c == '/') c = '_';
     }

@@ -30,7 +30,9 @@ int main(int argc, char** argv) {
   auto* group = tool.App().add_option_group("Bonn .btf output");
   group->add_option("--bonn", bonnVariant, "write one Bonn database file instead of images: dfmf, fmf, pvf or bdi")
       ->check(CLI::IsMember({"dfmf", "fmf", "pvf", "bdi"}));
-  group->add_option("--components", bonnOptions.components, "(D)FMF, PVF components (per channel for DFMF, per view for PVF); 0 = full rank")
+  group
+      ->add_option("--components", bonnOptions.components,
+                   "(D)FMF, PVF components (per channel for DFMF, per view for PVF); 0 = full rank")
       ->capture_default_str();
   group->add_option("--color-model", colorModel, "DFMF colour model: 0, 1, 3, 4, 9, 10, 11 or 12 (btflib's numbers)")
       ->check(CLI::IsMember({0, 1, 3, 4, 9, 10, 11, 12}))
@@ -49,9 +51,9 @@ int main(int argc, char** argv) {
     report.Set("material", material.name);
     if (!bonnVariant.empty()) {
       const std::map<std::string, btf::synth::BonnVariant> variants{{"dfmf", btf::synth::BonnVariant::kDfmf},
-                                                                     {"fmf", btf::synth::BonnVariant::kFmf},
-                                                                     {"pvf", btf::synth::BonnVariant::kPvf},
-                                                                     {"bdi", btf::synth::BonnVariant::kBdi}};
+                                                                    {"fmf", btf::synth::BonnVariant::kFmf},
+                                                                    {"pvf", btf::synth::BonnVariant::kPvf},
+                                                                    {"bdi", btf::synth::BonnVariant::kBdi}};
       bonnOptions.variant = variants.at(bonnVariant);
       bonnOptions.colorModel = static_cast<bonn::ColorModel>(colorModel);
       bonnOptions.scalarBytes = static_cast<std::uint8_t>(scalarBytes);
@@ -59,8 +61,7 @@ int main(int argc, char** argv) {
       report.Set("output.file", context.Args()[0]);
       return;
     }
-    const btf::synth::DatasetSummary summary =
-        btf::synth::WriteDataset(material, context.Args()[0], options);
+    const btf::synth::DatasetSummary summary = btf::synth::WriteDataset(material, context.Args()[0], options);
     report.Set("output.dir", context.Args()[0]);
     report.Set("output.images", summary.images);
     report.Set("output.missing", summary.missing);

@@ -49,12 +49,9 @@ nlohmann::json Encoding(const SampleEncoding& e) {
 
 nlohmann::json Container(const format::TexelFileReader& reader) {
   const format::TexelLayout& layout = reader.Layout();
-  return {{"version", reader.Version()},
-          {"file_bytes", reader.FileSize()},
-          {"texels", layout.texelCount},
-          {"texel_bytes", layout.texelBytes},
-          {"texels_per_block", layout.texelsPerBlock},
-          {"blocks", layout.BlockCount()}};
+  return {
+      {"version", reader.Version()},      {"file_bytes", reader.FileSize()},           {"texels", layout.texelCount},
+      {"texel_bytes", layout.texelBytes}, {"texels_per_block", layout.texelsPerBlock}, {"blocks", layout.BlockCount()}};
 }
 
 // The modifiers byte of a codeBTF node (docs/formats.md), by name.
@@ -94,7 +91,8 @@ void CompressedOpening(const nlohmann::json& summary, const Line& line) {
   line("material", m["name"].get<std::string>());
   line("texels", fmt::format("{} x {}, {} channels, {}", m["width"].get<unsigned>(), m["height"].get<unsigned>(),
                              m["channels"].get<unsigned>(), m["dynamic_range"].get<std::string>()));
-  line("discretization", fmt::format("{} x {} x {} x {}", n[0].get<int>(), n[1].get<int>(), n[2].get<int>(), n[3].get<int>()));
+  line("discretization",
+       fmt::format("{} x {} x {} x {}", n[0].get<int>(), n[1].get<int>(), n[2].get<int>(), n[3].get<int>()));
   line("compressor", summary["compressor"].get<std::string>());
 }
 
@@ -125,12 +123,12 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
       summary["container"] = Container(reader.Container());
       summary["material"] = Material(h.material);
       summary["encoding"] = Encoding(h.encoding);
-      summary["discretization"] = {{"view_azimuths_deg", Degrees(d.viewAzimuths)},
-                                   {"view_elevations_deg", Degrees(d.viewElevations)},
-                                   {"alphas_deg", Degrees(d.alphas)},
-                                   {"betas_deg", Degrees(d.betas)},
-                                   {"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(),
-                                               d.betas.size()}}};
+      summary["discretization"] = {
+          {"view_azimuths_deg", Degrees(d.viewAzimuths)},
+          {"view_elevations_deg", Degrees(d.viewElevations)},
+          {"alphas_deg", Degrees(d.alphas)},
+          {"betas_deg", Degrees(d.betas)},
+          {"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(), d.betas.size()}}};
       summary["resampler"] = h.resampler;
       summary["source_directions"] = {{"views", h.sourceViews}, {"lights", h.sourceLights}};
       summary["values_per_texel"] = h.ValuesPerTexel();
@@ -143,15 +141,20 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
       summary["container"] = {{"version", format::FileVersion(path)}, {"file_bytes", format::CodeBtfFileBytes(code)}};
       summary["material"] = Material(code.material);
       const auto& d = code.discretization;
-      summary["discretization"] = {{"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(), d.betas.size()}}};
+      summary["discretization"] = {
+          {"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(), d.betas.size()}}};
       summary["compressor"] = code.compressor;
       summary["source_samples_per_texel"] = code.sourceSamplesPerTexel;
       nlohmann::json nodes = nlohmann::json::array();
       for (const auto& n : code.pipeline.nodes) {
         nlohmann::json children = nlohmann::json::array();
         for (std::uint32_t c : n.children) children.push_back(code.pipeline.nodes[c].id);
-        nodes.push_back({{"id", n.id}, {"type", mlvq::ToString(n.type)}, {"children", children}, {"depth", n.depth},
-                         {"channels", {n.channelFirst, n.channelCount}}, {"scaling", n.scaling},
+        nodes.push_back({{"id", n.id},
+                         {"type", mlvq::ToString(n.type)},
+                         {"children", children},
+                         {"depth", n.depth},
+                         {"channels", {n.channelFirst, n.channelCount}},
+                         {"scaling", n.scaling},
                          {"modifiers", Modifiers(n)}});
       }
       summary["pipeline"] = nodes;
@@ -161,8 +164,12 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
         const auto& n = code.pipeline.nodes[s.node];
         std::uint64_t huffmanGroups = 0;  // column groups stored as canonical Huffman codes
         for (const auto& g : s.codebook.groups) huffmanGroups += g.huffman.empty() ? 0 : 1;
-        books.push_back({{"node", n.id}, {"type", mlvq::ToString(n.type)}, {"entries", s.codebook.rows},
-                         {"columns", n.entry.size()}, {"row_bits", s.codebook.RowBits()}, {"bytes", s.codebook.bits.size()},
+        books.push_back({{"node", n.id},
+                         {"type", mlvq::ToString(n.type)},
+                         {"entries", s.codebook.rows},
+                         {"columns", n.entry.size()},
+                         {"row_bits", s.codebook.RowBits()},
+                         {"bytes", s.codebook.bits.size()},
                          {"huffman_groups", huffmanGroups}});
         total += s.codebook.bits.size();
       }
@@ -171,15 +178,18 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
       nlohmann::json materials = nlohmann::json::array();
       for (std::size_t i = 0; i < code.MaterialCount(); ++i) {
         const MaterialInfo& m = code.MaterialAt(i);
-        const std::uint64_t rootBytes = i == 0 ? code.codebooks.at(0).codebook.bits.size() : code.moreMaterials[i - 1].root.bits.size();
+        const std::uint64_t rootBytes =
+            i == 0 ? code.codebooks.at(0).codebook.bits.size() : code.moreMaterials[i - 1].root.bits.size();
         if (i > 0) total += rootBytes;
-        materials.push_back({{"index", i}, {"name", m.name}, {"width", m.width}, {"height", m.height}, {"root_bytes", rootBytes}});
+        materials.push_back(
+            {{"index", i}, {"name", m.name}, {"width", m.width}, {"height", m.height}, {"root_bytes", rootBytes}});
       }
       summary["materials"] = materials;
       summary["codebooks"] = books;
       summary["codebook_bytes"] = total;
       if (verify) {
-        for (std::size_t i = 0; i < code.MaterialCount(); ++i) format::UnpackCodebooks(path, format::SelectMaterial(code, i));
+        for (std::size_t i = 0; i < code.MaterialCount(); ++i)
+          format::UnpackCodebooks(path, format::SelectMaterial(code, i));
       }
       break;
     }
@@ -211,7 +221,8 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
       summary["container"] = {{"version", format::FileVersion(path)}, {"file_bytes", format::PcaBtfFileBytes(pca)}};
       summary["material"] = Material(pca.material);
       const auto& d = pca.discretization;
-      summary["discretization"] = {{"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(), d.betas.size()}}};
+      summary["discretization"] = {
+          {"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(), d.betas.size()}}};
       summary["compressor"] = pca.compressor;
       summary["source_directions"] = {{"views", pca.sourceViews}, {"lights", pca.sourceLights}};
       summary["transform"] = pca.transform;
@@ -232,14 +243,17 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
 
 std::string SummaryText(const nlohmann::json& summary) {
   std::string text;
-  const auto line = [&](const std::string& key, const std::string& value) { text += fmt::format("{:<22} {}\n", key + ":", value); };
+  const auto line = [&](const std::string& key, const std::string& value) {
+    text += fmt::format("{:<22} {}\n", key + ":", value);
+  };
   if (summary["format"] == "codeBTF") {
     CompressedOpening(summary, line);
     if (summary["materials"].size() > 1) {
       for (const auto& mat : summary["materials"]) {
         line(fmt::format("material {}", mat["index"].get<std::size_t>()),
-             fmt::format("{} ({} x {} texels, root codebook {} bytes)", mat["name"].get<std::string>(), mat["width"].get<unsigned>(),
-                         mat["height"].get<unsigned>(), mat["root_bytes"].get<std::uint64_t>()));
+             fmt::format("{} ({} x {} texels, root codebook {} bytes)", mat["name"].get<std::string>(),
+                         mat["width"].get<unsigned>(), mat["height"].get<unsigned>(),
+                         mat["root_bytes"].get<std::uint64_t>()));
       }
     }
     line("pipeline nodes", std::to_string(summary["pipeline"].size()));
@@ -247,8 +261,8 @@ std::string SummaryText(const nlohmann::json& summary) {
     for (const auto& b : summary["codebooks"]) {
       line("codebook " + b["node"].get<std::string>(),
            fmt::format("{} entries x {} columns, {} bits per entry, {} bytes ({})", b["entries"].get<std::uint64_t>(),
-                       b["columns"].get<std::uint64_t>(), b["row_bits"].get<std::uint64_t>(), b["bytes"].get<std::uint64_t>(),
-                       b["type"].get<std::string>()));
+                       b["columns"].get<std::uint64_t>(), b["row_bits"].get<std::uint64_t>(),
+                       b["bytes"].get<std::uint64_t>(), b["type"].get<std::string>()));
     }
     line("codebook bytes", std::to_string(summary["codebook_bytes"].get<std::uint64_t>()));
     if (summary.contains("verified")) line("checks", "all indices in range, all values finite");
@@ -263,11 +277,12 @@ std::string SummaryText(const nlohmann::json& summary) {
                               summary["stage_texels"].get<std::uint64_t>()));
     for (const auto& n : summary["nodes"]) {
       line(fmt::format("node {}", n["index"].get<std::size_t>()),
-           fmt::format("{} rows x {} columns, {} extra words", n["rows"].get<std::uint64_t>(), n["columns"].get<std::uint32_t>(),
-                       n["extra_words"].get<std::uint64_t>()));
+           fmt::format("{} rows x {} columns, {} extra words", n["rows"].get<std::uint64_t>(),
+                       n["columns"].get<std::uint32_t>(), n["extra_words"].get<std::uint64_t>()));
     }
     const std::string f = summary["fingerprint"].get<std::string>();
-    line("fingerprint", fmt::format("{} bytes, starts '{}'", f.size(), f.substr(0, std::min<std::size_t>(f.find('\n'), 60))));
+    line("fingerprint",
+         fmt::format("{} bytes, starts '{}'", f.size(), f.substr(0, std::min<std::size_t>(f.find('\n'), 60))));
     return text;
   }
   if (summary["format"] == "pcaBTF") {
@@ -275,7 +290,8 @@ std::string SummaryText(const nlohmann::json& summary) {
     line("transform", std::to_string(summary["transform"].get<unsigned>()));
     line("bits per code", std::to_string(summary["bits"].get<unsigned>()));
     for (const auto& c : summary["channels"]) {
-      line("channel " + c["name"].get<std::string>(), fmt::format("{} components", c["components"].get<std::uint32_t>()));
+      line("channel " + c["name"].get<std::string>(),
+           fmt::format("{} components", c["components"].get<std::uint32_t>()));
     }
     if (summary.contains("verified")) line("checks", "every field, size and section checksum");
     return text;
@@ -317,8 +333,9 @@ std::string SummaryText(const nlohmann::json& summary) {
     line("alphas deg", list(d["alphas_deg"]));
     line("betas deg", list(d["betas_deg"]));
     line("resampler", summary["resampler"].get<std::string>());
-    line("measured directions", fmt::format("{} views x {} lights", summary["source_directions"]["views"].get<unsigned>(),
-                                            summary["source_directions"]["lights"].get<unsigned>()));
+    line("measured directions",
+         fmt::format("{} views x {} lights", summary["source_directions"]["views"].get<unsigned>(),
+                     summary["source_directions"]["lights"].get<unsigned>()));
     line("values per texel", std::to_string(summary["values_per_texel"].get<std::uint64_t>()));
   }
   line("blocks", fmt::format("{} of {} texels ({} bytes per texel)", c["blocks"].get<std::uint64_t>(),

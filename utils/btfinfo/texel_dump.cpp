@@ -37,7 +37,8 @@ std::string TempCsv(const std::string& path, std::uint32_t x, std::uint32_t y) {
   CheckTexel(path, h.material, x, y);
   std::vector<float> values(h.SamplesPerTexel());
   reader.ReadLinear(std::uint64_t{y} * h.material.width + x, 1, values);
-  std::string csv = "view_elevation_deg,view_azimuth_deg,light_elevation_deg,light_azimuth_deg" + ChannelColumns(h.material) + "\n";
+  std::string csv =
+      "view_elevation_deg,view_azimuth_deg,light_elevation_deg,light_azimuth_deg" + ChannelColumns(h.material) + "\n";
   for (std::size_t v = 0; v < h.views.size(); ++v) {
     for (std::size_t l = 0; l < h.lights.size(); ++l) {
       csv += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}", Degrees(h.views[v].elevation), Degrees(h.views[v].azimuth),
@@ -78,9 +79,12 @@ std::string OnionCsv(const std::string& path, std::uint32_t x, std::uint32_t y) 
 
 std::string TexelCsv(const std::string& path, std::uint32_t x, std::uint32_t y) {
   switch (format::DetectKind(path)) {
-    case format::Kind::kTempBtf: return TempCsv(path, x, y);
-    case format::Kind::kOnionBtf: return OnionCsv(path, x, y);
-    default: throw Error(fmt::format("{}: --texel works on tempBTF and onionBTF files", path));
+    case format::Kind::kTempBtf:
+      return TempCsv(path, x, y);
+    case format::Kind::kOnionBtf:
+      return OnionCsv(path, x, y);
+    default:
+      throw Error(fmt::format("{}: --texel works on tempBTF and onionBTF files", path));
   }
 }
 

@@ -63,7 +63,8 @@ void DependentLoads(benchmark::State& state) {
   MakeRandomCycle(storage);
   const Line* lines = storage.lines;
   std::vector<std::uint32_t> at(static_cast<std::size_t>(chains));
-  for (int c = 0; c < chains; ++c) at[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(c * 7919 % storage.count);
+  for (int c = 0; c < chains; ++c)
+    at[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(c * 7919 % storage.count);
   constexpr int kSteps = 4096;
   for (auto _ : state) {
     for (int s = 0; s < kSteps; ++s) {
@@ -91,7 +92,8 @@ void StreamRead(benchmark::State& state) {
     for (std::size_t i = 0; i < share; ++i) sum += begin[i];
     benchmark::DoNotOptimize(sum);
   }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(share * sizeof(std::uint64_t)));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) *
+                          static_cast<std::int64_t>(share * sizeof(std::uint64_t)));
 }
 BENCHMARK(StreamRead)->Threads(1)->Threads(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <type_traits>
 
 namespace btf::eval {
 
@@ -52,7 +53,11 @@ std::uint32_t BatchDecoder::Plan(std::uint32_t node, std::int32_t parent, Source
   const mlvq::NodeLayout& n = nodes[node];
   const auto index = static_cast<std::uint32_t>(visits_.size());
   const std::uint32_t inherited = parent < 0 ? 0 : visits_[static_cast<std::size_t>(parent)].slot;
-  Visit v{.node = node, .parent = parent, .source = source, .tap = tap, .offset = offset,
+  Visit v{.node = node,
+          .parent = parent,
+          .source = source,
+          .tap = tap,
+          .offset = offset,
           .slot = n.HasSymmetry() ? slots_++ : inherited};
   if (valueAt >= 0) {
     v.value = static_cast<std::uint32_t>(valueAt);  // the parent's block (or its channels): combined in place
@@ -74,12 +79,15 @@ std::uint32_t BatchDecoder::Plan(std::uint32_t node, std::int32_t parent, Source
       break;
     }
     case NodeType::kFindOrPass:
-    case NodeType::kLookup: children.push_back(Plan(n.children[0], index, Source::kRow, 0, 0, shared)); break;
+    case NodeType::kLookup:
+      children.push_back(Plan(n.children[0], index, Source::kRow, 0, 0, shared));
+      break;
     case NodeType::kFindOrSplit:
       children.push_back(Plan(n.children[0], index, Source::kSplit, 0, 0, shared));
       if (interpolate) children.push_back(Plan(n.children[0], index, Source::kSplit, 1, 0, -1));
       break;
-    case NodeType::kFindOrSave: break;
+    case NodeType::kFindOrSave:
+      break;
     case NodeType::kSplitChannels: {
       std::uint32_t at = 0;
       for (std::uint32_t child : n.children) {
@@ -91,7 +99,8 @@ std::uint32_t BatchDecoder::Plan(std::uint32_t node, std::int32_t parent, Source
     }
     case NodeType::kTransform:
       // In place per query: all three inputs are read before the outputs are written.
-      children.push_back(Plan(n.children[0], index, Source::kSame, 0, 0, n.outputChannels == n.channelCount ? shared : -1));
+      children.push_back(
+          Plan(n.children[0], index, Source::kSame, 0, 0, n.outputChannels == n.channelCount ? shared : -1));
       break;
   }
   visits_[index].children = std::move(children);
@@ -119,7 +128,8 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
     const std::uint32_t* words = book.words.data();
     const std::uint64_t columns = book.columns;
     switch (v.source) {
-      case Source::kNone: break;
+      case Source::kNone:
+        break;
       case Source::kTexel:
         for (std::size_t q = 0; q < n; ++q) {
           const Coords& c = parentCoords[q];
@@ -183,7 +193,8 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
       }
       break;
     }
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -227,20 +238,30 @@ void BatchDecoder::LeafValues(const Visit& v, std::uint32_t index, std::size_t n
   const std::uint32_t count = node.channelCount;
   const bool interpolate = interpolation_ != BTF_INTERP_NEAREST;
   const auto& strides = strides_[v.node];
-  std::vector<float> wide(count);
-  const auto each = [&](auto sum) {
+  std::vector<float> wide(count > 3 ? count : 0);  // multispectral leaves only: no allocation per batch
+  // One instantiation per channel count, so that the corner sums inline into the loop.
+  const auto each = [&](auto channels) {
     for (std::size_t q = 0; q < n; ++q) {
       const std::uint32_t* row = book.words.data() + std::uint64_t{tokens[q][0]} * book.columns;
       float scale = 1.0f;
       if (node.scaling) scale = WordFloat(tokens[q][1]);
-      sum(row, coords[q], node.depth, count, strides, interpolate, node.scaling ? &scale : nullptr, out + q, wide.data());
+      SumCorners<decltype(channels)::value>(row, coords[q], node.depth, count, strides, interpolate,
+                                            node.scaling ? &scale : nullptr, out + q, wide.data());
     }
   };
   switch (count) {
-    case 1: each(SumCorners<1>); break;
-    case 2: each(SumCorners<2>); break;
-    case 3: each(SumCorners<3>); break;
-    default: each(SumCorners<0>); break;
+    case 1:
+      each(std::integral_constant<std::uint32_t, 1>{});
+      break;
+    case 2:
+      each(std::integral_constant<std::uint32_t, 2>{});
+      break;
+    case 3:
+      each(std::integral_constant<std::uint32_t, 3>{});
+      break;
+    default:
+      each(std::integral_constant<std::uint32_t, 0>{});
+      break;
   }
 }
 
@@ -278,13 +299,18 @@ void BatchDecoder::Combine(const Visit& v, std::uint32_t index, std::size_t n, S
       }
       break;
     case NodeType::kFindOrPass:
-    case NodeType::kLookup: scale(); break;
+    case NodeType::kLookup:
+      scale();
+      break;
     case NodeType::kFindOrSplit:
       if (v.children.size() == 2) lerp(out, out, child(1), [&](std::size_t q) { return coords[q].d[node.depth].w; });
       scale();
       break;
-    case NodeType::kFindOrSave: LeafValues(v, index, n, s); break;
-    case NodeType::kSplitChannels: break;
+    case NodeType::kFindOrSave:
+      LeafValues(v, index, n, s);
+      break;
+    case NodeType::kSplitChannels:
+      break;
     case NodeType::kTransform: {
       const float* in = child(0);
       if (node.transform == BTF_TRANSFORM_IDENTITY) {

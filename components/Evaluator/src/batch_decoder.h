@@ -50,8 +50,8 @@ class BatchDecoder {
     Source source = Source::kNone;
     std::uint32_t tap = 0;
     std::uint32_t offset = 0;
-    std::uint32_t slot = 0;      // coordinates slot (a node with symmetry maps its parent's)
-    std::uint32_t value = 0;     // first float of its value block in Scratch::values
+    std::uint32_t slot = 0;               // coordinates slot (a node with symmetry maps its parent's)
+    std::uint32_t value = 0;              // first float of its value block in Scratch::values
     std::vector<std::uint32_t> children;  // visit indices, in the reference's order
   };
 
@@ -67,7 +67,7 @@ class BatchDecoder {
   std::vector<Visit> visits_;  // pre-order: every parent before its children
   std::uint32_t slots_ = 1;
   std::uint32_t valueFloats_ = 0;
-  std::vector<std::uint32_t> childWidth_;         // by node: token words of its (first) child
+  std::vector<std::uint32_t> childWidth_;              // by node: token words of its (first) child
   std::vector<std::array<std::uint64_t, 4>> strides_;  // by node (FindOrSave): samples per step
 };
 

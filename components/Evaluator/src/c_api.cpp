@@ -43,9 +43,7 @@ btfcut_status Guard(F&& body) {
 // keeping each OpenCL launch large.
 constexpr std::size_t kArrayChunk = 65536;
 
-bool HasView(const btfcut_query_arrays* q) {
-  return q && q->x && q->y && q->view[0] && q->view[1] && q->view[2];
-}
+bool HasView(const btfcut_query_arrays* q) { return q && q->x && q->y && q->view[0] && q->view[1] && q->view[2]; }
 
 bool HasLight(const btfcut_query_arrays* q) { return q->light[0] && q->light[1] && q->light[2]; }
 
@@ -138,8 +136,8 @@ btfcut_status btfcut_get_info(const btfcut_material* material, btfcut_info* info
   });
 }
 
-btfcut_status btfcut_evaluate(btfcut_material* material, const btfcut_query* queries, size_t count,
-                              int interpolation, int wrap, float* out) {
+btfcut_status btfcut_evaluate(btfcut_material* material, const btfcut_query* queries, size_t count, int interpolation,
+                              int wrap, float* out) {
   if (!material || (count > 0 && (!queries || !out))) {
     return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_evaluate: null argument");
   }
@@ -155,23 +153,22 @@ btfcut_status btfcut_evaluate(btfcut_material* material, const btfcut_query* que
   });
 }
 
-btfcut_status btfcut_sample_light(const btfcut_material* material, float x, float y,
-                                  float view_azimuth, float view_elevation, float u1, float u2,
-                                  int wrap, float* direction, float* pdf) {
+btfcut_status btfcut_sample_light(const btfcut_material* material, float x, float y, float view_azimuth,
+                                  float view_elevation, float u1, float u2, int wrap, float* direction, float* pdf) {
   if (!material || !direction || !pdf) {
     return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_sample_light: null argument");
   }
   return Guard([&] {
-    const auto d = material->material.LightDistributionAt(x, y, view_azimuth, view_elevation,
-                                                          static_cast<btf::eval::Wrap>(wrap));
+    const auto d =
+        material->material.LightDistributionAt(x, y, view_azimuth, view_elevation, static_cast<btf::eval::Wrap>(wrap));
     const btf::eval::LightSample s = d.Sample(u1, u2);
     for (int k = 0; k < 3; ++k) direction[k] = s.direction[k];
     *pdf = s.pdf;
   });
 }
 
-btfcut_status btfcut_evaluate_arrays(btfcut_material* material, const btfcut_query_arrays* queries,
-                                     size_t count, int interpolation, int wrap, float* out) {
+btfcut_status btfcut_evaluate_arrays(btfcut_material* material, const btfcut_query_arrays* queries, size_t count,
+                                     int interpolation, int wrap, float* out) {
   if (!material || (count > 0 && (!HasView(queries) || !HasLight(queries) || !out))) {
     return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_evaluate_arrays: null argument");
   }
@@ -189,8 +186,8 @@ btfcut_status btfcut_evaluate_arrays(btfcut_material* material, const btfcut_que
 btfcut_status btfcut_sample_light_arrays(const btfcut_material* material, const btfcut_query_arrays* queries,
                                          const float* u1, const float* u2, size_t count, int wrap,
                                          float* const light_out[3], float* pdf) {
-  if (!material || (count > 0 && (!HasView(queries) || !u1 || !u2 || !light_out || !light_out[0] ||
-                                  !light_out[1] || !light_out[2] || !pdf))) {
+  if (!material || (count > 0 && (!HasView(queries) || !u1 || !u2 || !light_out || !light_out[0] || !light_out[1] ||
+                                  !light_out[2] || !pdf))) {
     return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_sample_light_arrays: null argument");
   }
   return Guard([&] {
@@ -207,8 +204,8 @@ btfcut_status btfcut_sample_light_arrays(const btfcut_material* material, const 
   });
 }
 
-btfcut_status btfcut_light_pdf_arrays(const btfcut_material* material, const btfcut_query_arrays* queries,
-                                      size_t count, int wrap, float* pdf) {
+btfcut_status btfcut_light_pdf_arrays(const btfcut_material* material, const btfcut_query_arrays* queries, size_t count,
+                                      int wrap, float* pdf) {
   if (!material || (count > 0 && (!HasView(queries) || !HasLight(queries) || !pdf))) {
     return Fail(BTFCUT_ERROR_INVALID_ARGUMENT, "btfcut_light_pdf_arrays: null argument");
   }

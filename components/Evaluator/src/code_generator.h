@@ -12,11 +12,11 @@ namespace btf::eval {
 
 // What one node contributes.
 struct NodeCode {
-  std::string declarations;  // prototypes, structures
-  std::string globals;       // members of BtfGlobals (pointers to the node's codebook)
-  std::string parameters;    // kernel parameters carrying those globals
+  std::string declarations;    // prototypes, structures
+  std::string globals;         // members of BtfGlobals (pointers to the node's codebook)
+  std::string parameters;      // kernel parameters carrying those globals
   std::string initialization;  // copies the parameters into BtfGlobals
-  std::string functions;     // Evaluate_<NodeID> and helpers
+  std::string functions;       // Evaluate_<NodeID> and helpers
 };
 
 struct GeneratedProgram {

@@ -39,8 +39,8 @@ void CpuDecoder::Evaluate(const Coords& c, int interpolation, float* out, float*
   Eval(0, nullptr, c, interpolation, out, scratch);
 }
 
-void CpuDecoder::Eval(std::uint32_t index, const std::uint32_t* token, const Coords& query,
-                      int interpolation, float* out, float* scratch) const {
+void CpuDecoder::Eval(std::uint32_t index, const std::uint32_t* token, const Coords& query, int interpolation,
+                      float* out, float* scratch) const {
   const mlvq::NodeLayout& node = model_.code.pipeline.nodes[index];
   // The rotating and mirroring modifiers: this node and its subtree read the stored block through
   // the token's symmetry, i.e. at the mapped taps (common/azimuth_symmetry.h).
@@ -84,18 +84,16 @@ void CpuDecoder::Eval(std::uint32_t index, const std::uint32_t* token, const Coo
     }
     case NodeType::kFindOrPass:
     case NodeType::kLookup:
-      Eval(node.children[0], book.words.data() + std::uint64_t{token[0]} * book.columns, c,
-           interpolation, out, scratch);
+      Eval(node.children[0], book.words.data() + std::uint64_t{token[0]} * book.columns, c, interpolation, out,
+           scratch);
       scale();
       break;
     case NodeType::kFindOrSplit: {
       const std::uint32_t* row = book.words.data() + std::uint64_t{token[0]} * book.columns;
       const shared::BtfTaps& t = c.d[node.depth];
-      Eval(node.children[0], row + std::uint64_t{t.i0} * info.childWidth, c, interpolation, out,
-           scratch);
+      Eval(node.children[0], row + std::uint64_t{t.i0} * info.childWidth, c, interpolation, out, scratch);
       if (interpolate) {
-        Eval(node.children[0], row + std::uint64_t{t.i1} * info.childWidth, c, interpolation,
-             tmp, scratch);
+        Eval(node.children[0], row + std::uint64_t{t.i1} * info.childWidth, c, interpolation, tmp, scratch);
         lerpInto(out, tmp, t.w);
       }
       scale();

@@ -51,8 +51,8 @@ auto Translate(F&& body) -> decltype(body()) {
 void CheckSizes(std::size_t queries, std::size_t outputs, std::uint32_t channels) {
   if (outputs != queries * channels) {
     throw eval::Error(ErrorCode::kInvalidArgument,
-                      fmt::format("output holds {} floats; {} queries of {} channels need {}",
-                                  outputs, queries, channels, queries * channels));
+                      fmt::format("output holds {} floats; {} queries of {} channels need {}", outputs, queries,
+                                  channels, queries * channels));
   }
 }
 
@@ -94,8 +94,7 @@ struct Material::Impl {
   double loadSeconds = 0;
 
   // records: 6 (spherical) or 8 (Cartesian) floats per query.
-  void RunCpu(const float* records, std::size_t count, bool cartesian, int mode, int wrap,
-              float* out) const {
+  void RunCpu(const float* records, std::size_t count, bool cartesian, int mode, int wrap, float* out) const {
     const std::uint32_t channels = model.channels;
     const auto coordsOf = [&](std::size_t i) {
       const float* q = records + i * (cartesian ? 8 : 6);
@@ -215,8 +214,7 @@ void Material::Evaluate(std::span<const Query> queries, std::span<float> out, co
   });
 }
 
-void Material::Evaluate(std::span<const CartesianQuery> queries, std::span<float> out,
-                        const EvalSettings& s) {
+void Material::Evaluate(std::span<const CartesianQuery> queries, std::span<float> out, const EvalSettings& s) {
   Translate([&] {
     CheckSizes(queries.size(), out.size(), Channels());
     const int mode = Mode(s.interpolation), wrap = WrapMode(s.wrap);
@@ -227,27 +225,24 @@ void Material::Evaluate(std::span<const CartesianQuery> queries, std::span<float
   });
 }
 
-void Material::EvaluateCpu(std::span<const Query> queries, std::span<float> out,
-                           const EvalSettings& s) const {
+void Material::EvaluateCpu(std::span<const Query> queries, std::span<float> out, const EvalSettings& s) const {
   Translate([&] {
     CheckSizes(queries.size(), out.size(), Channels());
-    impl_->RunCpu(reinterpret_cast<const float*>(queries.data()), queries.size(), false,
-                  Mode(s.interpolation), WrapMode(s.wrap), out.data());
+    impl_->RunCpu(reinterpret_cast<const float*>(queries.data()), queries.size(), false, Mode(s.interpolation),
+                  WrapMode(s.wrap), out.data());
   });
 }
 
-void Material::EvaluateCpu(std::span<const CartesianQuery> queries, std::span<float> out,
-                           const EvalSettings& s) const {
+void Material::EvaluateCpu(std::span<const CartesianQuery> queries, std::span<float> out, const EvalSettings& s) const {
   Translate([&] {
     CheckSizes(queries.size(), out.size(), Channels());
-    impl_->RunCpu(reinterpret_cast<const float*>(queries.data()), queries.size(), true,
-                  Mode(s.interpolation), WrapMode(s.wrap), out.data());
+    impl_->RunCpu(reinterpret_cast<const float*>(queries.data()), queries.size(), true, Mode(s.interpolation),
+                  WrapMode(s.wrap), out.data());
   });
 }
 
 void Material::EvaluateImage(std::uint32_t width, std::uint32_t height, std::span<const float> coordsA,
-                             std::span<const float> coordsB, std::span<float> out,
-                             const EvalSettings& s) {
+                             std::span<const float> coordsB, std::span<float> out, const EvalSettings& s) {
   Translate([&] {
     const std::size_t n = std::size_t{width} * height * 4;
     if (coordsA.size() != n || coordsB.size() != n || out.size() != n) {
@@ -255,8 +250,8 @@ void Material::EvaluateImage(std::uint32_t width, std::uint32_t height, std::spa
     }
     if (!impl_->cl) throw eval::Error(ErrorCode::kOpenCL, "EvaluateImage needs the OpenCL path");
     if (Channels() > 4) throw eval::Error(ErrorCode::kInvalidArgument, "EvaluateImage: more than 4 channels");
-    impl_->cl->EvaluateImage(width, height, coordsA.data(), coordsB.data(), Mode(s.interpolation),
-                             WrapMode(s.wrap), out.data());
+    impl_->cl->EvaluateImage(width, height, coordsA.data(), coordsB.data(), Mode(s.interpolation), WrapMode(s.wrap),
+                             out.data());
   });
 }
 
@@ -266,8 +261,8 @@ std::string Material::GeneratedSource(Interpolation interpolation) const {
 
 // Importance sampling of the light: the table of the nearest-neighbour BTF's luminance over the
 // (alpha, beta) cells of the discretization at the query's texel and nearest view sample.
-LightDistribution Material::LightDistributionAt(float x, float y, float viewAzimuth,
-                                                float viewElevation, Wrap wrap) const {
+LightDistribution Material::LightDistributionAt(float x, float y, float viewAzimuth, float viewElevation,
+                                                Wrap wrap) const {
   return Translate([&] {
     const Model& m = impl_->model;
     LightDistribution d;
@@ -296,8 +291,8 @@ LightDistribution Material::LightDistributionAt(float x, float y, float viewAzim
         double l = 0;
         for (std::uint32_t k = 0; k < m.channels; ++k) l += double(impl_->luminance[k]) * value[k];
         if (!(l > 0) || !std::isfinite(l)) l = 0;
-        const double area = (double(d.alphaEdges_[i + 1]) - d.alphaEdges_[i]) *
-                            (double(d.sinBetaEdges_[j + 1]) - d.sinBetaEdges_[j]);
+        const double area =
+            (double(d.alphaEdges_[i + 1]) - d.alphaEdges_[i]) * (double(d.sinBetaEdges_[j + 1]) - d.sinBetaEdges_[j]);
         luminance[i * nb + j] = l;
         weight[i * nb + j] = l * area;
         total += l * area;
@@ -310,8 +305,8 @@ LightDistribution Material::LightDistributionAt(float x, float y, float viewAzim
       for (std::size_t k = 0; k < weight.size(); ++k) {
         const std::size_t i = k / nb, j = k % nb;
         luminance[k] = 1;
-        weight[k] = (double(d.alphaEdges_[i + 1]) - d.alphaEdges_[i]) *
-                    (double(d.sinBetaEdges_[j + 1]) - d.sinBetaEdges_[j]);
+        weight[k] =
+            (double(d.alphaEdges_[i + 1]) - d.alphaEdges_[i]) * (double(d.sinBetaEdges_[j + 1]) - d.sinBetaEdges_[j]);
         total += weight[k];
       }
       d.total_ = 0;
@@ -336,8 +331,8 @@ namespace {
 constexpr std::size_t kMaxCachedDistributions = 8192;
 
 template <typename PerQuery>
-void ForEachLightQuery(const Material& material, const Model& m, std::span<const CartesianQuery> queries,
-                              Wrap wrap, PerQuery&& perQuery) {
+void ForEachLightQuery(const Material& material, const Model& m, std::span<const CartesianQuery> queries, Wrap wrap,
+                       PerQuery&& perQuery) {
   std::unordered_map<std::uint64_t, LightDistribution> cache;
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const CartesianQuery& q = queries[i];
@@ -371,7 +366,8 @@ void Material::SampleLights(std::span<const CartesianQuery> queries, std::span<c
 
 void Material::LightPdfs(std::span<const CartesianQuery> queries, std::span<float> out, Wrap wrap) const {
   Translate([&] {
-    if (out.size() != queries.size()) throw eval::Error(ErrorCode::kInvalidArgument, "LightPdfs: out needs one entry per query");
+    if (out.size() != queries.size())
+      throw eval::Error(ErrorCode::kInvalidArgument, "LightPdfs: out needs one entry per query");
     ForEachLightQuery(*this, impl_->model, queries, wrap, [&](std::size_t i, const LightDistribution& d, float az) {
       out[i] = d.PdfFrom(az, queries[i].light);
     });

@@ -52,12 +52,13 @@ Model LoadModel(const std::string& path, const std::string& materialName, std::u
     if (!materialName.empty()) {
       const auto found = format::FindMaterial(file, materialName);
       if (!found) {
-        throw UsageError(fmt::format("{}: no material '{}' (the file holds {})", path, materialName, fmt::join(m.materials, ", ")));
+        throw UsageError(
+            fmt::format("{}: no material '{}' (the file holds {})", path, materialName, fmt::join(m.materials, ", ")));
       }
       materialIndex = static_cast<std::uint32_t>(*found);
     } else if (materialIndex >= file.MaterialCount()) {
-      throw UsageError(fmt::format("{}: no material {} (the file holds {}: 0..{})", path, materialIndex, file.MaterialCount(),
-                                   file.MaterialCount() - 1));
+      throw UsageError(fmt::format("{}: no material {} (the file holds {}: 0..{})", path, materialIndex,
+                                   file.MaterialCount(), file.MaterialCount() - 1));
     }
     m.materialIndex = materialIndex;
     m.code = format::SelectMaterial(file, materialIndex);

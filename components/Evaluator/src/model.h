@@ -14,11 +14,11 @@ namespace btf::eval {
 
 struct Model {
   std::string path;
-  format::CodeBtf code;  // the chosen material's view (format::SelectMaterial) of the file
+  format::CodeBtf code;                // the chosen material's view (format::SelectMaterial) of the file
   std::vector<std::string> materials;  // names of every material of the file, in order
   std::uint32_t materialIndex = 0;     // the chosen one
-  std::vector<mlvq::Codebook> books;  // by node; empty for nodes without a codebook
-  std::vector<float> axes[4];         // thetaV, phiV, alpha, beta sample coordinates (float)
+  std::vector<mlvq::Codebook> books;   // by node; empty for nodes without a codebook
+  std::vector<float> axes[4];          // thetaV, phiV, alpha, beta sample coordinates (float)
   std::uint32_t counts[4] = {};
   // 1 / step of an axis whose samples are uniform (closed-form taps), 0 otherwise (BtfAxisIndex).
   float inverseSteps[4] = {};

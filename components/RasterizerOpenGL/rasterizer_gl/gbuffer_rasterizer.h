@@ -26,12 +26,12 @@ struct PinholeCamera {
 // flipped on read-back). Vectors are unit; meaningless where valid[p] == 0.
 struct GBuffer {
   int width = 0, height = 0;
-  std::vector<glm::vec2> uv;        // the mesh's (u, v)
-  std::vector<glm::vec3> view;      // towards the camera, local frame (z = normal)
-  std::vector<glm::vec3> tangent;   // local x in world space
-  std::vector<glm::vec3> bitangent; // local y in world space
-  std::vector<glm::vec3> normal;    // local z in world space
-  std::vector<std::uint8_t> valid;  // 1 where a front face was drawn
+  std::vector<glm::vec2> uv;         // the mesh's (u, v)
+  std::vector<glm::vec3> view;       // towards the camera, local frame (z = normal)
+  std::vector<glm::vec3> tangent;    // local x in world space
+  std::vector<glm::vec3> bitangent;  // local y in world space
+  std::vector<glm::vec3> normal;     // local z in world space
+  std::vector<std::uint8_t> valid;   // 1 where a front face was drawn
   std::size_t PixelCount() const { return static_cast<std::size_t>(width) * height; }
 };
 

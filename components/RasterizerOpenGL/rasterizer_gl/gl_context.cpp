@@ -5,7 +5,9 @@
 #include "btfcut/errors.h"
 #include "btfcut/log.h"
 
+// epoxy first: GLFW's header includes the system GL header unless a loader's came before.
 #include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 
 #include <mutex>
@@ -28,7 +30,8 @@ void InitGlfw() {
   if (gGlfwReady) return;
   glfwSetErrorCallback(OnGlfwError);
   if (!glfwInit())
-    throw Error(fmt::format("cannot initialise GLFW ({}); OpenGL needs an X display: run under `xvfb-run -a`", gLastGlfwError));
+    throw Error(
+        fmt::format("cannot initialise GLFW ({}); OpenGL needs an X display: run under `xvfb-run -a`", gLastGlfwError));
   gGlfwReady = true;
 }
 

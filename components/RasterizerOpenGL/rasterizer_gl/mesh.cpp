@@ -68,12 +68,18 @@ class ObjParser {
       if (s.empty()) continue;
       const std::vector<std::string_view> parts = Split(s);
       const std::string_view key = parts[0];
-      if (key == "v") positions_.push_back(Vec<3>(parts, "v x y z"));
-      else if (key == "vn") normals_.push_back(Vec<3>(parts, "vn x y z"));
-      else if (key == "vt") Uv(parts);
-      else if (key == "f") Face(parts);
-      else if (key == "o" || key == "g" || key == "s" || key == "usemtl" || key == "mtllib") continue;
-      else Fail(fmt::format("unsupported OBJ statement '{}' (v, vt, vn, f, o, g, s, usemtl, mtllib)", key));
+      if (key == "v")
+        positions_.push_back(Vec<3>(parts, "v x y z"));
+      else if (key == "vn")
+        normals_.push_back(Vec<3>(parts, "vn x y z"));
+      else if (key == "vt")
+        Uv(parts);
+      else if (key == "f")
+        Face(parts);
+      else if (key == "o" || key == "g" || key == "s" || key == "usemtl" || key == "mtllib")
+        continue;
+      else
+        Fail(fmt::format("unsupported OBJ statement '{}' (v, vt, vn, f, o, g, s, usemtl, mtllib)", key));
     }
     if (mesh_.indices.empty()) throw DataError(fileName_, "", "no faces");
     ComputeTangents(mesh_);
@@ -110,7 +116,8 @@ class ObjParser {
   std::size_t Index(std::string_view text, std::size_t count, const char* what) const {
     long long i = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), i);
-    if (ec != std::errc() || end != text.data() + text.size() || i == 0) Fail(fmt::format("bad {} index '{}'", what, text));
+    if (ec != std::errc() || end != text.data() + text.size() || i == 0)
+      Fail(fmt::format("bad {} index '{}'", what, text));
     const long long resolved = i > 0 ? i - 1 : static_cast<long long>(count) + i;
     if (resolved < 0 || resolved >= static_cast<long long>(count))
       Fail(fmt::format("{} index {} out of range (1..{} defined so far)", what, i, count));
@@ -228,7 +235,8 @@ Mesh MakeCylinder(double radius, double height, int segments) {
 }
 
 void ComputeTangents(Mesh& mesh) {
-  std::vector<glm::dvec3> tangents(mesh.vertices.size(), glm::dvec3(0.0)), bitangents(mesh.vertices.size(), glm::dvec3(0.0));
+  std::vector<glm::dvec3> tangents(mesh.vertices.size(), glm::dvec3(0.0)),
+      bitangents(mesh.vertices.size(), glm::dvec3(0.0));
   for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
     const std::uint32_t ia = mesh.indices[i], ib = mesh.indices[i + 1], ic = mesh.indices[i + 2];
     const Vertex &a = mesh.vertices[ia], &b = mesh.vertices[ib], &c = mesh.vertices[ic];

@@ -20,11 +20,11 @@ enum class CompareMode : std::uint32_t { kWindow = 0, kBlock = 1 };
 
 // N input blocks against M candidates, E = samples x channels values each (channel fastest).
 struct CompareInput {
-  std::span<const float> stats;      // N x E x 4: mu_x, sigma_x^2, a, b (common/mlvq_ssim.h)
-  std::span<const float> centre;     // N x E: X_c - mu_x
-  std::span<const float> inputMean;  // N: block mean of the centre texel (scaling)
-  std::span<const float> cutoff;     // N: early termination bound (-2: never)
-  std::span<const float> candidates; // M x E
+  std::span<const float> stats;       // N x E x 4: mu_x, sigma_x^2, a, b (common/mlvq_ssim.h)
+  std::span<const float> centre;      // N x E: X_c - mu_x
+  std::span<const float> inputMean;   // N: block mean of the centre texel (scaling)
+  std::span<const float> cutoff;      // N: early termination bound (-2: never)
+  std::span<const float> candidates;  // M x E
   std::uint32_t tasks = 0, candidateCount = 0, elements = 0;
   float centreWeight = 1, c1 = 0, c2 = 0;
   bool scaling = false;

@@ -151,7 +151,8 @@ void CandidateIndex::Add(std::span<const float> blocks, std::uint32_t count) {
     // depends only on the rows so far.
     flann::seed_random(RebuildSeed(seed_, rows_));
     if (!index_) {
-      index_ = std::make_unique<FlannIndex>(point, flann::KMeansIndexParams(16, 7, flann::FLANN_CENTERS_KMEANSPP, 0.2f));
+      index_ =
+          std::make_unique<FlannIndex>(point, flann::KMeansIndexParams(16, 7, flann::FLANN_CENTERS_KMEANSPP, 0.2f));
       index_->buildIndex();
     } else {
       index_->addPoints(point, 2.0f);

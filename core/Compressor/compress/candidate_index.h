@@ -19,9 +19,9 @@ namespace btf::compress {
 
 struct CandidateIndexConfig {
   bool enabled = false;
-  std::uint32_t candidates = 16;   // rows handed to the exact comparison per task
-  std::uint32_t dimensions = 32;   // random projection of the structure part
-  std::uint32_t checks = 128;      // leaves FLANN visits per query (accuracy vs time)
+  std::uint32_t candidates = 16;  // rows handed to the exact comparison per task
+  std::uint32_t dimensions = 32;  // random projection of the structure part
+  std::uint32_t checks = 128;     // leaves FLANN visits per query (accuracy vs time)
 };
 
 class CandidateIndex {

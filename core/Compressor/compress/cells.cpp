@@ -12,7 +12,9 @@
 namespace btf::compress {
 
 CellManager::CellManager(std::uint32_t width, std::uint32_t height)
-    : width_(width), height_(height), states_(std::uint64_t{width} * height, State::kAvailable),
+    : width_(width),
+      height_(height),
+      states_(std::uint64_t{width} * height, State::kAvailable),
       available_(states_.size()) {}
 
 void CellManager::Reserve(std::uint64_t texel) {
@@ -41,9 +43,12 @@ double RadicalInverse(std::uint64_t index, std::uint32_t base) {
 
 std::uint64_t StageTexels(const StageConfig& stage, std::uint64_t total) {
   switch (stage.amount) {
-    case StageConfig::Amount::kCount: return stage.count;
-    case StageConfig::Amount::kFraction: return static_cast<std::uint64_t>(std::ceil(stage.fraction * static_cast<double>(total) - 1e-9));
-    case StageConfig::Amount::kRest: return total;
+    case StageConfig::Amount::kCount:
+      return stage.count;
+    case StageConfig::Amount::kFraction:
+      return static_cast<std::uint64_t>(std::ceil(stage.fraction * static_cast<double>(total) - 1e-9));
+    case StageConfig::Amount::kRest:
+      return total;
   }
   return 0;
 }
@@ -78,7 +83,8 @@ std::vector<std::uint64_t> CellQueue::Fill(CellManager& cells, const StageConfig
         const auto x = static_cast<std::uint64_t>(RadicalInverse(haltonIndex_, 2) * cells.Width());
         const auto y = static_cast<std::uint64_t>(RadicalInverse(haltonIndex_, 3) * cells.Height());
         ++haltonIndex_;
-        take(std::min<std::uint64_t>(y, cells.Height() - 1) * cells.Width() + std::min<std::uint64_t>(x, cells.Width() - 1));
+        take(std::min<std::uint64_t>(y, cells.Height() - 1) * cells.Width() +
+             std::min<std::uint64_t>(x, cells.Width() - 1));
       }
       for (std::uint64_t t = 0; t < cells.Count() && queue.size() < want; ++t) take(t);
       break;

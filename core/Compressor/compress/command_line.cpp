@@ -2,7 +2,6 @@
 // options, and `compressor merge CONFIG SHARD.. OUT`; both thin fronts of Compress and Merge.
 #include "compress/compressor.h"
 
-#include "compress/shards.h"
 #include "btfcut/cli/tool.h"
 #include "btfcut/config/config.h"
 #include "btfcut/errors.h"
@@ -11,6 +10,7 @@
 #include "btfcut/log.h"
 #include "btfcut/opencl/context.h"
 #include "btfcut/util/thread_pool.h"
+#include "compress/shards.h"
 
 #include <memory>
 #include <string_view>
@@ -61,12 +61,17 @@ int MergeMain(int argc, char** argv) {
   };
   cli::Tool tool({.name = "compressor-merge",
                   .summary = "joins the shards of `compressor --shard i/N` into one codeBTF (docs/scale-out.md)",
-                  .arguments = "SHARD_0.stateBTF .. SHARD_N-1.stateBTF OUT.codeBTF (the config sees the shards' input as BTFCUT_ARG1, OUT.codeBTF as BTFCUT_ARG2)",
+                  .arguments = "SHARD_0.stateBTF .. SHARD_N-1.stateBTF OUT.codeBTF (the config sees the shards' input "
+                               "as BTFCUT_ARG1, OUT.codeBTF as BTFCUT_ARG2)",
                   .configElement = "Compressor",
                   .usesOpenCL = true,
                   .markerArguments = markerArguments});
-  tool.App().add_option("--input", input, "the onionBTF the shards compressed (default: the path their states record)")->group("Merge");
-  tool.App().add_flag("--deduplicate", deduplicate, "join rows that several shards created equal (smaller file, same decoded values)")
+  tool.App()
+      .add_option("--input", input, "the onionBTF the shards compressed (default: the path their states record)")
+      ->group("Merge");
+  tool.App()
+      .add_flag("--deduplicate", deduplicate,
+                "join rows that several shards created equal (smaller file, same decoded values)")
       ->group("Merge");
   return tool.Run(argc, argv, [&](cli::RunContext& ctx) {
     const std::vector<std::string> shards(ctx.Args().begin(), ctx.Args().end() - 1);
@@ -84,30 +89,49 @@ int MergeMain(int argc, char** argv) {
 
 int Main(int argc, char** argv) {
   if (argc >= 2 && std::string_view(argv[1]) == "merge") return MergeMain(argc - 1, argv + 1);
-  cli::Tool tool({.name = "compressor",
-                  .summary = "MLVQ compression of an onionBTF into a codeBTF (thesis 6.3); `compressor merge --help` joins shards",
-                  .arguments = "IN.onionBTF OUT.codeBTF (OUT.stateBTF with --seed-only or --shard)",
-                  .configElement = "Compressor",
-                  .usesOpenCL = true});
+  cli::Tool tool(
+      {.name = "compressor",
+       .summary = "MLVQ compression of an onionBTF into a codeBTF (thesis 6.3); `compressor merge --help` joins shards",
+       .arguments = "IN.onionBTF OUT.codeBTF (OUT.stateBTF with --seed-only or --shard)",
+       .configElement = "Compressor",
+       .usesOpenCL = true});
   std::string statePath, resumePath, shardText, seedPath;
   bool seedOnly = false;
   unsigned threads = 0;
   std::string memoryBudget;
-  tool.App().add_option("--memory-budget", memoryBudget, "e.g. 8GiB: the row caches shrink to stay below it, and the "
+  tool.App().add_option("--memory-budget", memoryBudget,
+                        "e.g. 8GiB: the row caches shrink to stay below it, and the "
                         "run stops with an error rather than exceed it (overrides <Memory budget>; 0: none; default "
                         "three quarters of the machine's memory)");
-  tool.App().add_option("--threads", threads, "threads of the search, the refinement and the quality pass (default 0: one "
-                        "per core); the codeBTF is the same for every count")->check(CLI::Range(0u, 1024u));
-  tool.App().add_option("--state", statePath, "write stateBTF snapshots here (overrides <StateBTF target>)")->group("State");
-  tool.App().add_option("--resume", resumePath, "continue the run this stateBTF snapshot belongs to (snapshots go on "
-                        "into the same file unless --state names another)")->group("State");
+  tool.App()
+      .add_option("--threads", threads,
+                  "threads of the search, the refinement and the quality pass (default 0: one "
+                  "per core); the codeBTF is the same for every count")
+      ->check(CLI::Range(0u, 1024u));
+  tool.App()
+      .add_option("--state", statePath, "write stateBTF snapshots here (overrides <StateBTF target>)")
+      ->group("State");
+  tool.App()
+      .add_option("--resume", resumePath,
+                  "continue the run this stateBTF snapshot belongs to (snapshots go on "
+                  "into the same file unless --state names another)")
+      ->group("State");
   const std::string shards = "Shards (docs/scale-out.md)";
-  tool.App().add_flag("--seed-only", seedOnly, "compress every stage but the last and write their stateBTF to OUT "
-                      "(the seed every shard starts from)")->group(shards);
-  tool.App().add_option("--shard", shardText, "i/N: compress share i of N of the last stage and write the shard's "
-                        "stateBTF to OUT (compressor merge joins the N)")->group(shards);
-  tool.App().add_option("--seed", seedPath, "with --shard: the --seed-only stateBTF to start from (default: run the "
-                        "seed stages here)")->group(shards);
+  tool.App()
+      .add_flag("--seed-only", seedOnly,
+                "compress every stage but the last and write their stateBTF to OUT "
+                "(the seed every shard starts from)")
+      ->group(shards);
+  tool.App()
+      .add_option("--shard", shardText,
+                  "i/N: compress share i of N of the last stage and write the shard's "
+                  "stateBTF to OUT (compressor merge joins the N)")
+      ->group(shards);
+  tool.App()
+      .add_option("--seed", seedPath,
+                  "with --shard: the --seed-only stateBTF to start from (default: run the "
+                  "seed stages here)")
+      ->group(shards);
   return tool.Run(argc, argv, [&](cli::RunContext& ctx) {
     CompressorConfig config = ReadCompressorConfig(ctx.ToolConfig(), ctx.Args());
     if (!statePath.empty()) config.state.target = statePath;
@@ -118,7 +142,8 @@ int Main(int argc, char** argv) {
     if (seedOnly && !shardText.empty()) throw UsageError("--seed-only and --shard exclude each other");
     if (!seedPath.empty() && shardText.empty()) throw UsageError("--seed needs --shard i/N");
     if (seedOnly || !shardText.empty()) {
-      if (!statePath.empty() || !resumePath.empty()) throw UsageError("--state and --resume do not combine with --seed-only or --shard");
+      if (!statePath.empty() || !resumePath.empty())
+        throw UsageError("--state and --resume do not combine with --seed-only or --shard");
       // Their output is a state already; snapshots in between would only cost time.
       config.state.target.clear();
       config.shard.mode = seedOnly ? ShardConfig::Mode::kSeedOnly : ShardConfig::Mode::kShard;
@@ -131,7 +156,8 @@ int Main(int argc, char** argv) {
     CheckOutputsCreatable(config);
     if (!memoryBudget.empty()) {
       config::ByteSize budget;
-      if (const std::string error = config::ParseValue(memoryBudget, budget); !error.empty()) throw UsageError("--memory-budget: " + error);
+      if (const std::string error = config::ParseValue(memoryBudget, budget); !error.empty())
+        throw UsageError("--memory-budget: " + error);
       config.memoryBudget = budget.bytes;
     }
     util::SetThreads(threads);

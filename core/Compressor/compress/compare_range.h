@@ -2,8 +2,8 @@
 // the colour transform in front of the node and the channels it compares (docs/compressor.md, "HDR").
 #pragma once
 
-#include "compress/compressor_config.h"
 #include "btfcut/mlvq/pipeline_layout.h"
+#include "compress/compressor_config.h"
 
 #include <cstdint>
 

@@ -20,7 +20,7 @@ struct SsimPrepared final : PreparedBlocks {
   float centreWeight = 1;
   std::vector<float> stats, centre, mean;  // per task: E x 4, E, 1 (window mode)
   std::uint32_t channels = 1;
-  std::vector<float> blockStats;           // per task: K x 2 (block mode; centre: x - mu_x)
+  std::vector<float> blockStats;  // per task: K x 2 (block mode; centre: x - mu_x)
   // The modifiers' variants: stats and centre hold task i's variant v at i * variants + v (the
   // input scattered, compress/modifiers.h); blockStats and mean, invariant, one per task.
   std::uint32_t variants = 1;
@@ -60,7 +60,8 @@ void PrepareBlocks(const Window& window, const mlvq::NodeLayout& node, std::uint
     for (std::uint32_t c = 0; c < k; ++c) {
       double sum = 0;
       const std::uint32_t channel = node.channelFirst + c;
-      for (std::uint64_t s = 0; s < blockSamples; ++s) sum += Compared(x[s * node.planeChannels + channel], domain, channel);
+      for (std::uint64_t s = 0; s < blockSamples; ++s)
+        sum += Compared(x[s * node.planeChannels + channel], domain, channel);
       const double mu = sum / static_cast<double>(blockSamples);
       double var = 0;
       for (std::uint64_t s = 0; s < blockSamples; ++s) {
@@ -85,9 +86,14 @@ float SsimConstant(double k, std::optional<double> range) {
 }  // namespace
 
 SsimCompareUnit::SsimCompareUnit(const CompareUnitConfig& config, bool scaling, bool block, Backend& backend)
-    : scaling_(scaling), block_(block), prune_(config.prune), domain_(config.domain), index_(config.index),
+    : scaling_(scaling),
+      block_(block),
+      prune_(config.prune),
+      domain_(config.domain),
+      index_(config.index),
       backend_(backend),
-      c1_(SsimConstant(config.k1, config.range)), c2_(SsimConstant(config.k2, config.range)) {}
+      c1_(SsimConstant(config.k1, config.range)),
+      c2_(SsimConstant(config.k2, config.range)) {}
 
 std::unique_ptr<CandidateIndex> SsimCompareUnit::MakeIndex(std::uint64_t samples, std::uint32_t channels,
                                                            std::uint64_t seed) const {
@@ -108,7 +114,8 @@ std::unique_ptr<CandidateIndex> SsimCompareUnit::MakeIndex(std::uint64_t samples
 std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, const mlvq::NodeLayout& node,
                                                          std::uint64_t blockSamples, std::span<const Task> tasks,
                                                          const Variants& variants) {
-  if (variants.count > 1 && variants.samples != blockSamples) throw InternalError("Prepare: variants of another block size");
+  if (variants.count > 1 && variants.samples != blockSamples)
+    throw InternalError("Prepare: variants of another block size");
   auto prepared = std::make_unique<SsimPrepared>();
   const std::uint32_t k = node.channelCount;
   const auto elements_ = static_cast<std::uint32_t>(blockSamples * k);
@@ -138,7 +145,8 @@ std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, c
       const float* x = window.At(node.plane, t, tasks[i].offset);
       for (std::uint64_t s = 0; s < blockSamples; ++s) {
         for (std::uint32_t c = 0; c < k; ++c) {
-          mu[s * k + c] += w * Compared(x[s * node.planeChannels + node.channelFirst + c], domain_, node.channelFirst + c);
+          mu[s * k + c] +=
+              w * Compared(x[s * node.planeChannels + node.channelFirst + c], domain_, node.channelFirst + c);
         }
       }
     }
@@ -149,7 +157,8 @@ std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, c
       const float* x = window.At(node.plane, t, tasks[i].offset);
       for (std::uint64_t s = 0; s < blockSamples; ++s) {
         for (std::uint32_t c = 0; c < k; ++c) {
-          const double d = Compared(x[s * node.planeChannels + node.channelFirst + c], domain_, node.channelFirst + c) - mu[s * k + c];
+          const double d = Compared(x[s * node.planeChannels + node.channelFirst + c], domain_, node.channelFirst + c) -
+                           mu[s * k + c];
           b[s * k + c] += w * d * d;
         }
       }
@@ -158,7 +167,8 @@ std::unique_ptr<PreparedBlocks> SsimCompareUnit::Prepare(const Window& window, c
     for (std::uint64_t s = 0; s < blockSamples; ++s) {
       for (std::uint32_t c = 0; c < k; ++c) {
         const std::uint64_t j = s * k + c;
-        const double value = Compared(xc[s * node.planeChannels + node.channelFirst + c], domain_, node.channelFirst + c);
+        const double value =
+            Compared(xc[s * node.planeChannels + node.channelFirst + c], domain_, node.channelFirst + c);
         const double e = value - mu[j];
         float* st = &stats_[(i * elements_ + j) * 4];
         st[0] = static_cast<float>(mu[j]);
@@ -179,8 +189,10 @@ void CompareUnit::CompareRows(const PreparedBlocks& prepared, std::span<const st
                               std::span<const float* const> rows, std::uint32_t elements, std::uint32_t firstRow,
                               double threshold, bool terminateEarly, std::span<SearchResult> results) {
   std::vector<float> together(rows.size() * std::size_t{elements});
-  for (std::size_t m = 0; m < rows.size(); ++m) std::copy_n(rows[m], elements, together.begin() + static_cast<std::ptrdiff_t>(m * elements));
-  Compare(prepared, which, together, static_cast<std::uint32_t>(rows.size()), firstRow, threshold, terminateEarly, results);
+  for (std::size_t m = 0; m < rows.size(); ++m)
+    std::copy_n(rows[m], elements, together.begin() + static_cast<std::ptrdiff_t>(m * elements));
+  Compare(prepared, which, together, static_cast<std::uint32_t>(rows.size()), firstRow, threshold, terminateEarly,
+          results);
 }
 
 void SsimCompareUnit::Compare(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
@@ -192,15 +204,16 @@ void SsimCompareUnit::Compare(const PreparedBlocks& prepared, std::span<const st
 void SsimCompareUnit::CompareRows(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
                                   std::span<const float* const> rows, std::uint32_t elements, std::uint32_t firstRow,
                                   double threshold, bool terminateEarly, std::span<SearchResult> results) {
-  if (elements != dynamic_cast<const SsimPrepared&>(prepared).elements) throw InternalError("CompareRows: rows of another block size");
-  CompareCandidates(prepared, which, {}, rows, static_cast<std::uint32_t>(rows.size()), firstRow, threshold, terminateEarly,
-                    results);
+  if (elements != dynamic_cast<const SsimPrepared&>(prepared).elements)
+    throw InternalError("CompareRows: rows of another block size");
+  CompareCandidates(prepared, which, {}, rows, static_cast<std::uint32_t>(rows.size()), firstRow, threshold,
+                    terminateEarly, results);
 }
 
 void SsimCompareUnit::CompareCandidates(const PreparedBlocks& preparedBlocks, std::span<const std::uint32_t> which,
                                         std::span<const float> candidates, std::span<const float* const> rows,
-                                        std::uint32_t count, std::uint32_t firstRow, double threshold, bool terminateEarly,
-                                        std::span<SearchResult> results) {
+                                        std::uint32_t count, std::uint32_t firstRow, double threshold,
+                                        bool terminateEarly, std::span<SearchResult> results) {
   if (which.empty() || count == 0) return;
   const auto& prepared = dynamic_cast<const SsimPrepared&>(preparedBlocks);
   // With an index the candidates are the nearest rows: the bound (two passes over each candidate)
@@ -210,7 +223,8 @@ void SsimCompareUnit::CompareCandidates(const PreparedBlocks& preparedBlocks, st
     // Both read the candidates back to back.
     gathered_.resize(std::size_t{count} * prepared.elements);
     for (std::uint32_t m = 0; m < count; ++m) {
-      std::copy_n(rows[m], prepared.elements, gathered_.begin() + static_cast<std::ptrdiff_t>(std::size_t{m} * prepared.elements));
+      std::copy_n(rows[m], prepared.elements,
+                  gathered_.begin() + static_cast<std::ptrdiff_t>(std::size_t{m} * prepared.elements));
     }
     candidates = gathered_;
     rows = {};
@@ -372,7 +386,9 @@ void SsimCompareUnit::PruneByBound(const PreparedBlocks& preparedBlocks, std::sp
     const float inputMean = prepared.mean[which[i]];
     for (std::uint32_t m = 0; m < count; ++m) {
       const double* st = &candidateStats_[std::size_t{m} * (k * 2 + 1)];
-      const double f = scaling_ && domain_ == CompareDomain::kStored ? shared::BtfScalingCoefficient(inputMean, static_cast<float>(st[2 * k])) : 1.0;
+      const double f = scaling_ && domain_ == CompareDomain::kStored
+                           ? shared::BtfScalingCoefficient(inputMean, static_cast<float>(st[2 * k]))
+                           : 1.0;
       double bound = 0;
       for (std::uint32_t c = 0; c < k; ++c) {
         const double muX = bs[2 * c], varX = std::max(0.0f, bs[2 * c + 1]), sdX = std::sqrt(varX);
@@ -414,10 +430,14 @@ namespace {
 // The factory table: one line per compare unit type.
 const std::map<std::string, CompareUnitMaker>& Registry() {
   static const std::map<std::string, CompareUnitMaker> registry = {
-      {"SSIM", [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, false, false, b); }},
-      {"SSIMScaling", [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, true, false, b); }},
-      {"BlockSSIM", [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, false, true, b); }},
-      {"BlockSSIMScaling", [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, true, true, b); }},
+      {"SSIM",
+       [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, false, false, b); }},
+      {"SSIMScaling",
+       [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, true, false, b); }},
+      {"BlockSSIM",
+       [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, false, true, b); }},
+      {"BlockSSIMScaling",
+       [](const CompareUnitConfig& c, Backend& b) { return std::make_unique<SsimCompareUnit>(c, true, true, b); }},
   };
   return registry;
 }

@@ -3,12 +3,12 @@
 // the factory table (compare_unit.cpp).
 #pragma once
 
+#include "btfcut/mlvq/pipeline_layout.h"
 #include "compress/backend.h"
 #include "compress/candidate_index.h"
 #include "compress/compressor_config.h"
 #include "compress/modifiers.h"
 #include "compress/window.h"
-#include "btfcut/mlvq/pipeline_layout.h"
 
 #include <cstdint>
 #include <functional>
@@ -60,8 +60,8 @@ class CompareUnit {
                                                   std::uint64_t blockSamples, std::span<const Task> tasks,
                                                   const Variants& variants) = 0;
   // Without modifiers.
-  std::unique_ptr<PreparedBlocks> Prepare(const Window& window, const mlvq::NodeLayout& node, std::uint64_t blockSamples,
-                                          std::span<const Task> tasks) {
+  std::unique_ptr<PreparedBlocks> Prepare(const Window& window, const mlvq::NodeLayout& node,
+                                          std::uint64_t blockSamples, std::span<const Task> tasks) {
     return Prepare(window, node, blockSamples, tasks, Variants{});
   }
   // Compares the prepared tasks `which` with `count` candidates (count x samples x channels,
@@ -98,9 +98,7 @@ class CompareUnit {
 class SsimCompareUnit final : public CompareUnit {
  public:
   SsimCompareUnit(const CompareUnitConfig& config, bool scaling, bool block, Backend& backend);
-  std::string Type() const override {
-    return std::string(block_ ? "Block" : "") + (scaling_ ? "SSIMScaling" : "SSIM");
-  }
+  std::string Type() const override { return std::string(block_ ? "Block" : "") + (scaling_ ? "SSIMScaling" : "SSIM"); }
   bool Scaling() const override { return scaling_; }
   bool UsesWindow() const override { return !block_; }
   std::unique_ptr<CandidateIndex> MakeIndex(std::uint64_t samples, std::uint32_t channels,
@@ -120,9 +118,10 @@ class SsimCompareUnit final : public CompareUnit {
   // Compare and CompareRows: candidates back to back, or (rows non-empty) where they are.
   void CompareCandidates(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
                          std::span<const float> candidates, std::span<const float* const> rows, std::uint32_t count,
-                         std::uint32_t firstRow, double threshold, bool terminateEarly, std::span<SearchResult> results);
-  void PruneByBound(const PreparedBlocks& prepared, std::span<const std::uint32_t> which, std::span<const float> candidates,
-                    std::uint32_t count, double threshold);
+                         std::uint32_t firstRow, double threshold, bool terminateEarly,
+                         std::span<SearchResult> results);
+  void PruneByBound(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
+                    std::span<const float> candidates, std::uint32_t count, double threshold);
   void SpreadOverVariants(std::size_t tasks, std::uint32_t count, std::uint32_t variants);
   bool scaling_;
   bool block_;

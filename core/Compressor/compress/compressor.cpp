@@ -4,6 +4,14 @@
 
 #include "compress/texel_groups.h"
 
+#include "btfcut/cli/progress.h"
+#include "btfcut/errors.h"
+#include "btfcut/formats/code_btf.h"
+#include "btfcut/formats/code_btf_writer.h"
+#include "btfcut/formats/onion_btf.h"
+#include "btfcut/formats/state_btf.h"
+#include "btfcut/log.h"
+#include "btfcut/mlvq/texel_decoder.h"
 #include "compress/cells.h"
 #include "compress/comparison_images.h"
 #include "compress/leaf_refinement.h"
@@ -15,14 +23,6 @@
 #include "compress/shards.h"
 #include "compress/texel_groups.h"
 #include "compress/window.h"
-#include "btfcut/cli/progress.h"
-#include "btfcut/errors.h"
-#include "btfcut/formats/code_btf.h"
-#include "btfcut/formats/code_btf_writer.h"
-#include "btfcut/formats/onion_btf.h"
-#include "btfcut/formats/state_btf.h"
-#include "btfcut/log.h"
-#include "btfcut/mlvq/texel_decoder.h"
 
 #include <algorithm>
 #include <chrono>
@@ -128,8 +128,10 @@ RefinementResult Refine(const Pipeline& pipeline, std::vector<MaterialInput>& in
     log::Warn("refinement skipped: the pipeline has rotating or mirroring modifiers, which it does not support");
   }
   for (const RefinementStep& step : r.steps) {
-    log::Info("refinement, {}: {} set, {} kept (nothing decodes through them, or only after LogLuv){}", step.what, step.refined, step.unused,
-              step.objectiveBefore > 0 ? fmt::format(" (weighted squared error before {:.6g})", step.objectiveBefore) : "");
+    log::Info(
+        "refinement, {}: {} set, {} kept (nothing decodes through them, or only after LogLuv){}", step.what,
+        step.refined, step.unused,
+        step.objectiveBefore > 0 ? fmt::format(" (weighted squared error before {:.6g})", step.objectiveBefore) : "");
   }
   return r;
 }
@@ -177,7 +179,10 @@ void ReportStages(cli::Report* report, const CompressionResult& result, const Pi
   for (const auto& s : result.stages) {
     nlohmann::json entries = nlohmann::json::object();
     for (const auto& [id, rows] : s.entries) entries[id] = rows;
-    stages.push_back({{"name", s.name}, {"material", s.material}, {"texels", s.texels}, {"seconds", s.seconds},
+    stages.push_back({{"name", s.name},
+                      {"material", s.material},
+                      {"texels", s.texels},
+                      {"seconds", s.seconds},
                       {"seconds_per_texel", s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0},
                       {"comparisons", s.comparisons},
                       {"pruned", s.pruned},
@@ -189,8 +194,8 @@ void ReportStages(cli::Report* report, const CompressionResult& result, const Pi
 
 // From the compressed codebooks to the written codeBTF (a whole run, or merged shards): the
 // refinement, postprocessing, the file, its decoded quality and the report.
-void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vector<MaterialInput>& inputs, const Backend& backend,
-            cli::Report* report, CompressionResult& result) {
+void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vector<MaterialInput>& inputs,
+            const Backend& backend, cli::Report* report, CompressionResult& result) {
   const format::OnionBtfHeader& header = inputs[0].Header();
   // Raw size: the sum over the materials (docs/compressor.md, ratio convention).
   std::vector<RawSize> raws;
@@ -198,12 +203,15 @@ void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vecto
     raws.push_back(RawSizeOf(config, in.Header()));
     result.rawBytes += raws.back().bytes;
   }
-  result.rawBasis = raws[0].basis + (inputs.size() > 1 ? fmt::format(" (material 0; summed over the {} materials)", inputs.size()) : "");
+  result.rawBasis =
+      raws[0].basis +
+      (inputs.size() > 1 ? fmt::format(" (material 0; summed over the {} materials)", inputs.size()) : "");
   const auto refineStart = std::chrono::steady_clock::now();
   const bool refining = config.codeBtf.refine != RefineMode::kOff;
   RefinementResult refined = refining ? Refine(pipeline, inputs, config.codeBtf.refine) : RefinementResult{};
   if (report && refining) {
-    report->AddPhaseSeconds("refinement", std::chrono::duration<double>(std::chrono::steady_clock::now() - refineStart).count());
+    report->AddPhaseSeconds("refinement",
+                            std::chrono::duration<double>(std::chrono::steady_clock::now() - refineStart).count());
     nlohmann::json refineSteps = nlohmann::json::array();
     for (const RefinementStep& step : refined.steps)
       refineSteps.push_back({{"step", step.what}, {"refined", step.refined}, {"unused", step.unused}});
@@ -219,8 +227,8 @@ void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vecto
   result.codeBtfBytes = format::CodeBtfFileBytes(code);
   result.ratio = static_cast<double>(result.rawBytes) / static_cast<double>(result.codeBtfBytes);
   log::Info("codebooks (postprocessing {}):\n{}", config.codeBtf.optimize ? "on" : "off", SizesTable(result.codebooks));
-  log::Info("codeBTF of {} bytes; raw size {} bytes; compression ratio 1:{:.1f}", result.codeBtfBytes,
-            result.rawBytes, result.ratio);
+  log::Info("codeBTF of {} bytes; raw size {} bytes; compression ratio 1:{:.1f}", result.codeBtfBytes, result.rawBytes,
+            result.ratio);
   log::Info("raw size basis: {}", result.rawBasis);
   LogModifierUse(pipeline);
   for (std::size_t m = 0; m < inputs.size(); ++m) result.materials.push_back({inputs[m].name, raws[m].bytes});
@@ -232,16 +240,18 @@ void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vecto
       MaterialResult& r = result.materials[m];
       q.Into(r.rmse, r.relativeRmse, r.meanSsim);
       if (inputs.size() > 1) {
-        log::Info("material {}: mean SSIM {:.5f}, RMSE {:.6g}, relative RMSE {:.5f} (raw size {} bytes)", r.name, r.meanSsim,
-                  r.rmse, r.relativeRmse, r.rawBytes);
+        log::Info("material {}: mean SSIM {:.5f}, RMSE {:.6g}, relative RMSE {:.5f} (raw size {} bytes)", r.name,
+                  r.meanSsim, r.rmse, r.relativeRmse, r.rawBytes);
       }
       all.Add(q);
     }
     all.Into(result.rmse, result.relativeRmse, result.meanSsim);
-    log::Info("reconstruction quality (decoded codeBTF vs input{}, {:.2f} s): mean SSIM {:.5f}, RMSE {:.6g}, relative RMSE {:.5f}",
-              inputs.size() > 1 ? ", all materials" : "",
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - qualityStart).count(), result.meanSsim,
-              result.rmse, result.relativeRmse);
+    log::Info(
+        "reconstruction quality (decoded codeBTF vs input{}, {:.2f} s): mean SSIM {:.5f}, RMSE {:.6g}, relative RMSE "
+        "{:.5f}",
+        inputs.size() > 1 ? ", all materials" : "",
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - qualityStart).count(), result.meanSsim,
+        result.rmse, result.relativeRmse);
   }
   // Written last: the quality pass reads the input once more, and an input that fails it (cut short
   // by another program meanwhile) must not leave a codeBTF behind an error.
@@ -267,7 +277,8 @@ void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vecto
     nlohmann::json materials = nlohmann::json::array();
     for (const auto& r : result.materials) {
       nlohmann::json entry = {{"name", r.name}, {"raw_bytes", r.rawBytes}};
-      if (config.measureQuality) entry["quality"] = {{"mean_ssim", r.meanSsim}, {"rmse", r.rmse}, {"relative_rmse", r.relativeRmse}};
+      if (config.measureQuality)
+        entry["quality"] = {{"mean_ssim", r.meanSsim}, {"rmse", r.rmse}, {"relative_rmse", r.relativeRmse}};
       materials.push_back(entry);
     }
     report->Set("materials", materials);
@@ -304,7 +315,8 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
             inputs[0].name, header.material.width, header.material.height, header.material.Channels(),
             header.discretization.viewAzimuths.size(), header.discretization.viewElevations.size(),
             header.discretization.alphas.size(), header.discretization.betas.size(), backend.Name(),
-            inputs.size() > 1 ? fmt::format(", the first of a set of {} materials sharing the codebooks", inputs.size()) : "");
+            inputs.size() > 1 ? fmt::format(", the first of a set of {} materials sharing the codebooks", inputs.size())
+                              : "");
   // stateBTF: what a resume continues from, and when the next snapshot is due. A set runs its
   // stages once per material; the snapshot's stage counts these steps, material-major.
   const std::uint32_t stageCount = static_cast<std::uint32_t>(config.stages.size());
@@ -317,7 +329,8 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     config.stages.back().where.Fail("--seed-only and --shard split the last stage: it must take texels=\"rest\"");
   }
   // A shard continues from the seed state as a resume would.
-  const std::string resumePath = shard.mode == ShardConfig::Mode::kShard && !shard.seed.empty() ? shard.seed : config.state.resume;
+  const std::string resumePath =
+      shard.mode == ShardConfig::Mode::kShard && !shard.seed.empty() ? shard.seed : config.state.resume;
   const bool resuming = !resumePath.empty();
   // Reads every input once, so only for runs that snapshot, resume or shard.
   const std::string fingerprint = resuming || !config.state.target.empty() || shard.mode != ShardConfig::Mode::kWhole
@@ -327,14 +340,16 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
   if (resuming) {
     resume = format::ReadStateBtf(resumePath);
     if (const std::string difference = FingerprintDifference(resume.fingerprint, fingerprint); !difference.empty()) {
-      throw DataError(resumePath, "fingerprint",
-                      "the snapshot belongs to another run (its configuration, input, backend or format differ): " +
-                          difference);
+      throw DataError(
+          resumePath, "fingerprint",
+          "the snapshot belongs to another run (its configuration, input, backend or format differ): " + difference);
     }
     if (resume.stage >= steps) throw DataError(resumePath, "stage", "past the last stage");
-    if (resume.shard.count != 0) throw DataError(resumePath, "shard", "a shard's state: compressor merge joins it, nothing resumes it");
+    if (resume.shard.count != 0)
+      throw DataError(resumePath, "shard", "a shard's state: compressor merge joins it, nothing resumes it");
     if (shard.mode == ShardConfig::Mode::kShard && (resume.stage + 1 != steps || resume.stageTexels != 0)) {
-      throw DataError(resumePath, "stage", "not a seed state (compressor --seed-only writes one: every stage but the last done)");
+      throw DataError(resumePath, "stage",
+                      "not a seed state (compressor --seed-only writes one: every stage but the last done)");
     }
     pipeline.LoadState(resumePath, resume);
     log::Info("resuming from {}: material '{}', stage '{}', {} texels done", resumePath,
@@ -363,7 +378,8 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     if (config.state.target.empty()) return false;
     if (config.state.texels > 0 && sinceSnapshot >= config.state.texels) return true;
     return config.state.seconds > 0 &&
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - lastSnapshot).count() >= config.state.seconds;
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - lastSnapshot).count() >=
+               config.state.seconds;
   };
   std::optional<ComparisonImages> images;
   if (config.comparisonImages.Enabled()) images.emplace(config.comparisonImages, header);
@@ -378,7 +394,9 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     // for them was a fifth of the compression time.
     WindowManager windows(reader, pipeline.UsesWindow() ? config.window.size : 1, config.window.sigma,
                           config.window.cacheBytes);
-    if (inputs.size() > 1) log::Info("material {} of {}: {} ({} x {} texels)", m + 1, inputs.size(), inputs[m].name, material.width, material.height);
+    if (inputs.size() > 1)
+      log::Info("material {} of {}: {} ({} x {} texels)", m + 1, inputs.size(), inputs[m].name, material.width,
+                material.height);
     for (std::uint32_t stageIndex = 0; stageIndex < stageCount; ++stageIndex) {
       const StageConfig& stage = config.stages[stageIndex];
       const std::uint32_t step = m * stageCount + stageIndex;
@@ -404,14 +422,16 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
       if (resuming) skip = step < resume.stage ? texels.size() : step == resume.stage ? resume.stageTexels : 0;
       if (skip > texels.size()) throw DataError(resumePath, "stage texels", "more than the stage has");
       for (std::uint64_t i = 0; i < skip; ++i) {
-        if (!root.Written(root.RowOf(texels[i]))) throw DataError(resumePath, "Materials", "a texel the state counts as done was not written");
+        if (!root.Written(root.RowOf(texels[i])))
+          throw DataError(resumePath, "Materials", "a texel the state counts as done was not written");
         cells.MarkProcessed(texels[i]);
       }
       texelsDone += skip;
       // A shard compresses its share of the last stage only (a seed state has none of it done);
       // the other texels stay reserved.
       std::uint64_t begin = skip, end = texels.size();
-      if (lastStage && shard.mode == ShardConfig::Mode::kShard) std::tie(begin, end) = ShareOf(texels.size(), shard.index, shard.count);
+      if (lastStage && shard.mode == ShardConfig::Mode::kShard)
+        std::tie(begin, end) = ShareOf(texels.size(), shard.index, shard.count);
       const auto comparisons = [&] {
         std::uint64_t total = 0;
         for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) total += pipeline.GetNode(i).Stats().comparisons;
@@ -450,14 +470,18 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
       s.pruned = pipeline.PrunedPairs() - prunedBefore;
       s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
-        if (const auto* book = pipeline.GetNode(i).GetCodebook()) s.entries.emplace_back(pipeline.Layout().nodes[i].id, book->Rows());
+        if (const auto* book = pipeline.GetNode(i).GetCodebook())
+          s.entries.emplace_back(pipeline.Layout().nodes[i].id, book->Rows());
       }
       std::string entries;
       for (const auto& [id, rows] : s.entries) entries += fmt::format(" {}={}", id, rows);
-      log::Info("stage '{}'{}: {} texels ({} order) in {:.2f} s ({:.4f} s per texel), {} comparisons ({} pruned); entries:{}",
-                s.name, inputs.size() > 1 ? " of " + s.material : std::string(), s.texels, ToString(stage.order), s.seconds,
-                s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0, s.comparisons, s.pruned, entries);
-      if (report) report->AddPhaseSeconds(inputs.size() > 1 ? "stage " + s.name + " of " + s.material : "stage " + s.name, s.seconds);
+      log::Info(
+          "stage '{}'{}: {} texels ({} order) in {:.2f} s ({:.4f} s per texel), {} comparisons ({} pruned); entries:{}",
+          s.name, inputs.size() > 1 ? " of " + s.material : std::string(), s.texels, ToString(stage.order), s.seconds,
+          s.texels ? s.seconds / static_cast<double>(s.texels) : 0.0, s.comparisons, s.pruned, entries);
+      if (report)
+        report->AddPhaseSeconds(inputs.size() > 1 ? "stage " + s.name + " of " + s.material : "stage " + s.name,
+                                s.seconds);
       result.stages.push_back(s);
     }
     if (shard.mode == ShardConfig::Mode::kShard) break;  // the other shards compress the rest
@@ -468,7 +492,8 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     }
     for (std::uint64_t t = 0; t < cells.Count(); ++t) {
       const std::uint64_t writes = root.WriteCount(root.RowOf(t));
-      if (writes != 1) throw InternalError(fmt::format("texel {} of {} was compressed {} times", t, inputs[m].name, writes));
+      if (writes != 1)
+        throw InternalError(fmt::format("texel {} of {} was compressed {} times", t, inputs[m].name, writes));
     }
   }
 
@@ -476,8 +501,8 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
     const std::uint64_t shardTexels = result.stages.empty() ? 0 : result.stages.back().texels;
     snapshot(stageCount - 1, shardTexels, config.output,
              {shard.index, shard.count, std::filesystem::absolute(config.input).string(), seedRows});
-    log::Info("wrote shard {}/{} ({} texels of the last stage) to {}: compressor merge joins the {} shards", shard.index,
-              shard.count, shardTexels, config.output, shard.count);
+    log::Info("wrote shard {}/{} ({} texels of the last stage) to {}: compressor merge joins the {} shards",
+              shard.index, shard.count, shardTexels, config.output, shard.count);
     ReportStages(report, result, pipeline);
     return result;
   }
@@ -489,7 +514,8 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
 CompressionResult Merge(const CompressorConfig& config, const std::vector<std::string>& shardPaths, bool deduplicate,
                         Backend& backend, cli::Report* report) {
   std::vector<MaterialInput> inputs = OpenMaterials(config);
-  if (inputs.size() > 1) throw UsageError("compressor merge joins the shards of one material, not of a <Materials> set");
+  if (inputs.size() > 1)
+    throw UsageError("compressor merge joins the shards of one material, not of a <Materials> set");
   const format::OnionBtfHeader& header = inputs[0].Header();
   Pipeline pipeline(config.pipeline, header, backend);
   for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);
@@ -497,8 +523,10 @@ CompressionResult Merge(const CompressorConfig& config, const std::vector<std::s
   std::vector<format::StateBtf> shards;
   for (const std::string& path : shardPaths) shards.push_back(format::ReadStateBtf(path));
   // The shards must come from this configuration, input and backend, as a resume must.
-  if (const std::string d = FingerprintDifference(shards.at(0).fingerprint, RunFingerprint(config, backend.Name())); !d.empty()) {
-    throw DataError(shardPaths[0], "fingerprint", "a shard of another configuration, input, backend or format than this merge: " + d);
+  if (const std::string d = FingerprintDifference(shards.at(0).fingerprint, RunFingerprint(config, backend.Name()));
+      !d.empty()) {
+    throw DataError(shardPaths[0], "fingerprint",
+                    "a shard of another configuration, input, backend or format than this merge: " + d);
   }
   format::StateBtf merged = MergeShards(pipeline.Layout(), shardPaths, shards);
   shards.clear();
@@ -506,13 +534,15 @@ CompressionResult Merge(const CompressorConfig& config, const std::vector<std::s
   pipeline.LoadState(shardPaths[0] + " (merged with the other shards)", merged);
   std::string entries;
   for (std::uint32_t i = 1; i < pipeline.NodeCount(); ++i) {
-    if (const auto* book = pipeline.GetNode(i).GetCodebook()) entries += fmt::format(" {}={}", pipeline.Layout().nodes[i].id, book->Rows());
+    if (const auto* book = pipeline.GetNode(i).GetCodebook())
+      entries += fmt::format(" {}={}", pipeline.Layout().nodes[i].id, book->Rows());
   }
   log::Info("merged {} shards of {}; entries:{}{}", shardPaths.size(), config.input, entries,
             deduplicate ? fmt::format(" ({} equal rows joined)", dropped) : std::string());
   CompressionResult result;
   Finish(config, pipeline, inputs, backend, report, result);
-  if (report) report->Set("merge", {{"shards", shardPaths.size()}, {"deduplicate", deduplicate}, {"rows_joined", dropped}});
+  if (report)
+    report->Set("merge", {{"shards", shardPaths.size()}, {"deduplicate", deduplicate}, {"rows_joined", dropped}});
   return result;
 }
 

@@ -2,12 +2,12 @@
 // with the figures of the run (sizes, ratio, times) in the log and the --report JSON.
 #pragma once
 
+#include "btfcut/cli/report.h"
+#include "btfcut/formats/onion_btf.h"
 #include "compress/backend.h"
 #include "compress/compressor_config.h"
 #include "compress/leaf_refinement.h"
 #include "compress/postprocess.h"
-#include "btfcut/cli/report.h"
-#include "btfcut/formats/onion_btf.h"
 
 #include <functional>
 #include <memory>
@@ -22,8 +22,8 @@ struct StageResult {
   std::uint64_t texels = 0;
   double seconds = 0;
   std::vector<std::pair<std::string, std::uint64_t>> entries;  // codebook rows after the stage
-  std::uint64_t comparisons = 0;  // task x candidate pairs compared during the stage
-  std::uint64_t pruned = 0;       // of those, decided by the pruning bound alone
+  std::uint64_t comparisons = 0;                               // task x candidate pairs compared during the stage
+  std::uint64_t pruned = 0;                                    // of those, decided by the pruning bound alone
 };
 
 // One material of the run: its raw size and its own reconstruction quality (as below).
@@ -39,8 +39,8 @@ struct CompressionResult {
   std::vector<CodebookSizes> codebooks;
   std::uint64_t codeBtfBytes = 0;
   std::uint64_t rawBytes = 0;  // summed over the materials
-  std::string rawBasis;  // how rawBytes was obtained (docs/compressor.md, ratio convention)
-  double ratio = 0;      // rawBytes / codeBtfBytes
+  std::string rawBasis;        // how rawBytes was obtained (docs/compressor.md, ratio convention)
+  double ratio = 0;            // rawBytes / codeBtfBytes
   // Reconstruction quality: the written codeBTF decoded (mlvq::TexelDecoder) against the input,
   // over all texels and values (of every material). SSIM per texel and channel over its angular samples (Eq. 3.3,
   // k1 0.01, k2 0.03, L = the input's maximum), averaged.

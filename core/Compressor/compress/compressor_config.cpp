@@ -11,18 +11,24 @@ namespace btf::compress {
 
 const char* ToString(SearchMode mode) {
   switch (mode) {
-    case SearchMode::kFirst: return "first";
-    case SearchMode::kBest: return "best";
-    case SearchMode::kNone: return "none";
+    case SearchMode::kFirst:
+      return "first";
+    case SearchMode::kBest:
+      return "best";
+    case SearchMode::kNone:
+      return "none";
   }
   return "?";
 }
 
 const char* ToString(TexelOrder order) {
   switch (order) {
-    case TexelOrder::kSequential: return "sequential";
-    case TexelOrder::kRandom: return "random";
-    case TexelOrder::kHalton: return "halton";
+    case TexelOrder::kSequential:
+      return "sequential";
+    case TexelOrder::kRandom:
+      return "random";
+    case TexelOrder::kHalton:
+      return "halton";
   }
   return "?";
 }
@@ -33,8 +39,8 @@ const std::vector<std::pair<std::string, SearchMode>> kSearchModes = {
     {"first", SearchMode::kFirst}, {"best", SearchMode::kBest}, {"none", SearchMode::kNone}};
 
 const std::vector<std::pair<std::string, mlvq::NodeType>> kNodeTypes = {
-    {"FindOrPass", mlvq::NodeType::kFindOrPass},   {"FindOrSave", mlvq::NodeType::kFindOrSave},
-    {"FindOrSplit", mlvq::NodeType::kFindOrSplit}, {"Lookup", mlvq::NodeType::kLookup},
+    {"FindOrPass", mlvq::NodeType::kFindOrPass},       {"FindOrSave", mlvq::NodeType::kFindOrSave},
+    {"FindOrSplit", mlvq::NodeType::kFindOrSplit},     {"Lookup", mlvq::NodeType::kLookup},
     {"SplitChannels", mlvq::NodeType::kSplitChannels}, {"Transform", mlvq::NodeType::kTransform},
     {"Materials", mlvq::NodeType::kMaterials}};
 
@@ -97,8 +103,8 @@ PipelineConfig ReadPipelineConfig(const config::Node& element) {
       c.children.push_back(n.Get<std::string>("child"));
     }
     if (c.type == mlvq::NodeType::kTransform) {
-      c.transform = n.GetEnum<std::string>("transform", {{"ycbcr", "ycbcr"}, {"logluv", "logluv"},
-                                                         {"identity", "identity"}, {"auto", "auto"}});
+      c.transform = n.GetEnum<std::string>(
+          "transform", {{"ycbcr", "ycbcr"}, {"logluv", "logluv"}, {"identity", "identity"}, {"auto", "auto"}});
     }
     p.nodes.push_back(c);
   }
@@ -120,8 +126,9 @@ std::vector<StageConfig> ReadStagesConfig(const config::Node& element) {
       const std::string_view number = std::string_view(texels).substr(0, texels.size() - (percent ? 1 : 0));
       double value = 0;
       if (!config::ParseValue(number, value).empty() || !(value >= 0)) {
-        s.Fail("attribute 'texels' of <Stage>: expected a count (\"100\"), a percentage (\"1.25%\") or \"rest\", got \"" +
-               texels + "\"");
+        s.Fail(
+            "attribute 'texels' of <Stage>: expected a count (\"100\"), a percentage (\"1.25%\") or \"rest\", got \"" +
+            texels + "\"");
       }
       if (percent) {
         if (value > 100) s.Fail("attribute 'texels' of <Stage>: a percentage must be 0..100%");
@@ -135,8 +142,10 @@ std::vector<StageConfig> ReadStagesConfig(const config::Node& element) {
         c.count = static_cast<std::uint64_t>(value);
       }
     }
-    c.order = s.GetEnum("order", {{"sequential", TexelOrder::kSequential}, {"random", TexelOrder::kRandom},
-                                  {"halton", TexelOrder::kHalton}}, TexelOrder::kSequential);
+    c.order = s.GetEnum(
+        "order",
+        {{"sequential", TexelOrder::kSequential}, {"random", TexelOrder::kRandom}, {"halton", TexelOrder::kHalton}},
+        TexelOrder::kSequential);
     c.seed = s.Get<std::uint64_t>("seed", 1);
     c.lock = s.Find<bool>("lock");
     if (s.Has("threshold")) c.threshold = s.GetInRange<double>("threshold", -1.0, 1.0);
@@ -144,7 +153,8 @@ std::vector<StageConfig> ReadStagesConfig(const config::Node& element) {
       StageNodeOverride o;
       o.where = n;
       o.id = n.Get<std::string>("id");
-      o.threshold = n.Has("threshold") ? std::optional<double>(n.GetInRange<double>("threshold", -1.0, 1.0)) : std::nullopt;
+      o.threshold =
+          n.Has("threshold") ? std::optional<double>(n.GetInRange<double>("threshold", -1.0, 1.0)) : std::nullopt;
       o.search = n.Has("search") ? std::optional<SearchMode>(n.GetEnum("search", kSearchModes)) : std::nullopt;
       o.lock = n.Find<bool>("lock");
       o.cache = n.Find<bool>("cache");
@@ -159,9 +169,12 @@ std::vector<StageConfig> ReadStagesConfig(const config::Node& element) {
 
 bool ComparisonImagesConfig::Wants(std::uint64_t texel) const {
   switch (select) {
-    case Select::kAll: return true;
-    case Select::kEvery: return texel % every == 0;
-    case Select::kList: return std::find(texels.begin(), texels.end(), texel) != texels.end();
+    case Select::kAll:
+      return true;
+    case Select::kEvery:
+      return texel % every == 0;
+    case Select::kList:
+      return std::find(texels.begin(), texels.end(), texel) != texels.end();
   }
   return false;
 }
@@ -193,8 +206,10 @@ ComparisonImagesConfig ReadComparisonImages(const config::Node& e) {
   c.scale = e.GetInRange<double>("scale", 1e-3, 1e6, c.scale);
   const std::string texels = e.Get<std::string>("texels", "all");
   const auto bad = [&] {
-    e.Fail("attribute 'texels' of <ComparisonImages>: expected \"all\", \"every N\" (N >= 1) or a list of texel "
-           "indices \"0,5,17\", got \"" + texels + "\"");
+    e.Fail(
+        "attribute 'texels' of <ComparisonImages>: expected \"all\", \"every N\" (N >= 1) or a list of texel "
+        "indices \"0,5,17\", got \"" +
+        texels + "\"");
   };
   if (texels == "all") {
     c.select = ComparisonImagesConfig::Select::kAll;
@@ -224,12 +239,14 @@ CompressorConfig ReadCompressorConfig(const config::Node& element, const std::ve
     c.materials = ReadMaterials(list);
     c.input = c.materials[0].path;
     c.output = target ? target.Text() : (args.size() >= 1 ? args[0] : std::string());
-    if (c.output.empty()) element.Fail("the output codeBTF is needed: <CodeBTF><Target> or compressor CONFIG.xml OUT.codeBTF");
+    if (c.output.empty())
+      element.Fail("the output codeBTF is needed: <CodeBTF><Target> or compressor CONFIG.xml OUT.codeBTF");
   } else {
     c.input = source ? source.Text() : (args.size() >= 1 ? args[0] : std::string());
     c.output = target ? target.Text() : (args.size() >= 2 ? args[1] : std::string());
     if (c.input.empty() || c.output.empty()) {
-      element.Fail("the input onionBTF and the output codeBTF are needed: compressor CONFIG.xml IN.onionBTF OUT.codeBTF");
+      element.Fail(
+          "the input onionBTF and the output codeBTF are needed: compressor CONFIG.xml IN.onionBTF OUT.codeBTF");
     }
     c.materials = {{element, "", c.input}};
   }
@@ -259,10 +276,14 @@ CompressorConfig ReadCompressorConfig(const config::Node& element, const std::ve
       c.codeBtf.optimize = o.Get<bool>("optimizeCodebooks", c.codeBtf.optimize);
       c.codeBtf.floatBits = o.GetInRange<unsigned>("floatBits", 1, 16, c.codeBtf.floatBits);
       c.codeBtf.hdrLuminanceBits = o.GetInRange<unsigned>("hdrLuminanceBits", 1, 16, c.codeBtf.hdrLuminanceBits);
-      c.codeBtf.huffman = o.GetEnum("huffman", {{"auto", mlvq::HuffmanMode::kWhenSmaller}, {"off", mlvq::HuffmanMode::kOff},
-                                                {"always", mlvq::HuffmanMode::kAlways}}, c.codeBtf.huffman);
-      c.codeBtf.refine = o.GetEnum("refine", {{"off", RefineMode::kOff}, {"leaves", RefineMode::kLeaves},
-                                              {"all", RefineMode::kLeavesAndScales}}, c.codeBtf.refine);
+      c.codeBtf.huffman = o.GetEnum("huffman",
+                                    {{"auto", mlvq::HuffmanMode::kWhenSmaller},
+                                     {"off", mlvq::HuffmanMode::kOff},
+                                     {"always", mlvq::HuffmanMode::kAlways}},
+                                    c.codeBtf.huffman);
+      c.codeBtf.refine = o.GetEnum(
+          "refine", {{"off", RefineMode::kOff}, {"leaves", RefineMode::kLeaves}, {"all", RefineMode::kLeavesAndScales}},
+          c.codeBtf.refine);
     }
   }
   if (const config::Node q = element.Child("Quality")) c.measureQuality = q.Get<bool>("measure", c.measureQuality);

@@ -4,11 +4,11 @@
 
 #include "compress/leaf_refinement.h"
 
-#include "compress/candidate_index.h"
 #include "btfcut/config/config.h"
 #include "btfcut/mlvq/codebook.h"
 #include "btfcut/mlvq/pipeline_layout.h"
 #include "btfcut/opencl/device_options.h"
+#include "compress/candidate_index.h"
 
 #include <cstdint>
 #include <optional>
@@ -26,8 +26,8 @@ const char* ToString(SearchMode mode);
 struct NodeSettings {
   double threshold = 0.95;  // similarity an entry needs to be used
   SearchMode search = SearchMode::kFirst;
-  bool lock = false;        // no new entries: the best one is used even below the threshold
-  bool cache = true;        // keep reconstructed entries (6.3.6.2)
+  bool lock = false;  // no new entries: the best one is used even below the threshold
+  bool cache = true;  // keep reconstructed entries (6.3.6.2)
   // Comparison-order cache (6.3.6.1): first-match searches visit rows most recently used first,
   // in chunks, and stop once every task of the batch has its match.
   bool orderCache = false;
@@ -37,10 +37,10 @@ struct NodeConfig {
   config::Node where;
   std::string id;
   mlvq::NodeType type = mlvq::NodeType::kLookup;
-  std::string compare;                // compare unit id (FindOr* nodes)
-  std::vector<std::string> children;  // by id; SplitChannels: one per <Output>
-  std::vector<std::uint32_t> outputs; // SplitChannels: channels per output
-  std::string transform;              // Transform: ycbcr, logluv, identity, auto (by dynamic range)
+  std::string compare;                     // compare unit id (FindOr* nodes)
+  std::vector<std::string> children;       // by id; SplitChannels: one per <Output>
+  std::vector<std::uint32_t> outputs;      // SplitChannels: channels per output
+  std::string transform;                   // Transform: ycbcr, logluv, identity, auto (by dynamic range)
   std::optional<std::uint32_t> valueBits;  // FindOrSave: quantization bits of its values
   // FindOr* nodes: the rotating and mirroring modifiers (docs/compressor.md, "Modifiers").
   bool rotate = false;
@@ -59,8 +59,8 @@ enum class CompareDomain : std::uint8_t {
 struct CompareUnitConfig {
   config::Node where;
   std::string id;
-  std::string type;      // a registered compare unit type ("SSIM", "SSIMScaling")
-  double k1 = 0.01;      // SSIM constants C1 = (k1 L)^2, C2 = (k2 L)^2 [WBSS04]
+  std::string type;  // a registered compare unit type ("SSIM", "SSIMScaling")
+  double k1 = 0.01;  // SSIM constants C1 = (k1 L)^2, C2 = (k2 L)^2 [WBSS04]
   double k2 = 0.03;
   // L, the dynamic range of the compared values; unset ("auto", the default): derived per node
   // from the transform in front of it (compress/compare_range.h; docs/compressor.md, "HDR").
@@ -101,20 +101,20 @@ struct StageConfig {
   std::uint64_t count = 0;  // kCount
   double fraction = 0;      // kFraction, 0..1 of all texels (rounded up)
   TexelOrder order = TexelOrder::kSequential;
-  std::uint64_t seed = 1;   // kRandom
-  std::optional<bool> lock; // every node, unless a <Node> says otherwise
+  std::uint64_t seed = 1;           // kRandom
+  std::optional<bool> lock;         // every node, unless a <Node> says otherwise
   std::optional<double> threshold;  // every compare node, unless a <Node> says otherwise
   std::vector<StageNodeOverride> nodes;
 };
 
 struct WindowConfig {
-  std::uint32_t size = 11;   // odd, texels per side (6.3.4.2)
-  double sigma = 1.5;        // Gaussian weight, in texels
+  std::uint32_t size = 11;                  // odd, texels per side (6.3.4.2)
+  double sigma = 1.5;                       // Gaussian weight, in texels
   std::uint64_t cacheBytes = 256ull << 20;  // texels kept in memory between windows
 };
 
 struct OutputConfig {
-  bool optimize = true;               // 6.3.7 postprocessing
+  bool optimize = true;  // 6.3.7 postprocessing
   std::uint32_t floatBits = 8;
   std::uint32_t hdrLuminanceBits = 16;
   // Canonical Huffman per column group where smaller (6.3.7); "always" exists for tests.
@@ -187,7 +187,7 @@ struct CompressorConfig {
   bool measureQuality = true;  // <Quality measure="..."/>: decode the output and compare (one pass)
   // <Memory budget="8GiB"/> or --memory-budget (0: none); unset: compress/memory_budget.h's default.
   std::optional<std::uint64_t> memoryBudget;
-  std::uint64_t sourceViews = 0;   // override of the raw-size convention (0: unknown)
+  std::uint64_t sourceViews = 0;  // override of the raw-size convention (0: unknown)
   std::uint64_t sourceLights = 0;
 };
 

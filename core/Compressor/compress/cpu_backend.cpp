@@ -58,8 +58,8 @@ void ComparePair(const CompareInput& in, std::uint32_t task, std::uint32_t m, st
     const double muY = fd * mean;
     const double varY = std::max(0.0, fd * fd * (syy[c] / n - mean * mean));
     const double covXY = fd * sxy[c] / n - muY * (sx[c] / n);
-    total += shared::BtfBlockSsimFromMoments(bs[2 * c], bs[2 * c + 1], static_cast<float>(muY), static_cast<float>(varY),
-                                             static_cast<float>(covXY), in.c1, in.c2);
+    total += shared::BtfBlockSsimFromMoments(bs[2 * c], bs[2 * c + 1], static_cast<float>(muY),
+                                             static_cast<float>(varY), static_cast<float>(covXY), in.c1, in.c2);
   }
   similarity = total / static_cast<float>(k);
   scale = f;
@@ -98,10 +98,22 @@ void CompareBlocks(const CompareInput& in, std::span<float> similarity, std::spa
         continue;
       }
       switch (k) {
-        case 1: ComparePair<1>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair], scale[pair]); break;
-        case 2: ComparePair<2>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair], scale[pair]); break;
-        case 3: ComparePair<3>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair], scale[pair]); break;
-        default: ComparePair<0>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair], scale[pair]); break;
+        case 1:
+          ComparePair<1>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair],
+                         scale[pair]);
+          break;
+        case 2:
+          ComparePair<2>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair],
+                         scale[pair]);
+          break;
+        case 3:
+          ComparePair<3>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair],
+                         scale[pair]);
+          break;
+        default:
+          ComparePair<0>(in, task, m, k, sums.data(), &centreSums[std::size_t{task} * k], similarity[pair],
+                         scale[pair]);
+          break;
       }
     }
   };
@@ -164,7 +176,8 @@ void CpuBackend::Transform(const TransformInput& in, std::span<float> target) {
   for (std::uint64_t p = 0; p < in.count; ++p) {
     const float* src = in.source.data() + p * in.sourceStride + in.sourceFirst;
     float* dst = target.data() + p * in.targetStride + in.targetFirst;
-    const auto v = shared::BtfApplyTransform(in.kind, in.inverse ? 1 : 0, shared::BtfMakeColor3(src[0], src[1], src[2]));
+    const auto v =
+        shared::BtfApplyTransform(in.kind, in.inverse ? 1 : 0, shared::BtfMakeColor3(src[0], src[1], src[2]));
     dst[0] = v.c0;
     dst[1] = v.c1;
     dst[2] = v.c2;

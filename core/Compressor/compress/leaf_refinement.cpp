@@ -65,8 +65,8 @@ class Walker {
       case mlvq::NodeType::kFindOrPass:
       case mlvq::NodeType::kLookup: {
         const mlvq::Codebook& book = *books_[index];
-        Walk(node.children[0], book.Row(token[0]), {index, std::uint64_t{token[0]} * book.columns}, offset, gain * scale,
-             weight);
+        Walk(node.children[0], book.Row(token[0]), {index, std::uint64_t{token[0]} * book.columns}, offset,
+             gain * scale, weight);
         break;
       }
       case mlvq::NodeType::kFindOrSplit: {
@@ -75,8 +75,8 @@ class Walker {
         const std::size_t width = layout_.nodes[node.children[0]].token.size();
         const std::uint64_t sub = mlvq::BlockSamples(counts_, node.depth + 1);
         for (std::uint32_t i = 0; i < counts_[node.depth]; ++i) {
-          Walk(node.children[0], row.subspan(i * width, width), {index, std::uint64_t{token[0]} * book.columns + i * width},
-               offset + i * sub, gain * scale, weight);
+          Walk(node.children[0], row.subspan(i * width, width),
+               {index, std::uint64_t{token[0]} * book.columns + i * width}, offset + i * sub, gain * scale, weight);
         }
         break;
       }
@@ -122,8 +122,8 @@ class Walker {
     }
   }
 
-  void TransformBlock(const mlvq::NodeLayout& node, std::span<const std::uint32_t> token,
-                      Holder holder, std::uint64_t offset, double gain, double weight) {
+  void TransformBlock(const mlvq::NodeLayout& node, std::span<const std::uint32_t> token, Holder holder,
+                      std::uint64_t offset, double gain, double weight) {
     // The child's target: the forward transform of what this block must decode to before the
     // gain above is applied. A zero gain decodes to black whatever the child holds: weight 0.
     const std::uint64_t block = mlvq::BlockSamples(counts_, node.depth);
@@ -159,13 +159,15 @@ class Walker {
 
   static void Forward(const mlvq::NodeLayout& node, const float* in, double inverseGain, float* out) {
     if (node.transform == BTF_TRANSFORM_IDENTITY) {
-      for (std::uint32_t c = 0; c < node.channelCount; ++c) out[c] = static_cast<float>(static_cast<double>(in[c]) * inverseGain);
+      for (std::uint32_t c = 0; c < node.channelCount; ++c)
+        out[c] = static_cast<float>(static_cast<double>(in[c]) * inverseGain);
       return;
     }
-    const auto v = shared::BtfApplyTransform(
-        node.transform, 0,
-        shared::BtfMakeColor3(static_cast<float>(static_cast<double>(in[0]) * inverseGain), static_cast<float>(static_cast<double>(in[1]) * inverseGain),
-                              static_cast<float>(static_cast<double>(in[2]) * inverseGain)));
+    const auto v =
+        shared::BtfApplyTransform(node.transform, 0,
+                                  shared::BtfMakeColor3(static_cast<float>(static_cast<double>(in[0]) * inverseGain),
+                                                        static_cast<float>(static_cast<double>(in[1]) * inverseGain),
+                                                        static_cast<float>(static_cast<double>(in[2]) * inverseGain)));
     out[0] = v.c0;
     out[1] = v.c1;
     out[2] = v.c2;
@@ -179,7 +181,8 @@ class Walker {
     std::vector<float>& plane = decoded_[node.plane];
     for (std::uint64_t s = 0; s < block; ++s) {
       for (std::uint32_t c = 0; c < node.channelCount; ++c)
-        plane[(offset + s) * node.planeChannels + node.channelFirst + c] = mlvq::WordToFloat(values[s * node.channelCount + c]);
+        plane[(offset + s) * node.planeChannels + node.channelFirst + c] =
+            mlvq::WordToFloat(values[s * node.channelCount + c]);
     }
     if (!leaves_ || weight == 0.0 || gain == 0.0) return;
     Sums& sums = sums_[index];
@@ -224,7 +227,6 @@ bool HoldsScalesOf(std::uint32_t scaled, const std::vector<mlvq::Field>& fields)
   return false;
 }
 
-
 // One pass over every input: sums for the leaves, or for node `scaled`'s scale words. The texels
 // in kTexelGroups groups on the process's threads, each group with sums of its own, added in group
 // order (texel_groups.h): the refined codebooks do not depend on the thread count.
@@ -255,7 +257,8 @@ std::vector<Sums> Accumulate(const mlvq::PipelineLayout& layout, const std::uint
       for (std::size_t g = firstGroup; g < lastGroup; ++g) {
         if (groupSums[g].empty()) groupSums[g] = emptySums();
         Walker walker(layout, counts, books, leaves, scaled, groupSums[g]);
-        reader.Visit(TexelGroup(texels, g), [&](std::uint64_t t, std::span<const float> texel) { walker.Texel(texel, root, t); });
+        reader.Visit(TexelGroup(texels, g),
+                     [&](std::uint64_t t, std::span<const float> texel) { walker.Texel(texel, root, t); });
         groupObjective[g] += walker.objective;
       }
     });

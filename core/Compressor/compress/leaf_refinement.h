@@ -23,9 +23,9 @@ struct RefinementInput {
 };
 
 struct RefinementStep {
-  std::string what;          // "leaves" or "scales of <node id>"
-  std::uint64_t refined = 0;  // rows (leaves) or scale words set
-  std::uint64_t unused = 0;   // rows / scale words nothing decodes through (kept)
+  std::string what;            // "leaves" or "scales of <node id>"
+  std::uint64_t refined = 0;   // rows (leaves) or scale words set
+  std::uint64_t unused = 0;    // rows / scale words nothing decodes through (kept)
   double objectiveBefore = 0;  // the step's weighted squared error before it (leaves only)
 };
 
@@ -50,8 +50,8 @@ enum class RefineMode { kOff, kLeaves, kLeavesAndScales };
 // a linear transform (YCbCr, identity: the error in the input is then the leaf's error times that
 // gain, up to the transform's fixed matrix); planes after LogLuv are not refined (log luminance:
 // a mean over shadowed and lit samples is near none of them). Scales stay >= 0 (radiance). Rows and
-// scales nothing decodes through (or only in LogLuv planes) keep their values. Modifiers (rotated or mirrored tokens) are not
-// supported: the result then says applied = false and nothing changes.
+// scales nothing decodes through (or only in LogLuv planes) keep their values. Modifiers (rotated or mirrored tokens)
+// are not supported: the result then says applied = false and nothing changes.
 RefinementResult RefineCodebooks(const mlvq::PipelineLayout& layout, const std::uint32_t (&counts)[mlvq::kDimensions],
                                  std::span<const RefinementInput> inputs, std::span<const mlvq::Codebook* const> books,
                                  RefineMode mode);

@@ -1,10 +1,10 @@
 #include "compress/memory_budget.h"
 
-#include "compress/pipeline.h"
 #include "btfcut/cli/report.h"
 #include "btfcut/errors.h"
 #include "btfcut/log.h"
 #include "btfcut/util/memory.h"
+#include "compress/pipeline.h"
 
 #include <fmt/format.h>
 
@@ -47,20 +47,22 @@ void MemoryBudget::Check(Pipeline& pipeline) {
   if (!frozen_ && static_cast<double>(resident) >= kFreezeFraction * static_cast<double>(bytes_)) {
     frozen_ = true;
     pipeline.FreezeCaches();
-    log::Info("memory: {} resident of the {} budget: the row caches ({}) stop growing; rows past them are "
-              "reconstructed when compared",
-              GiB(resident), GiB(bytes_), GiB(pipeline.CacheBytes()));
+    log::Info(
+        "memory: {} resident of the {} budget: the row caches ({}) stop growing; rows past them are "
+        "reconstructed when compared",
+        GiB(resident), GiB(bytes_), GiB(pipeline.CacheBytes()));
   }
   if (resident <= bytes_) return;
   // One cache a texel: freeing takes a moment to show in the resident set.
   const std::uint64_t before = pipeline.CacheBytes();
   const std::string node = pipeline.DropLargestCache();
   if (node.empty()) {
-    throw Error(fmt::format("memory budget exceeded: {} resident, budget {} (<Memory budget> or --memory-budget), "
-                            "with every row cache freed already; besides the codebooks the run holds the input "
-                            "texels' cache of up to {} (<WindowManager><Cache size>). Give a larger budget, or fewer "
-                            "texels per run (compressor --shard i/N, docs/scale-out.md)",
-                            GiB(resident), GiB(bytes_), GiB(windowCacheBytes_)));
+    throw Error(
+        fmt::format("memory budget exceeded: {} resident, budget {} (<Memory budget> or --memory-budget), "
+                    "with every row cache freed already; besides the codebooks the run holds the input "
+                    "texels' cache of up to {} (<WindowManager><Cache size>). Give a larger budget, or fewer "
+                    "texels per run (compressor --shard i/N, docs/scale-out.md)",
+                    GiB(resident), GiB(bytes_), GiB(windowCacheBytes_)));
   }
   ++dropped_;
   malloc_trim(0);  // large freed blocks may stay with the allocator otherwise

@@ -22,7 +22,8 @@ std::uint64_t DefaultMemoryBudget();
 class MemoryBudget {
  public:
   // bytes: the budget, 0 = none; windowCacheBytes: the input texels' cache (named in the error).
-  MemoryBudget(std::uint64_t bytes, std::uint64_t windowCacheBytes) : bytes_(bytes), windowCacheBytes_(windowCacheBytes) {}
+  MemoryBudget(std::uint64_t bytes, std::uint64_t windowCacheBytes)
+      : bytes_(bytes), windowCacheBytes_(windowCacheBytes) {}
   std::uint64_t Bytes() const { return bytes_; }
   // After each texel: compares the resident set with the budget and acts as above. Throws Error
   // when the budget is exceeded and no cache is left.

@@ -10,8 +10,8 @@ void LogModifierUse(const Pipeline& pipeline) {
     const mlvq::NodeLayout& node = pipeline.Layout().nodes[i];
     if (!node.HasSymmetry()) continue;
     const NodeStats& s = pipeline.GetNode(i).Stats();
-    log::Info("node '{}' modifiers{}{}: {} of {} tokens rotated or mirrored ({:.1f} %)", node.id, node.rotate ? " rotate" : "",
-              node.mirror ? " mirror" : "", s.modified, s.tasks,
+    log::Info("node '{}' modifiers{}{}: {} of {} tokens rotated or mirrored ({:.1f} %)", node.id,
+              node.rotate ? " rotate" : "", node.mirror ? " mirror" : "", s.modified, s.tasks,
               s.tasks ? 100.0 * static_cast<double>(s.modified) / static_cast<double>(s.tasks) : 0.0);
   }
 }
@@ -22,7 +22,10 @@ nlohmann::json ModifierUseJson(const Pipeline& pipeline) {
     const mlvq::NodeLayout& node = pipeline.Layout().nodes[i];
     if (!node.HasSymmetry()) continue;
     const NodeStats& s = pipeline.GetNode(i).Stats();
-    nodes.push_back({{"node", node.id}, {"rotate", node.rotate}, {"mirror", node.mirror}, {"tokens", s.tasks},
+    nodes.push_back({{"node", node.id},
+                     {"rotate", node.rotate},
+                     {"mirror", node.mirror},
+                     {"tokens", s.tasks},
                      {"modified", s.modified}});
   }
   return nodes;

@@ -32,8 +32,8 @@ std::uint32_t Variants::IndexOf(mlvq::Symmetry symmetry) const {
   throw InternalError("a token's symmetry is not one of the node's variants");
 }
 
-std::vector<float> ScatterIntoVariants(std::span<const float> blocks, std::size_t blockCount, std::uint32_t valuesPerSample,
-                                       const Variants& variants) {
+std::vector<float> ScatterIntoVariants(std::span<const float> blocks, std::size_t blockCount,
+                                       std::uint32_t valuesPerSample, const Variants& variants) {
   const std::uint64_t block = variants.samples * valuesPerSample;
   if (blocks.size() < blockCount * block) throw InternalError("ScatterIntoVariants: input too small");
   std::vector<float> out(blockCount * variants.count * block);
@@ -54,7 +54,8 @@ std::vector<float> ScatterIntoVariants(std::span<const float> blocks, std::size_
   return out;
 }
 
-void ApplyVariant(float* data, std::uint64_t stride, std::uint32_t channels, const Variants& variants, std::uint32_t variant) {
+void ApplyVariant(float* data, std::uint64_t stride, std::uint32_t channels, const Variants& variants,
+                  std::uint32_t variant) {
   if (variant != 0) mlvq::ApplySourceSamples(data, stride, channels, variants.Source(variant));
 }
 

@@ -33,11 +33,12 @@ struct Variants {
 // (no candidate is materialised V times, and the kernels stay unchanged). `blocks` holds
 // `blockCount` blocks of `samples` x `valuesPerSample`; the result blockCount x count blocks,
 // block b's variant v at b * count + v.
-std::vector<float> ScatterIntoVariants(std::span<const float> blocks, std::size_t blockCount, std::uint32_t valuesPerSample,
-                                       const Variants& variants);
+std::vector<float> ScatterIntoVariants(std::span<const float> blocks, std::size_t blockCount,
+                                       std::uint32_t valuesPerSample, const Variants& variants);
 
 // Applies variant `variant` to a reconstructed block in place: values at data[s * stride + c],
 // c < channels, become those of sample source[variant][s].
-void ApplyVariant(float* data, std::uint64_t stride, std::uint32_t channels, const Variants& variants, std::uint32_t variant);
+void ApplyVariant(float* data, std::uint64_t stride, std::uint32_t channels, const Variants& variants,
+                  std::uint32_t variant);
 
 }  // namespace btf::compress

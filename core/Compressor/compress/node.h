@@ -3,6 +3,9 @@
 // nodes with a compare unit from CompareNode, which implements search, locking and the cache.
 #pragma once
 
+#include "btfcut/formats/state_btf.h"
+#include "btfcut/mlvq/codebook.h"
+#include "btfcut/mlvq/pipeline_layout.h"
 #include "compress/backend.h"
 #include "compress/candidate_index.h"
 #include "compress/compare_unit.h"
@@ -10,9 +13,6 @@
 #include "compress/modifiers.h"
 #include "compress/row_cache.h"
 #include "compress/window.h"
-#include "btfcut/formats/state_btf.h"
-#include "btfcut/mlvq/codebook.h"
-#include "btfcut/mlvq/pipeline_layout.h"
 
 #include <cstdint>
 #include <limits>
@@ -54,10 +54,10 @@ struct ReconTarget {
 };
 
 struct NodeStats {
-  std::uint64_t tasks = 0;    // compression tasks received
-  std::uint64_t matched = 0;  // answered by an existing entry
-  std::uint64_t created = 0;  // new entries
-  std::uint64_t forced = 0;   // locked codebook: best entry used below the threshold
+  std::uint64_t tasks = 0;        // compression tasks received
+  std::uint64_t matched = 0;      // answered by an existing entry
+  std::uint64_t created = 0;      // new entries
+  std::uint64_t forced = 0;       // locked codebook: best entry used below the threshold
   std::uint64_t comparisons = 0;  // task x candidate pairs (x variants) handed to the compare unit
   std::uint64_t modified = 0;     // tokens with a rotated or mirrored variant (modifiers)
 };
@@ -161,7 +161,7 @@ class CompareNode : public Node {
   std::vector<std::uint32_t> uncachedRows_;
   std::vector<float> candidates_, scratch_, ordered_;
   std::vector<std::uint32_t> order_;  // every row, most recently used first (kept always)
-  Variants variants_;  // the rotating/mirroring modifiers' variants (one without modifiers)
+  Variants variants_;                 // the rotating/mirroring modifiers' variants (one without modifiers)
   std::unique_ptr<CandidateIndex> candidateIndex_;  // null: exhaustive search
   std::vector<float> query_;
   std::vector<std::uint32_t> nearest_, variantNearest_;

@@ -31,7 +31,8 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
       for (const auto& t : CompareUnitTypes()) known += (known.empty() ? "" : ", ") + t;
       u.where.Fail(fmt::format("unknown compare unit type '{}' (known: {})", u.type, known));
     }
-    if (!unitIndex.emplace(u.id, units_.size()).second) u.where.Fail(fmt::format("compare unit id '{}' is used twice", u.id));
+    if (!unitIndex.emplace(u.id, units_.size()).second)
+      u.where.Fail(fmt::format("compare unit id '{}' is used twice", u.id));
     units_.push_back((*maker)(u, backend));
   }
 
@@ -40,7 +41,8 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
   for (std::size_t i = 0; i < config.nodes.size(); ++i) {
     const NodeConfig& n = config.nodes[i];
     if (n.id == "Materials") n.where.Fail("the id 'Materials' is reserved for the automatic root");
-    if (!nodeIndex.emplace(n.id, static_cast<std::uint32_t>(i + 1)).second) n.where.Fail(fmt::format("node id '{}' is used twice", n.id));
+    if (!nodeIndex.emplace(n.id, static_cast<std::uint32_t>(i + 1)).second)
+      n.where.Fail(fmt::format("node id '{}' is used twice", n.id));
   }
   const auto resolve = [&](const std::string& id, const config::Node& where, const char* what) {
     const auto it = nodeIndex.find(id);
@@ -66,7 +68,8 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
     l.outputs = n.outputs;
     if (!n.compare.empty()) {
       const auto it = unitIndex.find(n.compare);
-      if (it == unitIndex.end()) n.where.Fail(fmt::format("compare unit '{}' is not defined in the pipeline", n.compare));
+      if (it == unitIndex.end())
+        n.where.Fail(fmt::format("compare unit '{}' is not defined in the pipeline", n.compare));
       nodeUnits[i + 1] = units_[it->second].get();
       nodeUnitConfigs[i + 1] = &config.compareUnits[it->second];
       l.scaling = nodeUnits[i + 1]->Scaling();
@@ -96,7 +99,9 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
       &context);
   for (std::size_t i = 0; i < config.nodes.size(); ++i) {
     const std::string problem = mlvq::SymmetryGridProblem(layout.nodes[i + 1], d.viewAzimuths, d.alphas);
-    if (!problem.empty()) config.nodes[i].where.Fail(fmt::format("node '{}': the input's grid does not allow its modifiers: {}", config.nodes[i].id, problem));
+    if (!problem.empty())
+      config.nodes[i].where.Fail(
+          fmt::format("node '{}': the input's grid does not allow its modifiers: {}", config.nodes[i].id, problem));
   }
 
   // range="auto" (compare_range.h): a node whose values need another range than the configured
@@ -159,7 +164,8 @@ void Pipeline::ApplyStage(const StageConfig& stage) {
       o.where.Fail(fmt::format("stage '{}': node '{}' is a {} node, which has no search settings", stage.name, o.id,
                                mlvq::ToString(state_.layout.nodes[index].type)));
     }
-    if (!seen.insert(o.id).second) o.where.Fail(fmt::format("stage '{}': node '{}' is configured twice", stage.name, o.id));
+    if (!seen.insert(o.id).second)
+      o.where.Fail(fmt::format("stage '{}': node '{}' is configured twice", stage.name, o.id));
     NodeSettings& s = settings[index];
     if (o.threshold) s.threshold = *o.threshold;
     if (o.search) s.search = *o.search;
@@ -178,7 +184,8 @@ void Pipeline::SaveState(format::StateBtf& state) const {
 void Pipeline::LoadState(const std::string& path, const format::StateBtf& state) {
   const auto& nodes = state_.layout.nodes;
   if (state.nodes.size() != nodes.size()) {
-    throw DataError(path, "node count", fmt::format("{} nodes in the state, {} in the pipeline", state.nodes.size(), nodes.size()));
+    throw DataError(path, "node count",
+                    fmt::format("{} nodes in the state, {} in the pipeline", state.nodes.size(), nodes.size()));
   }
   for (std::size_t i = 0; i < nodes.size(); ++i) state_.nodes[i]->LoadState(path, state.nodes[i]);
   // Indices must point at existing rows, or reconstruction would read outside a codebook.
@@ -198,7 +205,8 @@ void Pipeline::LoadState(const std::string& path, const format::StateBtf& state)
         // Materials rows of texels not compressed yet are still 0 and never read.
         if (i == 0 && !materials_->Written(r)) continue;
         if (book->words[r * book->columns + c] >= rows) {
-          throw DataError(path, fmt::format("node '{}' row {}", nodes[i].id, r), "index (or modifier) outside its target codebook (or range)");
+          throw DataError(path, fmt::format("node '{}' row {}", nodes[i].id, r),
+                          "index (or modifier) outside its target codebook (or range)");
         }
       }
     }

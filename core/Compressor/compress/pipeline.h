@@ -3,11 +3,11 @@
 // the compression of one texel at a time.
 #pragma once
 
+#include "btfcut/formats/onion_btf.h"
 #include "compress/backend.h"
 #include "compress/compare_unit.h"
 #include "compress/compressor_config.h"
 #include "compress/node.h"
-#include "btfcut/formats/onion_btf.h"
 
 #include <cstdint>
 #include <memory>
@@ -69,8 +69,8 @@ class Pipeline {
   PipelineState state_;
   std::vector<std::unique_ptr<CompareUnit>> units_;
 
-  std::vector<NodeSettings> defaults_;       // by node index
-  std::vector<config::Node> elements_;       // config element of each node (errors)
+  std::vector<NodeSettings> defaults_;  // by node index
+  std::vector<config::Node> elements_;  // config element of each node (errors)
   MaterialsNode* materials_ = nullptr;
   bool usesWindow_ = false;
   std::vector<float> scratch_;

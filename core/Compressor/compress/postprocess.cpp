@@ -15,7 +15,8 @@ mlvq::PackOptions PackOptionsFor(const mlvq::PipelineLayout& layout, std::uint32
   // Which transform produced this node's plane?
   std::uint32_t planeTransform = BTF_TRANSFORM_IDENTITY;
   for (const auto& other : layout.nodes) {
-    if (other.type == mlvq::NodeType::kTransform && other.outputPlane == n.plane && n.plane != 0) planeTransform = other.transform;
+    if (other.type == mlvq::NodeType::kTransform && other.outputPlane == n.plane && n.plane != 0)
+      planeTransform = other.transform;
   }
   for (std::uint32_t c = n.channelFirst; c < n.channelFirst + n.channelCount; ++c) {
     std::uint32_t bits = output.floatBits;
@@ -85,7 +86,8 @@ format::CodeBtf BuildCodeBtf(const Pipeline& pipeline, const PipelineConfig& pip
   for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) {
     const mlvq::Codebook* book = pipeline.GetNode(i).GetCodebook();
     const mlvq::NodeLayout& node = code.pipeline.nodes[i];
-    if (mlvq::HasCodebook(node.type) != (book != nullptr)) throw InternalError("codebook presence differs from the node type");
+    if (mlvq::HasCodebook(node.type) != (book != nullptr))
+      throw InternalError("codebook presence differs from the node type");
     if (!book) continue;
     if (i != 0 && i < replaced.size() && replaced[i].columns != 0) {
       if (replaced[i].columns != book->columns || replaced[i].Rows() != book->Rows())
@@ -133,8 +135,8 @@ nlohmann::json SizesJson(const std::vector<CodebookSizes>& sizes) {
 }
 
 std::string SizesTable(const std::vector<CodebookSizes>& sizes) {
-  std::string text = fmt::format("{:<16} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", "codebook", "type", "entries",
-                                 "columns", "basic B", "quantized B", "optimized B", "huffman B");
+  std::string text = fmt::format("{:<16} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", "codebook", "type",
+                                 "entries", "columns", "basic B", "quantized B", "optimized B", "huffman B");
   std::uint64_t basic = 0, quantized = 0, optimized = 0, huffman = 0;
   for (const auto& s : sizes) {
     text += fmt::format("{:<16} {:<13} {:>9} {:>8} {:>12} {:>12} {:>12} {:>12}\n", s.node, s.type, s.entries, s.columns,

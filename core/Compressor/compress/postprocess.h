@@ -2,9 +2,9 @@
 // and sizes before and after each step, as the thesis' Table 7.2 reports them.
 #pragma once
 
+#include "btfcut/formats/code_btf.h"
 #include "compress/compressor_config.h"
 #include "compress/pipeline.h"
-#include "btfcut/formats/code_btf.h"
 
 #include <nlohmann/json.hpp>
 

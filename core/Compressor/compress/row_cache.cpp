@@ -12,7 +12,8 @@ constexpr std::uint64_t kChunkBytes = 4u << 20;  // P4 rows on the 81 x 81 grid:
 void RowCache::Reset(std::uint64_t values) {
   Clear();
   values_ = std::max<std::uint64_t>(1, values);
-  rowsPerChunk_ = static_cast<std::uint32_t>(std::clamp<std::uint64_t>(kChunkBytes / (values_ * sizeof(float)), 1, 1u << 20));
+  rowsPerChunk_ =
+      static_cast<std::uint32_t>(std::clamp<std::uint64_t>(kChunkBytes / (values_ * sizeof(float)), 1, 1u << 20));
 }
 
 std::uint32_t RowCache::Room(std::uint32_t count, float*& at) {

@@ -16,7 +16,9 @@ class RowCache {
   void Reset(std::uint64_t values);
   std::uint32_t Rows() const { return rows_; }
   std::uint64_t Values() const { return values_; }
-  const float* Row(std::uint32_t row) const { return chunks_[row / rowsPerChunk_].get() + (row % rowsPerChunk_) * values_; }
+  const float* Row(std::uint32_t row) const {
+    return chunks_[row / rowsPerChunk_].get() + (row % rowsPerChunk_) * values_;
+  }
   // Room for up to `count` new rows, contiguous (fewer where a chunk ends): how many, and where.
   // Commit(n) then makes the first n of them rows of the cache.
   std::uint32_t Room(std::uint32_t count, float*& at);

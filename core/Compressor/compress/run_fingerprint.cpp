@@ -21,9 +21,12 @@ namespace {
 std::string Escape(std::string_view value) {
   std::string out;
   for (char c : value) {
-    if (c == '\\') out += "\\\\";
-    else if (c == '\n') out += "\\n";
-    else out += c;
+    if (c == '\\')
+      out += "\\\\";
+    else if (c == '\n')
+      out += "\\n";
+    else
+      out += c;
   }
   return out;
 }
@@ -58,8 +61,10 @@ std::vector<std::pair<std::string, std::string>> Lines(const std::string& finger
     if (end == std::string::npos) end = fingerprint.size();
     const std::string line = fingerprint.substr(start, end - start);
     const std::size_t eq = line.find(" = ");
-    if (eq == std::string::npos) lines.emplace_back(line, "");
-    else lines.emplace_back(line.substr(0, eq), line.substr(eq + 3));
+    if (eq == std::string::npos)
+      lines.emplace_back(line, "");
+    else
+      lines.emplace_back(line.substr(0, eq), line.substr(eq + 3));
     start = end + 1;
   }
   return lines;
@@ -72,19 +77,26 @@ std::string SettingName(const std::string& key) {
   std::string plain;
   int depth = 0;
   for (char c : key) {
-    if (c == '[') ++depth;
-    else if (c == ']') --depth;
-    else if (depth == 0) plain += c;
+    if (c == '[')
+      ++depth;
+    else if (c == ']')
+      --depth;
+    else if (depth == 0)
+      plain += c;
   }
   return plain;
 }
 
 const std::vector<std::string_view>& ResumeFreeSettings() {
-  static const std::vector<std::string_view> kFree = {
-      "Compressor/StateBTF@target",  "Compressor/StateBTF@texels",        "Compressor/StateBTF@seconds",
-      "Compressor/OnionBTF/Source#text", "Compressor/CodeBTF/Target#text", "Compressor/Materials/Material@file",
-      "Compressor/ComparisonImages@directory", "Compressor/WindowManager/Cache@size",
-      "Compressor/Memory@budget"};
+  static const std::vector<std::string_view> kFree = {"Compressor/StateBTF@target",
+                                                      "Compressor/StateBTF@texels",
+                                                      "Compressor/StateBTF@seconds",
+                                                      "Compressor/OnionBTF/Source#text",
+                                                      "Compressor/CodeBTF/Target#text",
+                                                      "Compressor/Materials/Material@file",
+                                                      "Compressor/ComparisonImages@directory",
+                                                      "Compressor/WindowManager/Cache@size",
+                                                      "Compressor/Memory@budget"};
   return kFree;
 }
 
@@ -123,7 +135,8 @@ std::string FingerprintDifference(const std::string& snapshot, const std::string
   }
   // Same settings, another order (stages swapped): the first position where the keys differ.
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
-    if (a[i].first != b[i].first) return fmt::format("order: '{}' in the snapshot where '{}' comes now", a[i].first, b[i].first);
+    if (a[i].first != b[i].first)
+      return fmt::format("order: '{}' in the snapshot where '{}' comes now", a[i].first, b[i].first);
   }
   return "the settings differ";
 }

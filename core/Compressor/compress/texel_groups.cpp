@@ -31,8 +31,9 @@ void SharedTexelReader::Visit(TexelRange range,
     }
     file.VerifyBlock(block, raw);
     values.resize((end - t) * perTexel);
-    reader_.DecodeLinear(std::span<const std::byte>(raw).subspan((t - block * perBlock) * texelBytes, (end - t) * texelBytes), t,
-                         values);
+    reader_.DecodeLinear(
+        std::span<const std::byte>(raw).subspan((t - block * perBlock) * texelBytes, (end - t) * texelBytes), t,
+        values);
     for (std::uint64_t i = t; i < end; ++i) {
       visit(i, std::span<const float>(values).subspan((i - t) * perTexel, perTexel));
     }

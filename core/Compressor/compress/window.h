@@ -13,17 +13,17 @@
 namespace btf::compress {
 
 struct Window {
-  std::uint64_t samples = 0;            // angular samples per texel (nThetaV nPhiV nAlpha nBeta)
-  std::uint32_t texels = 0;             // window texels inside the material (clipped at borders)
-  std::uint32_t centre = 0;             // index of the compressed texel among them
-  std::uint64_t generation = 0;         // changes with every new texel (lazy transforms)
-  std::vector<float> weights;           // per window texel, sum 1
+  std::uint64_t samples = 0;     // angular samples per texel (nThetaV nPhiV nAlpha nBeta)
+  std::uint32_t texels = 0;      // window texels inside the material (clipped at borders)
+  std::uint32_t centre = 0;      // index of the compressed texel among them
+  std::uint64_t generation = 0;  // changes with every new texel (lazy transforms)
+  std::vector<float> weights;    // per window texel, sum 1
   struct Plane {
     std::uint32_t channels = 0;
-    std::vector<float> data;            // [texel][sample][channel]
-    std::uint64_t generation = ~0ull;   // the window generation the data belong to
+    std::vector<float> data;           // [texel][sample][channel]
+    std::uint64_t generation = ~0ull;  // the window generation the data belong to
   };
-  std::vector<Plane> planes;            // 0: the input data; Transform nodes own the others
+  std::vector<Plane> planes;  // 0: the input data; Transform nodes own the others
 
   float* At(std::uint32_t plane, std::uint32_t texel, std::uint64_t sample) {
     Plane& p = planes[plane];

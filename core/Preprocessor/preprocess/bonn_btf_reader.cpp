@@ -1,12 +1,13 @@
 // BonnBtfReader: DFMF, FMF and PVF texels as products of the two factor matrices (Eigen; PVF per
-// view, plus its mean), BDI texels as the stored half floats; then colour model, dynamic range and cosine, and the finiteness check.
+// view, plus its mean), BDI texels as the stored half floats; then colour model, dynamic range and cosine, and the
+// finiteness check.
 #include "preprocess/bonn_btf_reader.h"
 
 #include "btfcut/errors.h"
 #include "btfcut/log.h"
 
-#include <Eigen/Dense>
 #include <Imath/half.h>
+#include <Eigen/Dense>
 
 #include <cmath>
 #include <filesystem>
@@ -89,8 +90,8 @@ BonnBtfReader::BonnBtfReader(BonnReaderOptions options) : options_(std::move(opt
   encoding_.type = options_.outputType == OutputType::kF32 ? SampleType::kF32 : SampleType::kF16;
   log::Info("{}: {} file, {} views x {} lights, {} x {} texels ({} channels){}; window x {} y {} {} x {}{}", path,
             ToString(variant_), views_.size(), lights_.size(), header_.width, header_.height, header_.Channels(),
-            dfmf_ && !dfmf_->channelsInRows ? fmt::format(", colour model {}", ToString(color_.model)) : "", window_.x, window_.y,
-            window_.width, window_.height, header_.meta.cosineFlag ? ", cosine divided out" : "");
+            dfmf_ && !dfmf_->channelsInRows ? fmt::format(", colour model {}", ToString(color_.model)) : "", window_.x,
+            window_.y, window_.width, window_.height, header_.meta.cosineFlag ? ", cosine divided out" : "");
   if (bdi_ && bdi_->storedTexels < std::uint64_t{header_.width} * header_.height) {
     log::Warn("{}: {} of {} texels are absent (sparse BDI); they are written as black", path,
               std::uint64_t{header_.width} * header_.height - bdi_->storedTexels,
@@ -165,8 +166,8 @@ void BonnBtfReader::DecodeFmf(std::uint64_t first, std::uint64_t count, std::spa
   for (std::uint64_t t = 0; t < count; ++t)
     for (std::uint64_t c = 0; c < channels; ++c)
       for (std::uint64_t d = 0; d < directions; ++d)
-        out[(t * directions + d) * channels + c] = product(static_cast<Eigen::Index>(t * channels + c),
-                                                           static_cast<Eigen::Index>(d));
+        out[(t * directions + d) * channels + c] =
+            product(static_cast<Eigen::Index>(t * channels + c), static_cast<Eigen::Index>(d));
 }
 
 // PVF: per view one product plus the mean. With texels in the weights its rows are the view's

@@ -17,7 +17,7 @@ namespace btf::preprocess {
 
 struct BonnReaderOptions {
   std::string file;
-  std::string materialName;  // empty: the file's stem
+  std::string materialName;                       // empty: the file's stem
   std::optional<format::bonn::TexelWindow> crop;  // empty: every texel
   // The log models' epsilon, which the files do not store (btflib's default 1e-5).
   double logEpsilon = format::bonn::kDefaultLogEpsilon;
@@ -61,7 +61,7 @@ class BonnBtfReader {
   format::bonn::CommonHeader header_;
   format::bonn::TexelWindow window_;
   format::bonn::ColorDecoding color_;
-  std::vector<float> inverseCosine_;  // per light; empty when the cosine flag is off
+  std::vector<float> inverseCosine_;            // per light; empty when the cosine flag is off
   std::optional<format::bonn::DfmfFile> dfmf_;  // DFMF or FMF
   std::optional<format::bonn::PvfFile> pvf_;
   std::optional<format::bonn::BdiLayout> bdi_;

@@ -65,13 +65,14 @@ PreprocessResult PreprocessBonn(const PreprocessorConfig& config, cli::Report& f
   const std::uint64_t held = std::max(reader->HeldBytes(), util::CurrentRssBytes()) + kReserveBytes;
   const std::uint64_t budget = config.reshape.memoryBudget;
   if (budget < held + perTexel) {
-    throw Error(fmt::format("{}: memory budget of {} bytes is too small: the file's factors and the process hold {} "
-                            "bytes, one texel needs {} more (raise <Reshaper memoryBudget> or crop)",
-                            options.file, budget, held, perTexel));
+    throw Error(
+        fmt::format("{}: memory budget of {} bytes is too small: the file's factors and the process hold {} "
+                    "bytes, one texel needs {} more (raise <Reshaper memoryBudget> or crop)",
+                    options.file, budget, held, perTexel));
   }
   // Never more than the window: the buffers are touched whole, so their size is resident memory.
-  const std::uint64_t chunk =
-      std::clamp<std::uint64_t>((budget - held) / perTexel, 1, std::min(kMaxChunkTexels, std::max<std::uint64_t>(texels, 1)));
+  const std::uint64_t chunk = std::clamp<std::uint64_t>((budget - held) / perTexel, 1,
+                                                        std::min(kMaxChunkTexels, std::max<std::uint64_t>(texels, 1)));
   const unsigned threads =
       reader->Variant() != format::bonn::Variant::kBdi ? std::max(1u, config.reshape.decodeThreads) : 1u;
 

@@ -103,8 +103,7 @@ void ParseBonnInput(const config::Node& input, const config::Node& crop, const c
   bonn.file = input.Get<std::string>("file");
   bonn.materialName = input.Get<std::string>("name", "");
   bonn.logEpsilon = input.GetInRange<double>("logEpsilon", 1e-30, 1.0, format::bonn::kDefaultLogEpsilon);
-  bonn.logDynamicRange =
-      input.GetEnum<bool>("dynamicRange", {{"linear", false}, {"log", true}}, false);
+  bonn.logDynamicRange = input.GetEnum<bool>("dynamicRange", {{"linear", false}, {"log", true}}, false);
   if (crop) {
     bonn.crop = format::bonn::TexelWindow{crop.Get<std::uint32_t>("x"), crop.Get<std::uint32_t>("y"),
                                           crop.GetInRange<std::uint32_t>("width", 1u, 1u << 20),

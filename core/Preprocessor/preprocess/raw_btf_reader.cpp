@@ -148,7 +148,8 @@ void CheckFinite(const std::string& path, const ImageGeometry& g, SampleType typ
   }
   if (bad == samples) return;
   const std::size_t pixel = bad / g.channels;
-  const std::string where = fmt::format("sample at x {}, y {}, channel {}", pixel % g.width, pixel / g.width, bad % g.channels);
+  const std::string where =
+      fmt::format("sample at x {}, y {}, channel {}", pixel % g.width, pixel / g.width, bad % g.channels);
   const float value = source()[bad];
   if (std::isfinite(value)) {
     throw DataError(path, "pixels",

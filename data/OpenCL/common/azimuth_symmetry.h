@@ -31,7 +31,7 @@ BTF_SYMMETRY_BEGIN
 /* i < n; rotation < n. */
 BTF_SYMMETRY_FUNCTION unsigned int BtfAzimuthSource(unsigned int i, unsigned int n, unsigned int rotation,
                                                     unsigned int mirror) {
-  const unsigned int j = mirror ? n - i : i;  /* n - i in 1..n: the sum below stays below 2n */
+  const unsigned int j = mirror ? n - i : i; /* n - i in 1..n: the sum below stays below 2n */
   return (j + rotation) % n;
 }
 

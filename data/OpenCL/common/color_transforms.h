@@ -26,7 +26,7 @@
 #else
 #include <cmath>
 #define BTF_COLOR_FUNCTION inline
-#define BTF_COLOR_BEGIN \
+#define BTF_COLOR_BEGIN   \
   namespace btf::shared { \
   using std::exp2;        \
   using std::log2;        \
@@ -55,10 +55,9 @@ BTF_COLOR_FUNCTION BtfColor3 BtfMakeColor3(float c0, float c1, float c2) {
 
 /* Eq. 3.4 with R', G', B' = 255 * input and every output divided by 255. */
 BTF_COLOR_FUNCTION BtfColor3 BtfRgbToYCbCr(BtfColor3 rgb) {
-  return BtfMakeColor3(
-      16.0f / 255.0f + (65.738f * rgb.c0 + 129.057f * rgb.c1 + 25.064f * rgb.c2) / 256.0f,
-      128.0f / 255.0f + (-37.945f * rgb.c0 - 74.494f * rgb.c1 + 112.439f * rgb.c2) / 256.0f,
-      128.0f / 255.0f + (112.439f * rgb.c0 - 94.154f * rgb.c1 - 18.285f * rgb.c2) / 256.0f);
+  return BtfMakeColor3(16.0f / 255.0f + (65.738f * rgb.c0 + 129.057f * rgb.c1 + 25.064f * rgb.c2) / 256.0f,
+                       128.0f / 255.0f + (-37.945f * rgb.c0 - 74.494f * rgb.c1 + 112.439f * rgb.c2) / 256.0f,
+                       128.0f / 255.0f + (112.439f * rgb.c0 - 94.154f * rgb.c1 - 18.285f * rgb.c2) / 256.0f);
 }
 
 /* The exact inverse of Eq. 3.4 (Eq. 3.5 to 9 digits, with its two dropped 1e-6 terms kept). */

@@ -35,8 +35,7 @@ typedef struct BtfSsimStats {
   float mu, sigma2, a, b;
 } BtfSsimStats;
 
-BTF_SSIM_FUNCTION float BtfSsimSample(BtfSsimStats s, float e, float centreWeight, float y, float c1,
-                                      float c2) {
+BTF_SSIM_FUNCTION float BtfSsimSample(BtfSsimStats s, float e, float centreWeight, float y, float c1, float c2) {
   const float d = y - s.mu;
   const float shift = s.a + centreWeight * d; /* mu_y - mu_x */
   const float muY = s.mu + shift;

@@ -24,7 +24,7 @@
 #define BTF_SHARED_FAST_FUNCTION inline
 #define BTF_SIGN_BIT(v) std::signbit(v)
 // std:: float overloads of sin, atan2, ... are found unqualified, like OpenCL C's built-ins.
-#define BTF_SHARED_BEGIN \
+#define BTF_SHARED_BEGIN  \
   namespace btf::shared { \
   using std::atan2;       \
   using std::cos;         \
@@ -61,28 +61,24 @@ BTF_SHARED_FUNCTION BtfOnionSlicesF BtfOnionSlicesFromViewFrameF(float x, float 
 }
 
 /* (alpha, beta) of a light (elevation, azimuth) for a view with azimuth viewAzimuth. */
-BTF_SHARED_FUNCTION BtfOnionSlicesF BtfSphericalToOnionSlicesF(float viewAzimuth,
-                                                               float lightElevation,
+BTF_SHARED_FUNCTION BtfOnionSlicesF BtfSphericalToOnionSlicesF(float viewAzimuth, float lightElevation,
                                                                float lightAzimuth) {
   /* The azimuth difference directly: fewer roundings than rotating absolute Cartesian ones. */
   const float relativeAzimuth = lightAzimuth - viewAzimuth;
   const float sinElevation = sin(lightElevation);
-  return BtfOnionSlicesFromViewFrameF(cos(relativeAzimuth) * sinElevation,
-                                      sin(relativeAzimuth) * sinElevation, cos(lightElevation));
+  return BtfOnionSlicesFromViewFrameF(cos(relativeAzimuth) * sinElevation, sin(relativeAzimuth) * sinElevation,
+                                      cos(lightElevation));
 }
 
 /* (alpha, beta) of a light direction in surface coordinates, any length. */
-BTF_SHARED_FUNCTION BtfOnionSlicesF BtfLightToOnionSlicesF(float viewAzimuth,
-                                                           BtfDirectionF light) {
+BTF_SHARED_FUNCTION BtfOnionSlicesF BtfLightToOnionSlicesF(float viewAzimuth, BtfDirectionF light) {
   const float c = cos(viewAzimuth);
   const float s = sin(viewAzimuth);
-  return BtfOnionSlicesFromViewFrameF(c * light.x + s * light.y, -s * light.x + c * light.y,
-                                      light.z);
+  return BtfOnionSlicesFromViewFrameF(c * light.x + s * light.y, -s * light.x + c * light.y, light.z);
 }
 
 /* Unit light direction (surface coordinates) of (alpha, beta) for a view azimuth viewAzimuth. */
-BTF_SHARED_FUNCTION BtfDirectionF BtfOnionSlicesToLightF(float viewAzimuth,
-                                                         BtfOnionSlicesF slices) {
+BTF_SHARED_FUNCTION BtfDirectionF BtfOnionSlicesToLightF(float viewAzimuth, BtfOnionSlicesF slices) {
   const float cosBeta = cos(slices.beta);
   const float x = sin(slices.beta);
   const float y = sin(slices.alpha) * cosBeta;
@@ -194,25 +190,21 @@ BTF_SHARED_FAST_FUNCTION BtfOnionSlicesF BtfOnionSlicesFromViewFrameFastF(float 
 }
 
 /* BtfSphericalToOnionSlicesF with the fast functions (the same frame: unit length). */
-BTF_SHARED_FAST_FUNCTION BtfOnionSlicesF BtfSphericalToOnionSlicesFastF(float viewAzimuth,
-                                                                   float lightElevation,
-                                                                   float lightAzimuth) {
+BTF_SHARED_FAST_FUNCTION BtfOnionSlicesF BtfSphericalToOnionSlicesFastF(float viewAzimuth, float lightElevation,
+                                                                        float lightAzimuth) {
   const BtfSinCosF relative = BtfFastSinCosF(lightAzimuth - viewAzimuth);
   const BtfSinCosF elevation = BtfFastSinCosF(lightElevation);
-  return BtfOnionSlicesFromViewFrameFastF(relative.c * elevation.s, relative.s * elevation.s,
-                                          elevation.c);
+  return BtfOnionSlicesFromViewFrameFastF(relative.c * elevation.s, relative.s * elevation.s, elevation.c);
 }
 
 /* BtfLightToOnionSlicesF with the fast functions; the light, of any finite length, is divided by
    its largest component first (atan2 does not care about scale, the squares then cannot overflow). */
-BTF_SHARED_FAST_FUNCTION BtfOnionSlicesF BtfLightToOnionSlicesFastF(float viewAzimuth,
-                                                               BtfDirectionF light) {
+BTF_SHARED_FAST_FUNCTION BtfOnionSlicesF BtfLightToOnionSlicesFastF(float viewAzimuth, BtfDirectionF light) {
   const BtfSinCosF view = BtfFastSinCosF(viewAzimuth);
   const float m = fmax(fmax(BtfFastAbsF(light.x), BtfFastAbsF(light.y)), BtfFastAbsF(light.z));
   const float inv = m > 0.0f ? 1.0f / m : 1.0f;
   const float lx = light.x * inv, ly = light.y * inv;
-  return BtfOnionSlicesFromViewFrameFastF(view.c * lx + view.s * ly, -view.s * lx + view.c * ly,
-                                          light.z * inv);
+  return BtfOnionSlicesFromViewFrameFastF(view.c * lx + view.s * ly, -view.s * lx + view.c * ly, light.z * inv);
 }
 
 BTF_SHARED_END

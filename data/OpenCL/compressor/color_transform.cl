@@ -5,9 +5,8 @@
 // Pixel p reads source[p * sourceStride + sourceFirst + {0,1,2}] and writes
 // target[p * targetStride + targetFirst + {0,1,2}]. kind: BTF_TRANSFORM_*; inverse: 0 or 1.
 __kernel void ColorTransform(__global const float* source, __global float* target, const uint count,
-                             const uint sourceStride, const uint sourceFirst,
-                             const uint targetStride, const uint targetFirst, const uint kind,
-                             const int inverse) {
+                             const uint sourceStride, const uint sourceFirst, const uint targetStride,
+                             const uint targetFirst, const uint kind, const int inverse) {
   const size_t gid = get_global_id(0);
   if (gid >= count) return;
   __global const float* in = source + gid * sourceStride + sourceFirst;

@@ -5,9 +5,8 @@
 // Job j copies `samples` x `channels` values from source[sourceOffset[j] + t * channels + channel]
 // (channels fastest, packed) to target[targetOffset[j] + sample * targetStride + channel], times
 // factor[j]; t = sample, or sampleMap[variant[j] * samples + sample] when useMap.
-__kernel void GatherScale(__global const float* source, __global const uint* sourceOffset,
-                          __global const float* factor, __global float* target,
-                          __global const uint* targetOffset, const uint jobCount,
+__kernel void GatherScale(__global const float* source, __global const uint* sourceOffset, __global const float* factor,
+                          __global float* target, __global const uint* targetOffset, const uint jobCount,
                           const uint samples, const uint channels, const uint targetStride,
                           __global const uint* sampleMap, __global const uint* variant, const uint useMap) {
   const size_t gid = get_global_id(0);
@@ -18,6 +17,5 @@ __kernel void GatherScale(__global const float* source, __global const uint* sou
   const uint sample = i / channels;
   const uint channel = i % channels;
   const uint from = useMap ? sampleMap[variant[job] * samples + sample] * channels + channel : i;
-  target[targetOffset[job] + sample * targetStride + channel] =
-      factor[job] * source[sourceOffset[job] + from];
+  target[targetOffset[job] + sample * targetStride + channel] = factor[job] * source[sourceOffset[job] + from];
 }

@@ -1,18 +1,16 @@
 // The similar-entry search of a compare unit (thesis 4.1, 6.3.4.5): N input blocks x M candidate
 // reconstructions, one work-item per pair. Reference: btf::compress::CpuBackend::Compare.
-#include "common/mlvq_ssim.h"
 #include "block_ssim.h"
+#include "common/mlvq_ssim.h"
 
 // stats, centre: N x elements (elements = samples x channels of the block, channel fastest).
 // inputMean: N block means of the centre texel (scaling). cutoff: N; a pair whose similarity can
 // no longer reach it stops early and reports its upper bound (< cutoff) instead (early
 // termination, 6.3.4.5). candidates: M x elements. similarity, scale: N x M.
-__kernel void SsimCompare(__global const float4* stats, __global const float* centre,
-                          __global const float* inputMean, __global const float* cutoff,
-                          __global const float* candidates, __global float* similarity,
-                          __global float* scale, const uint taskCount, const uint candidateCount,
-                          const uint elements, const float centreWeight, const float c1,
-                          const float c2, const uint useScaling) {
+__kernel void SsimCompare(__global const float4* stats, __global const float* centre, __global const float* inputMean,
+                          __global const float* cutoff, __global const float* candidates, __global float* similarity,
+                          __global float* scale, const uint taskCount, const uint candidateCount, const uint elements,
+                          const float centreWeight, const float c1, const float c2, const uint useScaling) {
   const size_t gid = get_global_id(0);
   if (gid >= (size_t)taskCount * candidateCount) return;  // global size rounded up
   const uint task = (uint)(gid / candidateCount);
@@ -55,9 +53,8 @@ __kernel void SsimCompare(__global const float4* stats, __global const float* ce
 __kernel void BlockSsimCompare(__global const float* centre, __global const float* blockStats,
                                __global const float* inputMean, __global const float* candidates,
                                __global float* similarity, __global float* scale, const uint taskCount,
-                               const uint candidateCount, const uint elements, const uint channels,
-                               const float c1, const float c2, const uint useScaling,
-                               __global const uchar* skip, const uint useSkip) {
+                               const uint candidateCount, const uint elements, const uint channels, const float c1,
+                               const float c2, const uint useScaling, __global const uchar* skip, const uint useSkip) {
   const size_t gid = get_global_id(0);
   if (gid >= (size_t)taskCount * candidateCount) return;
   if (useSkip && skip[gid]) {

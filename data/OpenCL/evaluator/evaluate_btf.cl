@@ -3,13 +3,13 @@
 //
 // The generator's prelude defines BTF_INTERPOLATION (BTF_INTERP_*), BTF_CHANNELS, BTF_WIDTH,
 // BTF_HEIGHT, BTF_COUNT_0..3, BTF_INVERSE_STEP_0..3 and BTF_ROOT (the root's Evaluate_ function); it puts the axis
-// tables kBtfAxis0..3 first among the globals. Contraction stays off so that the C++ path (cpu_decoder.cpp), which performs the
-// same operations in the same order, agrees to rounding of the built-in functions.
+// tables kBtfAxis0..3 first among the globals. Contraction stays off so that the C++ path (cpu_decoder.cpp), which
+// performs the same operations in the same order, agrees to rounding of the built-in functions.
 #pragma OPENCL FP_CONTRACT OFF
 
-#include "../common/onion_slices.h"
-#include "../common/color_transforms.h"
 #include "../common/azimuth_symmetry.h"
+#include "../common/color_transforms.h"
+#include "../common/onion_slices.h"
 #include "evaluator_common.h"
 
 /* The taps of one query in the six dimensions: what every node's function indexes with. */
@@ -50,8 +50,8 @@ typedef struct BtfGlobals BtfGlobals;
    (azimuth, elevation) and a light given in Onion-Slices coordinates. BTF_INVERSE_STEP_k > 0 marks
    a uniform axis (closed-form taps); every step is straight-line code, so that PoCL can run the
    kernel across work-items in vector lanes. */
-BTF_NODE_FUNCTION void EvaluateBTF(const BtfGlobals* g, float x, float y, float viewAzimuth,
-                        float viewElevation, BtfOnionSlicesF light, int wrap, float* result) {
+BTF_NODE_FUNCTION void EvaluateBTF(const BtfGlobals* g, float x, float y, float viewAzimuth, float viewElevation,
+                                   BtfOnionSlicesF light, int wrap, float* result) {
   const int nearest = BTF_INTERPOLATION == BTF_INTERP_NEAREST;
   BtfCoords c;
   c.x = BtfTexelTapsFlat(x, BTF_WIDTH, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL);
@@ -77,8 +77,8 @@ BTF_NODE_FUNCTION void EvaluateBTF(const BtfGlobals* g, float x, float y, float 
 
 /* queries: `count` records of 6 floats (x, y, viewAzimuth, viewElevation, lightAzimuth,
    lightElevation). */
-__kernel void EvaluateBuffer(/*@KERNEL_PARAMS@*/ __global const float* queries, uint count,
-                             int wrap, __global float* out) {
+__kernel void EvaluateBuffer(/*@KERNEL_PARAMS@*/ __global const float* queries, uint count, int wrap,
+                             __global float* out) {
   const uint id = (uint)get_global_id(0);
   const uint gid = id < count ? id : count - 1u;
   BtfGlobals g;
@@ -92,8 +92,8 @@ __kernel void EvaluateBuffer(/*@KERNEL_PARAMS@*/ __global const float* queries, 
 }
 
 /* queries: `count` records of 8 floats (x, y, view xyz, light xyz). */
-__kernel void EvaluateBufferCartesian(/*@KERNEL_PARAMS@*/ __global const float* queries,
-                                      uint count, int wrap, __global float* out) {
+__kernel void EvaluateBufferCartesian(/*@KERNEL_PARAMS@*/ __global const float* queries, uint count, int wrap,
+                                      __global float* out) {
   const uint id = (uint)get_global_id(0);
   const uint gid = id < count ? id : count - 1u;
   BtfGlobals g;
@@ -106,8 +106,7 @@ __kernel void EvaluateBufferCartesian(/*@KERNEL_PARAMS@*/ __global const float* 
   light.x = q[5];
   light.y = q[6];
   light.z = q[7];
-  EvaluateBTF(&g, q[0], q[1], viewAzimuth, viewElevation, BTF_LIGHT_TO_SLICES(viewAzimuth, light),
-              wrap, result);
+  EvaluateBTF(&g, q[0], q[1], viewAzimuth, viewElevation, BTF_LIGHT_TO_SLICES(viewAzimuth, light), wrap, result);
   if (id < count) {
     _Pragma("unroll") for (int k = 0; k < BTF_CHANNELS; ++k) out[(size_t)k * count + gid] = result[k];
   }
@@ -115,8 +114,8 @@ __kernel void EvaluateBufferCartesian(/*@KERNEL_PARAMS@*/ __global const float* 
 
 /* Image variant (for sharing with graphics APIs): coordsA texels (x, y, viewAzimuth,
    viewElevation), coordsB (lightAzimuth, lightElevation, -, -); out gets up to four channels. */
-__kernel void EvaluateImage(/*@KERNEL_PARAMS@*/ __read_only image2d_t coordsA,
-                            __read_only image2d_t coordsB, __write_only image2d_t out, int wrap) {
+__kernel void EvaluateImage(/*@KERNEL_PARAMS@*/ __read_only image2d_t coordsA, __read_only image2d_t coordsB,
+                            __write_only image2d_t out, int wrap) {
   const int2 pixel = (int2)((int)get_global_id(0), (int)get_global_id(1));
   if (pixel.x >= get_image_width(out) || pixel.y >= get_image_height(out)) return;
   const sampler_t s = CLK_NORMALIZED_COORDS_FALSE | CLK_ADDRESS_CLAMP_TO_EDGE | CLK_FILTER_NEAREST;

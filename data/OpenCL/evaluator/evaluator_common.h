@@ -25,7 +25,7 @@
 #define BTF_EVAL_FUNCTION inline
 #define BTF_EVAL_CONSTANT
 #define BTF_EVAL_UNROLL
-#define BTF_EVAL_BEGIN   \
+#define BTF_EVAL_BEGIN    \
   namespace btf::shared { \
   using std::floor;       \
   using std::fmin;        \
@@ -71,8 +71,7 @@ BTF_EVAL_FUNCTION BtfTaps BtfNearestTaps(BtfTaps t) {
 }
 
 /* Largest i with s[i] <= c, for s[0] <= c < s[n - 1] (n >= 2): a bounded binary search. */
-BTF_EVAL_FUNCTION unsigned int BtfAxisSearch(BTF_EVAL_CONSTANT const float* s, unsigned int n,
-                                             float c) {
+BTF_EVAL_FUNCTION unsigned int BtfAxisSearch(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c) {
   unsigned int lo = 0u;
   unsigned int hi = n - 1u;
   while (hi - lo > 1u) {
@@ -92,8 +91,8 @@ BTF_EVAL_FUNCTION unsigned int BtfAxisSearch(BTF_EVAL_CONSTANT const float* s, u
    and one correction each way makes it exact. inverseStep == 0: a binary search over 16 fixed
    steps (n <= 65536, which the model checks) whose untaken steps are selects. Both give exactly
    BtfAxisSearch's answer, so the golden files do not see which one ran. */
-BTF_EVAL_FUNCTION unsigned int BtfAxisIndex(BTF_EVAL_CONSTANT const float* s, unsigned int n,
-                                            float c, float inverseStep) {
+BTF_EVAL_FUNCTION unsigned int BtfAxisIndex(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c,
+                                            float inverseStep) {
   unsigned int i = 0u;
   if (inverseStep > 0.0f) {
     const float guess = fmin(fmax((c - s[0]) * inverseStep, 0.0f), (float)(n - 2u));
@@ -114,8 +113,8 @@ BTF_EVAL_FUNCTION unsigned int BtfAxisIndex(BTF_EVAL_CONSTANT const float* s, un
 /* Taps of a coordinate, with BtfAxisIndex (see there for inverseStep). Every case is computed and
    one chosen field by field: a branch, or a select of a whole BtfTaps (an aggregate), keeps LLVM's
    loop vectoriser from running the work-item loop PoCL builds around the kernel. */
-BTF_EVAL_FUNCTION BtfTaps BtfAxisTapsFlat(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c,
-                                          int periodic, int nearest, float inverseStep) {
+BTF_EVAL_FUNCTION BtfTaps BtfAxisTapsFlat(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c, int periodic,
+                                          int nearest, float inverseStep) {
   if (n < 2u) return BtfMakeTaps(0u, 0u, 0.0f);
   const float first = s[0];
   const float last = s[n - 1u];
@@ -151,8 +150,8 @@ BTF_EVAL_FUNCTION BtfTaps BtfAxisTapsFlat(BTF_EVAL_CONSTANT const float* s, unsi
 }
 
 /* The reference form (loops and early returns); BtfAxisTapsFlat gives the same taps. */
-BTF_EVAL_FUNCTION BtfTaps BtfAxisTaps(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c,
-                                      int periodic, int nearest) {
+BTF_EVAL_FUNCTION BtfTaps BtfAxisTaps(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c, int periodic,
+                                      int nearest) {
   BtfTaps t = BtfMakeTaps(0u, 0u, 0.0f);
   if (n < 2u) return t;
   if (periodic) {
@@ -229,8 +228,7 @@ BTF_EVAL_FUNCTION BtfTaps BtfTexelTapsFlat(float u, unsigned int size, int wrap,
   const int high = wrap == BTF_WRAP_CLAMP && !low && g >= (float)size - 1.0f;
   const unsigned int i0 = BtfWrapTexel(base, size, wrap);
   const unsigned int i1 = BtfWrapTexel(base + 1.0f, size, wrap);
-  return BtfMakeTaps(low ? 0u : (high ? size - 1u : i0), low ? 0u : (high ? size - 1u : i1),
-                     (low || high) ? 0.0f : w);
+  return BtfMakeTaps(low ? 0u : (high ? size - 1u : i0), low ? 0u : (high ? size - 1u : i1), (low || high) ? 0.0f : w);
 }
 
 /* Azimuth (from +x towards +y, 0 where undefined) and elevation (from +z) of a view vector. */
@@ -240,9 +238,7 @@ BTF_EVAL_FUNCTION float BtfVectorAzimuth(float x, float y) {
   return a < 0.0f ? a + BTF_TWO_PI_F : a;
 }
 
-BTF_EVAL_FUNCTION float BtfVectorElevation(float x, float y, float z) {
-  return atan2(hypot(x, y), z);
-}
+BTF_EVAL_FUNCTION float BtfVectorElevation(float x, float y, float z) { return atan2(hypot(x, y), z); }
 
 /* The same two with the fast arctangent of common/onion_slices.h (the vectorised kernels). */
 BTF_EVAL_FUNCTION float BtfVectorAzimuthFast(float x, float y) {

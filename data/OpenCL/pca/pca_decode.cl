@@ -7,9 +7,9 @@
 #error "BTF_PCA_CHANNELS must be defined by the host"
 #endif
 
-BtfPcaView PcaView(__global const float* mean, __global const float* basis,
-                   __global const float* coefficients, __global const uint* prefix,
-                   __global const float* limits, uint samples, uint texels, uint transform) {
+BtfPcaView PcaView(__global const float* mean, __global const float* basis, __global const float* coefficients,
+                   __global const uint* prefix, __global const float* limits, uint samples, uint texels,
+                   uint transform) {
   BtfPcaView m;
   m.mean = mean;
   m.basis = basis;
@@ -26,8 +26,8 @@ BtfPcaView PcaView(__global const float* mean, __global const float* basis,
 // out: count x channels, channel fastest. Indices were checked by the host.
 __kernel void PcaDecodeSamples(__global const float* mean, __global const float* basis,
                                __global const float* coefficients, __global const uint* prefix,
-                               __global const float* limits, const uint samples, const uint texels, const uint transform,
-                               __global const uint* texelIndex, __global const uint* sampleIndex,
+                               __global const float* limits, const uint samples, const uint texels,
+                               const uint transform, __global const uint* texelIndex, __global const uint* sampleIndex,
                                const uint count, __global float* out) {
   const size_t gid = get_global_id(0);
   if (gid >= count) return;  // the global size is rounded up to a multiple of the work-group size
@@ -41,11 +41,10 @@ __kernel void PcaDecodeSamples(__global const float* mean, __global const float*
 
 // queries: count x 6 floats (BtfPcaEvaluate's q); axes: the four sample lists, counts (of
 // thetaV, phiV, alpha, beta) in axisCounts; out: count x channels.
-__kernel void PcaEvaluate(__global const float* mean, __global const float* basis,
-                          __global const float* coefficients, __global const uint* prefix,
-                          __global const float* limits, const uint samples, const uint texels, const uint transform,
-                          __constant float* axes, const uint4 axisCounts, const uint width,
-                          const uint height, __global const float* queries, const uint count,
+__kernel void PcaEvaluate(__global const float* mean, __global const float* basis, __global const float* coefficients,
+                          __global const uint* prefix, __global const float* limits, const uint samples,
+                          const uint texels, const uint transform, __constant float* axes, const uint4 axisCounts,
+                          const uint width, const uint height, __global const float* queries, const uint count,
                           const int interpolation, const int wrap, __global float* out) {
   const size_t gid = get_global_id(0);
   if (gid >= count) return;

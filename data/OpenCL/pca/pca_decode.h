@@ -50,9 +50,8 @@ typedef struct BtfPcaView {
 } BtfPcaView;
 
 /* Channel c at one texel, summed over `corners` angular samples with their weights. */
-BTF_PCA_FUNCTION float BtfPcaChannelValue(BtfPcaView m, unsigned int c, unsigned int texel,
-                                          const unsigned int* samples, const float* weights,
-                                          unsigned int corners) {
+BTF_PCA_FUNCTION float BtfPcaChannelValue(BtfPcaView m, unsigned int c, unsigned int texel, const unsigned int* samples,
+                                          const float* weights, unsigned int corners) {
   const unsigned int first = m.prefix[c];
   const unsigned int count = m.prefix[c + 1u] - first;
   BTF_PCA_GLOBAL const float* mean = m.mean + (unsigned long)m.samples * c;
@@ -114,10 +113,9 @@ BTF_PCA_FUNCTION void BtfPcaLerp(float* a, const float* b, float w, unsigned int
    Evaluator's Query (radians, docs/coordinates.md), into out (m.channels floats). axes: the four
    sample lists one after the other (counts[j] each); interpolation BTF_INTERP_*, wrap BTF_WRAP_*;
    scratch: 3 * m.channels floats (6D only). */
-BTF_PCA_FUNCTION void BtfPcaEvaluate(BtfPcaView m, BTF_EVAL_CONSTANT const float* axes,
-                                     const unsigned int* counts, unsigned int width, unsigned int height,
-                                     const float* q, int interpolation, int wrap, float* out,
-                                     float* scratch) {
+BTF_PCA_FUNCTION void BtfPcaEvaluate(BtfPcaView m, BTF_EVAL_CONSTANT const float* axes, const unsigned int* counts,
+                                     unsigned int width, unsigned int height, const float* q, int interpolation,
+                                     int wrap, float* out, float* scratch) {
   const int nearest = interpolation == BTF_INTERP_NEAREST;
   const int full = interpolation == BTF_INTERP_FULL;
   /* The fast Onion-Slices conversion of the Evaluator's kernels (straight-line, within the error

@@ -5,15 +5,15 @@
 
 // Solves query `query`'s system into `weights` (k values); returns its BTF_RBF_* status.
 static int SolveQuery(__global const BTF_RBF_REAL* references, __global const BTF_RBF_REAL* queries,
-                      __global const uint* neighbours, const uint query, const uint k,
-                      const BTF_RBF_REAL epsilon, const int adaptive, const BTF_RBF_REAL lambda0,
-                      const int normalize, BTF_RBF_REAL* weights) {
+                      __global const uint* neighbours, const uint query, const uint k, const BTF_RBF_REAL epsilon,
+                      const int adaptive, const BTF_RBF_REAL lambda0, const int normalize, BTF_RBF_REAL* weights) {
   BTF_RBF_REAL centers[BTF_RBF_MAX_K * BTF_RBF_DIM];
   BTF_RBF_REAL point[BTF_RBF_DIM];
   BTF_RBF_REAL scratch[2 * BTF_RBF_MAX_K * BTF_RBF_MAX_K];
   for (uint i = 0; i < k; ++i) {
     const uint reference = neighbours[(size_t)query * k + i];
-    for (int d = 0; d < BTF_RBF_DIM; ++d) centers[i * BTF_RBF_DIM + d] = references[(size_t)reference * BTF_RBF_DIM + d];
+    for (int d = 0; d < BTF_RBF_DIM; ++d)
+      centers[i * BTF_RBF_DIM + d] = references[(size_t)reference * BTF_RBF_DIM + d];
   }
   for (int d = 0; d < BTF_RBF_DIM; ++d) point[d] = queries[(size_t)query * BTF_RBF_DIM + d];
   return BtfRbfWeights(centers, point, (int)k, epsilon, adaptive, lambda0, normalize, scratch, weights);
@@ -22,9 +22,8 @@ static int SolveQuery(__global const BTF_RBF_REAL* references, __global const BT
 // weights: queryCount x k floats; status: queryCount BTF_RBF_* values (-1 for zeroed queries).
 __kernel void RbfWeights(__global const BTF_RBF_REAL* references, __global const BTF_RBF_REAL* queries,
                          __global const uint* neighbours, __global const uchar* zero, const uint queryCount,
-                         const uint k, const BTF_RBF_REAL epsilon, const int adaptive,
-                         const BTF_RBF_REAL lambda0, const int normalize, __global float* weights,
-                         __global int* status) {
+                         const uint k, const BTF_RBF_REAL epsilon, const int adaptive, const BTF_RBF_REAL lambda0,
+                         const int normalize, __global float* weights, __global int* status) {
   const size_t query = get_global_id(0);
   if (query >= queryCount) return;  // the global size is rounded up to the work-group size
   if (zero[query]) {
@@ -40,12 +39,11 @@ __kernel void RbfWeights(__global const BTF_RBF_REAL* references, __global const
 // The thesis' scheme: work-item (texel, query) solves the query's system and evaluates it for the
 // texel. texels: texelCount x referenceCount x channels; out: texelCount x queryCount x channels.
 __kernel void RbfResamplePerTexel(__global const BTF_RBF_REAL* references, __global const BTF_RBF_REAL* queries,
-                                  __global const uint* neighbours, __global const uchar* zero,
-                                  const uint queryCount, const uint k, const BTF_RBF_REAL epsilon,
-                                  const int adaptive, const BTF_RBF_REAL lambda0, const int normalize,
-                                  __global const float* texels, const uint texelCount,
-                                  const uint referenceCount, const uint channels, const int clampNegative,
-                                  __global float* out) {
+                                  __global const uint* neighbours, __global const uchar* zero, const uint queryCount,
+                                  const uint k, const BTF_RBF_REAL epsilon, const int adaptive,
+                                  const BTF_RBF_REAL lambda0, const int normalize, __global const float* texels,
+                                  const uint texelCount, const uint referenceCount, const uint channels,
+                                  const int clampNegative, __global float* out) {
   const size_t gid = get_global_id(0);
   if (gid >= (size_t)texelCount * queryCount) return;
   const size_t texel = gid / queryCount;

@@ -27,7 +27,7 @@
 #include <cmath>
 #define BTF_RBF_REAL double
 #define BTF_RBF_FUNCTION inline
-#define BTF_RBF_BEGIN \
+#define BTF_RBF_BEGIN     \
   namespace btf::shared { \
   using std::exp;         \
   using std::sqrt;
@@ -72,8 +72,7 @@ BTF_RBF_FUNCTION BTF_RBF_REAL BtfRbfDistance(const BTF_RBF_REAL* a, const BTF_RB
 }
 
 /* Cholesky of gram + lambda I into `factor` (lower, row-major k x k); 0 when a pivot is too small. */
-BTF_RBF_FUNCTION int BtfRbfCholesky(const BTF_RBF_REAL* gram, int k, BTF_RBF_REAL lambda,
-                                    BTF_RBF_REAL* factor) {
+BTF_RBF_FUNCTION int BtfRbfCholesky(const BTF_RBF_REAL* gram, int k, BTF_RBF_REAL lambda, BTF_RBF_REAL* factor) {
   for (int i = 0; i < k; ++i) {
     for (int j = 0; j <= i; ++j) {
       BTF_RBF_REAL sum = gram[i * k + j] + (i == j ? lambda : (BTF_RBF_REAL)0);
@@ -93,9 +92,9 @@ BTF_RBF_FUNCTION int BtfRbfCholesky(const BTF_RBF_REAL* gram, int k, BTF_RBF_REA
 /* Weights of one query. centers: k x BTF_RBF_DIM (nearest first), query: BTF_RBF_DIM.
    epsilon: the shape parameter, or with `adaptive` a multiplier of 1 / (mean center distance).
    scratch: 2 k^2 reals. weights: k reals out. Returns a BTF_RBF_* status. */
-BTF_RBF_FUNCTION int BtfRbfWeights(const BTF_RBF_REAL* centers, const BTF_RBF_REAL* query, int k,
-                                   BTF_RBF_REAL epsilon, int adaptive, BTF_RBF_REAL lambda0,
-                                   int normalize, BTF_RBF_REAL* scratch, BTF_RBF_REAL* weights) {
+BTF_RBF_FUNCTION int BtfRbfWeights(const BTF_RBF_REAL* centers, const BTF_RBF_REAL* query, int k, BTF_RBF_REAL epsilon,
+                                   int adaptive, BTF_RBF_REAL lambda0, int normalize, BTF_RBF_REAL* scratch,
+                                   BTF_RBF_REAL* weights) {
   BTF_RBF_REAL* gram = scratch;
   BTF_RBF_REAL* factor = scratch + k * k;
   int nearest = 0;

@@ -29,11 +29,11 @@ struct SampleEncoding {
 };
 
 struct MaterialInfo {
-  std::string name;                       // e.g. "wool"
-  std::string source;                     // provenance: reader and input folder
-  std::uint32_t width = 0;                // texels along x
-  std::uint32_t height = 0;               // texels along y
-  std::vector<std::string> channelNames;  // size = channel count: "R","G","B" or "band450", ...
+  std::string name;                          // e.g. "wool"
+  std::string source;                        // provenance: reader and input folder
+  std::uint32_t width = 0;                   // texels along x
+  std::uint32_t height = 0;                  // texels along y
+  std::vector<std::string> channelNames;     // size = channel count: "R","G","B" or "band450", ...
   std::string colorSpace = "linear-rec709";  // "linear-rec709", "xyz", "spectral", ...
   DynamicRange dynamicRange = DynamicRange::kLdr;
 

@@ -35,9 +35,10 @@ Tool::Tool(ToolSpec spec) : spec_(std::move(spec)), app_(spec_.summary, spec_.na
   if (!spec_.configElement.empty()) {
     app_.add_option("config", configPath_, "XML configuration (see data/configs/)")->required();
     app_.add_option("args", args_, "arguments filling BTFCUT_ARG1.. in the config: " + spec_.arguments);
-    app_.footer("Values in the config may use BTFCUT_DATA_DIR, BTFCUT_TEMP_DIR, BTFCUT_WORKING_DIR,\n"
-                "BTFCUT_CONFIG_DIR and BTFCUT_ARG1..n (the arguments after CONFIG).\n"
-                "Exit status: 0 success, 1 failure, 2 usage error.");
+    app_.footer(
+        "Values in the config may use BTFCUT_DATA_DIR, BTFCUT_TEMP_DIR, BTFCUT_WORKING_DIR,\n"
+        "BTFCUT_CONFIG_DIR and BTFCUT_ARG1..n (the arguments after CONFIG).\n"
+        "Exit status: 0 success, 1 failure, 2 usage error.");
   } else {
     app_.footer("Exit status: 0 success, 1 failure, 2 usage error.");
   }
@@ -45,7 +46,8 @@ Tool::Tool(ToolSpec spec) : spec_(std::move(spec)), app_(spec_.summary, spec_.na
   app_.add_option("--log-level", options_.logLevel, "console level: trace, debug, info, warn, error, off")
       ->group(logging)
       ->capture_default_str();
-  app_.add_flag("-q,--quiet", options_.quiet, "only warnings and errors on the console, no progress bar")->group(logging);
+  app_.add_flag("-q,--quiet", options_.quiet, "only warnings and errors on the console, no progress bar")
+      ->group(logging);
   app_.add_option("--log-file", options_.logFile, "log file (default: BTFCUT_TEMP_DIR/logs/" + spec_.name + ".log)")
       ->group(logging);
   app_.add_flag("--no-log-file", options_.noLogFile, "do not write a log file")->group(logging);
@@ -93,9 +95,10 @@ int Tool::Run(int argc, char** argv, const std::function<void(RunContext&)>& bod
     log::Options logOptions;
     logOptions.consoleLevel = options_.quiet ? log::Level::kWarn : log::ParseLevel(options_.logLevel);
     if (!options_.noLogFile) {
-      logOptions.filePath = options_.logFile.empty()
-                                ? (std::filesystem::path(context.markers_.tempDir) / "logs" / (spec_.name + ".log")).string()
-                                : options_.logFile;
+      logOptions.filePath =
+          options_.logFile.empty()
+              ? (std::filesystem::path(context.markers_.tempDir) / "logs" / (spec_.name + ".log")).string()
+              : options_.logFile;
     }
     log::Configure(logOptions);
     Progress::SetEnabled(!options_.quiet && !options_.noProgress);

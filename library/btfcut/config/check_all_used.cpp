@@ -9,8 +9,8 @@
 namespace btf::config {
 namespace {
 
-std::string KnownHere(const std::unordered_map<const pugi::xml_node_struct*, NameSet>& queried,
-                      pugi::xml_node element, std::string_view what) {
+std::string KnownHere(const std::unordered_map<const pugi::xml_node_struct*, NameSet>& queried, pugi::xml_node element,
+                      std::string_view what) {
   const auto it = queried.find(element.internal_object());
   if (it == queried.end() || it->second.empty()) return fmt::format("no {} are read here", what);
   return fmt::format("known here: {}", fmt::join(it->second, ", "));
@@ -19,36 +19,33 @@ std::string KnownHere(const std::unordered_map<const pugi::xml_node_struct*, Nam
 // Keeps the message one line when a whole paragraph of stray text sits in an element.
 std::string Abbreviated(std::string_view text) {
   constexpr std::size_t kMaximum = 40;
-  return text.size() <= kMaximum ? std::string(text)
-                                 : std::string(text.substr(0, kMaximum)) + "...";
+  return text.size() <= kMaximum ? std::string(text) : std::string(text.substr(0, kMaximum)) + "...";
 }
 
 void CheckBelow(const DocumentState& state, pugi::xml_node element) {
   for (pugi::xml_attribute attribute : element.attributes()) {
     if (state.usedAttributes.contains(attribute.internal_object())) continue;
     const Origin origin = state.OriginOf(attribute, element);
-    throw ConfigError(
-        state.FileName(origin), origin.line,
-        fmt::format("unknown attribute '{}' of <{}> ({})", attribute.name(), element.name(),
-                    KnownHere(state.queriedAttributes, element, "attributes")));
+    throw ConfigError(state.FileName(origin), origin.line,
+                      fmt::format("unknown attribute '{}' of <{}> ({})", attribute.name(), element.name(),
+                                  KnownHere(state.queriedAttributes, element, "attributes")));
   }
   if (!state.readTexts.contains(element.internal_object())) {
     for (pugi::xml_node child : element.children()) {
       if (child.type() != pugi::node_pcdata && child.type() != pugi::node_cdata) continue;
       const Origin origin = state.OriginOf(element);
       throw ConfigError(state.FileName(origin), origin.line,
-                        fmt::format("unexpected text '{}' in <{}> (its text is not read)",
-                                    Abbreviated(child.value()), element.name()));
+                        fmt::format("unexpected text '{}' in <{}> (its text is not read)", Abbreviated(child.value()),
+                                    element.name()));
     }
   }
   for (pugi::xml_node child : element.children()) {
     if (child.type() != pugi::node_element) continue;
     if (!state.usedElements.contains(child.internal_object())) {
       const Origin origin = state.OriginOf(child);
-      throw ConfigError(
-          state.FileName(origin), origin.line,
-          fmt::format("unknown element <{}> in <{}> ({})", child.name(), element.name(),
-                      KnownHere(state.queriedChildren, element, "elements")));
+      throw ConfigError(state.FileName(origin), origin.line,
+                        fmt::format("unknown element <{}> in <{}> ({})", child.name(), element.name(),
+                                    KnownHere(state.queriedChildren, element, "elements")));
     }
     CheckBelow(state, child);
   }

@@ -77,7 +77,7 @@ class Node {
   std::string Name() const;
   const std::string& File() const;  // the file this element came from (includes keep their origin)
   int Line() const;
-  std::string Where() const;        // "file:line"
+  std::string Where() const;  // "file:line"
 
   // Children. Child() returns an invalid Node when absent; RequiredChild() throws. Both throw when
   // the element occurs more than once (use Children() for repeated elements).
@@ -91,23 +91,28 @@ class Node {
   // garbage, overflow and NaN are errors. Surrounding white space is ignored except for strings.
   // Has() and the optional forms also count as reading the attribute (its name becomes "known").
   bool Has(std::string_view attribute) const;
-  template <typename T> T Get(std::string_view attribute) const;              // required
-  template <typename T> T Get(std::string_view attribute, T fallback) const;  // optional
-  template <typename T> std::optional<T> Find(std::string_view attribute) const;
+  template <typename T>
+  T Get(std::string_view attribute) const;  // required
+  template <typename T>
+  T Get(std::string_view attribute, T fallback) const;  // optional
+  template <typename T>
+  std::optional<T> Find(std::string_view attribute) const;
   // Range-checked: lo <= value <= hi, else a ConfigError that states the range. T: the numeric
   // types above and ByteSize. A fallback is returned as given.
-  template <typename T> T GetInRange(std::string_view attribute, T lo, T hi) const;
-  template <typename T> T GetInRange(std::string_view attribute, T lo, T hi, T fallback) const;
+  template <typename T>
+  T GetInRange(std::string_view attribute, T lo, T hi) const;
+  template <typename T>
+  T GetInRange(std::string_view attribute, T lo, T hi, T fallback) const;
   // One of a fixed set of names, e.g. GetEnum("order", {{"sequential", kSeq}, {"halton", kHalton}}).
   template <typename E>
   E GetEnum(std::string_view attribute, const std::vector<std::pair<std::string, E>>& choices) const;
   template <typename E>
-  E GetEnum(std::string_view attribute, const std::vector<std::pair<std::string, E>>& choices,
-            E fallback) const;
+  E GetEnum(std::string_view attribute, const std::vector<std::pair<std::string, E>>& choices, E fallback) const;
 
   // Trimmed text content (markers substituted). Text() throws when empty.
   std::string Text() const;
-  template <typename T> T TextAs() const;
+  template <typename T>
+  T TextAs() const;
 
   // Lists, the one list syntax of every config: items separated by a comma, by white space, or by
   // a comma with white space around it ("0.8 0.5 0.3", "0,5,17", "0, 5, 17"). Each item parses as
@@ -117,8 +122,10 @@ class Node {
   // <Directions>: item 2 of '0 x': expected an integer, got 'x'". T: int, unsigned, std::uint64_t,
   // float, double, std::string (names; a name cannot contain a comma). TextAsList() reads the text,
   // which like Text() must not be empty.
-  template <typename T> std::vector<T> GetList(std::string_view attribute) const;
-  template <typename T> std::vector<T> TextAsList() const;
+  template <typename T>
+  std::vector<T> GetList(std::string_view attribute) const;
+  template <typename T>
+  std::vector<T> TextAsList() const;
 
   // XPath 1.0 queries relative to this element; results and their ancestors are marked used. An
   // attribute or text result is marked used and yields its element. Attributes that appear only in
@@ -178,8 +185,7 @@ class Document {
 };
 
 template <typename E>
-E Node::GetEnum(std::string_view attribute,
-                const std::vector<std::pair<std::string, E>>& choices) const {
+E Node::GetEnum(std::string_view attribute, const std::vector<std::pair<std::string, E>>& choices) const {
   const std::string value = RawAttribute(attribute);
   std::vector<std::string> names;
   for (const auto& [name, choice] : choices) {
@@ -190,8 +196,7 @@ E Node::GetEnum(std::string_view attribute,
 }
 
 template <typename E>
-E Node::GetEnum(std::string_view attribute, const std::vector<std::pair<std::string, E>>& choices,
-                E fallback) const {
+E Node::GetEnum(std::string_view attribute, const std::vector<std::pair<std::string, E>>& choices, E fallback) const {
   return Has(attribute) ? GetEnum(attribute, choices) : fallback;
 }
 

@@ -20,8 +20,7 @@ constexpr std::string_view kVersion = "1.0";
 std::shared_ptr<DocumentState> Build(const SourceFile& top, const Markers& markers) {
   auto state = std::make_shared<DocumentState>();
   state->path = top.Name();
-  state->configDir =
-      std::filesystem::absolute(top.Name()).lexically_normal().parent_path().string();
+  state->configDir = std::filesystem::absolute(top.Name()).lexically_normal().parent_path().string();
 
   const pugi::xml_node root = top.Root();
   if (root.name() != kRootName) {
@@ -30,8 +29,7 @@ std::shared_ptr<DocumentState> Build(const SourceFile& top, const Markers& marke
                                   "<{} version=\"{}\">",
                                   root.name(), kRootName, kVersion));
   }
-  const MarkerValues values{markers.dataDir, markers.tempDir, markers.workingDir, state->configDir,
-                            markers.args};
+  const MarkerValues values{markers.dataDir, markers.tempDir, markers.workingDir, state->configDir, markers.args};
   IncludeResolver(*state, values).Merge(top);
   SubstituteMarkersInDocument(*state, values);
 
@@ -45,8 +43,7 @@ std::shared_ptr<DocumentState> Build(const SourceFile& top, const Markers& marke
   if (version.value() != kVersion) {
     throw ConfigError(
         state->FileName(origin), origin.line,
-        fmt::format("unsupported config version \"{}\" (this btfcut reads version \"{}\")",
-                    version.value(), kVersion));
+        fmt::format("unsupported config version \"{}\" (this btfcut reads version \"{}\")", version.value(), kVersion));
   }
   state->usedElements.insert(merged.internal_object());
   state->usedAttributes.insert(version.internal_object());
@@ -62,8 +59,7 @@ Document Document::Load(const std::string& path, const Markers& markers) {
   return document;
 }
 
-Document Document::Parse(std::string_view xml, const std::string& fileName,
-                         const Markers& markers) {
+Document Document::Parse(std::string_view xml, const std::string& fileName, const Markers& markers) {
   Document document;
   document.state_ = Build(*SourceFile::FromText(xml, fileName), markers);
   return document;

@@ -14,7 +14,8 @@ namespace {
 // inserted before it; position only where siblings share a name and have neither.
 std::string Step(pugi::xml_node element) {
   for (const char* attribute : {"id", "name"}) {
-    if (const pugi::xml_attribute a = element.attribute(attribute)) return fmt::format("{}[{}={}]", element.name(), attribute, a.value());
+    if (const pugi::xml_attribute a = element.attribute(attribute))
+      return fmt::format("{}[{}={}]", element.name(), attribute, a.value());
   }
   const pugi::xml_node parent = element.parent();
   int position = 0, count = 0;

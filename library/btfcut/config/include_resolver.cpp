@@ -43,8 +43,7 @@ void IncludeResolver::Merge(const SourceFile& top) {
   openFiles_.pop_back();
 }
 
-void IncludeResolver::MergeInto(const SourceFile& file, int fileIndex, pugi::xml_node from,
-                                pugi::xml_node to) {
+void IncludeResolver::MergeInto(const SourceFile& file, int fileIndex, pugi::xml_node from, pugi::xml_node to) {
   // Attributes already on `to` came from the including element and win; a name repeated within
   // `from` itself is a mistake that pugixml does not catch.
   std::vector<std::string_view> own;
@@ -63,8 +62,7 @@ void IncludeResolver::MergeInto(const SourceFile& file, int fileIndex, pugi::xml
     if (to.attribute(attribute.name())) continue;
     pugi::xml_attribute copy = to.append_attribute(attribute.name());
     copy.set_value(attribute.value());
-    state_.attributeOrigins[copy.internal_object()] =
-        Origin{fileIndex, file.LineOf(attribute, from)};
+    state_.attributeOrigins[copy.internal_object()] = Origin{fileIndex, file.LineOf(attribute, from)};
   }
   if (src) Include(file, from, src, to);
 
@@ -81,12 +79,10 @@ void IncludeResolver::MergeInto(const SourceFile& file, int fileIndex, pugi::xml
   }
 }
 
-void IncludeResolver::Include(const SourceFile& file, pugi::xml_node from, pugi::xml_attribute src,
-                              pugi::xml_node to) {
+void IncludeResolver::Include(const SourceFile& file, pugi::xml_node from, pugi::xml_attribute src, pugi::xml_node to) {
   const int line = file.LineOf(src, from);
   auto error = [&](const std::string& message) {
-    return ConfigError(file.Name(), line,
-                       fmt::format("<{} src=\"{}\">: {}", from.name(), src.value(), message));
+    return ConfigError(file.Name(), line, fmt::format("<{} src=\"{}\">: {}", from.name(), src.value(), message));
   };
   std::string target;
   const std::string markerError = SubstituteMarkers(src.value(), values_, target);
@@ -98,9 +94,8 @@ void IncludeResolver::Include(const SourceFile& file, pugi::xml_node from, pugi:
   const std::string pathName = path.lexically_normal().string();
   std::error_code ignored;
   if (!fs::is_regular_file(pathName, ignored)) {
-    throw error(fs::exists(pathName, ignored)
-                    ? fmt::format("'{}' is not a regular file", pathName)
-                    : fmt::format("included file '{}' does not exist", pathName));
+    throw error(fs::exists(pathName, ignored) ? fmt::format("'{}' is not a regular file", pathName)
+                                              : fmt::format("included file '{}' does not exist", pathName));
   }
   const std::string identity = Identity(pathName);
   if (std::find(openFiles_.begin(), openFiles_.end(), identity) != openFiles_.end()) {
@@ -115,9 +110,8 @@ void IncludeResolver::Include(const SourceFile& file, pugi::xml_node from, pugi:
   }
   const pugi::xml_node root = included->Root();
   if (std::string_view(root.name()) != from.name()) {
-    throw error(fmt::format(
-        "the root element of '{}' is <{}> (line {}), but an include into <{}> needs <{}>", pathName,
-        root.name(), included->LineOf(root), from.name(), from.name()));
+    throw error(fmt::format("the root element of '{}' is <{}> (line {}), but an include into <{}> needs <{}>", pathName,
+                            root.name(), included->LineOf(root), from.name(), from.name()));
   }
   openFiles_.push_back(identity);
   MergeInto(*included, state_.AddFile(pathName), root, to);

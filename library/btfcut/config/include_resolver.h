@@ -14,15 +14,13 @@ namespace btf::config {
 class IncludeResolver {
  public:
   // `values` are needed because an include path may itself contain markers.
-  IncludeResolver(DocumentState& state, const MarkerValues& values)
-      : state_(state), values_(values) {}
+  IncludeResolver(DocumentState& state, const MarkerValues& values) : state_(state), values_(values) {}
   // Builds state.doc from `top`. Throws ConfigError for bad includes, at the including file:line.
   void Merge(const SourceFile& top);
 
  private:
   void MergeInto(const SourceFile& file, int fileIndex, pugi::xml_node from, pugi::xml_node to);
-  void Include(const SourceFile& file, pugi::xml_node from, pugi::xml_attribute src,
-               pugi::xml_node to);
+  void Include(const SourceFile& file, pugi::xml_node from, pugi::xml_attribute src, pugi::xml_node to);
 
   DocumentState& state_;
   const MarkerValues& values_;

@@ -40,8 +40,7 @@ std::string SubstituteMarkers(std::string_view text, const MarkerValues& values,
   };
   out.clear();
   std::size_t position = 0;
-  for (std::size_t hit = text.find(kPrefix); hit != std::string_view::npos;
-       hit = text.find(kPrefix, position)) {
+  for (std::size_t hit = text.find(kPrefix); hit != std::string_view::npos; hit = text.find(kPrefix, position)) {
     out.append(text.substr(position, hit - position));
     const std::string_view rest = text.substr(hit + kPrefix.size());
     std::size_t length = 0;  // of the marker's name after the prefix; 0 while unrecognised
@@ -65,11 +64,10 @@ std::string SubstituteMarkers(std::string_view text, const MarkerValues& values,
         }
         if (parsed.ec != std::errc() || index > values.args.size()) {
           return fmt::format(
-              "marker {} needs command-line argument {}, but {} given after the config file",
-              marker, digits,
-              values.args.empty() ? std::string("none was")
-                                  : fmt::format("only {} {}", values.args.size(),
-                                                values.args.size() == 1 ? "was" : "were"));
+              "marker {} needs command-line argument {}, but {} given after the config file", marker, digits,
+              values.args.empty()
+                  ? std::string("none was")
+                  : fmt::format("only {} {}", values.args.size(), values.args.size() == 1 ? "was" : "were"));
         }
         out += values.args[index - 1];
         length = end;
@@ -95,9 +93,8 @@ void SubstituteBelow(DocumentState& state, pugi::xml_node element, const MarkerV
     const std::string error = SubstituteMarkers(attribute.value(), values, replaced);
     if (!error.empty()) {
       const Origin origin = state.OriginOf(attribute, element);
-      throw ConfigError(
-          state.FileName(origin), origin.line,
-          fmt::format("attribute '{}' of <{}>: {}", attribute.name(), element.name(), error));
+      throw ConfigError(state.FileName(origin), origin.line,
+                        fmt::format("attribute '{}' of <{}>: {}", attribute.name(), element.name(), error));
     }
     attribute.set_value(replaced.c_str());
   }
@@ -108,8 +105,7 @@ void SubstituteBelow(DocumentState& state, pugi::xml_node element, const MarkerV
       const std::string error = SubstituteMarkers(child.value(), values, replaced);
       if (!error.empty()) {
         const Origin origin = state.OriginOf(element);
-        throw ConfigError(state.FileName(origin), origin.line,
-                          fmt::format("text of <{}>: {}", element.name(), error));
+        throw ConfigError(state.FileName(origin), origin.line, fmt::format("text of <{}>: {}", element.name(), error));
       }
       child.set_value(replaced.c_str());
     }

@@ -9,9 +9,7 @@
 namespace btf::config {
 namespace {
 
-bool IsText(pugi::xml_node node) {
-  return node.type() == pugi::node_pcdata || node.type() == pugi::node_cdata;
-}
+bool IsText(pugi::xml_node node) { return node.type() == pugi::node_pcdata || node.type() == pugi::node_cdata; }
 
 }  // namespace
 
@@ -45,8 +43,7 @@ Node Node::Child(std::string_view name) const {
       // Silently taking the first of two would make the second look like a typo to CheckAllUsed().
       const Node first(state_, found.internal_object());
       Node(state_, child.internal_object())
-          .Fail(fmt::format("<{}> may appear only once in <{}> (first at {})", name, self.name(),
-                            first.Where()));
+          .Fail(fmt::format("<{}> may appear only once in <{}> (first at {})", name, self.name(), first.Where()));
     }
     found = child;
   }
@@ -110,10 +107,8 @@ void Node::FailAttribute(std::string_view attribute, const std::string& message)
                     fmt::format("attribute '{}' of <{}>: {}", attribute, self.name(), message));
 }
 
-void Node::FailEnum(std::string_view attribute, const std::string& value,
-                    const std::vector<std::string>& names) const {
-  FailAttribute(attribute,
-                fmt::format("expected one of {}, got '{}'", fmt::join(names, ", "), value));
+void Node::FailEnum(std::string_view attribute, const std::string& value, const std::vector<std::string>& names) const {
+  FailAttribute(attribute, fmt::format("expected one of {}, got '{}'", fmt::join(names, ", "), value));
 }
 
 std::string Node::Text() const {

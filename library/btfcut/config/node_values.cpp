@@ -34,8 +34,8 @@ template <typename T>
 T Node::GetInRange(std::string_view attribute, T lo, T hi) const {
   const T value = Get<T>(attribute);
   if (value < lo || hi < value) {
-    FailAttribute(attribute, fmt::format("expected a value in [{}, {}], got '{}'", FormatValue(lo),
-                                         FormatValue(hi), RawAttribute(attribute)));
+    FailAttribute(attribute, fmt::format("expected a value in [{}, {}], got '{}'", FormatValue(lo), FormatValue(hi),
+                                         RawAttribute(attribute)));
   }
   return value;
 }

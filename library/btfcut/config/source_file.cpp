@@ -41,8 +41,7 @@ std::unique_ptr<SourceFile> SourceFile::FromText(std::string_view xml, const std
   return std::unique_ptr<SourceFile>(new SourceFile(std::string(xml), name));
 }
 
-SourceFile::SourceFile(std::string text, std::string name)
-    : name_(std::move(name)), size_(text.size()) {
+SourceFile::SourceFile(std::string text, std::string name) : name_(std::move(name)), size_(text.size()) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     if (text[i] == '\n') lineStarts_.push_back(i + 1);
   }
@@ -51,23 +50,20 @@ SourceFile::SourceFile(std::string text, std::string name)
   const pugi::xml_parse_result result =
       doc_.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!result) {
-    throw ConfigError(name_, LineAt(result.offset),
-                      fmt::format("malformed XML: {}", result.description()));
+    throw ConfigError(name_, LineAt(result.offset), fmt::format("malformed XML: {}", result.description()));
   }
   int roots = 0;
   for (pugi::xml_node child : doc_.children()) {
     if (child.type() == pugi::node_element && ++roots == 2) {
       throw ConfigError(name_, LineOf(child),
-                        fmt::format("malformed XML: second root element <{}> (a file has one root)",
-                                    child.name()));
+                        fmt::format("malformed XML: second root element <{}> (a file has one root)", child.name()));
     }
   }
 }
 
 int SourceFile::LineAt(std::ptrdiff_t offset) const {
   if (offset < 0) return 0;
-  const auto it =
-      std::upper_bound(lineStarts_.begin(), lineStarts_.end(), static_cast<std::size_t>(offset));
+  const auto it = std::upper_bound(lineStarts_.begin(), lineStarts_.end(), static_cast<std::size_t>(offset));
   return static_cast<int>(it - lineStarts_.begin()) + 1;
 }
 
@@ -79,8 +75,7 @@ int SourceFile::LineOf(pugi::xml_attribute attribute, pugi::xml_node owner) cons
   // bounds check keeps us on the element's line should that ever not hold.
   const std::ptrdiff_t ownerOffset = owner.offset_debug();
   if (ownerOffset < 0) return 0;
-  const auto base =
-      reinterpret_cast<std::uintptr_t>(owner.name()) - static_cast<std::uintptr_t>(ownerOffset);
+  const auto base = reinterpret_cast<std::uintptr_t>(owner.name()) - static_cast<std::uintptr_t>(ownerOffset);
   const auto position = reinterpret_cast<std::uintptr_t>(attribute.name());
   if (position < base || position - base >= size_) return LineAt(ownerOffset);
   return LineAt(static_cast<std::ptrdiff_t>(position - base));

@@ -28,8 +28,7 @@ std::string Got(std::string_view expected, std::string_view text) {
 // from_chars rejects a leading '+', which people do write ("+5", "+1e3"); a sign alone is still
 // bad.
 std::string_view SkipPlus(std::string_view text) {
-  return text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+' ? text.substr(1)
-                                                                               : text;
+  return text.size() > 1 && text[0] == '+' && text[1] != '-' && text[1] != '+' ? text.substr(1) : text;
 }
 
 template <typename T>
@@ -39,8 +38,7 @@ std::string ParseInteger(std::string_view original, T& out) {
   T value{};
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec == std::errc::result_out_of_range) {
-    return Got(fmt::format("an integer from {} to {}", std::numeric_limits<T>::min(),
-                           std::numeric_limits<T>::max()),
+    return Got(fmt::format("an integer from {} to {}", std::numeric_limits<T>::min(), std::numeric_limits<T>::max()),
                original);
   }
   if (ec != std::errc() || end != text.data() + text.size()) return Got(kind, original);
@@ -52,12 +50,9 @@ template <typename T>
 std::string ParseFloat(std::string_view original, T& out) {
   const std::string_view text = SkipPlus(TrimSpace(original));
   T value{};
-  const auto [end, ec] =
-      std::from_chars(text.data(), text.data() + text.size(), value, std::chars_format::general);
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value, std::chars_format::general);
   if (ec == std::errc::result_out_of_range) {
-    return Got(fmt::format("a number within the range of {}",
-                           std::is_same_v<T, float> ? "float" : "double"),
-               original);
+    return Got(fmt::format("a number within the range of {}", std::is_same_v<T, float> ? "float" : "double"), original);
   }
   if (ec != std::errc() || end != text.data() + text.size()) return Got("a number", original);
   if (!std::isfinite(value)) return Got("a finite number", original);
@@ -105,8 +100,7 @@ std::string ParseByteSize(std::string_view original, ByteSize& out) {
     if (candidate.suffix == suffix) unit = &candidate;
   }
   if (unit == nullptr) {
-    return Got(fmt::format("{} (units B, KB, MB, GB, TB, KiB, MiB, GiB, TiB)", kByteSizeExample),
-               original);
+    return Got(fmt::format("{} (units B, KB, MB, GB, TB, KiB, MiB, GiB, TiB)", kByteSizeExample), original);
   }
   while (!fraction.empty() && fraction.back() == '0') fraction.remove_suffix(1);
 

@@ -22,8 +22,7 @@ void MarkWithAncestors(DocumentState& state, pugi::xml_node element) {
 
 // The elements selected by `xpath`, in document order, without repeats; attribute and text hits
 // yield their element. Only what is returned is marked, so SelectOne leaves later matches unread.
-std::vector<pugi::xml_node> Query(DocumentState& state, pugi::xml_node self, std::string_view xpath,
-                                  bool firstOnly) {
+std::vector<pugi::xml_node> Query(DocumentState& state, pugi::xml_node self, std::string_view xpath, bool firstOnly) {
   pugi::xpath_node_set found;
   try {
     found = self.select_nodes(std::string(xpath).c_str());

@@ -38,8 +38,8 @@ void ReadMaskAndChunks(io::FileCursor& in, BdiLayout& layout, std::uint32_t floa
     in.Skip(bytes, "chunk");
   }
   if (in.Remaining() != 0) {
-    throw DataError(in.Path(), "", fmt::format("{} bytes follow the last chunk (expected the end of the file)",
-                                               in.Remaining()));
+    throw DataError(in.Path(), "",
+                    fmt::format("{} bytes follow the last chunk (expected the end of the file)", in.Remaining()));
   }
 }
 
@@ -60,7 +60,9 @@ BdiLayout ReadBdiLayout(io::FileCursor& in) {
   if (compression != static_cast<std::uint8_t>(BdiCompression::kSparseUncompressed)) {
     throw DataError(in.Path(), "compression",
                     fmt::format("is {} ({}); only 2 (sparse uncompressed) is supported, as in btflib", compression,
-                                compression == 1 ? "bzip2" : compression == 0 ? "full uncompressed" : "unknown"));
+                                compression == 1   ? "bzip2"
+                                : compression == 0 ? "full uncompressed"
+                                                   : "unknown"));
   }
   if (layout.TexelsPerChunk() * layout.AbrdfSamples() * 2 > 0xffffffffull) {
     throw DataError(in.Path(), "scan lines per chunk",

@@ -12,9 +12,9 @@ enum class BdiCompression : std::uint8_t { kFullUncompressed = 0, kFullBzip2 = 1
 struct BdiLayout {
   CommonHeader header;
   std::uint32_t scanLinesPerChunk = 4;
-  std::vector<std::uint8_t> mask;             // width*height, texel y*width+x; 0 = not stored
-  std::vector<std::uint64_t> storageIndex;    // per texel: its rank among stored ones, or kAbsent
-  std::vector<std::uint64_t> chunkOffsets;    // of each chunk's first ABRDF
+  std::vector<std::uint8_t> mask;           // width*height, texel y*width+x; 0 = not stored
+  std::vector<std::uint64_t> storageIndex;  // per texel: its rank among stored ones, or kAbsent
+  std::vector<std::uint64_t> chunkOffsets;  // of each chunk's first ABRDF
   std::uint64_t storedTexels = 0;
   static constexpr std::uint64_t kAbsent = ~std::uint64_t{0};
 

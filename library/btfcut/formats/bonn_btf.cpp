@@ -24,8 +24,9 @@ SphericalDirection GetDirection(io::FileCursor& in, const char* thetaField, cons
   const double theta = in.Get<float>(thetaField);
   const double phi = in.Get<float>(phiField);
   if (!std::isfinite(theta) || theta < -kAngleSlack || theta > std::numbers::pi / 2 + kAngleSlack) {
-    throw DataError(in.Path(), thetaField,
-                    fmt::format("is {}, expected a polar angle in [0, pi/2] radians (offset {})", theta, in.Offset() - 8));
+    throw DataError(
+        in.Path(), thetaField,
+        fmt::format("is {}, expected a polar angle in [0, pi/2] radians (offset {})", theta, in.Offset() - 8));
   }
   if (!std::isfinite(phi)) throw DataError(in.Path(), phiField, "is not a finite azimuth");
   return SphericalDirection{std::clamp(theta, 0.0, std::numbers::pi / 2), phi};

@@ -22,8 +22,8 @@ const char* ToString(Variant variant);
 struct Signature {
   const char* text;  // the file's first bytes, e.g. "!DFMF08FCR"
   Variant variant;
-  bool rotations;    // the header stores a rotation block (signature ends in 'R')
-  bool extraField;   // FMF12: one more header field; BDI: the compression byte
+  bool rotations;   // the header stores a rotation block (signature ends in 'R')
+  bool extraField;  // FMF12: one more header field; BDI: the compression byte
 };
 // Every signature btflib knows; the longest one that prefixes the file wins ("!FMF06FCR" over
 // "!FMF06FC"). std::nullopt when none matches.
@@ -36,10 +36,10 @@ struct MetaData {
   std::string measurementSetup;  // fixed 80-byte, NUL-padded text fields
   std::string imageSensor;
   std::string lightSource;
-  float ppmm = 0.0f;  // texels per millimetre
+  float ppmm = 0.0f;                                // texels per millimetre
   std::array<float, 3> rgbScale{1.0f, 1.0f, 1.0f};  // stored, not applied (btflib ignores it too)
-  bool cosineFlag = false;  // version >= 2: samples hold radiance times the light's cos(theta)
-  std::string xml;          // version >= 3: the measurement's description
+  bool cosineFlag = false;                          // version >= 2: samples hold radiance times the light's cos(theta)
+  std::string xml;                                  // version >= 3: the measurement's description
   std::vector<std::string> channelNames{"R", "G", "B"};  // version >= 4; before: RGB
 };
 

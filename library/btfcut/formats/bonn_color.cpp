@@ -13,8 +13,8 @@ constexpr Matrix3 kYuvToRgb = {1, 0, 1.13983, 1, -0.39465, -0.5806, 1, 2.03211, 
 constexpr Matrix3 kYcocgToRgb = {1, 1, -1, 1, 0, 1, 1, -1, -1};
 
 Matrix3 Inverse(const Matrix3& m) {
-  const double det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
-                     m[2] * (m[3] * m[7] - m[4] * m[6]);
+  const double det =
+      m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
   const double s = 1.0 / det;
   return {(m[4] * m[8] - m[5] * m[7]) * s, (m[2] * m[7] - m[1] * m[8]) * s, (m[1] * m[5] - m[2] * m[4]) * s,
           (m[5] * m[6] - m[3] * m[8]) * s, (m[0] * m[8] - m[2] * m[6]) * s, (m[2] * m[3] - m[0] * m[5]) * s,
@@ -158,7 +158,8 @@ void Decorrelate(const ColorDecoding& d, std::uint32_t channels, std::span<float
       case ColorModel::kYlogUlogVlog:
         Apply(rgbToYuv, p);
         p[0] = std::log(p[0] + eps);
-        for (int c = 1; c < 3; ++c) p[c] = std::abs(p[c]) < eps ? 0.0f : Sign(p[c]) * (std::log(std::abs(p[c])) - logEps);
+        for (int c = 1; c < 3; ++c)
+          p[c] = std::abs(p[c]) < eps ? 0.0f : Sign(p[c]) * (std::log(std::abs(p[c])) - logEps);
         break;
       case ColorModel::kYlogUdivYVdivY:
         Apply(rgbToYuv, p);

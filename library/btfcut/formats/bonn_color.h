@@ -31,9 +31,9 @@ inline constexpr double kDefaultLogEpsilon = 1e-5;
 
 struct ColorDecoding {
   ColorModel model = ColorModel::kRgb;
-  std::array<float, 3> mean{0, 0, 0};             // kPca
+  std::array<float, 3> mean{0, 0, 0};                      // kPca
   std::array<float, 9> matrix{1, 0, 0, 0, 1, 0, 0, 0, 1};  // kPca, row-major as stored
-  double epsilon = kDefaultLogEpsilon;            // log models and logDynamicRange
+  double epsilon = kDefaultLogEpsilon;                     // log models and logDynamicRange
   bool logDynamicRange = false;  // values were stored as log(x + epsilon) (btflib's drr method)
 };
 

@@ -22,9 +22,9 @@ CheckedFile::CheckedFile(const std::string& path, const char* magic, const char*
   try {
     fileSize_ = std::filesystem::file_size(path);
     if (fileSize_ < kPreambleBytes) {
-      throw DataError(path, "preamble",
-                      fmt::format("file is {} bytes, shorter than the {}-byte preamble of a {}", fileSize_,
-                                  kPreambleBytes, kind));
+      throw DataError(
+          path, "preamble",
+          fmt::format("file is {} bytes, shorter than the {}-byte preamble of a {}", fileSize_, kPreambleBytes, kind));
     }
     std::byte preamble[kPreambleBytes];
     Read(preamble, "the preamble");
@@ -40,19 +40,21 @@ CheckedFile::CheckedFile(const std::string& path, const char* magic, const char*
     std::memcpy(words, preamble + 8, sizeof(words));
     if (words[0] < minVersion || words[0] > maxVersion) {
       throw DataError(path, "version",
-                      minVersion == maxVersion
-                          ? fmt::format("{} version {} is not supported (this build reads {})", kind, words[0], maxVersion)
-                          : fmt::format("{} version {} is not supported (this build reads {}..{})", kind, words[0],
-                                        minVersion, maxVersion));
+                      minVersion == maxVersion ? fmt::format("{} version {} is not supported (this build reads {})",
+                                                             kind, words[0], maxVersion)
+                                               : fmt::format("{} version {} is not supported (this build reads {}..{})",
+                                                             kind, words[0], minVersion, maxVersion));
     }
     version_ = words[0];
     if (words[1] > kMaxHeaderBytes || words[1] > fileSize_ - kPreambleBytes) {
-      throw DataError(path, "header size", fmt::format("header of {} bytes does not fit the {}-byte file", words[1], fileSize_));
+      throw DataError(path, "header size",
+                      fmt::format("header of {} bytes does not fit the {}-byte file", words[1], fileSize_));
     }
     if (words[3] != 0) throw DataError(path, "reserved", "must be 0");
     header_.resize(words[1]);
     Read(header_, "the header");
-    if (io::ChecksumMismatch(io::Crc32(header_), words[2])) throw DataError(path, "header checksum", "mismatch: the header is corrupt");
+    if (io::ChecksumMismatch(io::Crc32(header_), words[2]))
+      throw DataError(path, "header checksum", "mismatch: the header is corrupt");
   } catch (...) {
     std::fclose(file_);
     throw;
@@ -62,7 +64,8 @@ CheckedFile::CheckedFile(const std::string& path, const char* magic, const char*
 CheckedFile::~CheckedFile() { std::fclose(file_); }
 
 void CheckedFile::Read(std::span<std::byte> out, const std::string& what) {
-  if (std::fread(out.data(), 1, out.size(), file_) != out.size()) ThrowErrno(path_, fmt::format("cannot read {}", what));
+  if (std::fread(out.data(), 1, out.size(), file_) != out.size())
+    ThrowErrno(path_, fmt::format("cannot read {}", what));
 }
 
 void CheckedFile::ReadAt(std::uint64_t offset, std::span<std::byte> out, const std::string& what) {

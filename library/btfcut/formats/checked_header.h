@@ -17,7 +17,8 @@
 namespace btf::format {
 
 // Writes the preamble of `header` (magic: 8 bytes) and the header itself.
-void WriteCheckedHeader(io::AtomicFile& file, const char* magic, std::uint32_t version, std::span<const std::byte> header);
+void WriteCheckedHeader(io::AtomicFile& file, const char* magic, std::uint32_t version,
+                        std::span<const std::byte> header);
 
 // Opens `path` and reads its preamble and header, checking (DataError naming the file and the
 // field) the magic, a version in [minVersion, maxVersion], the header size against the file size

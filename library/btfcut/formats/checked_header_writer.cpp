@@ -10,7 +10,8 @@
 
 namespace btf::format {
 
-void WriteCheckedHeader(io::AtomicFile& file, const char* magic, std::uint32_t version, std::span<const std::byte> header) {
+void WriteCheckedHeader(io::AtomicFile& file, const char* magic, std::uint32_t version,
+                        std::span<const std::byte> header) {
   if (header.size() > kMaxHeaderBytes) throw InternalError("file header exceeds 64 MiB");
   std::byte preamble[kPreambleBytes] = {};
   std::memcpy(preamble, magic, 8);

@@ -10,8 +10,8 @@
 #include "btfcut/mlvq/decoded_bounds.h"
 #include "btfcut/mlvq/symmetry.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -53,7 +53,8 @@ void ValidateGroup(const std::string& path, const mlvq::ColumnGroup& g, const st
     case mlvq::GroupCoding::kMinBits:
       if (g.bits > 32) throw DataError(path, field, "min-bits groups have at most 32 bits");
       break;
-    default: throw DataError(path, field, "unknown coding");
+    default:
+      throw DataError(path, field, "unknown coding");
   }
   if (g.huffman.empty()) return;
   if (g.coding == mlvq::GroupCoding::kRaw32) throw DataError(path, field, "raw groups are never Huffman coded");
@@ -73,7 +74,8 @@ SectionEntry GetPacked(io::ByteReader& in, const std::string& path, const std::s
   cb.groups.resize(groups);
   for (auto& g : cb.groups) {
     const std::uint8_t coding = in.Get<std::uint8_t>("group coding");
-    if (coding > static_cast<std::uint8_t>(mlvq::GroupCoding::kMinBits)) throw DataError(path, field, "unknown group coding");
+    if (coding > static_cast<std::uint8_t>(mlvq::GroupCoding::kMinBits))
+      throw DataError(path, field, "unknown group coding");
     g.coding = static_cast<mlvq::GroupCoding>(coding);
     g.bits = in.Get<std::uint8_t>("group bits");
     g.minimum = in.Get<float>("group minimum");
@@ -81,7 +83,8 @@ SectionEntry GetPacked(io::ByteReader& in, const std::string& path, const std::s
     g.minInt = in.Get<std::uint32_t>("group minimum index");
     if (version >= 2) {
       const std::uint32_t symbols = in.GetU32InRange("group Huffman symbols", 0, 1u << mlvq::kMaxHuffmanLength);
-      if (std::uint64_t{symbols} * mlvq::kHuffmanEntryBytes > in.Remaining()) throw DataError(path, field, "Huffman table runs past the header");
+      if (std::uint64_t{symbols} * mlvq::kHuffmanEntryBytes > in.Remaining())
+        throw DataError(path, field, "Huffman table runs past the header");
       g.huffman.resize(symbols);
       for (auto& h : g.huffman) {
         h.symbol = in.Get<std::uint32_t>("Huffman symbol");
@@ -91,7 +94,8 @@ SectionEntry GetPacked(io::ByteReader& in, const std::string& path, const std::s
     ValidateGroup(path, g, field);
   }
   const std::uint32_t columns = in.GetU32InRange("section columns", 0, kMaxFields);
-  if (columns != node.entry.size()) throw DataError(path, field, fmt::format("has {} columns, the entry layout {}", columns, node.entry.size()));
+  if (columns != node.entry.size())
+    throw DataError(path, field, fmt::format("has {} columns, the entry layout {}", columns, node.entry.size()));
   if (columns > in.Remaining()) throw DataError(path, field, "column groups run past the header");
   cb.columnGroup.resize(columns);
   for (auto& g : cb.columnGroup) {
@@ -109,21 +113,26 @@ SectionEntry GetPacked(io::ByteReader& in, const std::string& path, const std::s
   const std::uint32_t crc = in.Get<std::uint32_t>("section checksum");
   const std::uint64_t rowBits = cb.RowBits();
   if (node.type == mlvq::NodeType::kMaterials && cb.rows != material.TexelCount()) {
-    throw DataError(path, field, fmt::format("Materials has {} rows, the material {} texels", cb.rows, material.TexelCount()));
+    throw DataError(path, field,
+                    fmt::format("Materials has {} rows, the material {} texels", cb.rows, material.TexelCount()));
   }
   const std::uint64_t widestRow = std::max(rowBits, cb.MaxRowBits());
-  if (widestRow == 0 ? cb.rows > kMaxZeroBitRows : cb.rows > (std::numeric_limits<std::uint64_t>::max() - 7) / widestRow) {
+  if (widestRow == 0 ? cb.rows > kMaxZeroBitRows
+                     : cb.rows > (std::numeric_limits<std::uint64_t>::max() - 7) / widestRow) {
     throw DataError(path, field, "too many rows");
   }
   if (cb.Variable()) {
     // Huffman rows vary in length: the stream lies between all-shortest and all-longest rows
     // (UnpackCodebooks checks that it decodes to exactly its bytes).
-    const std::uint64_t lo = mlvq::PackedBytes(cb.rows, cb.MinRowBits()), hi = mlvq::PackedBytes(cb.rows, cb.MaxRowBits());
+    const std::uint64_t lo = mlvq::PackedBytes(cb.rows, cb.MinRowBits()),
+                        hi = mlvq::PackedBytes(cb.rows, cb.MaxRowBits());
     if (cb.rows == 0 || bytes < lo || bytes > hi) {
       throw DataError(path, field, fmt::format("{} bytes, {} Huffman-coded rows need {}..{}", bytes, cb.rows, lo, hi));
     }
   } else if (bytes != mlvq::PackedBytes(cb.rows, rowBits)) {
-    throw DataError(path, field, fmt::format("{} bytes, {} rows of {} bits need {}", bytes, cb.rows, rowBits, mlvq::PackedBytes(cb.rows, rowBits)));
+    throw DataError(path, field,
+                    fmt::format("{} bytes, {} rows of {} bits need {}", bytes, cb.rows, rowBits,
+                                mlvq::PackedBytes(cb.rows, rowBits)));
   }
   if (bytes > available) {
     throw DataError(path, field, "runs past the end of the file: truncated");
@@ -186,7 +195,8 @@ CodeBtf ReadCodeBtf(const std::string& path) {
   p.nodes.resize(nodeCount);
   for (auto& n : p.nodes) {
     const std::uint8_t type = in.Get<std::uint8_t>("node type");
-    if (type > static_cast<std::uint8_t>(mlvq::NodeType::kTransform)) throw DataError(path, "node type", fmt::format("unknown node type {}", type));
+    if (type > static_cast<std::uint8_t>(mlvq::NodeType::kTransform))
+      throw DataError(path, "node type", fmt::format("unknown node type {}", type));
     n.type = static_cast<mlvq::NodeType>(type);
     n.id = in.GetString("node id");
     const std::uint32_t children = in.GetU32InRange("node children", 0, nodeCount);
@@ -199,7 +209,8 @@ CodeBtf ReadCodeBtf(const std::string& path) {
     for (std::uint32_t i = 0; i < outputs; ++i) n.outputs.push_back(in.Get<std::uint32_t>("node output"));
     // Modifier bits: 1 scaling, 2 rotation, 4 mirror (a reader without modifiers refuses > 1).
     const std::uint8_t modifiers = in.Get<std::uint8_t>("node modifiers");
-    if (modifiers > 7) throw DataError(path, "node modifiers", "must combine bits 1 (scaling), 2 (rotation), 4 (mirror)");
+    if (modifiers > 7)
+      throw DataError(path, "node modifiers", "must combine bits 1 (scaling), 2 (rotation), 4 (mirror)");
     n.scaling = (modifiers & 1) != 0;
     n.rotate = (modifiers & 2) != 0;
     n.mirror = (modifiers & 4) != 0;
@@ -210,7 +221,8 @@ CodeBtf ReadCodeBtf(const std::string& path) {
   code.Counts(counts);
   mlvq::ValidatePipelineLayout(path, p, counts, code.material.Channels());
   for (const auto& n : p.nodes) {
-    const std::string problem = mlvq::SymmetryGridProblem(n, code.discretization.viewAzimuths, code.discretization.alphas);
+    const std::string problem =
+        mlvq::SymmetryGridProblem(n, code.discretization.viewAzimuths, code.discretization.alphas);
     if (!problem.empty()) throw DataError(path, fmt::format("node '{}' modifiers", n.id), problem);
   }
 
@@ -224,7 +236,8 @@ CodeBtf ReadCodeBtf(const std::string& path) {
     section.node = in.Get<std::uint32_t>("section node");
     while (expectedNode < nodeCount && !mlvq::HasCodebook(p.nodes[expectedNode].type)) ++expectedNode;
     if (section.node != expectedNode) {
-      throw DataError(path, fmt::format("section {}", s), fmt::format("belongs to node {}, expected node {}", section.node, expectedNode));
+      throw DataError(path, fmt::format("section {}", s),
+                      fmt::format("belongs to node {}, expected node {}", section.node, expectedNode));
     }
     ++expectedNode;
     const std::string field = fmt::format("section {} (node '{}')", s, p.nodes[section.node].id);
@@ -249,8 +262,9 @@ CodeBtf ReadCodeBtf(const std::string& path) {
       check.texelsPerBlock = 1;
       ValidateOnionBtfHeader(path, check);
       if (m.material.Channels() != code.material.Channels()) {
-        throw DataError(path, field, fmt::format("has {} channels, material 0 {}: a set shares one pipeline",
-                                                 m.material.Channels(), code.material.Channels()));
+        throw DataError(path, field,
+                        fmt::format("has {} channels, material 0 {}: a set shares one pipeline", m.material.Channels(),
+                                    code.material.Channels()));
       }
       if (m.material.dynamicRange != code.material.dynamicRange) {
         throw DataError(path, field, "dynamic range differs from material 0's: a set shares one pipeline");
@@ -270,8 +284,9 @@ CodeBtf ReadCodeBtf(const std::string& path) {
   in.ExpectEnd();
   const std::uint64_t expected = kPreambleBytes + payload.size() + dataBytes;
   if (expected != fileSize) {
-    throw DataError(path, "file size", fmt::format("file is {} bytes, its header implies {}{}", fileSize, expected,
-                                                   fileSize < expected ? ": truncated" : ": trailing bytes"));
+    throw DataError(path, "file size",
+                    fmt::format("file is {} bytes, its header implies {}{}", fileSize, expected,
+                                fileSize < expected ? ": truncated" : ": trailing bytes"));
   }
   // Bit streams in table order: the sections, then the further materials' roots.
   for (std::size_t s = 0; s < table.size(); ++s) {
@@ -318,8 +333,9 @@ std::vector<mlvq::Codebook> UnpackCodebooks(const std::string& path, const CodeB
           const bool mirror = f.kind == mlvq::FieldKind::kMirror;
           const std::uint64_t limit = mirror ? 2 : code.discretization.viewAzimuths.size();
           if (row[c] >= limit) {
-            throw DataError(path, fmt::format("codebook of node '{}' row {}", node.id, r),
-                            fmt::format("{} {} of node {} is not below {}", mirror ? "mirror" : "rotation", row[c], f.node, limit));
+            throw DataError(
+                path, fmt::format("codebook of node '{}' row {}", node.id, r),
+                fmt::format("{} {} of node {} is not below {}", mirror ? "mirror" : "rotation", row[c], f.node, limit));
           }
         } else if (!std::isfinite(mlvq::WordToFloat(row[c]))) {
           throw DataError(path, fmt::format("codebook of node '{}' row {}", node.id, r), "value is not finite");

@@ -41,7 +41,7 @@ struct CodeBtf {
   std::string compressor;                   // provenance: tool version and configuration name
   std::uint64_t sourceSamplesPerTexel = 0;  // views x lights of the measured data; 0 = unknown
   mlvq::PipelineLayout pipeline;
-  std::vector<CodeBtfSection> codebooks;    // one per node with a codebook, in node order
+  std::vector<CodeBtfSection> codebooks;       // one per node with a codebook, in node order
   std::vector<CodeBtfMaterial> moreMaterials;  // materials 1.. of a set (version 3), same discretization
   bool operator==(const CodeBtf&) const = default;
 

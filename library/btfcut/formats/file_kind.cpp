@@ -8,28 +8,36 @@
 #include <cstring>
 
 namespace btf::format {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 const char* Magic(Kind kind) {
   switch (kind) {
-    case Kind::kTempBtf: return "BTFCUTTB";
-    case Kind::kOnionBtf: return "BTFCUTOB";
-    case Kind::kCodeBtf: return "BTFCUTCB";
-    case Kind::kStateBtf: return "BTFCUTSB";
-    case Kind::kPcaBtf: return "BTFCUTPB";
+    case Kind::kTempBtf:
+      return "BTFCUTTB";
+    case Kind::kOnionBtf:
+      return "BTFCUTOB";
+    case Kind::kCodeBtf:
+      return "BTFCUTCB";
+    case Kind::kStateBtf:
+      return "BTFCUTSB";
+    case Kind::kPcaBtf:
+      return "BTFCUTPB";
   }
   return "????????";
 }
 
 const char* KindName(Kind kind) {
   switch (kind) {
-    case Kind::kTempBtf: return "tempBTF";
-    case Kind::kOnionBtf: return "onionBTF";
-    case Kind::kCodeBtf: return "codeBTF";
-    case Kind::kStateBtf: return "stateBTF";
-    case Kind::kPcaBtf: return "pcaBTF";
+    case Kind::kTempBtf:
+      return "tempBTF";
+    case Kind::kOnionBtf:
+      return "onionBTF";
+    case Kind::kCodeBtf:
+      return "codeBTF";
+    case Kind::kStateBtf:
+      return "stateBTF";
+    case Kind::kPcaBtf:
+      return "pcaBTF";
   }
   return "?";
 }

@@ -18,7 +18,8 @@ MaterialInfo GetMaterial(io::ByteReader& in) {
   for (std::uint32_t c = 0; c < channels; ++c) material.channelNames.push_back(in.GetString("channel name", 256));
   material.colorSpace = in.GetString("color space", 256);
   const auto range = in.Get<std::uint8_t>("dynamic range");
-  if (range > 1) throw DataError(in.File(), "dynamic range", fmt::format("value {} is neither 0 (LDR) nor 1 (HDR)", range));
+  if (range > 1)
+    throw DataError(in.File(), "dynamic range", fmt::format("value {} is neither 0 (LDR) nor 1 (HDR)", range));
   material.dynamicRange = static_cast<DynamicRange>(range);
   return material;
 }
@@ -26,10 +27,12 @@ MaterialInfo GetMaterial(io::ByteReader& in) {
 SampleEncoding GetEncoding(io::ByteReader& in) {
   SampleEncoding encoding;
   const auto type = in.Get<std::uint8_t>("sample type");
-  if (type > 2) throw DataError(in.File(), "sample type", fmt::format("value {} is not 0 (u8), 1 (f16) or 2 (f32)", type));
+  if (type > 2)
+    throw DataError(in.File(), "sample type", fmt::format("value {} is not 0 (u8), 1 (f16) or 2 (f32)", type));
   encoding.type = static_cast<SampleType>(type);
   const auto transfer = in.Get<std::uint8_t>("transfer");
-  if (transfer > 2) throw DataError(in.File(), "transfer", fmt::format("value {} is not 0 (linear), 1 (gamma) or 2 (srgb)", transfer));
+  if (transfer > 2)
+    throw DataError(in.File(), "transfer", fmt::format("value {} is not 0 (linear), 1 (gamma) or 2 (srgb)", transfer));
   encoding.transfer = static_cast<Transfer>(transfer);
   encoding.gamma = in.Get<float>("gamma");
   return encoding;
@@ -50,7 +53,8 @@ std::vector<SphericalDirection> GetDirections(io::ByteReader& in, const char* fi
 
 std::vector<double> GetDoubles(io::ByteReader& in, const char* field, std::uint32_t maxCount) {
   const std::uint32_t count = in.GetU32InRange(field, 1, maxCount);
-  if (in.Remaining() / 8 < count) throw DataError(in.File(), field, fmt::format("{} values do not fit in the header", count));
+  if (in.Remaining() / 8 < count)
+    throw DataError(in.File(), field, fmt::format("{} values do not fit in the header", count));
   std::vector<double> values(count);
   for (double& v : values) v = in.Get<double>(field);
   return values;
@@ -85,8 +89,10 @@ void ValidateDirections(const std::string& path, const char* field, const std::v
     const SphericalDirection& d = directions[i];
     if (!(d.elevation >= 0.0 && d.elevation <= std::numbers::pi) ||
         !(d.azimuth >= 0.0 && d.azimuth < 2.0 * std::numbers::pi)) {
-      throw DataError(path, field, fmt::format("direction {} (elevation {}, azimuth {} rad) is outside elevation "
-                                               "[0, pi] x azimuth [0, 2pi)", i, d.elevation, d.azimuth));
+      throw DataError(path, field,
+                      fmt::format("direction {} (elevation {}, azimuth {} rad) is outside elevation "
+                                  "[0, pi] x azimuth [0, 2pi)",
+                                  i, d.elevation, d.azimuth));
     }
   }
 }

@@ -12,7 +12,6 @@
 namespace btf::format {
 namespace {
 
-
 TexelLayout LayoutOf(const OnionBtfHeader& header) {
   return TexelLayout{header.material.TexelCount(), header.TexelBytes(), header.texelsPerBlock};
 }
@@ -90,9 +89,11 @@ void OnionBtfReader::ReadLinear(std::uint64_t firstTexel, std::uint64_t count, s
   }
 }
 
-void OnionBtfReader::DecodeLinear(std::span<const std::byte> records, std::uint64_t firstTexel, std::span<float> out) const {
+void OnionBtfReader::DecodeLinear(std::span<const std::byte> records, std::uint64_t firstTexel,
+                                  std::span<float> out) const {
   const std::uint64_t count = records.size() / header_.TexelBytes();
-  if (out.size() < count * header_.ValuesPerTexel()) throw InternalError("OnionBtfReader::DecodeLinear: output too small");
+  if (out.size() < count * header_.ValuesPerTexel())
+    throw InternalError("OnionBtfReader::DecodeLinear: output too small");
   if (header_.encoding.type == SampleType::kF32) {
     std::memcpy(out.data(), records.data(), count * header_.TexelBytes());
   } else {

@@ -35,7 +35,7 @@ struct OnionBtfHeader {
   MaterialInfo material;
   SampleEncoding encoding;  // kF32 or kF16, linear
   OnionDiscretization discretization;
-  std::string resampler;    // provenance: interpolator and its parameters
+  std::string resampler;  // provenance: interpolator and its parameters
   // The measured views and lights of the source tempBTF: the raw size of the compression ratio
   // (views x lights x texels x channels, the thesis' convention) needs them. 0 = unknown.
   std::uint32_t sourceViews = 0;
@@ -47,8 +47,10 @@ struct OnionBtfHeader {
   std::uint64_t ValueIndex(std::uint64_t viewAzimuth, std::uint64_t viewElevation, std::uint64_t alpha,
                            std::uint64_t beta, std::uint32_t channel) const {
     const auto& d = discretization;
-    return (((viewAzimuth * d.viewElevations.size() + viewElevation) * d.alphas.size() + alpha) *
-                d.betas.size() + beta) * material.Channels() + channel;
+    return (((viewAzimuth * d.viewElevations.size() + viewElevation) * d.alphas.size() + alpha) * d.betas.size() +
+            beta) *
+               material.Channels() +
+           channel;
   }
   bool operator==(const OnionBtfHeader&) const = default;
 };

@@ -13,7 +13,8 @@ namespace {
 
 constexpr std::uint64_t kMaxTexelValues = 1ull << 28;
 
-void ValidateAngles(const std::string& path, const char* field, const std::vector<double>& values, double lo, double hi) {
+void ValidateAngles(const std::string& path, const char* field, const std::vector<double>& values, double lo,
+                    double hi) {
   if (values.empty() || values.size() > kMaxDiscretizationSteps) {
     throw DataError(path, field, fmt::format("{} steps, expected 1..{}", values.size(), kMaxDiscretizationSteps));
   }
@@ -22,7 +23,8 @@ void ValidateAngles(const std::string& path, const char* field, const std::vecto
       throw DataError(path, field, fmt::format("step {} = {} rad is outside [{}, {}]", i, values[i], lo, hi));
     }
     if (i > 0 && !(values[i] > values[i - 1])) {
-      throw DataError(path, field, fmt::format("steps must increase, but step {} = {} follows {}", i, values[i], values[i - 1]));
+      throw DataError(path, field,
+                      fmt::format("steps must increase, but step {} = {} follows {}", i, values[i], values[i - 1]));
     }
   }
 }
@@ -42,7 +44,8 @@ void ValidateOnionBtfHeader(const std::string& path, const OnionBtfHeader& heade
   ValidateAngles(path, "alphas", d.alphas, -kPi / 2, kPi / 2);
   ValidateAngles(path, "betas", d.betas, -kPi / 2, kPi / 2);
   if (header.ValuesPerTexel() > kMaxTexelValues) {
-    throw DataError(path, "values per texel", fmt::format("{} exceed the limit of {}", header.ValuesPerTexel(), kMaxTexelValues));
+    throw DataError(path, "values per texel",
+                    fmt::format("{} exceed the limit of {}", header.ValuesPerTexel(), kMaxTexelValues));
   }
   if (header.texelsPerBlock == 0) throw DataError(path, "texels per block", "must be positive");
 }

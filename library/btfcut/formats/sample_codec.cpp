@@ -15,8 +15,10 @@ namespace {
 
 float ApplyInverseTransfer(const SampleEncoding& encoding, float encoded) {  // encoded in [0,1] -> linear
   switch (encoding.transfer) {
-    case Transfer::kLinear: return encoded;
-    case Transfer::kGamma: return std::pow(encoded, encoding.gamma);
+    case Transfer::kLinear:
+      return encoded;
+    case Transfer::kGamma:
+      return std::pow(encoded, encoding.gamma);
     case Transfer::kSrgb:
       return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
   }
@@ -26,8 +28,10 @@ float ApplyInverseTransfer(const SampleEncoding& encoding, float encoded) {  // 
 float ApplyTransfer(const SampleEncoding& encoding, float linear) {  // linear -> encoded in [0,1]
   linear = std::clamp(linear, 0.0f, 1.0f);
   switch (encoding.transfer) {
-    case Transfer::kLinear: return linear;
-    case Transfer::kGamma: return std::pow(linear, 1.0f / encoding.gamma);
+    case Transfer::kLinear:
+      return linear;
+    case Transfer::kGamma:
+      return std::pow(linear, 1.0f / encoding.gamma);
     case Transfer::kSrgb:
       return linear <= 0.0031308f ? linear * 12.92f : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
   }
@@ -36,7 +40,8 @@ float ApplyTransfer(const SampleEncoding& encoding, float linear) {  // linear -
 
 std::array<float, 256> Table(const SampleEncoding& encoding) {
   std::array<float, 256> table{};
-  for (unsigned code = 0; code < 256; ++code) table[code] = ApplyInverseTransfer(encoding, static_cast<float>(code) / 255.0f);
+  for (unsigned code = 0; code < 256; ++code)
+    table[code] = ApplyInverseTransfer(encoding, static_cast<float>(code) / 255.0f);
   return table;
 }
 
@@ -63,7 +68,9 @@ void DecodeToLinear(const SampleEncoding& encoding, std::span<const std::byte> i
         out[i] = static_cast<float>(h);
       }
       break;
-    case SampleType::kF32: std::memcpy(out.data(), in.data(), in.size()); break;
+    case SampleType::kF32:
+      std::memcpy(out.data(), in.data(), in.size());
+      break;
   }
 }
 
@@ -85,7 +92,9 @@ void EncodeFromLinear(const SampleEncoding& encoding, std::span<const float> in,
         std::memcpy(out.data() + 2 * i, &bits, 2);
       }
       break;
-    case SampleType::kF32: std::memcpy(out.data(), in.data(), out.size()); break;
+    case SampleType::kF32:
+      std::memcpy(out.data(), in.data(), out.size());
+      break;
   }
 }
 

@@ -66,7 +66,8 @@ StateBtf ReadStateBtf(const std::string& path) {
   }
   std::vector<std::byte> nodes(nodeBytes);
   file.Read(nodes, "the nodes");
-  if (io::ChecksumMismatch(io::Crc32(nodes), nodeCrc)) throw DataError(path, "node checksum", "mismatch: the state is corrupt");
+  if (io::ChecksumMismatch(io::Crc32(nodes), nodeCrc))
+    throw DataError(path, "node checksum", "mismatch: the state is corrupt");
   io::ByteReader nodeReader(nodes, path);
   state.nodes = GetStateNodes(nodeReader, nodeCount);
   nodeReader.ExpectEnd();

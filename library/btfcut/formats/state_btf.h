@@ -29,8 +29,8 @@ struct StateBtfNode {
 // codebook came from the seed (shared by every shard; the rows after them are the shard's own).
 struct StateBtfShard {
   std::uint32_t index = 0;
-  std::uint32_t count = 0;  // 0: not a shard
-  std::string input;        // the onionBTF, as an absolute path
+  std::uint32_t count = 0;              // 0: not a shard
+  std::string input;                    // the onionBTF, as an absolute path
   std::vector<std::uint64_t> seedRows;  // by pipeline node index
   bool operator==(const StateBtfShard&) const = default;
 };
@@ -39,10 +39,10 @@ struct StateBtf {
   // Everything that decides the codeBTF (compress/run_fingerprint.h) as text: a resume with
   // anything else is refused, naming the first setting that differs.
   std::string fingerprint;
-  std::uint32_t stage = 0;           // the stage in progress
-  std::uint64_t stageTexels = 0;     // texels of that stage already compressed
-  std::uint64_t texelsDone = 0;      // all texels compressed so far
-  std::vector<StateBtfNode> nodes;   // by pipeline node index
+  std::uint32_t stage = 0;          // the stage in progress
+  std::uint64_t stageTexels = 0;    // texels of that stage already compressed
+  std::uint64_t texelsDone = 0;     // all texels compressed so far
+  std::vector<StateBtfNode> nodes;  // by pipeline node index
   StateBtfShard shard;
   bool operator==(const StateBtf&) const = default;
 };

@@ -55,7 +55,8 @@ StateBtfShard GetStateShard(io::ByteReader& in) {
   StateBtfShard shard;
   shard.index = in.Get<std::uint32_t>("shard index");
   shard.count = in.Get<std::uint32_t>("shard count");
-  if (shard.count != 0 && shard.index >= shard.count) throw DataError(in.File(), "shard index", "not below the shard count");
+  if (shard.count != 0 && shard.index >= shard.count)
+    throw DataError(in.File(), "shard index", "not below the shard count");
   shard.input = in.GetString("shard input", 1u << 16);
   const std::uint64_t seedNodes = in.Get<std::uint64_t>("shard seed rows");
   if (seedNodes > in.Remaining() / 8) throw DataError(in.File(), "shard seed rows", "runs past the end of the state");

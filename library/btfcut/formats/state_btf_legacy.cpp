@@ -24,7 +24,8 @@ StateBtf ReadLegacyStateBtf(const std::string& path) {
   if (fileSize < kPreambleBytes) throw DataError(path, "preamble", "shorter than the 24-byte preamble");
   std::byte preamble[kPreambleBytes];
   file.read(reinterpret_cast<char*>(preamble), kPreambleBytes);
-  if (std::memcmp(preamble, Magic(Kind::kStateBtf), 8) != 0) throw DataError(path, "magic", "not a stateBTF file (bad magic)");
+  if (std::memcmp(preamble, Magic(Kind::kStateBtf), 8) != 0)
+    throw DataError(path, "magic", "not a stateBTF file (bad magic)");
   std::uint32_t words[2];
   std::uint64_t size = 0;
   std::memcpy(words, preamble + 8, sizeof(words));
@@ -35,15 +36,19 @@ StateBtf ReadLegacyStateBtf(const std::string& path) {
                     "output) cannot be resumed safely: start the run again");
   }
   if (words[0] != 2 && words[0] != 3) {
-    throw DataError(path, "version", fmt::format("stateBTF version {} is not supported (this build reads 2..{})", words[0], kStateBtfVersion));
+    throw DataError(
+        path, "version",
+        fmt::format("stateBTF version {} is not supported (this build reads 2..{})", words[0], kStateBtfVersion));
   }
   if (size > kMaxPayloadBytes || size != fileSize - kPreambleBytes) {
-    throw DataError(path, "payload size", fmt::format("{} bytes claimed, {} in the file", size, fileSize - kPreambleBytes));
+    throw DataError(path, "payload size",
+                    fmt::format("{} bytes claimed, {} in the file", size, fileSize - kPreambleBytes));
   }
   std::vector<std::byte> payload(size);
   file.read(reinterpret_cast<char*>(payload.data()), static_cast<std::streamsize>(size));
   if (!file) ThrowErrno(path, "cannot read");
-  if (io::ChecksumMismatch(io::Crc32(payload), words[1])) throw DataError(path, "checksum", "mismatch: the state is corrupt");
+  if (io::ChecksumMismatch(io::Crc32(payload), words[1]))
+    throw DataError(path, "checksum", "mismatch: the state is corrupt");
   io::ByteReader in(payload, path);
   StateBtf state;
   state.fingerprint = in.GetString("fingerprint", 1u << 20);

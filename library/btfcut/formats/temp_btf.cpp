@@ -44,7 +44,8 @@ void ValidateTempBtfHeader(const std::string& path, const TempBtfHeader& header)
   ValidateDirections(path, "views", header.views);
   ValidateDirections(path, "lights", header.lights);
   if (header.SamplesPerTexel() > kMaxTexelSamples) {
-    throw DataError(path, "samples per texel", fmt::format("{} exceed the limit of {}", header.SamplesPerTexel(), kMaxTexelSamples));
+    throw DataError(path, "samples per texel",
+                    fmt::format("{} exceed the limit of {}", header.SamplesPerTexel(), kMaxTexelSamples));
   }
   if (header.texelsPerBlock == 0) throw DataError(path, "texels per block", "must be positive");
 }
@@ -63,11 +64,11 @@ void TempBtfWriter::AppendRaw(std::span<const std::byte> records) { writer_->App
 void TempBtfWriter::Commit() { writer_->Commit(); }
 
 TempBtfReader::TempBtfReader(const std::string& path) {
-  reader_ = std::make_unique<TexelFileReader>(path, Kind::kTempBtf, kTempBtfVersion,
-                                              [&](std::span<const std::byte> payload) {
-                                                header_ = DecodeTempBtfHeader(path, payload);
-                                                return LayoutOf(header_);
-                                              });
+  reader_ =
+      std::make_unique<TexelFileReader>(path, Kind::kTempBtf, kTempBtfVersion, [&](std::span<const std::byte> payload) {
+        header_ = DecodeTempBtfHeader(path, payload);
+        return LayoutOf(header_);
+      });
 }
 
 void TempBtfReader::ReadRaw(std::uint64_t firstTexel, std::uint64_t count, std::span<std::byte> out) {
@@ -83,10 +84,10 @@ void TempBtfReader::ReadLinear(std::uint64_t firstTexel, std::uint64_t count, st
     // Named as the Resampler names a non-finite sample: texel, view, light, channel.
     const std::uint64_t spt = header_.SamplesPerTexel(), t = firstTexel + *bad / spt, s = *bad % spt;
     const std::uint64_t channels = header_.material.Channels(), lights = header_.lights.size();
-    throw DataError(reader_->Path(), "samples",
-                    fmt::format("texel {} (x {}, y {}), view {}, light {}, channel {} is {}", t, t % header_.material.width,
-                                t / header_.material.width, s / channels / lights, s / channels % lights, s % channels,
-                                out[*bad]));
+    throw DataError(
+        reader_->Path(), "samples",
+        fmt::format("texel {} (x {}, y {}), view {}, light {}, channel {} is {}", t, t % header_.material.width,
+                    t / header_.material.width, s / channels / lights, s / channels % lights, s % channels, out[*bad]));
   }
 }
 

@@ -22,9 +22,7 @@ struct TempBtfHeader {
   std::vector<SphericalDirection> lights;  // the same light directions for every view
   std::uint32_t texelsPerBlock = 0;        // 0: the writer picks blocks of about 4 MiB
 
-  std::uint64_t SamplesPerTexel() const {
-    return std::uint64_t{views.size()} * lights.size() * material.Channels();
-  }
+  std::uint64_t SamplesPerTexel() const { return std::uint64_t{views.size()} * lights.size() * material.Channels(); }
   std::uint64_t TexelBytes() const { return SamplesPerTexel() * BytesPerSample(encoding.type); }
   // Index of a sample within a texel record.
   std::uint64_t SampleIndex(std::uint64_t view, std::uint64_t light, std::uint32_t channel) const {

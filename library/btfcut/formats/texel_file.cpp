@@ -66,8 +66,8 @@ void TexelFileWriter::Append(std::span<const std::byte> records) {
   if (records.size() % layout_.texelBytes != 0) throw InternalError("TexelFileWriter: partial record");
   const std::uint64_t count = records.size() / layout_.texelBytes;
   if (written_ + count > layout_.texelCount) {
-    throw InternalError(fmt::format("TexelFileWriter: {} records appended, the header declares {}",
-                                    written_ + count, layout_.texelCount));
+    throw InternalError(fmt::format("TexelFileWriter: {} records appended, the header declares {}", written_ + count,
+                                    layout_.texelCount));
   }
   const std::uint64_t blockBytes = BlockBytes(layout_);
   std::size_t offset = 0;
@@ -92,8 +92,8 @@ void TexelFileWriter::FlushBlock() {
 
 void TexelFileWriter::Commit() {
   if (written_ != layout_.texelCount) {
-    throw InternalError(fmt::format("TexelFileWriter: {} of {} records written at commit", written_,
-                                    layout_.texelCount));
+    throw InternalError(
+        fmt::format("TexelFileWriter: {} of {} records written at commit", written_, layout_.texelCount));
   }
   FlushBlock();
   file_.Commit();
@@ -113,25 +113,26 @@ TexelFileReader::TexelFileReader(const std::string& path, Kind kind, std::uint32
   }
   const std::uint64_t blockBytes = CheckedMul(layout_.texelsPerBlock, layout_.texelBytes, path, "block size");
   if (blockBytes > kMaxBlockBytes) {
-    throw DataError(path, "texels per block", fmt::format("blocks of {} bytes exceed the limit of {}", blockBytes, kMaxBlockBytes));
+    throw DataError(path, "texels per block",
+                    fmt::format("blocks of {} bytes exceed the limit of {}", blockBytes, kMaxBlockBytes));
   }
   dataOffset_ = kPreambleBytes + payload.size();
   const std::uint64_t dataBytes = CheckedMul(layout_.texelCount, layout_.texelBytes, path, "data size");
-  const std::uint64_t expected = CheckedAdd(
-      CheckedAdd(dataOffset_, dataBytes, path, "file size"), CheckedMul(layout_.BlockCount(), 4, path, "file size"),
-      path, "file size");
+  const std::uint64_t expected = CheckedAdd(CheckedAdd(dataOffset_, dataBytes, path, "file size"),
+                                            CheckedMul(layout_.BlockCount(), 4, path, "file size"), path, "file size");
   if (expected != fileSize_) {
-    throw DataError(path, "file size",
-                    fmt::format("file is {} bytes, its header implies {} ({} texels of {} bytes){}", fileSize_,
-                                expected, layout_.texelCount, layout_.texelBytes,
-                                fileSize_ < expected ? ": truncated" : ": trailing bytes"));
+    throw DataError(
+        path, "file size",
+        fmt::format("file is {} bytes, its header implies {} ({} texels of {} bytes){}", fileSize_, expected,
+                    layout_.texelCount, layout_.texelBytes, fileSize_ < expected ? ": truncated" : ": trailing bytes"));
   }
 }
 
 TexelFileReader::~TexelFileReader() = default;
 
 void TexelFileReader::ReadBlockUnverified(std::uint64_t block, std::vector<std::byte>& raw) {
-  if (block >= layout_.BlockCount()) throw InternalError(fmt::format("TexelFileReader: block {} of {}", block, layout_.BlockCount()));
+  if (block >= layout_.BlockCount())
+    throw InternalError(fmt::format("TexelFileReader: block {} of {}", block, layout_.BlockCount()));
   const std::uint64_t fullBytes = BlockBytes(layout_);
   const std::uint64_t firstTexel = block * layout_.texelsPerBlock;
   const std::uint64_t texels = std::min<std::uint64_t>(layout_.texelsPerBlock, layout_.texelCount - firstTexel);
@@ -156,8 +157,8 @@ void TexelFileReader::LoadBlock(std::uint64_t block) {
 
 void TexelFileReader::Read(std::uint64_t first, std::uint64_t count, std::span<std::byte> out) {
   if (first > layout_.texelCount || count > layout_.texelCount - first) {
-    throw InternalError(fmt::format("TexelFileReader: records [{}, {}) outside [0, {})", first, first + count,
-                                    layout_.texelCount));
+    throw InternalError(
+        fmt::format("TexelFileReader: records [{}, {}) outside [0, {})", first, first + count, layout_.texelCount));
   }
   if (out.size() != count * layout_.texelBytes) throw InternalError("TexelFileReader: output size mismatch");
   std::uint64_t texel = first;

@@ -19,8 +19,8 @@ class CheckedFile;
 
 // The 8-byte magic of each of our formats (the first 8 bytes of the file).
 enum class Kind : std::uint8_t { kTempBtf, kOnionBtf, kCodeBtf, kStateBtf, kPcaBtf };
-const char* Magic(Kind kind);        // "BTFCUTTB", "BTFCUTOB", "BTFCUTCB", "BTFCUTSB", "BTFCUTPB"
-const char* KindName(Kind kind);     // "tempBTF", ...
+const char* Magic(Kind kind);     // "BTFCUTTB", "BTFCUTOB", "BTFCUTCB", "BTFCUTSB", "BTFCUTPB"
+const char* KindName(Kind kind);  // "tempBTF", ...
 inline constexpr Kind kAllKinds[] = {Kind::kTempBtf, Kind::kOnionBtf, Kind::kCodeBtf, Kind::kStateBtf, Kind::kPcaBtf};
 // Identifies a file by its magic; throws DataError if it is none of ours.
 Kind DetectKind(const std::string& path);
@@ -39,8 +39,8 @@ struct TexelLayout {
 // Destroying an uncommitted writer removes the temporary, so no half file ever looks whole.
 class TexelFileWriter {
  public:
-  TexelFileWriter(const std::string& path, Kind kind, std::uint32_t version,
-                  std::span<const std::byte> headerPayload, const TexelLayout& layout);
+  TexelFileWriter(const std::string& path, Kind kind, std::uint32_t version, std::span<const std::byte> headerPayload,
+                  const TexelLayout& layout);
   ~TexelFileWriter();
   TexelFileWriter(const TexelFileWriter&) = delete;
   TexelFileWriter& operator=(const TexelFileWriter&) = delete;
@@ -65,8 +65,7 @@ class TexelFileReader {
  public:
   // `parseHeader` receives the checksum-verified payload and returns the layout it describes.
   using HeaderParser = std::function<TexelLayout(std::span<const std::byte> payload)>;
-  TexelFileReader(const std::string& path, Kind kind, std::uint32_t supportedVersion,
-                  const HeaderParser& parseHeader);
+  TexelFileReader(const std::string& path, Kind kind, std::uint32_t supportedVersion, const HeaderParser& parseHeader);
   ~TexelFileReader();
   TexelFileReader(const TexelFileReader&) = delete;
   TexelFileReader& operator=(const TexelFileReader&) = delete;

@@ -27,8 +27,7 @@ Spherical CartesianToSpherical(const glm::dvec3& direction) {
   // atan2 instead of acos(z): no normalisation needed, no NaN for |z| > 1 from rounding, and full
   // precision next to the normal where acos' derivative is infinite.
   const double elevation = std::atan2(tangential, direction.z);
-  const double azimuth =
-      tangential == 0.0 ? 0.0 : WrapAzimuth(std::atan2(direction.y, direction.x));
+  const double azimuth = tangential == 0.0 ? 0.0 : WrapAzimuth(std::atan2(direction.y, direction.x));
   return {elevation + 0.0, azimuth};
 }
 

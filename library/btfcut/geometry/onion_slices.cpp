@@ -30,8 +30,8 @@ OnionSlices LightToOnionSlices(double viewAzimuth, const glm::dvec3& light) {
 OnionSlices SphericalToOnionSlices(double viewAzimuth, const Spherical& light) {
   const double relativeAzimuth = light.azimuth - viewAzimuth;
   const double sinElevation = std::sin(light.elevation);
-  return FromViewFrame(std::cos(relativeAzimuth) * sinElevation,
-                       std::sin(relativeAzimuth) * sinElevation, std::cos(light.elevation));
+  return FromViewFrame(std::cos(relativeAzimuth) * sinElevation, std::sin(relativeAzimuth) * sinElevation,
+                       std::cos(light.elevation));
 }
 
 glm::dvec3 OnionSlicesToLight(double viewAzimuth, const OnionSlices& slices) {

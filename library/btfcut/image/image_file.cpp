@@ -5,18 +5,22 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 namespace btf::image {
 namespace {
 
 OIIO::TypeDesc ToOiio(PixelType type) {
   switch (type) {
-    case PixelType::kU8: return OIIO::TypeDesc::UINT8;
-    case PixelType::kU16: return OIIO::TypeDesc::UINT16;
-    case PixelType::kF16: return OIIO::TypeDesc::HALF;
-    case PixelType::kF32: return OIIO::TypeDesc::FLOAT;
+    case PixelType::kU8:
+      return OIIO::TypeDesc::UINT8;
+    case PixelType::kU16:
+      return OIIO::TypeDesc::UINT16;
+    case PixelType::kF16:
+      return OIIO::TypeDesc::HALF;
+    case PixelType::kF32:
+      return OIIO::TypeDesc::FLOAT;
   }
   return OIIO::TypeDesc::UNKNOWN;
 }
@@ -47,10 +51,14 @@ ImageSpec SpecOf(const OIIO::ImageInput& input) {
 
 std::size_t BytesPerValue(PixelType type) {
   switch (type) {
-    case PixelType::kU8: return 1;
-    case PixelType::kU16: return 2;
-    case PixelType::kF16: return 2;
-    case PixelType::kF32: return 4;
+    case PixelType::kU8:
+      return 1;
+    case PixelType::kU16:
+      return 2;
+    case PixelType::kF16:
+      return 2;
+    case PixelType::kF32:
+      return 4;
   }
   return 0;
 }
@@ -65,21 +73,20 @@ ImageSpec ReadSpec(const std::string& path) {
 namespace {
 
 // The body of ReadPixels and ReadPixelsStrict; returns the file's spec.
-ImageSpec ReadChecked(const std::string& path, const ImageSpec& expected, PixelType type,
-                      std::span<std::byte> out, bool strict) {
+ImageSpec ReadChecked(const std::string& path, const ImageSpec& expected, PixelType type, std::span<std::byte> out,
+                      bool strict) {
   auto input = Open(path);
   const ImageSpec spec = SpecOf(*input);
   if (spec.width != expected.width || spec.height != expected.height) {
     throw DataError(path, "size",
-                    fmt::format("image is {}x{}, expected {}x{} like the other images", spec.width,
-                                spec.height, expected.width, expected.height));
+                    fmt::format("image is {}x{}, expected {}x{} like the other images", spec.width, spec.height,
+                                expected.width, expected.height));
   }
   if (spec.channels != expected.channels) {
     throw DataError(path, "channels",
                     fmt::format("image has {} channels, expected {}", spec.channels, expected.channels));
   }
-  const std::size_t needed = static_cast<std::size_t>(spec.width) * spec.height * spec.channels *
-                             BytesPerValue(type);
+  const std::size_t needed = static_cast<std::size_t>(spec.width) * spec.height * spec.channels * BytesPerValue(type);
   if (out.size() != needed) throw InternalError("ReadPixels: output span has the wrong size");
   if (!input->read_image(0, 0, 0, spec.channels, ToOiio(type), out.data())) {
     throw DataError(path, "", "cannot decode image: " + input->geterror());
@@ -93,8 +100,7 @@ ImageSpec ReadChecked(const std::string& path, const ImageSpec& expected, PixelT
 
 }  // namespace
 
-void ReadPixels(const std::string& path, const ImageSpec& expected, PixelType type,
-                std::span<std::byte> out) {
+void ReadPixels(const std::string& path, const ImageSpec& expected, PixelType type, std::span<std::byte> out) {
   ReadChecked(path, expected, type, out, false);
 }
 
@@ -106,8 +112,7 @@ ImageSpec ReadPixelsStrict(const std::string& path, const ImageSpec& expected, P
 FloatImage ReadFloat(const std::string& path) {
   FloatImage image;
   image.spec = ReadSpec(path);
-  image.pixels.resize(static_cast<std::size_t>(image.spec.width) * image.spec.height *
-                      image.spec.channels);
+  image.pixels.resize(static_cast<std::size_t>(image.spec.width) * image.spec.height * image.spec.channels);
   ReadPixels(path, image.spec, PixelType::kF32, std::as_writable_bytes(std::span(image.pixels)));
   return image;
 }
@@ -119,8 +124,7 @@ void Write(const std::string& path, int width, int height, int channels, PixelTy
   // The temporary keeps the real extension last, because OpenImageIO picks the format from it.
   const std::filesystem::path target(path);
   const std::filesystem::path temp =
-      target.parent_path() / fmt::format(".{}.tmp{}{}", target.stem().string(), getpid(),
-                                         target.extension().string());
+      target.parent_path() / fmt::format(".{}.tmp{}{}", target.stem().string(), getpid(), target.extension().string());
   // By file name: OpenImageIO takes a bare ".jpg" for a hidden file without extension.
   auto output = OIIO::ImageOutput::create(target.filename().string());
   if (!output) throw IoError(path, "no image writer for this extension: " + OIIO::geterror());

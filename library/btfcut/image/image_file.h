@@ -26,8 +26,7 @@ ImageSpec ReadSpec(const std::string& path);
 
 // Reads all pixels converted to `type` into `out` (exactly width*height*channels elements of that
 // type). Throws DataError if the file's size or channel count differs from `expected`.
-void ReadPixels(const std::string& path, const ImageSpec& expected, PixelType type,
-                std::span<std::byte> out);
+void ReadPixels(const std::string& path, const ImageSpec& expected, PixelType type, std::span<std::byte> out);
 
 // Like ReadPixels, but also returns the file's spec (callers check the stored type without opening
 // the file twice) and treats decoder warnings as errors: a truncated JPEG otherwise decodes to

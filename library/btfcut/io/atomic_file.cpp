@@ -4,11 +4,11 @@
 
 #include "btfcut/errors.h"
 
+#include <signal.h>
+#include <unistd.h>
 #include <cerrno>
 #include <charconv>
 #include <filesystem>
-#include <signal.h>
-#include <unistd.h>
 
 namespace btf::io {
 namespace {
@@ -73,8 +73,7 @@ void AtomicFile::WriteAt(std::uint64_t offset, std::span<const std::byte> bytes)
   if (!file_) throw InternalError("AtomicFile written after Commit");
   if (offset + bytes.size() > position_) throw InternalError("AtomicFile::WriteAt beyond the end");
   if (std::fseek(file_, static_cast<long>(offset), SEEK_SET) != 0 ||
-      std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size() ||
-      std::fseek(file_, 0, SEEK_END) != 0) {
+      std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size() || std::fseek(file_, 0, SEEK_END) != 0) {
     ThrowErrno(path_, "cannot write");
   }
 }
@@ -87,7 +86,8 @@ void AtomicFile::Commit() {
     ThrowErrno(path_, "cannot close");
   }
   file_ = nullptr;
-  if (std::rename(tempPath_.c_str(), path_.c_str()) != 0) ThrowErrno(path_, "cannot rename the finished file into place");
+  if (std::rename(tempPath_.c_str(), path_.c_str()) != 0)
+    ThrowErrno(path_, "cannot rename the finished file into place");
   committed_ = true;
 }
 

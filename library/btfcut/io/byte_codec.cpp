@@ -10,8 +10,9 @@ void ByteWriter::PutString(std::string_view text) {
 
 void ByteReader::Need(std::size_t count, const char* field) const {
   if (bytes_.size() - offset_ < count) {
-    throw DataError(file_, field, fmt::format("header ends early: {} bytes needed at offset {}, {} left",
-                                              count, offset_, bytes_.size() - offset_));
+    throw DataError(file_, field,
+                    fmt::format("header ends early: {} bytes needed at offset {}, {} left", count, offset_,
+                                bytes_.size() - offset_));
   }
 }
 

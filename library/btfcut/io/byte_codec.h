@@ -19,7 +19,7 @@ static_assert(std::endian::native == std::endian::little, "btfcut's formats assu
 class ByteWriter {
  public:
   template <typename T>
-    requires std::is_arithmetic_v<T>
+  requires std::is_arithmetic_v<T>
   void Put(T value) {
     const auto* p = reinterpret_cast<const std::byte*>(&value);
     bytes_.insert(bytes_.end(), p, p + sizeof(T));
@@ -37,8 +37,7 @@ class ByteReader {
   ByteReader(std::span<const std::byte> bytes, std::string file) : bytes_(bytes), file_(std::move(file)) {}
 
   template <typename T>
-    requires std::is_arithmetic_v<T>
-  T Get(const char* field) {
+  requires std::is_arithmetic_v<T> T Get(const char* field) {
     Need(sizeof(T), field);
     T value;
     std::memcpy(&value, bytes_.data() + offset_, sizeof(T));

@@ -53,7 +53,8 @@ void FileCursor::Skip(std::uint64_t count, const char* field) {
 }
 
 void FileCursor::SeekTo(std::uint64_t offset) {
-  if (offset > size_) throw DataError(path_, "", fmt::format("offset {} lies beyond the end ({} bytes)", offset, size_));
+  if (offset > size_)
+    throw DataError(path_, "", fmt::format("offset {} lies beyond the end ({} bytes)", offset, size_));
   if (std::fseek(file_, static_cast<long>(offset), SEEK_SET) != 0) ThrowErrno(path_, "cannot seek");
   offset_ = offset;
 }

@@ -23,8 +23,7 @@ class FileCursor {
   // Unlike ByteReader::Get, floats are returned as stored (NaN included): foreign formats hold
   // factor matrices whose values the caller checks with their own context.
   template <typename T>
-    requires std::is_arithmetic_v<T>
-  T Get(const char* field) {
+  requires std::is_arithmetic_v<T> T Get(const char* field) {
     T value;
     ReadBytes(std::as_writable_bytes(std::span(&value, 1)), field);
     return value;

@@ -42,7 +42,8 @@ std::uint64_t RowBitsWith(const PackedCodebook& packed, bool longest) {
       continue;
     }
     std::uint32_t extreme = group.huffman.front().length;
-    for (const HuffmanCode& h : group.huffman) extreme = longest ? std::max<std::uint32_t>(extreme, h.length) : std::min<std::uint32_t>(extreme, h.length);
+    for (const HuffmanCode& h : group.huffman)
+      extreme = longest ? std::max<std::uint32_t>(extreme, h.length) : std::min<std::uint32_t>(extreme, h.length);
     bitsPerRow += extreme;
   }
   return bitsPerRow;
@@ -73,8 +74,9 @@ std::vector<std::uint8_t> ColumnGroups(const NodeLayout& node) {
   for (std::size_t i = 0; i < node.entry.size(); ++i) {
     const Field& f = node.entry[i];
     const std::pair<int, std::uint32_t> key =
-        f.kind == FieldKind::kValue ? std::pair<int, std::uint32_t>{2, f.node}
-                                    : std::pair<int, std::uint32_t>{static_cast<int>(f.kind), static_cast<std::uint32_t>(i % period)};
+        f.kind == FieldKind::kValue
+            ? std::pair<int, std::uint32_t>{2, f.node}
+            : std::pair<int, std::uint32_t>{static_cast<int>(f.kind), static_cast<std::uint32_t>(i % period)};
     auto [it, inserted] = ids.emplace(key, static_cast<std::uint8_t>(ids.size()));
     if (ids.size() > 255) throw InternalError("codebook: more than 255 column groups");
     groups.push_back(it->second);
@@ -112,7 +114,8 @@ Codebook Unpack(const PackedCodebook& packed) {
   std::vector<std::optional<HuffmanCoder>> coders(packed.groups.size());
   for (std::size_t g = 0; g < packed.groups.size(); ++g) {
     if (packed.groups[g].huffman.empty()) continue;
-    if (const auto why = CheckHuffmanTable(packed.groups[g].huffman)) throw DataError("codebook", "Huffman table", *why);
+    if (const auto why = CheckHuffmanTable(packed.groups[g].huffman))
+      throw DataError("codebook", "Huffman table", *why);
     coders[g].emplace(packed.groups[g].huffman);
   }
   const std::uint64_t totalBits = std::uint64_t{packed.bits.size()} * 8;
@@ -129,21 +132,28 @@ Codebook Unpack(const PackedCodebook& packed) {
         coder->Start();
         bool done = false;
         while (!done) {
-          if (reader.Position() >= totalBits) throw DataError("codebook", "Huffman stream", fmt::format("ends inside row {}", r));
+          if (reader.Position() >= totalBits)
+            throw DataError("codebook", "Huffman stream", fmt::format("ends inside row {}", r));
           done = coder->Next(static_cast<unsigned>(reader.Get(1)), &code);
         }
-        if (coder->Failed()) throw DataError("codebook", "Huffman stream", fmt::format("holds no valid code in row {}", r));
+        if (coder->Failed())
+          throw DataError("codebook", "Huffman stream", fmt::format("holds no valid code in row {}", r));
         if (group.bits < 32 && code >= (std::uint64_t{1} << group.bits)) {
           throw DataError("codebook", "Huffman table", "a symbol is wider than its group's bits");
         }
       } else {
-        if (reader.Position() + group.bits > totalBits) throw DataError("codebook", "bit stream", fmt::format("ends inside row {}", r));
+        if (reader.Position() + group.bits > totalBits)
+          throw DataError("codebook", "bit stream", fmt::format("ends inside row {}", r));
         code = static_cast<std::uint32_t>(reader.Get(group.bits));
       }
       std::uint32_t& w = codebook.words[r * codebook.columns + c];
       switch (group.coding) {
-        case GroupCoding::kRaw32: w = code; break;
-        case GroupCoding::kMinBits: w = group.minInt + code; break;
+        case GroupCoding::kRaw32:
+          w = code;
+          break;
+        case GroupCoding::kMinBits:
+          w = group.minInt + code;
+          break;
         case GroupCoding::kQuantized: {
           if (group.bits == 0) {
             w = FloatToWord(group.minimum);
@@ -160,7 +170,8 @@ Codebook Unpack(const PackedCodebook& packed) {
   }
   if (variable) {
     // Exactly the bytes the codes need, and zero padding: one encoding per codebook.
-    if (PackedBytes(1, reader.Position()) != packed.bits.size()) throw DataError("codebook", "Huffman stream", "has bytes after the last row");
+    if (PackedBytes(1, reader.Position()) != packed.bits.size())
+      throw DataError("codebook", "Huffman stream", "has bytes after the last row");
     while (reader.Position() < totalBits) {
       if (reader.Get(1) != 0) throw DataError("codebook", "Huffman stream", "padding bits are not zero");
     }

@@ -37,9 +37,9 @@ enum class GroupCoding : std::uint8_t {
 struct ColumnGroup {
   GroupCoding coding = GroupCoding::kRaw32;
   std::uint8_t bits = 32;
-  float minimum = 0.0f;        // kQuantized
-  float maximum = 0.0f;        // kQuantized
-  std::uint32_t minInt = 0;    // kMinBits
+  float minimum = 0.0f;      // kQuantized
+  float maximum = 0.0f;      // kQuantized
+  std::uint32_t minInt = 0;  // kMinBits
   // Non-empty: the group's codes (the `bits`-bit values above) are stored as canonical Huffman
   // codes of this table instead of `bits` bits each (codeBTF version 2).
   std::vector<HuffmanCode> huffman;

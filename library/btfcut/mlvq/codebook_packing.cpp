@@ -98,8 +98,12 @@ PackedCodebook Pack(const Codebook& codebook, const NodeLayout& node, const Pack
       const std::uint32_t w = codebook.words[r * codebook.columns + c];
       std::uint32_t& code = codes[r * packed.columnGroup.size() + c];
       switch (group.coding) {
-        case GroupCoding::kRaw32: code = w; break;
-        case GroupCoding::kMinBits: code = w - group.minInt; break;
+        case GroupCoding::kRaw32:
+          code = w;
+          break;
+        case GroupCoding::kMinBits:
+          code = w - group.minInt;
+          break;
         case GroupCoding::kQuantized: {
           if (group.bits == 0) {
             code = 0;

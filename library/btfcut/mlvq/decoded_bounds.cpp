@@ -48,7 +48,8 @@ std::vector<double> TransformBounds(std::uint32_t transform, const std::vector<d
   if (transform == BTF_TRANSFORM_YCBCR) {
     // common/color_transforms.h BtfYCbCrToRgb: offsets then the 3 x 3 matrix, row by row.
     const double y = in[0] + 16.0 / 255.0, cb = in[1] + 128.0 / 255.0, cr = in[2] + 128.0 / 255.0;
-    return {1.164382627 * y + 0.000006686 * cb + 1.596025944 * cr, 1.164382627 * y + 0.391761293 * cb + 0.812970299 * cr,
+    return {1.164382627 * y + 0.000006686 * cb + 1.596025944 * cr,
+            1.164382627 * y + 0.391761293 * cb + 0.812970299 * cr,
             1.164382627 * y + 2.017234950 * cb + 0.000001823 * cr};
   }
   if (transform == BTF_TRANSFORM_LOGLUV) {
@@ -68,7 +69,10 @@ std::vector<double> TransformBounds(std::uint32_t transform, const std::vector<d
 class BoundsWalk {
  public:
   BoundsWalk(const format::CodeBtf& code, const std::vector<Codebook>& books)
-      : nodes_(code.pipeline.nodes), books_(books), scale_(LargestScales(code, books)), bounds_(nodes_.size()),
+      : nodes_(code.pipeline.nodes),
+        books_(books),
+        scale_(LargestScales(code, books)),
+        bounds_(nodes_.size()),
         state_(nodes_.size(), kUnvisited) {}
 
   const std::vector<double>& Of(std::uint32_t n) {
@@ -151,8 +155,10 @@ std::vector<std::vector<double>> DecodedBounds(const format::CodeBtf& code, cons
   return all;
 }
 
-std::optional<DecodedBoundsProblem> CheckDecodedBounds(const format::CodeBtf& code, const std::vector<Codebook>& books) {
-  if (books.size() != code.pipeline.nodes.size()) throw InternalError("CheckDecodedBounds: one codebook per node expected");
+std::optional<DecodedBoundsProblem> CheckDecodedBounds(const format::CodeBtf& code,
+                                                       const std::vector<Codebook>& books) {
+  if (books.size() != code.pipeline.nodes.size())
+    throw InternalError("CheckDecodedBounds: one codebook per node expected");
   BoundsWalk walk(code, books);
   walk.Of(0);
   // The first offender completed is the deepest on its path: where the corrupt value entered.
@@ -160,7 +166,8 @@ std::optional<DecodedBoundsProblem> CheckDecodedBounds(const format::CodeBtf& co
     const double largest = Largest(walk.Of(n));
     if (!(largest <= kMaxDecodedMagnitude)) {
       const NodeLayout& node = code.pipeline.nodes[n];
-      const std::string scales = node.scaling ? fmt::format(" (its scaling coefficients reach {:.3g})", walk.Scale(n)) : "";
+      const std::string scales =
+          node.scaling ? fmt::format(" (its scaling coefficients reach {:.3g})", walk.Scale(n)) : "";
       return DecodedBoundsProblem{n, fmt::format("node '{}' can decode to values up to {:.3g}{}, beyond the {:.0e} an "
                                                  "evaluation keeps finite: the codebook is corrupt",
                                                  node.id, largest, scales, kMaxDecodedMagnitude)};

@@ -25,7 +25,8 @@ std::optional<std::string> CheckHuffmanTable(const std::vector<HuffmanCode>& tab
 HuffmanCoder::HuffmanCoder(const std::vector<HuffmanCode>& table) : table_(table) {
   if (CheckHuffmanTable(table)) throw InternalError("HuffmanCoder: invalid table");
   std::vector<HuffmanCode> order = table;
-  std::stable_sort(order.begin(), order.end(), [](const HuffmanCode& a, const HuffmanCode& b) { return a.length < b.length; });
+  std::stable_sort(order.begin(), order.end(),
+                   [](const HuffmanCode& a, const HuffmanCode& b) { return a.length < b.length; });
   for (const HuffmanCode& c : order) {
     sorted_.push_back(c.symbol);
     ++count_[c.length];

@@ -42,12 +42,12 @@ class HuffmanCoder {
   bool Failed() const { return failed_; }
 
  private:
-  std::vector<std::uint32_t> sorted_;                 // symbols in canonical order
-  std::uint32_t first_[kMaxHuffmanLength + 1] = {};   // first code of each length
-  std::uint32_t count_[kMaxHuffmanLength + 1] = {};   // codes of each length
-  std::uint32_t index_[kMaxHuffmanLength + 1] = {};   // position in sorted_ of the first code
+  std::vector<std::uint32_t> sorted_;                // symbols in canonical order
+  std::uint32_t first_[kMaxHuffmanLength + 1] = {};  // first code of each length
+  std::uint32_t count_[kMaxHuffmanLength + 1] = {};  // codes of each length
+  std::uint32_t index_[kMaxHuffmanLength + 1] = {};  // position in sorted_ of the first code
   std::vector<HuffmanCode> table_;
-  std::vector<std::uint32_t> codes_;                  // by table position
+  std::vector<std::uint32_t> codes_;  // by table position
   std::uint32_t code_ = 0, length_ = 0;
   bool failed_ = false;
 };

@@ -11,20 +11,25 @@ namespace btf::mlvq {
 
 const char* ToString(NodeType type) {
   switch (type) {
-    case NodeType::kMaterials: return "Materials";
-    case NodeType::kFindOrPass: return "FindOrPass";
-    case NodeType::kFindOrSave: return "FindOrSave";
-    case NodeType::kFindOrSplit: return "FindOrSplit";
-    case NodeType::kLookup: return "Lookup";
-    case NodeType::kSplitChannels: return "SplitChannels";
-    case NodeType::kTransform: return "Transform";
+    case NodeType::kMaterials:
+      return "Materials";
+    case NodeType::kFindOrPass:
+      return "FindOrPass";
+    case NodeType::kFindOrSave:
+      return "FindOrSave";
+    case NodeType::kFindOrSplit:
+      return "FindOrSplit";
+    case NodeType::kLookup:
+      return "Lookup";
+    case NodeType::kSplitChannels:
+      return "SplitChannels";
+    case NodeType::kTransform:
+      return "Transform";
   }
   return "?";
 }
 
-bool HasCodebook(NodeType type) {
-  return type != NodeType::kSplitChannels && type != NodeType::kTransform;
-}
+bool HasCodebook(NodeType type) { return type != NodeType::kSplitChannels && type != NodeType::kTransform; }
 
 const char* DimensionName(std::uint32_t dimension) {
   static const char* const kNames[kDimensions] = {"viewAzimuth", "viewElevation", "alpha", "beta"};
@@ -63,18 +68,23 @@ struct Resolver {
     if (seen[index]) Fail(index, "is reached twice: the pipeline must be a tree (a cycle or a shared child)");
     seen[index] = true;
     NodeLayout& node = layout.nodes[index];
-    if (index != 0 && node.type == NodeType::kMaterials) Fail(index, "Materials is the automatic root and cannot be used inside the pipeline");
+    if (index != 0 && node.type == NodeType::kMaterials)
+      Fail(index, "Materials is the automatic root and cannot be used inside the pipeline");
     if (depth > kDimensions) Fail(index, "is below more than 4 splits");
-    if (node.scaling && !IsCompareNode(node.type)) Fail(index, fmt::format("a {} node carries no scaling coefficient", ToString(node.type)));
+    if (node.scaling && !IsCompareNode(node.type))
+      Fail(index, fmt::format("a {} node carries no scaling coefficient", ToString(node.type)));
     if (node.HasSymmetry() && !IsCompareNode(node.type)) {
       Fail(index, fmt::format("a {} node has no codebook search to rotate or mirror", ToString(node.type)));
     }
     if (node.rotate && depth != 0) {
-      Fail(index, fmt::format("rotate needs the view azimuth in the node's block, but the node is below the viewAzimuth "
-                              "split (depth {}; only nodes above the first FindOrSplit can rotate)", depth));
+      Fail(index,
+           fmt::format("rotate needs the view azimuth in the node's block, but the node is below the viewAzimuth "
+                       "split (depth {}; only nodes above the first FindOrSplit can rotate)",
+                       depth));
     }
     if (node.mirror && depth > 2) {
-      Fail(index, "mirror needs alpha in the node's block, but the node is below the alpha split (its blocks are beta rows)");
+      Fail(index,
+           "mirror needs alpha in the node's block, but the node is below the alpha split (its blocks are beta rows)");
     }
     node.depth = depth;
     node.plane = plane;
@@ -112,7 +122,8 @@ struct Resolver {
         if (depth >= kDimensions) Fail(index, "FindOrSplit has no dimension left to split (all 4 are split above it)");
         Visit(node.children[0], depth + 1, plane, planeChannels, first, count);
         const auto& childToken = layout.nodes[node.children[0]].token;
-        for (std::uint32_t i = 0; i < counts[depth]; ++i) node.entry.insert(node.entry.end(), childToken.begin(), childToken.end());
+        for (std::uint32_t i = 0; i < counts[depth]; ++i)
+          node.entry.insert(node.entry.end(), childToken.begin(), childToken.end());
         ownToken();
         break;
       }
@@ -134,7 +145,8 @@ struct Resolver {
           if (n == 0) Fail(index, "a SplitChannels output must have at least one channel");
           sum += n;
         }
-        if (sum != count) Fail(index, fmt::format("SplitChannels outputs cover {} channels, its input has {}", sum, count));
+        if (sum != count)
+          Fail(index, fmt::format("SplitChannels outputs cover {} channels, its input has {}", sum, count));
         std::uint32_t at = first;
         for (std::size_t k = 0; k < node.children.size(); ++k) {
           Visit(node.children[k], depth, plane, planeChannels, at, node.outputs[k]);
@@ -165,7 +177,8 @@ struct Resolver {
 void ResolvePipelineLayout(PipelineLayout& layout, const std::uint32_t (&counts)[kDimensions],
                            std::uint32_t inputChannels, LayoutErrorHandler onError, void* user) {
   Resolver resolver{layout, counts, onError, user, std::vector<bool>(layout.nodes.size(), false)};
-  if (layout.nodes.empty() || layout.nodes[0].type != NodeType::kMaterials) resolver.Fail(0, "node 0 must be the Materials root");
+  if (layout.nodes.empty() || layout.nodes[0].type != NodeType::kMaterials)
+    resolver.Fail(0, "node 0 must be the Materials root");
   resolver.Visit(0, 0, 0, inputChannels, 0, inputChannels);
   for (std::uint32_t i = 0; i < layout.nodes.size(); ++i) {
     if (!resolver.seen[i]) resolver.Fail(i, "is not reachable from the root (not connected to the pipeline)");

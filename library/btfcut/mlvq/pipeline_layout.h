@@ -11,13 +11,13 @@ namespace btf::mlvq {
 
 // Stored as u8 in codeBTF files: never renumber.
 enum class NodeType : std::uint8_t {
-  kMaterials = 0,   // root: one token per texel (6.3.5.5)
-  kFindOrPass = 1,  // search, else pass the whole block to the child (6.3.5.1)
-  kFindOrSave = 2,  // terminal: search, else store the raw block (6.3.5.2)
-  kFindOrSplit = 3, // search, else split the block along the next dimension (6.3.5.3)
-  kLookup = 4,      // stores every child token, returns its index (6.3.5.4)
+  kMaterials = 0,      // root: one token per texel (6.3.5.5)
+  kFindOrPass = 1,     // search, else pass the whole block to the child (6.3.5.1)
+  kFindOrSave = 2,     // terminal: search, else store the raw block (6.3.5.2)
+  kFindOrSplit = 3,    // search, else split the block along the next dimension (6.3.5.3)
+  kLookup = 4,         // stores every child token, returns its index (6.3.5.4)
   kSplitChannels = 5,  // routes channel groups to different children (6.3.5.6)
-  kTransform = 6,   // colour transform of the block (6.3.5.7)
+  kTransform = 6,      // colour transform of the block (6.3.5.7)
 };
 const char* ToString(NodeType type);
 bool HasCodebook(NodeType type);
@@ -28,9 +28,9 @@ const char* DimensionName(std::uint32_t dimension);  // "viewAzimuth" (thetaV), 
 
 // What one 32-bit word of a token or codebook entry holds. Stored as u8: never renumber.
 enum class FieldKind : std::uint8_t {
-  kIndex = 0,  // a row of node `node`'s codebook
-  kScale = 1,  // a scaling coefficient (f32) produced by node `node`
-  kValue = 2,  // a raw data value (f32) of plane channel `node` (FindOrSave entries)
+  kIndex = 0,     // a row of node `node`'s codebook
+  kScale = 1,     // a scaling coefficient (f32) produced by node `node`
+  kValue = 2,     // a raw data value (f32) of plane channel `node` (FindOrSave entries)
   kRotation = 3,  // view-azimuth steps of node `node`'s rotating modifier (integer 0..n-1)
   kMirror = 4,    // node `node`'s mirroring modifier (integer 0 or 1)
 };
@@ -55,15 +55,15 @@ struct NodeLayout {
   std::uint32_t planeChannels = 0;      // channels of that plane
   std::uint32_t channelFirst = 0;       // the node's channel range within the plane
   std::uint32_t channelCount = 0;
-  std::uint32_t transform = 0;          // Transform: BTF_TRANSFORM_* of common/color_transforms.h
-  std::uint32_t outputPlane = 0;        // Transform: the plane its child reads
-  std::uint32_t outputChannels = 0;     // Transform: channels of that plane
-  std::vector<std::uint32_t> outputs;   // SplitChannels: channels of each child, in order
-  bool scaling = false;                 // the token carries a scaling coefficient
-  bool rotate = false;                  // ... a view-azimuth rotation (blocks at depth 0)
-  bool mirror = false;                  // ... a mirror flag (blocks that still contain alpha)
-  std::vector<Field> token;             // what the node returns to its parent
-  std::vector<Field> entry;             // one codebook row (empty: no codebook)
+  std::uint32_t transform = 0;         // Transform: BTF_TRANSFORM_* of common/color_transforms.h
+  std::uint32_t outputPlane = 0;       // Transform: the plane its child reads
+  std::uint32_t outputChannels = 0;    // Transform: channels of that plane
+  std::vector<std::uint32_t> outputs;  // SplitChannels: channels of each child, in order
+  bool scaling = false;                // the token carries a scaling coefficient
+  bool rotate = false;                 // ... a view-azimuth rotation (blocks at depth 0)
+  bool mirror = false;                 // ... a mirror flag (blocks that still contain alpha)
+  std::vector<Field> token;            // what the node returns to its parent
+  std::vector<Field> entry;            // one codebook row (empty: no codebook)
   bool operator==(const NodeLayout&) const = default;
 
   // FindOrSplit splits dimension `depth`; every other node keeps its parent's depth.

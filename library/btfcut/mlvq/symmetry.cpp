@@ -27,7 +27,7 @@ std::vector<std::uint32_t> SourceSamples(const std::uint32_t (&counts)[kDimensio
     std::vector<std::uint32_t> map(counts[d]);
     for (std::uint32_t i = 0; i < counts[d]; ++i) {
       const unsigned mirror = symmetry.mirror ? 1u : 0u;
-      map[i] = d == 0 ? shared::BtfAzimuthSource(i, counts[d], symmetry.rotation % counts[d], mirror)
+      map[i] = d == 0   ? shared::BtfAzimuthSource(i, counts[d], symmetry.rotation % counts[d], mirror)
                : d == 2 ? shared::BtfAlphaSource(i, counts[d], mirror)
                         : i;
     }
@@ -46,7 +46,8 @@ std::vector<std::uint32_t> SourceSamples(const std::uint32_t (&counts)[kDimensio
   return source;
 }
 
-void ApplySourceSamples(float* data, std::uint64_t stride, std::uint32_t channels, std::span<const std::uint32_t> source) {
+void ApplySourceSamples(float* data, std::uint64_t stride, std::uint32_t channels,
+                        std::span<const std::uint32_t> source) {
   std::vector<float> copy(source.size() * channels);
   for (std::uint64_t s = 0; s < source.size(); ++s) std::copy_n(data + s * stride, channels, &copy[s * channels]);
   for (std::uint64_t s = 0; s < source.size(); ++s) {
@@ -71,8 +72,8 @@ std::string SymmetryGridProblem(const NodeLayout& node, const std::vector<double
     const std::size_t n = alphas.size();
     for (std::size_t j = 0; j < n; ++j) {
       if (std::abs(alphas[j] + alphas[n - 1 - j]) > kTolerance) {
-        return fmt::format("mirror needs alphas symmetric about 0, but samples {} and {} are {} and {} rad", j, n - 1 - j,
-                           alphas[j], alphas[n - 1 - j]);
+        return fmt::format("mirror needs alphas symmetric about 0, but samples {} and {} are {} and {} rad", j,
+                           n - 1 - j, alphas[j], alphas[n - 1 - j]);
       }
     }
   }

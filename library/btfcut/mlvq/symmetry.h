@@ -30,7 +30,8 @@ std::vector<std::uint32_t> SourceSamples(const std::uint32_t (&counts)[kDimensio
 
 // Rearranges one block in place: the values at data[s * stride + c], c < channels, become those of
 // sample source[s] (source: a permutation from SourceSamples).
-void ApplySourceSamples(float* data, std::uint64_t stride, std::uint32_t channels, std::span<const std::uint32_t> source);
+void ApplySourceSamples(float* data, std::uint64_t stride, std::uint32_t channels,
+                        std::span<const std::uint32_t> source);
 
 // Empty when the sampled coordinates make the modifiers of `node` exact: rotation needs view
 // azimuths k 2 pi / n (k = 0..n-1), mirror view azimuths so (at depth 0) and alphas symmetric

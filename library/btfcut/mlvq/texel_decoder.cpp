@@ -18,7 +18,8 @@ TexelDecoder::TexelDecoder(const format::CodeBtf& code, const std::string& path)
 }
 
 void TexelDecoder::DecodeTexel(std::uint32_t x, std::uint32_t y, std::span<float> out) {
-  if (x >= code_.material.width || y >= code_.material.height) throw InternalError("DecodeTexel: texel outside the material");
+  if (x >= code_.material.width || y >= code_.material.height)
+    throw InternalError("DecodeTexel: texel outside the material");
   if (out.size() != ValuesPerTexel()) throw InternalError("DecodeTexel: output size mismatch");
   const std::uint64_t texel = std::uint64_t{y} * code_.material.width + x;
   Decode(0, books_[0].Row(texel), 0);
@@ -42,7 +43,8 @@ void TexelDecoder::Decode(std::uint32_t index, std::span<const std::uint32_t> to
   const std::uint64_t block = BlockSamples(counts_, node.depth);
   const auto scaleBlock = [&](float scale) {
     for (std::uint64_t s = offset; s < offset + block; ++s) {
-      for (std::uint32_t c = 0; c < node.channelCount; ++c) plane[s * node.planeChannels + node.channelFirst + c] *= scale;
+      for (std::uint32_t c = 0; c < node.channelCount; ++c)
+        plane[s * node.planeChannels + node.channelFirst + c] *= scale;
     }
   };
   const float scale = node.scaling ? WordToFloat(token[1]) : 1.0f;
@@ -78,7 +80,8 @@ void TexelDecoder::Decode(std::uint32_t index, std::span<const std::uint32_t> to
       const auto row = books_[index].Row(token[0]);
       for (std::uint64_t s = 0; s < block; ++s) {
         for (std::uint32_t c = 0; c < node.channelCount; ++c) {
-          plane[(offset + s) * node.planeChannels + node.channelFirst + c] = scale * WordToFloat(row[s * node.channelCount + c]);
+          plane[(offset + s) * node.planeChannels + node.channelFirst + c] =
+              scale * WordToFloat(row[s * node.channelCount + c]);
         }
       }
       applySymmetry();

@@ -7,14 +7,10 @@
 
 namespace btf::opencl {
 
-Context::Context(const DeviceOptions& options)
-    : Context(SelectDevice(options), options.profiling) {}
+Context::Context(const DeviceOptions& options) : Context(SelectDevice(options), options.profiling) {}
 
 Context::Context(const AvailableDevice& device, bool profiling)
-    : platform_(device.platform),
-      device_(device.device),
-      info_(device.info),
-      profiling_(profiling) {
+    : platform_(device.platform), device_(device.device), info_(device.info), profiling_(profiling) {
   try {
     context_ = cl::Context(device_);
     queue_ = cl::CommandQueue(context_, device_, profiling ? CL_QUEUE_PROFILING_ENABLE : 0);

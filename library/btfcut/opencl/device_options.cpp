@@ -19,8 +19,7 @@ constexpr std::array<std::pair<std::string_view, DeviceType>, 4> kTypeNames{{
 
 bool EqualsIgnoringCase(std::string_view a, std::string_view b) {
   return std::ranges::equal(a, b, [](char x, char y) {
-    return std::tolower(static_cast<unsigned char>(x)) ==
-           std::tolower(static_cast<unsigned char>(y));
+    return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
   });
 }
 
@@ -40,8 +39,7 @@ std::string_view DeviceTypeName(DeviceType type) {
   return "unknown";
 }
 
-DeviceOptions ApplyDeviceOverrides(DeviceOptions options,
-                                   const std::optional<std::string>& platform,
+DeviceOptions ApplyDeviceOverrides(DeviceOptions options, const std::optional<std::string>& platform,
                                    const std::optional<std::string>& device) {
   std::string overridden;
   if (platform) {
@@ -53,8 +51,7 @@ DeviceOptions ApplyDeviceOverrides(DeviceOptions options,
     overridden += overridden.empty() ? "--device" : " and --device";
   }
   if (!overridden.empty()) {
-    options.origin =
-        options.origin.empty() ? overridden : overridden + " (over " + options.origin + ")";
+    options.origin = options.origin.empty() ? overridden : overridden + " (over " + options.origin + ")";
   }
   return options;
 }

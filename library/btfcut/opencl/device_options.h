@@ -31,8 +31,7 @@ struct DeviceOptions {
 };
 
 // Command-line overrides (--platform, --device) win over what the config said; the origin follows.
-DeviceOptions ApplyDeviceOverrides(DeviceOptions options,
-                                   const std::optional<std::string>& platform,
+DeviceOptions ApplyDeviceOverrides(DeviceOptions options, const std::optional<std::string>& platform,
                                    const std::optional<std::string>& device);
 
 }  // namespace btf::opencl

@@ -36,8 +36,7 @@ bool ContainsIgnoringCase(const std::string& haystack, const std::string& needle
 
 // Drivers pad some strings with trailing NULs or blanks.
 std::string Trimmed(std::string text) {
-  while (!text.empty() &&
-         (text.back() == '\0' || std::isspace(static_cast<unsigned char>(text.back())))) {
+  while (!text.empty() && (text.back() == '\0' || std::isspace(static_cast<unsigned char>(text.back())))) {
     text.pop_back();
   }
   return text;
@@ -52,10 +51,14 @@ DeviceType TypeOf(cl_device_type type) {
 
 std::string TypeLabel(DeviceType type) {
   switch (type) {
-    case DeviceType::kGpu: return "GPU";
-    case DeviceType::kCpu: return "CPU";
-    case DeviceType::kAccelerator: return "accelerator";
-    case DeviceType::kAny: break;
+    case DeviceType::kGpu:
+      return "GPU";
+    case DeviceType::kCpu:
+      return "CPU";
+    case DeviceType::kAccelerator:
+      return "accelerator";
+    case DeviceType::kAny:
+      break;
   }
   return "other";
 }
@@ -68,22 +71,18 @@ std::string Requested(const DeviceOptions& options) {
 
 [[noreturn]] void ThrowNotFound(const std::string& what, const DeviceOptions& options,
                                 const std::vector<AvailableDevice>& devices) {
-  throw DeviceNotFoundError(
-      fmt::format("{} for OpenCL {}; {}", what, Requested(options), DescribeDevices(devices)));
+  throw DeviceNotFoundError(fmt::format("{} for OpenCL {}; {}", what, Requested(options), DescribeDevices(devices)));
 }
 
 }  // namespace
 
 std::string DeviceInfo::Describe() const {
-  return fmt::format(
-      "platform {} '{}', device {} '{}' ({}), driver {}, {}, {} compute units, {:.1f} GiB",
-      platformIndex, platformName, deviceIndex, deviceName, TypeLabel(type), driverVersion,
-      openclCVersion, computeUnits,
-      static_cast<double>(globalMemoryBytes) / (1024.0 * 1024.0 * 1024.0));
+  return fmt::format("platform {} '{}', device {} '{}' ({}), driver {}, {}, {} compute units, {:.1f} GiB",
+                     platformIndex, platformName, deviceIndex, deviceName, TypeLabel(type), driverVersion,
+                     openclCVersion, computeUnits, static_cast<double>(globalMemoryBytes) / (1024.0 * 1024.0 * 1024.0));
 }
 
-DeviceInfo QueryDeviceInfo(const cl::Device& device, std::size_t platformIndex,
-                           std::size_t deviceIndex) {
+DeviceInfo QueryDeviceInfo(const cl::Device& device, std::size_t platformIndex, std::size_t deviceIndex) {
   try {
     DeviceInfo info;
     info.platformIndex = platformIndex;
@@ -129,8 +128,7 @@ std::vector<AvailableDevice> ListDevices() {
       continue;  // CL_DEVICE_NOT_FOUND: a platform without devices
     }
     for (std::size_t d = 0; d < platformDevices.size(); ++d) {
-      devices.push_back(
-          {platforms[p], platformDevices[d], QueryDeviceInfo(platformDevices[d], p, d)});
+      devices.push_back({platforms[p], platformDevices[d], QueryDeviceInfo(platformDevices[d], p, d)});
     }
   }
   return devices;
@@ -145,13 +143,11 @@ std::string DescribeDevices(const std::vector<AvailableDevice>& devices) {
   for (const AvailableDevice& entry : devices) {
     const DeviceInfo& info = entry.info;
     if (info.platformIndex != lastPlatform) {
-      text += fmt::format("\n  platform {} '{}' ({})", info.platformIndex, info.platformName,
-                          info.platformVersion);
+      text += fmt::format("\n  platform {} '{}' ({})", info.platformIndex, info.platformName, info.platformVersion);
       lastPlatform = info.platformIndex;
     }
-    text += fmt::format("\n    device {} '{}' ({}, {}, driver {}, {} compute units)",
-                        info.deviceIndex, info.deviceName, TypeLabel(info.type),
-                        info.openclCVersion, info.driverVersion, info.computeUnits);
+    text += fmt::format("\n    device {} '{}' ({}, {}, driver {}, {} compute units)", info.deviceIndex, info.deviceName,
+                        TypeLabel(info.type), info.openclCVersion, info.driverVersion, info.computeUnits);
   }
   return text;
 }
@@ -168,8 +164,8 @@ AvailableDevice SelectDevice(const DeviceOptions& options) {
     const std::optional<std::size_t> index = ParseIndex(options.platform);
     std::optional<std::size_t> platform;
     for (const AvailableDevice& entry : devices) {
-      const bool match = index ? entry.info.platformIndex == *index
-                               : ContainsIgnoringCase(entry.info.platformName, options.platform);
+      const bool match =
+          index ? entry.info.platformIndex == *index : ContainsIgnoringCase(entry.info.platformName, options.platform);
       if (match && (!platform || *platform == entry.info.platformIndex)) {
         platform = entry.info.platformIndex;
         candidates.push_back(&entry);
@@ -189,8 +185,7 @@ AvailableDevice SelectDevice(const DeviceOptions& options) {
     if (chosen == nullptr) {
       // The preferred type is a preference: fall back to whatever exists (PoCL's CPU here).
       chosen = candidates.front();
-      log::Debug("no OpenCL {} device found; using the first device",
-                 DeviceTypeName(options.preferredType));
+      log::Debug("no OpenCL {} device found; using the first device", DeviceTypeName(options.preferredType));
     }
   } else if (const std::optional<std::size_t> index = ParseIndex(options.device)) {
     if (*index < candidates.size()) chosen = candidates[*index];

@@ -47,8 +47,7 @@ class DeviceNotFoundError : public Error {
   explicit DeviceNotFoundError(const std::string& message) : Error(message) {}
 };
 
-DeviceInfo QueryDeviceInfo(const cl::Device& device, std::size_t platformIndex = 0,
-                           std::size_t deviceIndex = 0);
+DeviceInfo QueryDeviceInfo(const cl::Device& device, std::size_t platformIndex = 0, std::size_t deviceIndex = 0);
 
 // Every device of every platform in enumeration order. No ICD or no platform gives an empty list
 // (not an error here: SelectDevice reports it with context).

@@ -23,8 +23,8 @@ cl::Kernel MakeKernel(const cl::Program& program, const std::string& name) {
   }
 }
 
-cl::Event Launch1D(const cl::CommandQueue& queue, const cl::Kernel& kernel, std::size_t count,
-                   std::size_t localSize, const std::vector<cl::Event>* waitFor) {
+cl::Event Launch1D(const cl::CommandQueue& queue, const cl::Kernel& kernel, std::size_t count, std::size_t localSize,
+                   const std::vector<cl::Event>* waitFor) {
   std::string name = "?";
   std::size_t global = 0;
   try {
@@ -36,16 +36,14 @@ cl::Event Launch1D(const cl::CommandQueue& queue, const cl::Kernel& kernel, std:
     }
     if (localSize == 0) {
       const cl::Device device = queue.getInfo<CL_QUEUE_DEVICE>();
-      localSize =
-          std::min(kDefaultLocalSize, kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device));
+      localSize = std::min(kDefaultLocalSize, kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device));
     }
     global = RoundUpToMultiple(count, localSize);
-    queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(localSize),
-                               waitFor, &event);
+    queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(localSize), waitFor, &event);
     return event;
   } catch (const cl::Error& error) {
-    ThrowOpenCLError(error, fmt::format("launching kernel '{}' over {} items (global {}, local {})",
-                                        name, count, global, localSize));
+    ThrowOpenCLError(error, fmt::format("launching kernel '{}' over {} items (global {}, local {})", name, count,
+                                        global, localSize));
   }
 }
 

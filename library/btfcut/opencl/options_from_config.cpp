@@ -15,8 +15,7 @@ DeviceOptions DeviceOptionsFromConfig(const config::Node& element, DeviceOptions
   if (auto typeName = element.Find<std::string>("type")) {
     const auto type = ParseDeviceType(*typeName);
     if (!type)
-      element.Fail(fmt::format(
-          "unknown OpenCL device type '{}' (known: any, gpu, cpu, accelerator)", *typeName));
+      element.Fail(fmt::format("unknown OpenCL device type '{}' (known: any, gpu, cpu, accelerator)", *typeName));
     options.preferredType = *type;
   }
   if (auto profiling = element.Find<bool>("profiling")) options.profiling = *profiling;

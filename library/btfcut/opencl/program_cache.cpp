@@ -37,8 +37,7 @@ class Fnv1a {
 std::string WithDefaultOptions(std::string_view options) {
   std::string full(options);
   if (full.find("-cl-std=") == std::string::npos) {
-    full = full.empty() ? std::string(kDefaultLanguageOption)
-                        : std::string(kDefaultLanguageOption) + " " + full;
+    full = full.empty() ? std::string(kDefaultLanguageOption) : std::string(kDefaultLanguageOption) + " " + full;
   }
   return full;
 }
@@ -46,8 +45,7 @@ std::string WithDefaultOptions(std::string_view options) {
 // File-name-safe version of a program name ("geometry/x.cl" -> "geometry_x.cl").
 std::string SafeFileName(std::string_view name) {
   std::string safe;
-  for (char c : name)
-    safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
+  for (char c : name) safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
   return safe;
 }
 
@@ -69,8 +67,7 @@ void Dump(std::string_view programName, const std::string& source, std::uint64_t
 
 }  // namespace
 
-std::uint64_t ProgramKey(std::string_view source, std::string_view options,
-                         const DeviceInfo& device) {
+std::uint64_t ProgramKey(std::string_view source, std::string_view options, const DeviceInfo& device) {
   Fnv1a hash;
   hash.Field(source);
   hash.Field(options);
@@ -84,8 +81,7 @@ std::uint64_t ProgramKey(std::string_view source, std::string_view options,
 ProgramCache::ProgramCache(cl::Context context, cl::Device device, DeviceInfo info)
     : context_(std::move(context)), device_(std::move(device)), info_(std::move(info)) {}
 
-cl::Program ProgramCache::Build(std::string_view sourceName, std::string_view prelude,
-                                std::string_view options) {
+cl::Program ProgramCache::Build(std::string_view sourceName, std::string_view prelude, std::string_view options) {
   std::string source;
   if (!prelude.empty()) {
     source = "#line 1 \"<prelude>\"\n";
@@ -96,8 +92,7 @@ cl::Program ProgramCache::Build(std::string_view sourceName, std::string_view pr
   return BuildSource(sourceName, source, options);
 }
 
-cl::Program ProgramCache::BuildSource(std::string_view programName, std::string_view source,
-                                      std::string_view options) {
+cl::Program ProgramCache::BuildSource(std::string_view programName, std::string_view source, std::string_view options) {
   const std::string fullOptions = WithDefaultOptions(options);
   const std::uint64_t key = ProgramKey(source, fullOptions, info_);
   // Held during compilation: two threads asking for the same program should not both compile it,
@@ -117,8 +112,8 @@ cl::Program ProgramCache::BuildSource(std::string_view programName, std::string_
   return program;
 }
 
-cl::Program ProgramCache::Compile(std::string_view programName, const std::string& source,
-                                  const std::string& options, std::uint64_t key) {
+cl::Program ProgramCache::Compile(std::string_view programName, const std::string& source, const std::string& options,
+                                  std::uint64_t key) {
   Dump(programName, source, key);
   ++buildCount_;
   const auto start = std::chrono::steady_clock::now();
@@ -133,15 +128,13 @@ cl::Program ProgramCache::Compile(std::string_view programName, const std::strin
     } catch (const cl::Error&) {
       buildLog = "(the driver returned no build log)";
     }
-    ThrowOpenCLError(
-        error, fmt::format("OpenCL program '{}' failed to build on '{}' (driver {}) with "
-                           "options '{}'; build log:\n{}",
-                           programName, info_.deviceName, info_.driverVersion, options, buildLog));
+    ThrowOpenCLError(error, fmt::format("OpenCL program '{}' failed to build on '{}' (driver {}) with "
+                                        "options '{}'; build log:\n{}",
+                                        programName, info_.deviceName, info_.driverVersion, options, buildLog));
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  log::Debug("built OpenCL program '{}' in {:.3f} s ({} bytes, options '{}')", programName, seconds,
-             source.size(), options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  log::Debug("built OpenCL program '{}' in {:.3f} s ({} bytes, options '{}')", programName, seconds, source.size(),
+             options);
   if (log::Enabled(log::Level::kTrace)) {
     const std::string buildLog = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device_);
     if (!buildLog.empty()) log::Trace("build log of '{}':\n{}", programName, buildLog);

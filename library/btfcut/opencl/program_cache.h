@@ -24,8 +24,7 @@ inline constexpr const char* kDumpDirVariable = "BTFCUT_OPENCL_DUMP_DIR";
 inline constexpr std::string_view kDefaultLanguageOption = "-cl-std=CL1.2";
 
 // 64-bit FNV-1a over length-prefixed fields (so "ab"+"c" and "a"+"bc" differ).
-std::uint64_t ProgramKey(std::string_view source, std::string_view options,
-                         const DeviceInfo& device);
+std::uint64_t ProgramKey(std::string_view source, std::string_view options, const DeviceInfo& device);
 
 // Thread-safe. One cache per cl::Context (Context::Programs()); programs cannot cross contexts.
 class ProgramCache {
@@ -35,12 +34,10 @@ class ProgramCache {
   // Program from data/OpenCL/`sourceName` (LoadSource: includes inlined), with `prelude` (typically
   // #defines specialising the kernel) placed before it. A build failure throws OpenCLError whose
   // message has the program's name and the full build log.
-  cl::Program Build(std::string_view sourceName, std::string_view prelude = {},
-                    std::string_view options = {});
+  cl::Program Build(std::string_view sourceName, std::string_view prelude = {}, std::string_view options = {});
   // Program from complete source text (generated code, tests); `programName` is for logs and
   // errors.
-  cl::Program BuildSource(std::string_view programName, std::string_view source,
-                          std::string_view options = {});
+  cl::Program BuildSource(std::string_view programName, std::string_view source, std::string_view options = {});
 
   std::size_t Size() const;
   // Compilations done so far (cache misses), to check that a cache hit did not rebuild.
@@ -54,8 +51,8 @@ class ProgramCache {
     cl::Program program;
   };
 
-  cl::Program Compile(std::string_view programName, const std::string& source,
-                      const std::string& options, std::uint64_t key);
+  cl::Program Compile(std::string_view programName, const std::string& source, const std::string& options,
+                      std::uint64_t key);
 
   cl::Context context_;
   cl::Device device_;

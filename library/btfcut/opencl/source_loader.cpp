@@ -100,22 +100,20 @@ class Inliner {
   std::string Take() { return std::move(out_); }
 
  private:
-  std::pair<std::string, std::string> Find(const std::string& from, const std::string& path,
-                                           const std::string& where) {
+  std::pair<std::string, std::string> Find(const std::string& from, const std::string& path, const std::string& where) {
     const std::string parent = std::filesystem::path(from).parent_path().generic_string();
     std::vector<std::string> tried;
     for (const std::string& candidate : {parent.empty() ? path : parent + "/" + path, path}) {
       const std::string normal = Normalized(candidate);
-      if (normal.empty())
-        continue;  // "../x.h" is fine relative to a folder, not relative to the root
+      if (normal.empty()) continue;  // "../x.h" is fine relative to a folder, not relative to the root
       if (auto text = read_(normal)) return {normal, std::move(*text)};
       tried.push_back(normal);
     }
     if (tried.empty()) {
       throw DataError(where, "", "include path '" + path + "' leaves the OpenCL source folder");
     }
-    throw IoError(where, fmt::format("included OpenCL source '{}' not found (looked for '{}'{})",
-                                     path, fmt::join(tried, "', '"), SourceOrigin()));
+    throw IoError(where, fmt::format("included OpenCL source '{}' not found (looked for '{}'{})", path,
+                                     fmt::join(tried, "', '"), SourceOrigin()));
   }
 
   static std::string SourceOrigin() {

@@ -41,7 +41,8 @@ Plane Filter(const Plane& in, const std::vector<double>& kernel) {
   for (int y = 0; y < oh; ++y) {
     for (int x = 0; x < ow; ++x) {
       double acc = 0.0;
-      for (int k = 0; k < n; ++k) acc += kernel[static_cast<std::size_t>(k)] * rows[static_cast<std::size_t>(y + k) * ow + x];
+      for (int k = 0; k < n; ++k)
+        acc += kernel[static_cast<std::size_t>(k)] * rows[static_cast<std::size_t>(y + k) * ow + x];
       out.values[static_cast<std::size_t>(y) * ow + x] = acc;
     }
   }
@@ -62,9 +63,9 @@ void CheckSameSize(std::span<const float> a, std::span<const float> b) {
 }  // namespace
 
 Plane Luminance(std::span<const float> pixels, int width, int height, int channels) {
-  if (width < 1 || height < 1 || channels < 1 ||
-      pixels.size() != static_cast<std::size_t>(width) * height * channels)
-    throw Error(fmt::format("luminance: {} values do not make a {}x{}x{} image", pixels.size(), width, height, channels));
+  if (width < 1 || height < 1 || channels < 1 || pixels.size() != static_cast<std::size_t>(width) * height * channels)
+    throw Error(
+        fmt::format("luminance: {} values do not make a {}x{}x{} image", pixels.size(), width, height, channels));
   Plane out{width, height, std::vector<double>(static_cast<std::size_t>(width) * height)};
   for (std::size_t p = 0; p < out.values.size(); ++p) {
     const float* v = pixels.data() + p * channels;
@@ -85,14 +86,17 @@ Plane SsimMap(const Plane& a, const Plane& b, const SsimOptions& options) {
   if (a.width != b.width || a.height != b.height)
     throw Error(fmt::format("SSIM: image sizes differ ({}x{} vs {}x{})", a.width, a.height, b.width, b.height));
   if (options.window < 1 || options.window % 2 == 0 || !(options.sigma > 0))
-    throw Error(fmt::format("SSIM: the window must be odd and sigma positive (window {}, sigma {})", options.window, options.sigma));
+    throw Error(fmt::format("SSIM: the window must be odd and sigma positive (window {}, sigma {})", options.window,
+                            options.sigma));
   if (a.width < options.window || a.height < options.window)
-    throw Error(fmt::format("SSIM: a {}x{} image is smaller than the {}x{} window", a.width, a.height, options.window, options.window));
+    throw Error(fmt::format("SSIM: a {}x{} image is smaller than the {}x{} window", a.width, a.height, options.window,
+                            options.window));
   if (!(options.dynamicRange > 0) || !std::isfinite(options.dynamicRange))
     throw Error(fmt::format("SSIM: the dynamic range L must be positive (got {})", options.dynamicRange));
   const std::vector<double> kernel = GaussianKernel(options.window, options.sigma);
   const Plane muA = Filter(a, kernel), muB = Filter(b, kernel);
-  const Plane aa = Filter(Product(a, a), kernel), bb = Filter(Product(b, b), kernel), ab = Filter(Product(a, b), kernel);
+  const Plane aa = Filter(Product(a, a), kernel), bb = Filter(Product(b, b), kernel),
+              ab = Filter(Product(a, b), kernel);
   const double c1 = std::pow(options.k1 * options.dynamicRange, 2), c2 = std::pow(options.k2 * options.dynamicRange, 2);
   Plane map{muA.width, muA.height, std::vector<double>(muA.values.size())};
   for (std::size_t i = 0; i < map.values.size(); ++i) {

@@ -75,8 +75,7 @@ struct ThreadPool::Shared {
   }
 };
 
-ThreadPool::ThreadPool(unsigned threads)
-    : threads_(threads ? threads : UsableCores()), shared_(new Shared) {
+ThreadPool::ThreadPool(unsigned threads) : threads_(threads ? threads : UsableCores()), shared_(new Shared) {
   for (unsigned t = 1; t < threads_; ++t) shared_->workers.emplace_back([s = shared_] { s->Worker(); });
 }
 

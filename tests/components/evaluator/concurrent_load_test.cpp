@@ -31,7 +31,8 @@ TEST(ConcurrentLoad, EveryThreadGetsTheOpenCLDeviceAndTheSameValues) {
         eval::Options o;
         o.backend = eval::Backend::kOpenCL;  // an error, not a silent fallback, when no device is seen
         eval::Material m = eval::Material::Load(path, o);
-        const std::vector<eval::Query> queries = {{0.3f, 0.6f, 1.0f, 0.4f, 2.0f, 0.7f}, {0.8f, 0.1f, 4.0f, 1.1f, 0.5f, 0.2f}};
+        const std::vector<eval::Query> queries = {{0.3f, 0.6f, 1.0f, 0.4f, 2.0f, 0.7f},
+                                                  {0.8f, 0.1f, 4.0f, 1.1f, 0.5f, 0.2f}};
         values[t].resize(queries.size() * m.Channels());
         m.Evaluate(queries, values[t]);
       } catch (const std::exception& e) {

@@ -22,9 +22,7 @@ namespace {
 
 using eval::Interpolation;
 
-const test::Compressed& Hfm10() {
-  return test::CompressedFile("hfm10", test::Hfm10Pipeline(0.95));
-}
+const test::Compressed& Hfm10() { return test::CompressedFile("hfm10", test::Hfm10Pipeline(0.95)); }
 
 eval::Material& SharedOpenCL() {
   static eval::Material material = [] {
@@ -119,12 +117,16 @@ TEST(Evaluator, ImageKernelEqualsBufferKernel) {
 TEST(Evaluator, EveryPipelineLayoutCompilesAndAgreesOnPoCL) {
   std::vector<std::pair<std::string, std::string>> files = {
       {"validation", Hfm10().codePath},
-      {"default", test::CompressedFile("default", test::Hfm10Pipeline(0.97),  8, 3, false,
-                                       "<CodeBTF><Options optimizeCodebooks=\"true\" floatBits=\"8\" hdrLuminanceBits=\"16\"/></CodeBTF>").codePath},
+      {"default",
+       test::CompressedFile(
+           "default", test::Hfm10Pipeline(0.97), 8, 3, false,
+           "<CodeBTF><Options optimizeCodebooks=\"true\" floatBits=\"8\" hdrLuminanceBits=\"16\"/></CodeBTF>")
+           .codePath},
       {"hdr", test::CompressedFile("hdr", test::Hfm10Pipeline(0.95, 1.0 / 256), 4, 3, true).codePath}};
   for (int splits = 0; splits < 4; ++splits) {
-    files.emplace_back(fmt::format("split{}", splits),
-                       test::CompressedFile(fmt::format("split{}", splits), test::SplitLayoutPipeline(splits), 4).codePath);
+    files.emplace_back(
+        fmt::format("split{}", splits),
+        test::CompressedFile(fmt::format("split{}", splits), test::SplitLayoutPipeline(splits), 4).codePath);
   }
   const auto q = test::RandomQueries(2000, 4, 2.0f);
   for (const auto& [name, path] : files) {
@@ -141,8 +143,8 @@ TEST(Evaluator, GeneratedCodeHasEveryNodeFunctionAndBothKernels) {
   eval::Material m = LoadCpu(c.codePath);
   const std::string source = m.GeneratedSource(Interpolation::kAngular4D);
   for (const char* name : {"Evaluate_Materials", "Evaluate_P4", "Evaluate_P3", "Evaluate_M", "Evaluate_YCC",
-                           "Evaluate_LC", "Evaluate_P2", "Evaluate_P1", "Evaluate_I2", "Evaluate_I1",
-                           "EvaluateBTF", "__kernel void EvaluateBuffer", "__kernel void EvaluateImage"}) {
+                           "Evaluate_LC", "Evaluate_P2", "Evaluate_P1", "Evaluate_I2", "Evaluate_I1", "EvaluateBTF",
+                           "__kernel void EvaluateBuffer", "__kernel void EvaluateImage"}) {
     EXPECT_NE(source.find(name), std::string::npos) << name;
   }
   EXPECT_EQ(source.find("//@"), std::string::npos) << "a template marker was left";
@@ -230,7 +232,8 @@ TEST(Evaluator, InterpolationWrapsAzimuthClampsElevationAndTilesOrClampsTexels) 
   eval::Query right = test::SampleQuery(code, 3, 5, 1, 1, 2, 2), between = base;
   between.x = 0.5f * (base.x + right.x);
   const auto l = eval1(base, Interpolation::kAngular4D), r = eval1(right, Interpolation::kAngular4D);
-  EXPECT_TRUE(near(eval1(between, Interpolation::kFull6D), {0.5f * (l[0] + r[0]), 0.5f * (l[1] + r[1]), 0.5f * (l[2] + r[2])}, 1e-4f));
+  EXPECT_TRUE(near(eval1(between, Interpolation::kFull6D),
+                   {0.5f * (l[0] + r[0]), 0.5f * (l[1] + r[1]), 0.5f * (l[2] + r[2])}, 1e-4f));
   // Non-finite coordinates give a value (sample 0), never a crash.
   eval::Query bad = base;
   bad.x = std::nanf("");
@@ -260,9 +263,9 @@ TEST(Evaluator, CApiReportsErrorsAndEvaluatesLikeTheCppApi) {
             BTFCUT_OK);
   LoadCpu(Hfm10().codePath).EvaluateCpu(q, cpp);
   EXPECT_EQ(c, cpp);
-  EXPECT_EQ(btfcut_evaluate(handle, reinterpret_cast<const btfcut_query*>(q.data()), q.size(), 9, BTFCUT_TILE,
-                            c.data()),
-            BTFCUT_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(
+      btfcut_evaluate(handle, reinterpret_cast<const btfcut_query*>(q.data()), q.size(), 9, BTFCUT_TILE, c.data()),
+      BTFCUT_ERROR_INVALID_ARGUMENT);
   EXPECT_NE(std::string(btfcut_last_error()), "");
   float dir[3], pdf = 0;
   ASSERT_EQ(btfcut_sample_light(handle, 0.3f, 0.6f, 1.0f, 0.5f, 0.25f, 0.75f, BTFCUT_TILE, dir, &pdf), BTFCUT_OK);

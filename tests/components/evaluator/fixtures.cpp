@@ -2,21 +2,21 @@
 // itself never links it), and query generation.
 #include "fixtures.h"
 
+#include "btfcut/geometry/onion_slices.h"
 #include "compress/backend.h"
 #include "compress/compressor.h"
-#include "btfcut/geometry/onion_slices.h"
 
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <numbers>
-#include <unistd.h>
 
 namespace btf::test {
 
@@ -24,17 +24,15 @@ namespace {
 
 std::string ProcessFolder() {
   const char* base = std::getenv("BTFCUT_TEMP_DIR");
-  const auto folder = std::filesystem::path(base ? base : "/tmp") / "tests" /
-                      fmt::format("evaluator-{}", ::getpid());
+  const auto folder = std::filesystem::path(base ? base : "/tmp") / "tests" / fmt::format("evaluator-{}", ::getpid());
   std::filesystem::create_directories(folder);
   return folder.string();
 }
 
 }  // namespace
 
-const Compressed& CompressedFile(const std::string& key, const std::string& pipeline,
-                                 std::uint32_t size, std::uint32_t channels, bool hdr,
-                                 const std::string& extraBody) {
+const Compressed& CompressedFile(const std::string& key, const std::string& pipeline, std::uint32_t size,
+                                 std::uint32_t channels, bool hdr, const std::string& extraBody) {
   static std::map<std::string, std::unique_ptr<Compressed>> cache;
   auto& slot = cache[key];
   if (slot) return *slot;
@@ -71,8 +69,8 @@ eval::Query SampleQuery(const format::CodeBtf& code, std::uint32_t tx, std::uint
   return q;
 }
 
-void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval::Interpolation mode,
-                      eval::Wrap wrap, bool cartesian) {
+void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval::Interpolation mode, eval::Wrap wrap,
+                      bool cartesian) {
   std::vector<float> cl(q.size() * m.Channels()), cpu(cl.size());
   const eval::EvalSettings s{mode, wrap};
   if (cartesian) {
@@ -114,21 +112,21 @@ std::string SplitLayoutPipeline(int splits) {
   for (int k = 0; k < splits; ++k) {
     const std::string child = k + 1 < splits ? fmt::format("S{}", k + 1) : "YCC";
     nodes += fmt::format(
-        "<Node id=\"S{}\" type=\"FindOrSplit\" compare=\"ssimScaling\" child=\"{}\" threshold=\"0.95\"/>",
-        k, child);
+        "<Node id=\"S{}\" type=\"FindOrSplit\" compare=\"ssimScaling\" child=\"{}\" threshold=\"0.95\"/>", k, child);
   }
   (void)dims;
   nodes += "<Node id=\"YCC\" type=\"Transform\" transform=\"auto\" child=\"LC\"/>";
-  nodes += "<Node id=\"LC\" type=\"SplitChannels\"><Output channels=\"1\" target=\"L0\"/><Output channels=\"2\" target=\"C0\"/></Node>";
+  nodes +=
+      "<Node id=\"LC\" type=\"SplitChannels\"><Output channels=\"1\" target=\"L0\"/><Output channels=\"2\" "
+      "target=\"C0\"/></Node>";
   for (const char* branch : {"L", "C"}) {
     for (int k = splits; k < 3; ++k) {
       const std::string child = fmt::format("{}{}", branch, k - splits + 1);
-      nodes += fmt::format(
-          "<Node id=\"{}{}\" type=\"FindOrSplit\" compare=\"ssim\" child=\"{}\" threshold=\"0.95\"/>",
-          branch, k - splits, child);
+      nodes += fmt::format("<Node id=\"{}{}\" type=\"FindOrSplit\" compare=\"ssim\" child=\"{}\" threshold=\"0.95\"/>",
+                           branch, k - splits, child);
     }
-    nodes += fmt::format("<Node id=\"{}{}\" type=\"FindOrSave\" compare=\"{}\" threshold=\"0.95\"/>",
-                         branch, 3 - splits, branch[0] == 'L' ? "ssimScaling" : "ssim");
+    nodes += fmt::format("<Node id=\"{}{}\" type=\"FindOrSave\" compare=\"{}\" threshold=\"0.95\"/>", branch,
+                         3 - splits, branch[0] == 'L' ? "ssimScaling" : "ssim");
   }
   return fmt::format(
       "<Pipeline root=\"{}\"><CompareUnit id=\"ssim\" type=\"SSIM\"/>"
@@ -182,8 +180,9 @@ std::vector<eval::Query> RandomQueries(std::size_t n, std::uint32_t seed, float 
   for (auto& e : q) {
     // spread > 1 leaves the domain: tiling/clamping of x, y, wrapping of azimuths, clamped
     // elevations up to below the horizon.
-    e = {spread * (2 * u(rng) - 1), spread * (2 * u(rng) - 1), spread * 2 * pi * u(rng),
-         std::min(spread, 1.1f) * pi / 2 * u(rng), spread * 2 * pi * u(rng), std::min(spread, 1.1f) * pi / 2 * u(rng)};
+    e = {spread * (2 * u(rng) - 1), spread * (2 * u(rng) - 1),
+         spread * 2 * pi * u(rng),  std::min(spread, 1.1f) * pi / 2 * u(rng),
+         spread * 2 * pi * u(rng),  std::min(spread, 1.1f) * pi / 2 * u(rng)};
     if (spread <= 1.0f) {
       e.x = u(rng);
       e.y = u(rng);
@@ -208,8 +207,7 @@ std::vector<eval::CartesianQuery> ToCartesian(const std::vector<eval::Query>& q)
   return out;
 }
 
-Comparison Compare(const std::vector<float>& a, const std::vector<float>& b, double absolute,
-                   double relative) {
+Comparison Compare(const std::vector<float>& a, const std::vector<float>& b, double absolute, double relative) {
   Comparison c;
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
     const double d = std::abs(double(a[i]) - double(b[i]));

@@ -23,9 +23,8 @@ struct Compressed {
 
 // Compresses a synthetic size x size onionBTF with `pipeline` (a <Pipeline> element) in one stage
 // on the CPU backend; `key` names the files in a per-process folder that outlives the tests.
-const Compressed& CompressedFile(const std::string& key, const std::string& pipeline,
-                                 std::uint32_t size = 8, std::uint32_t channels = 3,
-                                 bool hdr = false, const std::string& extraBody = {});
+const Compressed& CompressedFile(const std::string& key, const std::string& pipeline, std::uint32_t size = 8,
+                                 std::uint32_t channels = 3, bool hdr = false, const std::string& extraBody = {});
 
 // The pipelines of the issue: default/validation (thesis Fig. 7.1) and the four split layouts
 // (luminance and chrominance separated after 0, 1, 2 or 3 FindOrSplit levels).
@@ -39,8 +38,8 @@ eval::Query SampleQuery(const format::CodeBtf& code, std::uint32_t tx, std::uint
 // 1e-5 absolute + 1e-4 relative (built-in atan2/sin/cos of OpenCL C may differ by a few ulp,
 // LogLuv's exp2 amplifies); nearest may flip at exact ties of a coordinate between two samples:
 // at most 0.1 % of values.
-void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval::Interpolation mode,
-                      eval::Wrap wrap, bool cartesian);
+void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval::Interpolation mode, eval::Wrap wrap,
+                      bool cartesian);
 
 // The batched C++ path against the one-query reference (Options::cpuReferencePath) on `path`:
 // every mode, wrap and input form, `count` random queries on 2 threads against 1 (so that batches
@@ -57,7 +56,6 @@ struct Comparison {
   std::size_t violations = 0;
   double worst = 0;
 };
-Comparison Compare(const std::vector<float>& a, const std::vector<float>& b, double absolute,
-                   double relative);
+Comparison Compare(const std::vector<float>& a, const std::vector<float>& b, double absolute, double relative);
 
 }  // namespace btf::test

@@ -186,7 +186,8 @@ TEST(Golden, CorruptionsWithValidChecksumsFailCleanly) {
     }
     ExpectCleanFailure(path, what);
   };
-  attempt("float-collapsing betas", [](format::CodeBtf& c) { c.discretization.betas[1] = c.discretization.betas[0] + 1e-12; });
+  attempt("float-collapsing betas",
+          [](format::CodeBtf& c) { c.discretization.betas[1] = c.discretization.betas[0] + 1e-12; });
   attempt("azimuths over two periods", [](format::CodeBtf& c) { c.discretization.viewAzimuths.back() = 13.0; });
   attempt("a huge width", [](format::CodeBtf& c) { c.material.width = 65536; });
   attempt("indices past their codebook", [](format::CodeBtf& c) {

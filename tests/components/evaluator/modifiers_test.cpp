@@ -3,12 +3,12 @@
 // equal to the C++ path in every interpolation mode, wrap and input form.
 #include "fixtures.h"
 
-#include "compress/backend.h"
-#include "compress/compressor.h"
-#include "core/compressor/rotated_onion.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/mlvq/symmetry.h"
 #include "btfcut/mlvq/texel_decoder.h"
+#include "compress/backend.h"
+#include "compress/compressor.h"
+#include "core/compressor/rotated_onion.h"
 #include "support/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -58,7 +58,8 @@ TEST(EvaluatorModifiers, DecodesRotatedAndMirroredTokensAtEverySampleLikeTheRefe
   // Not vacuous: most texels are stored as a variant of another texel's entry.
   const auto books = format::UnpackCodebooks(r.codePath, code);
   std::uint32_t modified = 0;
-  for (std::uint64_t t = 0; t < books[0].Rows(); ++t) modified += !mlvq::TokenSymmetry(code.pipeline.nodes[1], books[0].Row(t)).Identity();
+  for (std::uint64_t t = 0; t < books[0].Rows(); ++t)
+    modified += !mlvq::TokenSymmetry(code.pipeline.nodes[1], books[0].Row(t)).Identity();
   EXPECT_GE(modified, 20u);
   EXPECT_LE(books[1].Rows(), 6u);
   mlvq::TexelDecoder texels(code, r.codePath);

@@ -153,8 +153,8 @@ TEST(Sampling, BatchedSamplesAndPdfsEqualPerQueryDistributions) {
     const eval::CartesianQuery& q = queries[i];
     const float azimuth = std::atan2(q.view[1], q.view[0]);
     const float elevation = std::atan2(std::hypot(q.view[0], q.view[1]), q.view[2]);
-    const eval::LightDistribution d =
-        Material().LightDistributionAt(q.x, q.y, azimuth < 0 ? azimuth + 2 * std::numbers::pi_v<float> : azimuth, elevation);
+    const eval::LightDistribution d = Material().LightDistributionAt(
+        q.x, q.y, azimuth < 0 ? azimuth + 2 * std::numbers::pi_v<float> : azimuth, elevation);
     const eval::LightSample one = d.Sample(u1[i], u2[i]);
     ASSERT_EQ(samples[i].pdf, one.pdf) << i;
     for (int c = 0; c < 3; ++c) ASSERT_EQ(samples[i].direction[c], one.direction[c]) << i;

@@ -4,8 +4,8 @@
 
 #include "btfcut/errors.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 namespace btf::gl {
 namespace {
@@ -44,7 +44,8 @@ TEST(Obj, QuadsAreFannedAndNegativeIndicesCountBack) {
     EXPECT_FLOAT_EQ(v.tangent.w, 1.0f);
   }
   // Mirrored (u decreasing along +x): the frame flips handedness instead of lying about it.
-  const Mesh mirrored = ParseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 1 0\nvt 0 0\nvt 1 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1\n", "m.obj");
+  const Mesh mirrored =
+      ParseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 1 0\nvt 0 0\nvt 1 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1\n", "m.obj");
   EXPECT_NEAR(mirrored.vertices[0].tangent.x, -1.0f, 1e-6f);
   EXPECT_FLOAT_EQ(mirrored.vertices[0].tangent.w, -1.0f);
 }

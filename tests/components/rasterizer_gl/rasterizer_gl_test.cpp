@@ -9,8 +9,8 @@
 
 #include "btfcut/errors.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -21,9 +21,9 @@ namespace {
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
 struct Agreement {
-  int interior = 0;       // pixels with the same mask as all 8 neighbours in the analytic image
-  int maskMismatch = 0;   // of those, where the two rasterizers disagree
-  int silhouette = 0;     // the rest, not compared
+  int interior = 0;      // pixels with the same mask as all 8 neighbours in the analytic image
+  int maskMismatch = 0;  // of those, where the two rasterizers disagree
+  int silhouette = 0;    // the rest, not compared
   double maxViewDeg = 0, meanViewDeg = 0;
   double maxLightDeg = 0;
   double maxTexel = 0, meanTexel = 0;  // |texture position| difference in texels
@@ -96,10 +96,11 @@ Scene BaseScene(ObjectType type) {
 }
 
 void Report(const char* name, const Agreement& r) {
-  std::printf("%s: %d interior pixels, %d mask mismatches, %d silhouette; view error max %.4f mean %.5f deg; "
-              "light error max %.4f deg; texel error max %.4f mean %.5f\n",
-              name, r.interior, r.maskMismatch, r.silhouette, r.maxViewDeg, r.meanViewDeg, r.maxLightDeg, r.maxTexel,
-              r.meanTexel);
+  std::printf(
+      "%s: %d interior pixels, %d mask mismatches, %d silhouette; view error max %.4f mean %.5f deg; "
+      "light error max %.4f deg; texel error max %.4f mean %.5f\n",
+      name, r.interior, r.maskMismatch, r.silhouette, r.maxViewDeg, r.meanViewDeg, r.maxLightDeg, r.maxTexel,
+      r.meanTexel);
 }
 
 constexpr TextureInfo kTexture{64, 64};

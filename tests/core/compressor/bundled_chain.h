@@ -36,15 +36,19 @@ inline void BundledMaterialToOnion(const TempDir& dir, const std::string& materi
   const std::string data = BundledDataDir();
   RunToolOk(dir, "synthesizer", fmt::format("'{}' '{}'", dir.File("material.xml"), dir.File("raw")));
   if (::testing::Test::HasFatalFailure()) return;
-  RunToolOk(dir, "preprocessor", fmt::format("{}/configs/preprocess_ubo2003.xml '{}' '{}'", data, dir.File("raw"), dir.File("m.tempBTF")));
+  RunToolOk(dir, "preprocessor",
+            fmt::format("{}/configs/preprocess_ubo2003.xml '{}' '{}'", data, dir.File("raw"), dir.File("m.tempBTF")));
   if (::testing::Test::HasFatalFailure()) return;
-  RunToolOk(dir, "resampler", fmt::format("{}/configs/resample.xml '{}' '{}'", data, dir.File("m.tempBTF"), dir.File("m.onionBTF")));
+  RunToolOk(dir, "resampler",
+            fmt::format("{}/configs/resample.xml '{}' '{}'", data, dir.File("m.tempBTF"), dir.File("m.onionBTF")));
 }
 
 // compressor CONFIG m.onionBTF OUT.codeBTF --report REPORT.
-inline void CompressOnion(const TempDir& dir, const std::string& config, const std::string& code, const std::string& report) {
-  RunToolOk(dir, "compressor", fmt::format("'{}' '{}' '{}' --report '{}'", config, dir.File("m.onionBTF"), dir.File(code),
-                                           dir.File(report)));
+inline void CompressOnion(const TempDir& dir, const std::string& config, const std::string& code,
+                          const std::string& report) {
+  RunToolOk(
+      dir, "compressor",
+      fmt::format("'{}' '{}' '{}' --report '{}'", config, dir.File("m.onionBTF"), dir.File(code), dir.File(report)));
 }
 
 }  // namespace btf::test

@@ -3,9 +3,9 @@
 // of the stateBTF (a resume with it on stays byte-identical).
 #include "compress/compressor.h"
 
-#include "compress/pipeline.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/mlvq/texel_decoder.h"
+#include "compress/pipeline.h"
 #include "support/run_tool.h"
 #include "support/temp_dir.h"
 #include "test_data.h"

@@ -146,7 +146,8 @@ TEST(CandidateIndex, HardBlocksStayFiniteAndFewRowsReturnAll) {
     compress::CandidateIndex index(samples, k, scaling, kC1, kC2, {}, 4);
     const std::vector<float> black(samples * k, 0.0f), flat(samples * k, 0.3f), hdr = [&] {
       std::vector<float> v(samples * k);
-      for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>(std::pow(10.0, -4.0 + 8.0 * (i % 17) / 16.0));
+      for (std::size_t i = 0; i < v.size(); ++i)
+        v[i] = static_cast<float>(std::pow(10.0, -4.0 + 8.0 * (i % 17) / 16.0));
       return v;
     }();
     std::vector<float> d(index.Dimensions());
@@ -181,7 +182,8 @@ TEST(CandidateIndex, KeepsRatioAndQualityOfTheExhaustiveSearchWithFewerCompariso
   for (int index = 0; index < 2; ++index) {
     const std::vector<std::string> args = {dir.File("in.onionBTF"), dir.File(fmt::format("out{}.codeBTF", index))};
     const auto doc = test::CompressorDocument(
-        IndexedPipeline(index != 0) + R"(<Stages><Stage texels="10%" order="halton"/><Stage texels="rest"/></Stages>)", args);
+        IndexedPipeline(index != 0) + R"(<Stages><Stage texels="10%" order="halton"/><Stage texels="rest"/></Stages>)",
+        args);
     compress::CpuBackend cpu;
     result[index] = compress::Compress(test::ParseCompressorConfig(doc, args), cpu);
   }

@@ -3,9 +3,9 @@
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/code_btf_writer.h"
 
-#include "compress/compressor.h"
 #include "btfcut/errors.h"
 #include "btfcut/mlvq/texel_decoder.h"
+#include "compress/compressor.h"
 #include "support/temp_dir.h"
 #include "test_data.h"
 
@@ -33,9 +33,10 @@ std::string MakeCodeBtf(const test::TempDir& dir, bool optimize, const std::stri
   test::WriteSyntheticOnion(dir.File("in.onionBTF"), 4, 4, counts);
   const std::vector<std::string> args = {dir.File("in.onionBTF"), dir.File("out.codeBTF")};
   const auto doc = test::CompressorDocument(
-      test::Hfm10Pipeline(0.95) + "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>" +
-          fmt::format("<CodeBTF><Options optimizeCodebooks=\"{}\" huffman=\"{}\"/></CodeBTF>", optimize ? "true" : "false",
-                      huffman),
+      test::Hfm10Pipeline(0.95) +
+          "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>" +
+          fmt::format("<CodeBTF><Options optimizeCodebooks=\"{}\" huffman=\"{}\"/></CodeBTF>",
+                      optimize ? "true" : "false", huffman),
       args);
   compress::CpuBackend cpu;
   compress::Compress(test::ParseCompressorConfig(doc, args), cpu);
@@ -61,40 +62,43 @@ TEST(CodeBtf, RoundTripIsExactAndRewritesTheSameBytes) {
 TEST(CodeBtf, EveryTruncatedPrefixFailsCleanly) {
   test::TempDir dir;
   for (const char* huffman : {"auto", "always"}) {
-  const std::string path = MakeCodeBtf(dir, true, huffman);
-  const std::vector<char> bytes = ReadBytes(path);
-  const std::string cut = dir.File("cut.codeBTF");
-  for (std::size_t n = 0; n < bytes.size(); ++n) {
-    WriteBytes(cut, bytes, n);
-    EXPECT_THROW(format::ReadCodeBtf(cut), Error) << "prefix of " << n << " of " << bytes.size() << " bytes";
-  }
-  WriteBytes(cut, bytes, bytes.size());
-  EXPECT_NO_THROW(format::UnpackCodebooks(cut, format::ReadCodeBtf(cut)));
+    const std::string path = MakeCodeBtf(dir, true, huffman);
+    const std::vector<char> bytes = ReadBytes(path);
+    const std::string cut = dir.File("cut.codeBTF");
+    for (std::size_t n = 0; n < bytes.size(); ++n) {
+      WriteBytes(cut, bytes, n);
+      EXPECT_THROW(format::ReadCodeBtf(cut), Error) << "prefix of " << n << " of " << bytes.size() << " bytes";
+    }
+    WriteBytes(cut, bytes, bytes.size());
+    EXPECT_NO_THROW(format::UnpackCodebooks(cut, format::ReadCodeBtf(cut)));
   }
 }
 
 TEST(CodeBtf, EveryFlippedByteFailsCleanly) {
   test::TempDir dir;
   for (const char* huffman : {"auto", "always"}) {
-  const std::string path = MakeCodeBtf(dir, true, huffman);
-  std::vector<char> bytes = ReadBytes(path);
-  const std::string bad = dir.File("bad.codeBTF");
-  for (std::size_t i = 0; i < bytes.size(); ++i) {
-    bytes[i] = static_cast<char>(bytes[i] ^ 0x5A);
+    const std::string path = MakeCodeBtf(dir, true, huffman);
+    std::vector<char> bytes = ReadBytes(path);
+    const std::string bad = dir.File("bad.codeBTF");
+    for (std::size_t i = 0; i < bytes.size(); ++i) {
+      bytes[i] = static_cast<char>(bytes[i] ^ 0x5A);
+      WriteBytes(bad, bytes, bytes.size());
+      EXPECT_THROW(format::ReadCodeBtf(bad), Error) << "byte " << i;
+      bytes[i] = static_cast<char>(bytes[i] ^ 0x5A);
+    }
+    bytes.push_back('x');  // a trailing byte
     WriteBytes(bad, bytes, bytes.size());
-    EXPECT_THROW(format::ReadCodeBtf(bad), Error) << "byte " << i;
-    bytes[i] = static_cast<char>(bytes[i] ^ 0x5A);
-  }
-  bytes.push_back('x');  // a trailing byte
-  WriteBytes(bad, bytes, bytes.size());
-  EXPECT_THROW(format::ReadCodeBtf(bad), DataError);
+    EXPECT_THROW(format::ReadCodeBtf(bad), DataError);
   }
 }
 
 TEST(CodeBtf, PackingIsExactForIndicesAndWithinHalfAStepForFloats) {
   mlvq::NodeLayout node;
   node.type = mlvq::NodeType::kFindOrSplit;
-  node.entry = {{mlvq::FieldKind::kIndex, 2}, {mlvq::FieldKind::kScale, 2}, {mlvq::FieldKind::kIndex, 2}, {mlvq::FieldKind::kScale, 2}};
+  node.entry = {{mlvq::FieldKind::kIndex, 2},
+                {mlvq::FieldKind::kScale, 2},
+                {mlvq::FieldKind::kIndex, 2},
+                {mlvq::FieldKind::kScale, 2}};
   mlvq::Codebook book;
   book.columns = 4;
   std::mt19937 random(7);
@@ -110,7 +114,7 @@ TEST(CodeBtf, PackingIsExactForIndicesAndWithinHalfAStepForFloats) {
   raw.quantizeFloats = raw.packIndices = false;
   EXPECT_EQ(mlvq::Unpack(mlvq::Pack(book, node, raw)), book);
   const mlvq::PackedCodebook packed = mlvq::Pack(book, node, {});
-  ASSERT_EQ(packed.groups.size(), 2u);  // index columns together, scale columns together
+  ASSERT_EQ(packed.groups.size(), 2u);   // index columns together, scale columns together
   EXPECT_EQ(packed.groups[0].bits, 10);  // 1023 distinct steps above the minimum 100
   EXPECT_EQ(packed.groups[1].bits, 8);
   EXPECT_EQ(packed.bits.size(), (50u * (2 * 10 + 2 * 8) + 7) / 8);

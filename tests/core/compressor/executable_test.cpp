@@ -35,7 +35,8 @@ TEST(CompressorExecutable, BundledHfm10ConfigCompressesAndReports) {
   EXPECT_GT(report["compression_ratio"].get<double>(), 1.0);
   EXPECT_EQ(report["codebooks"].size(), 8u);
 
-  const test::ToolResult info = test::RunTool("btfinfo", "'" + dir.File("out.codeBTF") + "' --json", dir.Path().string());
+  const test::ToolResult info =
+      test::RunTool("btfinfo", "'" + dir.File("out.codeBTF") + "' --json", dir.Path().string());
   ASSERT_EQ(info.exitCode, 0) << info.err;
   const auto summary = nlohmann::json::parse(info.out);
   EXPECT_EQ(summary["format"], "codeBTF");
@@ -51,7 +52,8 @@ TEST(CompressorExecutable, RawSizeUsesTheMeasuredDirectionsTheOnionBtfRecords) {
   const test::ToolResult r = test::RunTool("compressor", args, dir.Path().string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto report = nlohmann::json::parse(test::Slurp(dir.File("report.json")));
-  EXPECT_EQ(report["raw"]["bytes"].get<std::uint64_t>(), 81u * 80 * 64 * 3);  // views x lights x texels x channels x 1 B
+  EXPECT_EQ(report["raw"]["bytes"].get<std::uint64_t>(),
+            81u * 80 * 64 * 3);  // views x lights x texels x channels x 1 B
   EXPECT_NE(report["raw"]["basis"].get<std::string>().find("measured"), std::string::npos);
 }
 
@@ -60,7 +62,8 @@ TEST(CompressorExecutable, UsageAndInputErrors) {
   EXPECT_EQ(test::RunTool("compressor", "--help", dir.Path().string()).exitCode, 0);
   EXPECT_EQ(test::RunTool("compressor", "--no-such-option", dir.Path().string()).exitCode, 2);
   const test::ToolResult missing = test::RunTool(
-      "compressor", DataDir() + "/configs/compress.xml '" + dir.File("none.onionBTF") + "' '" + dir.File("o.codeBTF") + "'",
+      "compressor",
+      DataDir() + "/configs/compress.xml '" + dir.File("none.onionBTF") + "' '" + dir.File("o.codeBTF") + "'",
       dir.Path().string());
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_FALSE(std::filesystem::exists(dir.File("o.codeBTF")));

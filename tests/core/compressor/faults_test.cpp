@@ -11,12 +11,12 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 namespace btf {
 namespace {
@@ -45,14 +45,15 @@ test::ToolResult Shell(const test::TempDir& dir, const std::string& command) {
 // Files in `folder` whose name starts with the output's hidden temporary prefix.
 int Temporaries(const std::filesystem::path& folder, const std::string& name) {
   int n = 0;
-  for (const auto& e : std::filesystem::directory_iterator(folder)) n += e.path().filename().string().starts_with("." + name + ".tmp.");
+  for (const auto& e : std::filesystem::directory_iterator(folder))
+    n += e.path().filename().string().starts_with("." + name + ".tmp.");
   return n;
 }
 
 std::string Compressor(const std::string& config, const std::string& in, const std::string& out,
                        const std::string& extra = "") {
-  return fmt::format("{}/compressor '{}' '{}' '{}' --quiet --no-log-file --no-progress {}", test::BinDir(), config, in, out,
-                     extra);
+  return fmt::format("{}/compressor '{}' '{}' '{}' --quiet --no-log-file --no-progress {}", test::BinDir(), config, in,
+                     out, extra);
 }
 
 TEST(Faults, AFileSizeLimitGivesAClearErrorAndNoOutput) {
@@ -115,8 +116,8 @@ struct MidRunCase {
 
 // Compresses IN into OUT and runs the shell command ACTION on IN once the first snapshot exists
 // (so the run is mid-way, its input open); returns the compressor's result.
-test::ToolResult CompressWhileActingOnTheInput(const test::TempDir& dir, const std::string& config, const std::string& in,
-                                               const std::string& out, const std::string& state,
+test::ToolResult CompressWhileActingOnTheInput(const test::TempDir& dir, const std::string& config,
+                                               const std::string& in, const std::string& out, const std::string& state,
                                                const std::string& action) {
   return Shell(dir, fmt::format("{} & pid=$!; n=0; while [ ! -f '{}' ] && [ $n -lt 4000 ]; do sleep 0.005; "
                                 "n=$((n+1)); done; {} '{}'; wait $pid",
@@ -132,7 +133,8 @@ TEST(Faults, AnInputDeletedMidRunGivesTheSameBytesAndItsResumeAClearError) {
   ASSERT_FALSE(std::filesystem::exists(c.in));
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(test::Slurp(c.out), test::Slurp(c.whole));
-  const test::ToolResult resumed = Shell(c.dir, Compressor(c.config, c.in, c.dir.File("r.codeBTF"), "--resume '" + c.state + "'"));
+  const test::ToolResult resumed =
+      Shell(c.dir, Compressor(c.config, c.in, c.dir.File("r.codeBTF"), "--resume '" + c.state + "'"));
   EXPECT_EQ(resumed.exitCode, 1);
   EXPECT_NE(resumed.err.find(c.in), std::string::npos) << "the error must name the missing input: " << resumed.err;
   EXPECT_FALSE(std::filesystem::exists(c.dir.File("r.codeBTF")));

@@ -40,7 +40,8 @@ std::string CompressConfig(const test::TempDir& dir, const std::string& range) {
     pipeline = std::regex_replace(pipeline, std::regex("range=\"auto\""), "range=\"" + range + "\"");
     EXPECT_NE(pipeline.find("range=\"" + range + "\""), std::string::npos);
     std::ofstream(dir.File("pipeline.xml")) << pipeline;
-    config = std::regex_replace(config, std::regex("src=\"[^\"]*pipelines/hfm10.xml\""), "src=\"" + dir.File("pipeline.xml") + "\"");
+    config = std::regex_replace(config, std::regex("src=\"[^\"]*pipelines/hfm10.xml\""),
+                                "src=\"" + dir.File("pipeline.xml") + "\"");
   }
   const std::string path = dir.File("compress" + range + ".xml");
   std::ofstream(path) << config;
@@ -67,8 +68,8 @@ TEST(HdrRange, AutoRangeKeepsTheQualityOfHdrData) {
   ASSERT_FALSE(automatic.is_null());
   ASSERT_FALSE(fixed.is_null());
   const double a = automatic["relative_rmse"], f = fixed["relative_rmse"];
-  std::printf("[ figures ] synthetic HDR 8x8: relative RMSE %.4f (auto), %.4f (range=\"1\"); mean SSIM %.4f, %.4f\n", a, f,
-              automatic["mean_ssim"].get<double>(), fixed["mean_ssim"].get<double>());
+  std::printf("[ figures ] synthetic HDR 8x8: relative RMSE %.4f (auto), %.4f (range=\"1\"); mean SSIM %.4f, %.4f\n", a,
+              f, automatic["mean_ssim"].get<double>(), fixed["mean_ssim"].get<double>());
   EXPECT_LT(a, kMaxHdrRelativeRmse);
   EXPECT_GT(automatic["mean_ssim"].get<double>(), kMinHdrSsim);
   // The old behaviour (an explicit numeric range still works) is what the bounds catch.
@@ -91,8 +92,9 @@ TEST(HdrRange, RangeIsANumberOrAuto) {
   test::TempDir dir;
   const std::vector<std::string> args = {dir.File("in.onionBTF"), dir.File("out.codeBTF")};
   const auto parse = [&](const std::string& range) {
-    const std::string body = "<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"BlockSSIM\" range=\"" + range +
-                             "\"/><Node id=\"A\" type=\"FindOrSave\" compare=\"s\"/></Pipeline><Stages><Stage/></Stages>";
+    const std::string body =
+        "<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"BlockSSIM\" range=\"" + range +
+        "\"/><Node id=\"A\" type=\"FindOrSave\" compare=\"s\"/></Pipeline><Stages><Stage/></Stages>";
     return test::ParseCompressorConfig(test::CompressorDocument(body, args), args);
   };
   EXPECT_FALSE(parse("auto").pipeline.compareUnits.at(0).range.has_value());

@@ -127,7 +127,8 @@ TEST_F(Kernels, ColorTransformMatchesTheReference) {
       for (std::size_t p = 0; p < count; ++p) {
         const float scale = std::max({std::abs(cpu[p * 5 + 2]), std::abs(cpu[p * 5 + 3]), std::abs(cpu[p * 5 + 4])});
         for (std::size_t c = 0; c < 5; ++c) {
-          EXPECT_NEAR(gpu[p * 5 + c], cpu[p * 5 + c], 5e-5f * scale + 1e-6f) << "kind " << kind << " inverse " << inverse;
+          EXPECT_NEAR(gpu[p * 5 + c], cpu[p * 5 + c], 5e-5f * scale + 1e-6f)
+              << "kind " << kind << " inverse " << inverse;
         }
       }
     }

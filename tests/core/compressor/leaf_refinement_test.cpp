@@ -19,8 +19,9 @@ constexpr std::uint32_t kCounts[4] = {4, 3, 5, 5};
 compress::CompressionResult CompressWith(const test::TempDir& dir, const char* refine, const std::string& output,
                                          const std::string& pipeline) {
   const std::vector<std::string> args = {dir.File("in.onionBTF"), dir.File(output)};
-  const std::string body = pipeline + "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>" +
-                           fmt::format("<CodeBTF><Options refine=\"{}\"/></CodeBTF>", refine);
+  const std::string body =
+      pipeline + "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>" +
+      fmt::format("<CodeBTF><Options refine=\"{}\"/></CodeBTF>", refine);
   const auto doc = test::CompressorDocument(body, args);
   compress::CpuBackend cpu;
   return compress::Compress(test::ParseCompressorConfig(doc, args), cpu);
@@ -63,7 +64,8 @@ TEST(LeafRefinement, LowersTheErrorAndKeepsEveryIndex) {
   const auto booksA = format::UnpackCodebooks(dir.File("plain.codeBTF"), a);
   const auto booksB = format::UnpackCodebooks(dir.File("all.codeBTF"), b);
   ASSERT_EQ(booksA.size(), booksB.size());
-  for (std::size_t i = 0; i < booksA.size(); ++i) EXPECT_EQ(booksA[i].Rows(), booksB[i].Rows()) << a.pipeline.nodes[i].id;
+  for (std::size_t i = 0; i < booksA.size(); ++i)
+    EXPECT_EQ(booksA[i].Rows(), booksB[i].Rows()) << a.pipeline.nodes[i].id;
   EXPECT_EQ(Indices(a, booksA), Indices(b, booksB));
   // Same structure, same value bits: the size moves only where a column group's Huffman code
   // changes (refined scales spread wider than first-match ones: 2,804 -> 2,850 bytes measured on

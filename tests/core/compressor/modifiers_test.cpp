@@ -2,9 +2,9 @@
 // grid and invertible; a block equal to a rotated or mirrored row matches it with similarity 1
 // (reference and kernels on PoCL) and its token records that variant; the reconstruction, the
 // reference decoder and the cache gather apply it; bad configs fail at file:line.
+#include "compress/modifiers.h"
 #include "compress/compare_unit.h"
 #include "compress/compressor.h"
-#include "compress/modifiers.h"
 #include "compress/pipeline.h"
 
 #include "btfcut/errors.h"
@@ -262,7 +262,8 @@ std::string ModifierPipeline(bool cache) {
 TEST(Modifiers, TokensRecordTheVariantAndEveryDecoderAppliesIt) {
   for (int run = 0; run < 4; ++run) {
     const bool cache = run % 2 == 0, pairs = run >= 2;
-    SCOPED_TRACE(fmt::format("{}, {}", cache ? "cache" : "no cache", pairs ? "mirrored sub-blocks" : "plain sub-blocks"));
+    SCOPED_TRACE(
+        fmt::format("{}, {}", cache ? "cache" : "no cache", pairs ? "mirrored sub-blocks" : "plain sub-blocks"));
     test::TempDir dir;
     const std::vector<std::string> args = {dir.File("in.onionBTF"), dir.File("out.codeBTF")};
     const test::RotatedOnion in = test::WriteRotatedOnion(args[0], 6, 2, kCounts, 2, 0, pairs);
@@ -270,11 +271,12 @@ TEST(Modifiers, TokensRecordTheVariantAndEveryDecoderAppliesIt) {
     const std::uint64_t perTexel = in.onion.header.ValuesPerTexel();
     std::map<std::uint64_t, std::vector<float>> rebuilt;
     compress::CpuBackend cpu;
-    compress::Compress(test::ParseCompressorConfig(doc, args), cpu, nullptr, [&](compress::Pipeline& p, std::uint64_t texel) {
-      std::vector<float> values(perTexel);
-      p.ReconstructTexel(texel, values);
-      rebuilt[texel] = values;
-    });
+    compress::Compress(test::ParseCompressorConfig(doc, args), cpu, nullptr,
+                       [&](compress::Pipeline& p, std::uint64_t texel) {
+                         std::vector<float> values(perTexel);
+                         p.ReconstructTexel(texel, values);
+                         rebuilt[texel] = values;
+                       });
     const format::CodeBtf code = format::ReadCodeBtf(args[1]);
     const auto books = format::UnpackCodebooks(args[1], code);
     const mlvq::NodeLayout& p4 = code.pipeline.nodes[1];
@@ -298,7 +300,8 @@ TEST(Modifiers, TokensRecordTheVariantAndEveryDecoderAppliesIt) {
       }
       decoder.DecodeTexel(t % 6, t / 6, decoded);
       // Raw codebooks and a permutation: bit for bit, and equal to the compressor's own.
-      const std::vector<float> input(in.onion.values.begin() + t * perTexel, in.onion.values.begin() + (t + 1) * perTexel);
+      const std::vector<float> input(in.onion.values.begin() + t * perTexel,
+                                     in.onion.values.begin() + (t + 1) * perTexel);
       EXPECT_EQ(decoded, input) << t;
       EXPECT_EQ(rebuilt.at(t), input) << t;
     }
@@ -323,10 +326,11 @@ TEST(Modifiers, BundledConfigFindsTheVariantsThroughTheExecutable) {
   const std::string in = dir.File("in.onionBTF"), out = dir.File("out.codeBTF"), report = dir.File("r.json");
   const test::RotatedOnion input = test::WriteRotatedOnion(in, 6, 6, kCounts, 3);
   const char* data = std::getenv("BTFCUT_DATA_DIR");
-  const test::ToolResult r = test::RunTool(
-      "compressor", fmt::format("{}/configs/compress_modifiers.xml '{}' '{}' --report '{}' --quiet", data ? data : "data", in,
-                                out, report),
-      dir.Path().string());
+  const test::ToolResult r =
+      test::RunTool("compressor",
+                    fmt::format("{}/configs/compress_modifiers.xml '{}' '{}' --report '{}' --quiet",
+                                data ? data : "data", in, out, report),
+                    dir.Path().string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::ifstream file(report);
   const auto json = nlohmann::json::parse(file);
@@ -344,7 +348,9 @@ TEST(Modifiers, BundledConfigFindsTheVariantsThroughTheExecutable) {
   for (std::size_t i = 0; i < code.pipeline.nodes.size(); ++i) {
     const auto& node = summary["pipeline"][i];
     const mlvq::NodeLayout& layout = code.pipeline.nodes[i];
-    const auto has = [&](const char* m) { return std::count(node["modifiers"].begin(), node["modifiers"].end(), m) == 1; };
+    const auto has = [&](const char* m) {
+      return std::count(node["modifiers"].begin(), node["modifiers"].end(), m) == 1;
+    };
     EXPECT_EQ(has("rotation"), layout.rotate) << node["id"];
     EXPECT_EQ(has("mirror"), layout.mirror) << node["id"];
     EXPECT_EQ(has("scaling"), layout.scaling) << node["id"];
@@ -367,7 +373,8 @@ void ExpectConfigError(const std::string& pipeline, int line, const std::string&
     compress::CheckConfig(test::ParseCompressorConfig(doc, args));
     ADD_FAILURE() << "no error for: " << fragment;
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find(fmt::format("test.xml:{}", line)), std::string::npos) << e.what();  // the node's
+    EXPECT_NE(std::string(e.what()).find(fmt::format("test.xml:{}", line)), std::string::npos)
+        << e.what();  // the node's
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(args[1]));
@@ -375,22 +382,26 @@ void ExpectConfigError(const std::string& pipeline, int line, const std::string&
 
 TEST(Modifiers, AModifierOnANodeWithoutItsDimensionFailsAtFileAndLine) {
   const std::string head = "<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"BlockSSIM\"/>\n";
-  ExpectConfigError(head + "<Node id=\"A\" type=\"FindOrSplit\" compare=\"s\" child=\"B\"/>\n"
-                           "<Node id=\"B\" type=\"FindOrSave\" compare=\"s\" rotate=\"true\"/></Pipeline>",
+  ExpectConfigError(head +
+                        "<Node id=\"A\" type=\"FindOrSplit\" compare=\"s\" child=\"B\"/>\n"
+                        "<Node id=\"B\" type=\"FindOrSave\" compare=\"s\" rotate=\"true\"/></Pipeline>",
                     4, "rotate needs the view azimuth");
-  ExpectConfigError(head + "<Node id=\"A\" type=\"FindOrSplit\" compare=\"s\" child=\"B\"/>\n"
-                           "<Node id=\"B\" type=\"FindOrSplit\" compare=\"s\" child=\"C\"/>\n"
-                           "<Node id=\"C\" type=\"FindOrSplit\" compare=\"s\" child=\"D\" mirror=\"true\"/>\n"
-                           "<Node id=\"D\" type=\"FindOrSave\" compare=\"s\" mirror=\"true\"/></Pipeline>",
+  ExpectConfigError(head +
+                        "<Node id=\"A\" type=\"FindOrSplit\" compare=\"s\" child=\"B\"/>\n"
+                        "<Node id=\"B\" type=\"FindOrSplit\" compare=\"s\" child=\"C\"/>\n"
+                        "<Node id=\"C\" type=\"FindOrSplit\" compare=\"s\" child=\"D\" mirror=\"true\"/>\n"
+                        "<Node id=\"D\" type=\"FindOrSave\" compare=\"s\" mirror=\"true\"/></Pipeline>",
                     6, "mirror needs alpha");
   // Not a compare node: the attribute is unknown there (strict configs).
-  ExpectConfigError(head + "<Node id=\"A\" type=\"Lookup\" child=\"B\" rotate=\"true\"/>\n"
-                           "<Node id=\"B\" type=\"FindOrSave\" compare=\"s\"/></Pipeline>",
+  ExpectConfigError(head +
+                        "<Node id=\"A\" type=\"Lookup\" child=\"B\" rotate=\"true\"/>\n"
+                        "<Node id=\"B\" type=\"FindOrSave\" compare=\"s\"/></Pipeline>",
                     3, "rotate");
-  ExpectConfigError(head + "<Node id=\"A\" type=\"FindOrSave\" compare=\"s\" rotate=\"maybe\"/></Pipeline>", 3, "rotate");
+  ExpectConfigError(head + "<Node id=\"A\" type=\"FindOrSave\" compare=\"s\" rotate=\"maybe\"/></Pipeline>", 3,
+                    "rotate");
   // The input's view azimuths are not k 360 / n: rotation would not be a symmetry of the grid.
-  ExpectConfigError(head + "\n<Node id=\"A\" type=\"FindOrSave\" compare=\"s\" rotate=\"true\"/></Pipeline>",
-                    4, "needs view azimuths", 0.01);
+  ExpectConfigError(head + "\n<Node id=\"A\" type=\"FindOrSave\" compare=\"s\" rotate=\"true\"/></Pipeline>", 4,
+                    "needs view azimuths", 0.01);
 }
 
 }  // namespace

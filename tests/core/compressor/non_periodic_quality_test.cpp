@@ -32,7 +32,8 @@ TEST(NonPeriodicQuality, SmallStoneReachesTheBoundAndTheRefinementPays) {
   std::string unrefined = test::Slurp(DataDir() + "/configs/compress.xml");
   ASSERT_NE(unrefined.find("refine=\"all\""), std::string::npos) << "compress.xml should refine";
   unrefined = std::regex_replace(unrefined, std::regex("refine=\"all\""), "refine=\"off\"");
-  unrefined = std::regex_replace(unrefined, std::regex("src=\"(pipelines|stages)/"), "src=\"" + DataDir() + "/configs/$1/");
+  unrefined =
+      std::regex_replace(unrefined, std::regex("src=\"(pipelines|stages)/"), "src=\"" + DataDir() + "/configs/$1/");
   std::ofstream(dir.File("unrefined.xml")) << unrefined;
   test::BundledMaterialToOnion(dir, "stone_rough.xml", 8);
   if (HasFatalFailure()) return;

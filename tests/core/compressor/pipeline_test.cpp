@@ -3,10 +3,10 @@
 // HDR and multispectral data, the OpenCL backend, and config errors before any work.
 #include "compress/compressor.h"
 
-#include "compress/pipeline.h"
 #include "btfcut/errors.h"
 #include "btfcut/mlvq/texel_decoder.h"
 #include "btfcut/opencl/context.h"
+#include "compress/pipeline.h"
 #include "support/temp_dir.h"
 #include "test_data.h"
 
@@ -24,13 +24,13 @@ constexpr std::uint32_t kCounts[4] = {4, 3, 5, 5};
 struct RunResult {
   compress::CompressionResult result;
   test::SyntheticOnion input;
-  std::vector<float> decoded;                          // all texels, from the codeBTF
-  std::map<std::uint64_t, std::vector<float>> rebuilt; // the pipeline's reconstruction per texel
+  std::vector<float> decoded;                           // all texels, from the codeBTF
+  std::map<std::uint64_t, std::vector<float>> rebuilt;  // the pipeline's reconstruction per texel
   std::vector<std::uint64_t> order;
 };
 
 RunResult CompressSynthetic(const test::TempDir& dir, const std::string& body, compress::Backend& backend,
-                      std::uint32_t size = 8, std::uint32_t channels = 3, bool hdr = false) {
+                            std::uint32_t size = 8, std::uint32_t channels = 3, bool hdr = false) {
   RunResult run;
   const std::vector<std::string> args = {dir.File("in.onionBTF"), dir.File("out.codeBTF")};
   run.input = test::WriteSyntheticOnion(args[0], size, size, kCounts, channels, hdr);
@@ -48,7 +48,8 @@ RunResult CompressSynthetic(const test::TempDir& dir, const std::string& body, c
   run.decoded.resize(run.input.values.size());
   for (std::uint32_t y = 0; y < size; ++y)
     for (std::uint32_t x = 0; x < size; ++x)
-      decoder.DecodeTexel(x, y, std::span<float>(run.decoded).subspan((std::uint64_t{y} * size + x) * perTexel, perTexel));
+      decoder.DecodeTexel(x, y,
+                          std::span<float>(run.decoded).subspan((std::uint64_t{y} * size + x) * perTexel, perTexel));
   return run;
 }
 
@@ -67,12 +68,14 @@ std::uint64_t TotalEntries(const compress::CompressionResult& r) {
   return total;
 }
 
-const std::string kOneStage = "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>";
+const std::string kOneStage =
+    "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>";
 const std::string kRaw = "<CodeBTF><Options optimizeCodebooks=\"false\"/></CodeBTF>";
 
 std::string AllNoSearch() {
   std::string stage = "<Stages><Stage texels=\"rest\">";
-  for (const char* id : {"P4", "P3", "M", "P2", "P1", "I2", "I1"}) stage += fmt::format("<Node id=\"{}\" search=\"none\"/>", id);
+  for (const char* id : {"P4", "P3", "M", "P2", "P1", "I2", "I1"})
+    stage += fmt::format("<Node id=\"{}\" search=\"none\"/>", id);
   return stage + "</Stage></Stages>";
 }
 
@@ -93,7 +96,8 @@ TEST(Pipeline, DecoderReproducesTheCompressorsReconstructionBitForBit) {
   const std::uint64_t perTexel = run.input.header.ValuesPerTexel();
   ASSERT_EQ(run.rebuilt.size(), 64u);
   for (const auto& [texel, values] : run.rebuilt) {
-    for (std::uint64_t i = 0; i < perTexel; ++i) ASSERT_EQ(run.decoded[texel * perTexel + i], values[i]) << texel << " " << i;
+    for (std::uint64_t i = 0; i < perTexel; ++i)
+      ASSERT_EQ(run.decoded[texel * perTexel + i], values[i]) << texel << " " << i;
   }
 }
 
@@ -125,8 +129,8 @@ TEST(Pipeline, ThesisStagesCompressEveryTexelOnceAndLockedCodebooksDoNotGrow) {
       <Stage name="locked" texels="rest" lock="true"/></Stages>)";
   const RunResult run = CompressSynthetic(dir, test::Hfm10Pipeline(0.97) + stages, cpu);
   ASSERT_EQ(run.result.stages.size(), 3u);
-  EXPECT_EQ(run.result.stages[0].texels, 1u);   // ceil(0.8)
-  EXPECT_EQ(run.result.stages[1].texels, 3u);   // ceil(2.56)
+  EXPECT_EQ(run.result.stages[0].texels, 1u);  // ceil(0.8)
+  EXPECT_EQ(run.result.stages[1].texels, 3u);  // ceil(2.56)
   EXPECT_EQ(run.result.stages[2].texels, 60u);
   EXPECT_EQ(std::set<std::uint64_t>(run.order.begin(), run.order.end()).size(), 64u);
   EXPECT_EQ(run.order.size(), 64u);
@@ -194,24 +198,42 @@ void ExpectConfigError(const std::string& body, const std::string& fragment) {
 
 TEST(Pipeline, BadConfigsFailWithFileAndLineBeforeAnyWork) {
   const std::string stages = "<Stages><Stage/></Stages>";
-  ExpectConfigError("<Pipeline root=\"A\"><Node id=\"A\" type=\"FindOrGuess\" child=\"A\"/></Pipeline>" + stages, "FindOrGuess");
-  ExpectConfigError("<Pipeline root=\"A\"><Node id=\"A\" type=\"Lookup\" child=\"B\"/><Node id=\"B\" type=\"Lookup\" child=\"A\"/></Pipeline>" + stages,
-                    "reached twice");
-  ExpectConfigError("<Pipeline root=\"A\"><Node id=\"A\" type=\"Lookup\" child=\"Nowhere\"/></Pipeline>" + stages, "Nowhere");
-  ExpectConfigError("<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"SSIM\"/><Node id=\"A\" type=\"FindOrSave\" compare=\"s\" threshold=\"1.5\"/></Pipeline>" + stages,
-                    "threshold");
-  ExpectConfigError("<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"PSNR\"/><Node id=\"A\" type=\"FindOrSave\" compare=\"s\"/></Pipeline>" + stages,
-                    "PSNR");
-  ExpectConfigError("<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"SSIM\"/><Node id=\"A\" type=\"FindOrSave\" compare=\"s\"/>"
-                    "<Node id=\"B\" type=\"FindOrSave\" compare=\"s\"/></Pipeline>" + stages,
-                    "not reachable");
-  ExpectConfigError("<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"SSIM\"/><Node id=\"A\" type=\"FindOrSave\" compare=\"s\"/></Pipeline>"
-                    "<Stages><Stage><Node id=\"Z\" threshold=\"0.5\"/></Stage></Stages>",
-                    "'Z'");
-  ExpectConfigError("<Pipeline root=\"A\"><Node id=\"A\" type=\"Transform\" transform=\"ycbcr\" child=\"B\"/>"
-                    "<Node id=\"B\" type=\"SplitChannels\"><Output channels=\"2\" target=\"C\"/></Node><Node id=\"C\" type=\"Lookup\" child=\"D\"/>"
-                    "<CompareUnit id=\"s\" type=\"SSIM\"/><Node id=\"D\" type=\"FindOrSave\" compare=\"s\"/></Pipeline>" + stages,
-                    "cover 2 channels");
+  ExpectConfigError("<Pipeline root=\"A\"><Node id=\"A\" type=\"FindOrGuess\" child=\"A\"/></Pipeline>" + stages,
+                    "FindOrGuess");
+  ExpectConfigError(
+      "<Pipeline root=\"A\"><Node id=\"A\" type=\"Lookup\" child=\"B\"/><Node id=\"B\" type=\"Lookup\" "
+      "child=\"A\"/></Pipeline>" +
+          stages,
+      "reached twice");
+  ExpectConfigError("<Pipeline root=\"A\"><Node id=\"A\" type=\"Lookup\" child=\"Nowhere\"/></Pipeline>" + stages,
+                    "Nowhere");
+  ExpectConfigError(
+      "<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"SSIM\"/><Node id=\"A\" type=\"FindOrSave\" compare=\"s\" "
+      "threshold=\"1.5\"/></Pipeline>" +
+          stages,
+      "threshold");
+  ExpectConfigError(
+      "<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"PSNR\"/><Node id=\"A\" type=\"FindOrSave\" "
+      "compare=\"s\"/></Pipeline>" +
+          stages,
+      "PSNR");
+  ExpectConfigError(
+      "<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"SSIM\"/><Node id=\"A\" type=\"FindOrSave\" compare=\"s\"/>"
+      "<Node id=\"B\" type=\"FindOrSave\" compare=\"s\"/></Pipeline>" +
+          stages,
+      "not reachable");
+  ExpectConfigError(
+      "<Pipeline root=\"A\"><CompareUnit id=\"s\" type=\"SSIM\"/><Node id=\"A\" type=\"FindOrSave\" "
+      "compare=\"s\"/></Pipeline>"
+      "<Stages><Stage><Node id=\"Z\" threshold=\"0.5\"/></Stage></Stages>",
+      "'Z'");
+  ExpectConfigError(
+      "<Pipeline root=\"A\"><Node id=\"A\" type=\"Transform\" transform=\"ycbcr\" child=\"B\"/>"
+      "<Node id=\"B\" type=\"SplitChannels\"><Output channels=\"2\" target=\"C\"/></Node><Node id=\"C\" "
+      "type=\"Lookup\" child=\"D\"/>"
+      "<CompareUnit id=\"s\" type=\"SSIM\"/><Node id=\"D\" type=\"FindOrSave\" compare=\"s\"/></Pipeline>" +
+          stages,
+      "cover 2 channels");
 }
 
 }  // namespace

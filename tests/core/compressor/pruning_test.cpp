@@ -33,8 +33,10 @@ TEST(Pruning, GivesTheSameCodeBtfAsTheExhaustiveSearchAndPrunes) {
   std::uint64_t pruned[2] = {0, 0}, comparisons[2] = {0, 0};
   for (int prune = 0; prune < 2; ++prune) {
     const std::vector<std::string> args = {dir.File("in.onionBTF"), dir.File(fmt::format("out{}.codeBTF", prune))};
-    const auto doc = test::CompressorDocument(
-        BlockPipeline(0.97, prune != 0) + R"(<Stages><Stage texels="25%" order="halton"/><Stage texels="rest"/></Stages>)", args);
+    const auto doc =
+        test::CompressorDocument(BlockPipeline(0.97, prune != 0) +
+                                     R"(<Stages><Stage texels="25%" order="halton"/><Stage texels="rest"/></Stages>)",
+                                 args);
     compress::CpuBackend cpu;
     const auto r = compress::Compress(test::ParseCompressorConfig(doc, args), cpu);
     for (const auto& s : r.stages) pruned[prune] += s.pruned, comparisons[prune] += s.comparisons;
@@ -70,7 +72,8 @@ TEST(Pruning, BoundIsNeverBelowTheExactSimilarity) {
   std::vector<compress::Task> tasks(n);
   for (std::uint32_t i = 0; i < n; ++i) tasks[i].offset = static_cast<std::uint32_t>(i * samples);
   std::vector<float> candidates(std::size_t{n} * e);
-  for (std::size_t i = 0; i < candidates.size(); ++i) candidates[i] = (i / e) % 3 == 0 ? 0.5f * w.planes[0].data[i] : unit(random);
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    candidates[i] = (i / e) % 3 == 0 ? 0.5f * w.planes[0].data[i] : unit(random);
   std::vector<std::uint32_t> which(n);
   for (std::uint32_t i = 0; i < n; ++i) which[i] = i;
   compress::CpuBackend cpu;

@@ -16,7 +16,8 @@ namespace {
 
 constexpr std::uint32_t kCounts[4] = {4, 3, 5, 5};
 
-compress::CompressionResult CompressAndMeasure(const test::TempDir& dir, const std::string& body, test::SyntheticOnion& input) {
+compress::CompressionResult CompressAndMeasure(const test::TempDir& dir, const std::string& body,
+                                               test::SyntheticOnion& input) {
   const std::vector<std::string> args = {dir.File("in.onionBTF"), dir.File("out.codeBTF")};
   input = test::WriteSyntheticOnion(args[0], 8, 8, kCounts);
   const auto doc = test::CompressorDocument(body, args);
@@ -27,8 +28,11 @@ compress::CompressionResult CompressAndMeasure(const test::TempDir& dir, const s
 TEST(Quality, LosslessRunReportsPerfectQuality) {
   test::TempDir dir;
   std::string stage = "<Stages><Stage texels=\"rest\">";
-  for (const char* id : {"P4", "P3", "M", "P2", "P1", "I2", "I1"}) stage += fmt::format("<Node id=\"{}\" search=\"none\"/>", id);
-  stage += "</Stage></Stages><WindowManager><Window size=\"3\"/></WindowManager><CodeBTF><Options optimizeCodebooks=\"false\"/></CodeBTF>";
+  for (const char* id : {"P4", "P3", "M", "P2", "P1", "I2", "I1"})
+    stage += fmt::format("<Node id=\"{}\" search=\"none\"/>", id);
+  stage +=
+      "</Stage></Stages><WindowManager><Window size=\"3\"/></WindowManager><CodeBTF><Options "
+      "optimizeCodebooks=\"false\"/></CodeBTF>";
   test::SyntheticOnion input;
   const auto r = CompressAndMeasure(dir, test::Hfm10Pipeline(0.9) + stage, input);
   // Only the colour transform's round trip stands between input and output.
@@ -39,7 +43,11 @@ TEST(Quality, LosslessRunReportsPerfectQuality) {
 TEST(Quality, LossyRunMatchesAnIndependentComparison) {
   test::TempDir dir;
   test::SyntheticOnion input;
-  const auto r = CompressAndMeasure(dir, test::Hfm10Pipeline(0.8) + "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>", input);
+  const auto r = CompressAndMeasure(
+      dir,
+      test::Hfm10Pipeline(0.8) +
+          "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>",
+      input);
   const format::CodeBtf code = format::ReadCodeBtf(dir.File("out.codeBTF"));
   mlvq::TexelDecoder decoder(code, dir.File("out.codeBTF"));
   std::vector<float> texel(decoder.ValuesPerTexel());

@@ -1,10 +1,10 @@
 // The resume fingerprint (compress/run_fingerprint.h) is derived from the effective config: a
 // table changes every setting of a config that writes all of them, and each resume must be refused
 // naming that setting; the settings that cannot change the bytes must not refuse it.
-#include "compress/compressor.h"
-#include "compress/run_fingerprint.h"
 #include "btfcut/errors.h"
 #include "btfcut/formats/state_btf.h"
+#include "compress/compressor.h"
+#include "compress/run_fingerprint.h"
 #include "support/run_tool.h"
 #include "support/temp_dir.h"
 #include "test_data.h"
@@ -50,7 +50,7 @@ const std::string kBody = R"(<Compute backend="cpu" minWork="262144"/>
 struct Change {
   const char* from;  // occurs exactly once in kBody
   const char* to;
-  const char* key;   // the setting the refusal must name
+  const char* key;  // the setting the refusal must name
 };
 
 // One row per setting; structural ones (ids, children, targets) rename or rewire elements and
@@ -69,11 +69,12 @@ const Change kChanges[] = {
     {R"(indexChecks="64")", R"(indexChecks="32")", "Compressor/Pipeline/CompareUnit[id=ssim]@indexChecks"},
     {R"(id="P4" type="FindOrSplit")", R"(id="P4" type="FindOrPass")", "Compressor/Pipeline/Node[id=P4]@type"},
     {R"(compare="scaled" child="P3")", R"(compare="ssim" child="P3")", "Compressor/Pipeline/Node[id=P4]@compare"},
-    {R"(child="P3" threshold="0.97" search)", R"(child="P3" threshold="0.9" search)", "Compressor/Pipeline/Node[id=P4]@threshold"},
-    {R"(search="first" lock="false" cache="true" orderCache="false")", R"(search="best" lock="false" cache="true" orderCache="false")",
-     "Compressor/Pipeline/Node[id=P4]@search"},
-    {R"(search="first" lock="false" cache="true" orderCache="false")", R"(search="first" lock="true" cache="true" orderCache="false")",
-     "Compressor/Pipeline/Node[id=P4]@lock"},
+    {R"(child="P3" threshold="0.97" search)", R"(child="P3" threshold="0.9" search)",
+     "Compressor/Pipeline/Node[id=P4]@threshold"},
+    {R"(search="first" lock="false" cache="true" orderCache="false")",
+     R"(search="best" lock="false" cache="true" orderCache="false")", "Compressor/Pipeline/Node[id=P4]@search"},
+    {R"(search="first" lock="false" cache="true" orderCache="false")",
+     R"(search="first" lock="true" cache="true" orderCache="false")", "Compressor/Pipeline/Node[id=P4]@lock"},
     {R"(lock="false" cache="true" orderCache="false")", R"(lock="false" cache="false" orderCache="false")",
      "Compressor/Pipeline/Node[id=P4]@cache"},
     {R"(orderCache="false" rotate)", R"(orderCache="true" rotate)", "Compressor/Pipeline/Node[id=P4]@orderCache"},
@@ -81,7 +82,8 @@ const Change kChanges[] = {
     {R"(mirror="false")", R"(mirror="true")", "Compressor/Pipeline/Node[id=P4]@mirror"},
     {R"(transform="auto")", R"(transform="identity")", "Compressor/Pipeline/Node[id=YCC]@transform"},
     {R"(<Output channels="1" target="P2"/><Output channels="2" target="I2"/>)",
-     R"(<Output channels="2" target="I2"/><Output channels="1" target="P2"/>)", "Compressor/Pipeline/Node[id=LC]/Output[1]@channels"},
+     R"(<Output channels="2" target="I2"/><Output channels="1" target="P2"/>)",
+     "Compressor/Pipeline/Node[id=LC]/Output[1]@channels"},
     {R"(bits="8")", R"(bits="10")", "Compressor/Pipeline/Node[id=P1]@bits"},
     {R"(name="first")", R"(name="start")", "Compressor/Stages/Stage[name=start]@name"},
     {R"(texels="10%")", R"(texels="20%")", "Compressor/Stages/Stage[name=first]@texels"},
@@ -90,12 +92,15 @@ const Change kChanges[] = {
     {R"(seed="1" lock="false")", R"(seed="1" lock="true")", "Compressor/Stages/Stage[name=first]@lock"},
     {R"(threshold="0.99")", R"(threshold="0.995")", "Compressor/Stages/Stage[name=first]@threshold"},
     {R"(threshold="0.98")", R"(threshold="0.985")", "Compressor/Stages/Stage[name=first]/Node[id=M]@threshold"},
-    {R"(threshold="0.98" search="first")", R"(threshold="0.98" search="none")", "Compressor/Stages/Stage[name=first]/Node[id=M]@search"},
-    {R"(search="first" lock="false" cache="true" orderCache="true")", R"(search="first" lock="true" cache="true" orderCache="true")",
+    {R"(threshold="0.98" search="first")", R"(threshold="0.98" search="none")",
+     "Compressor/Stages/Stage[name=first]/Node[id=M]@search"},
+    {R"(search="first" lock="false" cache="true" orderCache="true")",
+     R"(search="first" lock="true" cache="true" orderCache="true")",
      "Compressor/Stages/Stage[name=first]/Node[id=M]@lock"},
     {R"(lock="false" cache="true" orderCache="true")", R"(lock="false" cache="false" orderCache="true")",
      "Compressor/Stages/Stage[name=first]/Node[id=M]@cache"},
-    {R"(cache="true" orderCache="true")", R"(cache="true" orderCache="false")", "Compressor/Stages/Stage[name=first]/Node[id=M]@orderCache"},
+    {R"(cache="true" orderCache="true")", R"(cache="true" orderCache="false")",
+     "Compressor/Stages/Stage[name=first]/Node[id=M]@orderCache"},
     {R"(<Stage name="rest" texels="rest" order="random" seed="3"/>)",
      R"(<Stage name="rest" texels="rest" order="random" seed="3"><Node id="P3" cache="false"/></Stage>)",
      "Compressor/Stages/Stage[name=rest]/Node[id=P3]@id"},
@@ -143,7 +148,8 @@ class ResumeFingerprint : public ::testing::Test {
            std::uint64_t stopAfter, std::uint64_t interval = 1) {
     const std::vector<std::string> args = {in_, out};
     const std::string snapshots =
-        state.empty() ? std::string() : fmt::format("<StateBTF target=\"{}\" texels=\"{}\" seconds=\"0\"/>", state, interval);
+        state.empty() ? std::string()
+                      : fmt::format("<StateBTF target=\"{}\" texels=\"{}\" seconds=\"0\"/>", state, interval);
     const auto doc = test::CompressorDocument(body + snapshots, args);
     compress::CompressorConfig config = test::ParseCompressorConfig(doc, args);
     config.state.resume = resume;
@@ -207,7 +213,8 @@ TEST_F(ResumeFingerprint, SnapshotIntervalAndPathsMayChangeAndTheBytesStayTheSam
   Run(Replaced(cache), dir_.File("resumed.codeBTF"), dir_.File("elsewhere.stateBTF"), state_, 0, 1000);
   EXPECT_EQ(test::Slurp(dir_.File("resumed.codeBTF")), test::Slurp(dir_.File("whole.codeBTF")));
   for (std::string_view free : compress::ResumeFreeSettings()) {
-    EXPECT_EQ(compress::RunFingerprint(test::ParseCompressorConfig(test::CompressorDocument(kBody, {in_, "x"}), {in_, "x"}), "cpu")
+    EXPECT_EQ(compress::RunFingerprint(
+                  test::ParseCompressorConfig(test::CompressorDocument(kBody, {in_, "x"}), {in_, "x"}), "cpu")
                   .find(std::string(free) + " ="),
               std::string::npos);
   }

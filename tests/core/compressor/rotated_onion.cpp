@@ -42,8 +42,9 @@ RotatedOnion WriteRotatedOnion(const std::string& path, std::uint32_t width, std
   for (std::uint64_t t = 0; t < texels; ++t) {
     const auto kind = static_cast<std::uint32_t>(t % kinds);
     // Every rotation and both mirror states turn up; the first texel of each kind is plain.
-    const mlvq::Symmetry s = t < kinds ? mlvq::Symmetry{}
-                                       : mlvq::Symmetry{static_cast<std::uint32_t>((t * 5) % counts[0]), (t / kinds) % 2 == 1};
+    const mlvq::Symmetry s =
+        t < kinds ? mlvq::Symmetry{}
+                  : mlvq::Symmetry{static_cast<std::uint32_t>((t * 5) % counts[0]), (t / kinds) % 2 == 1};
     r.kinds.push_back(kind);
     r.symmetries.push_back(s);
     const auto source = mlvq::SourceSamples(counts, 0, s);

@@ -12,8 +12,8 @@ namespace btf::test {
 
 struct RotatedOnion {
   SyntheticOnion onion;
-  std::vector<std::uint32_t> kinds;         // per texel: which base function
-  std::vector<mlvq::Symmetry> symmetries;   // per texel: the base function read through this
+  std::vector<std::uint32_t> kinds;        // per texel: which base function
+  std::vector<mlvq::Symmetry> symmetries;  // per texel: the base function read through this
 };
 
 // width x height texels, 3 channels; texels 0..kinds-1 hold the base functions as they are (fixed

@@ -1,8 +1,8 @@
 // One material in shards (compress/shards.h): --seed-only, --shard i/N and merge against the
 // whole run on a synthetic onion: one shard gives the whole run's bytes, N shards are
 // deterministic and keep the quality, dedup is exact, and merges of the wrong shards fail clearly.
-#include "compress/compressor.h"
 #include "compress/shards.h"
+#include "compress/compressor.h"
 
 #include "btfcut/errors.h"
 #include "btfcut/formats/code_btf.h"
@@ -65,8 +65,9 @@ compress::CompressionResult CompressCpu(const compress::CompressorConfig& config
 }
 
 // Seed (unless `seed` is empty: each shard runs it), N shards, merge into `out`.
-compress::CompressionResult Sharded(const test::TempDir& dir, const std::string& in, const std::string& out, std::uint32_t count,
-                                    bool useSeed, bool deduplicate = false, const std::string& body = Body()) {
+compress::CompressionResult Sharded(const test::TempDir& dir, const std::string& in, const std::string& out,
+                                    std::uint32_t count, bool useSeed, bool deduplicate = false,
+                                    const std::string& body = Body()) {
   const std::string seed = dir.File("seed.stateBTF");
   if (useSeed) {
     compress::CompressorConfig c = Config(in, seed, body);
@@ -144,7 +145,8 @@ TEST(Shards, DeduplicationIsExactAndSmaller) {
   const auto plain = Sharded(dir, in, dir.File("plain.codeBTF"), 3, true, false, body);
   const auto joined = Sharded(dir, in, dir.File("joined.codeBTF"), 3, true, true, body);
   EXPECT_LT(joined.codeBtfBytes, plain.codeBtfBytes);
-  const format::CodeBtf a = format::ReadCodeBtf(dir.File("plain.codeBTF")), b = format::ReadCodeBtf(dir.File("joined.codeBTF"));
+  const format::CodeBtf a = format::ReadCodeBtf(dir.File("plain.codeBTF")),
+                        b = format::ReadCodeBtf(dir.File("joined.codeBTF"));
   mlvq::TexelDecoder da(a, "plain"), db(b, "joined");
   std::vector<float> va(da.ValuesPerTexel()), vb(db.ValuesPerTexel());
   for (std::uint32_t y = 0; y < 9; ++y) {
@@ -162,8 +164,10 @@ TEST(Shards, MergeRefusesMissingRepeatedOrForeignShards) {
   const std::string in = dir.File("in.onionBTF");
   WriteVariedOnion(in, 8);
   Sharded(dir, in, dir.File("ok.codeBTF"), 3, true);
-  const std::string s0 = dir.File("shard0of3.stateBTF"), s1 = dir.File("shard1of3.stateBTF"), s2 = dir.File("shard2of3.stateBTF");
-  const auto expectFailure = [&](const std::vector<std::string>& shards, const std::string& field, const std::string& body = Body()) {
+  const std::string s0 = dir.File("shard0of3.stateBTF"), s1 = dir.File("shard1of3.stateBTF"),
+                    s2 = dir.File("shard2of3.stateBTF");
+  const auto expectFailure = [&](const std::vector<std::string>& shards, const std::string& field,
+                                 const std::string& body = Body()) {
     compress::CpuBackend cpu;
     const std::string out = dir.File("bad.codeBTF");
     try {
@@ -194,7 +198,9 @@ TEST(Shards, TheExecutableSeedsShardsAndMerges) {
   const std::string config = dir.File("c.xml");
   std::ofstream(config) << "<BTFCut version=\"1.0\"><Compressor><OnionBTF><Source>BTFCUT_ARG1</Source></OnionBTF>"
                         << "<Compute backend=\"cpu\"/>" << Body() << "</Compressor></BTFCut>";
-  const auto run = [&](const std::string& args) { return test::RunTool("compressor", args + " --quiet", dir.Path().string()); };
+  const auto run = [&](const std::string& args) {
+    return test::RunTool("compressor", args + " --quiet", dir.Path().string());
+  };
   ASSERT_EQ(run(fmt::format("{} {} {}", config, in, dir.File("whole.codeBTF"))).exitCode, 0);
   ASSERT_EQ(run(fmt::format("{} {} {} --seed-only", config, in, dir.File("seed.stateBTF"))).exitCode, 0);
   std::string shards;
@@ -205,7 +211,8 @@ TEST(Shards, TheExecutableSeedsShardsAndMerges) {
     shards += " " + shard;
   }
   // The merge finds the input through the shards; --deduplicate is accepted.
-  const auto merged = run(fmt::format("merge {}{} {} --deduplicate --report {}", config, shards, dir.File("m.codeBTF"), dir.File("m.json")));
+  const auto merged = run(fmt::format("merge {}{} {} --deduplicate --report {}", config, shards, dir.File("m.codeBTF"),
+                                      dir.File("m.json")));
   ASSERT_EQ(merged.exitCode, 0) << merged.err;
   EXPECT_NE(test::Slurp(dir.File("m.json")).find("\"rows_joined\""), std::string::npos);
   EXPECT_GT(format::ReadCodeBtf(dir.File("m.codeBTF")).codebooks.size(), 0u);
@@ -213,9 +220,12 @@ TEST(Shards, TheExecutableSeedsShardsAndMerges) {
   const auto bad = run(fmt::format("{} {} {} --shard 2/2", config, in, dir.File("x.stateBTF")));
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_NE(bad.err.find("0 <= i < N"), std::string::npos) << bad.err;
-  EXPECT_EQ(run(fmt::format("{} {} {} --seed {}", config, in, dir.File("x.stateBTF"), dir.File("seed.stateBTF"))).exitCode, 2);
+  EXPECT_EQ(
+      run(fmt::format("{} {} {} --seed {}", config, in, dir.File("x.stateBTF"), dir.File("seed.stateBTF"))).exitCode,
+      2);
   // A shard cannot start from a state that is not a seed.
-  const auto notSeed = run(fmt::format("{} {} {} --shard 0/2 --seed {}", config, in, dir.File("x.stateBTF"), dir.File("s1.stateBTF")));
+  const auto notSeed =
+      run(fmt::format("{} {} {} --shard 0/2 --seed {}", config, in, dir.File("x.stateBTF"), dir.File("s1.stateBTF")));
   EXPECT_EQ(notSeed.exitCode, 1);
   EXPECT_NE(notSeed.err.find("s1.stateBTF"), std::string::npos) << notSeed.err;
 }

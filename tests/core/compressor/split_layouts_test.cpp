@@ -27,7 +27,8 @@ TEST(SplitLayouts, BundledConfigsSeparateAtTheirLevelAndDecode) {
   for (std::uint32_t k = 1; k <= 4; ++k) {
     const std::string out = dir.File(fmt::format("split{}d.codeBTF", k));
     const test::ToolResult r = test::RunTool(
-        "compressor", fmt::format("{}/configs/compress_split{}d.xml '{}' '{}' --quiet", DataDir(), k, dir.File("in.onionBTF"), out),
+        "compressor",
+        fmt::format("{}/configs/compress_split{}d.xml '{}' '{}' --quiet", DataDir(), k, dir.File("in.onionBTF"), out),
         dir.Path().string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const format::CodeBtf code = format::ReadCodeBtf(out);

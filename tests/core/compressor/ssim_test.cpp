@@ -33,7 +33,8 @@ mlvq::NodeLayout OneChannel() {
   return n;
 }
 
-SearchResult CompareOne(CompareUnit& unit, const Window& w, std::uint64_t samples, const std::vector<float>& candidate) {
+SearchResult CompareOne(CompareUnit& unit, const Window& w, std::uint64_t samples,
+                        const std::vector<float>& candidate) {
   const Task task[1] = {{0}};
   auto prepared = unit.Prepare(w, OneChannel(), samples, task);
   std::vector<SearchResult> results(1);
@@ -75,7 +76,8 @@ TEST(Ssim, MatchesABruteForceWindowOnRandomData) {
   std::uniform_real_distribution<float> value(0.0f, 1.0f);
   std::vector<float> weights(9), x(9 * 4);
   float sum = 0;
-  for (int t = 0; t < 9; ++t) sum += weights[t] = static_cast<float>(std::exp(-((t % 3 - 1) * (t % 3 - 1) + (t / 3 - 1) * (t / 3 - 1)) / 4.5));
+  for (int t = 0; t < 9; ++t)
+    sum += weights[t] = static_cast<float>(std::exp(-((t % 3 - 1) * (t % 3 - 1) + (t / 3 - 1) * (t / 3 - 1)) / 4.5));
   for (auto& w : weights) w /= sum;
   for (auto& v : x) v = value(random);
   std::vector<float> y(4);

@@ -3,9 +3,9 @@
 // texels (every stage, stage boundaries included) and a real compressor process killed mid-run.
 #include "btfcut/formats/state_btf.h"
 
+#include "btfcut/errors.h"
 #include "compress/compressor.h"
 #include "compress/pipeline.h"
-#include "btfcut/errors.h"
 #include "support/corrupted_copies.h"
 #include "support/run_tool.h"
 #include "support/temp_dir.h"
@@ -35,7 +35,8 @@ std::string StagedBody(const std::string& state, std::uint64_t interval = 1,
   <Stage name="random" texels="20" order="random" seed="5"><Node id="P3" orderCache="true"/><Node id="I1" orderCache="true"/></Stage>
   <Stage name="locked" texels="rest" order="sequential" lock="true"><Node id="I1" lock="false"/></Stage>
 </Stages><WindowManager><Window size="3"/></WindowManager>)" +
-         (state.empty() ? std::string() : fmt::format("<StateBTF target=\"{}\" texels=\"{}\" seconds=\"0\"/>", state, interval));
+         (state.empty() ? std::string()
+                        : fmt::format("<StateBTF target=\"{}\" texels=\"{}\" seconds=\"0\"/>", state, interval));
 }
 
 using Stop = test::StopRun;
@@ -43,7 +44,7 @@ using Stop = test::StopRun;
 // Compresses `in` into `out`; a non-zero `stopAfter` stops (as a kill would) after that many
 // texels, when the snapshot of the last one is already written.
 void CompressRun(const std::string& in, const std::string& out, const std::string& state, const std::string& resume,
-         std::uint64_t stopAfter, const std::string& pipeline = test::Hfm10Pipeline(0.97)) {
+                 std::uint64_t stopAfter, const std::string& pipeline = test::Hfm10Pipeline(0.97)) {
   const std::vector<std::string> args = {in, out};
   // A run that will stop snapshots after every texel, so its last snapshot is exactly at the
   // stop; a run to the end snapshots rarely (each snapshot is an fsync).
@@ -125,7 +126,9 @@ TEST(StateBtf, AResumeOfAnotherRunIsRefused) {
   // Another threshold: the refusal names the setting and both values.
   const std::vector<std::string> args = {in, dir.File("b.codeBTF")};
   const auto doc = test::CompressorDocument(
-      test::Hfm10Pipeline(0.9) + "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>", args);
+      test::Hfm10Pipeline(0.9) +
+          "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>",
+      args);
   compress::CompressorConfig config = test::ParseCompressorConfig(doc, args);
   config.state.resume = state;
   compress::CpuBackend cpu;
@@ -134,8 +137,9 @@ TEST(StateBtf, AResumeOfAnotherRunIsRefused) {
     ADD_FAILURE() << "resumed a foreign state";
   } catch (const DataError& e) {
     EXPECT_NE(std::string(e.what()).find("another run"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("Compressor/Pipeline/Node[id=P4]@threshold: '0.97' in the snapshot, '0.9' now"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("Compressor/Pipeline/Node[id=P4]@threshold: '0.97' in the snapshot, '0.9' now"),
+        std::string::npos)
         << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(dir.File("b.codeBTF")));
@@ -149,7 +153,9 @@ TEST(StateBtf, KilledCompressorProcessResumesToTheSameBytes) {
   std::ofstream(config) << "<BTFCut version=\"1.0\"><Compressor><Compute backend=\"cpu\"/>" << StagedBody("")
                         << "<StateBTF texels=\"10\" seconds=\"0\"/></Compressor></BTFCut>\n";
   const std::string common = "'" + config + "' '" + in + "' ";
-  ASSERT_EQ(test::RunTool("compressor", common + "'" + dir.File("whole.codeBTF") + "' --quiet", dir.Path().string()).exitCode, 0);
+  ASSERT_EQ(
+      test::RunTool("compressor", common + "'" + dir.File("whole.codeBTF") + "' --quiet", dir.Path().string()).exitCode,
+      0);
   // Start a real process that snapshots after every texel, kill -9 it once a few snapshots
   // exist, at a time that varies from run to run, then resume from whatever it left.
   const std::string state = dir.File("s.stateBTF");
@@ -178,11 +184,13 @@ TEST(StateBtf, BtfinfoSummarisesASnapshot) {
   const std::string in = dir.File("in.onionBTF");
   test::WriteSyntheticOnion(in, 8, 8, kCounts);
   const std::string config = dir.File("c.xml");
-  std::ofstream(config) << "<BTFCut version=\"1.0\"><Compressor><Compute backend=\"cpu\"/>" << test::Hfm10Pipeline(0.9)
-                        << "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>"
-                        << "<StateBTF texels=\"10\" seconds=\"0\"/></Compressor></BTFCut>\n";
+  std::ofstream(config)
+      << "<BTFCut version=\"1.0\"><Compressor><Compute backend=\"cpu\"/>" << test::Hfm10Pipeline(0.9)
+      << "<Stages><Stage texels=\"rest\"/></Stages><WindowManager><Window size=\"3\"/></WindowManager>"
+      << "<StateBTF texels=\"10\" seconds=\"0\"/></Compressor></BTFCut>\n";
   const std::string state = dir.File("s.stateBTF");
-  ASSERT_EQ(test::RunTool("compressor", fmt::format("'{}' '{}' '{}' --state '{}' --quiet", config, in, dir.File("o.codeBTF"), state),
+  ASSERT_EQ(test::RunTool("compressor",
+                          fmt::format("'{}' '{}' '{}' --state '{}' --quiet", config, in, dir.File("o.codeBTF"), state),
                           dir.Path().string())
                 .exitCode,
             0);

@@ -4,8 +4,8 @@
 
 #include "compress/compressor.h"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <numbers>
 
 namespace btf::test {
@@ -20,7 +20,8 @@ SyntheticOnion WriteSyntheticOnion(const std::string& path, std::uint32_t width,
   h.material.width = width;
   h.material.height = height;
   const char* names[] = {"R", "G", "B"};
-  for (std::uint32_t c = 0; c < channels; ++c) h.material.channelNames.push_back(channels == 3 ? names[c] : fmt::format("band{}", c));
+  for (std::uint32_t c = 0; c < channels; ++c)
+    h.material.channelNames.push_back(channels == 3 ? names[c] : fmt::format("band{}", c));
   h.material.colorSpace = channels == 3 ? "linear-rec709" : "spectral";
   h.material.dynamicRange = hdr ? DynamicRange::kHdr : DynamicRange::kLdr;
   h.encoding.type = SampleType::kF32;
@@ -44,7 +45,8 @@ SyntheticOnion WriteSyntheticOnion(const std::string& path, std::uint32_t width,
         for (std::uint32_t e = 0; e < counts[1]; ++e)
           for (std::uint32_t al = 0; al < counts[2]; ++al)
             for (std::uint32_t b = 0; b < counts[3]; ++b) {
-              const double lobe = 0.25 + 0.7 * std::cos(h.discretization.alphas[al]) * std::cos(h.discretization.betas[b]) *
+              const double lobe = 0.25 + 0.7 * std::cos(h.discretization.alphas[al]) *
+                                             std::cos(h.discretization.betas[b]) *
                                              (0.8 + 0.2 * std::cos(h.discretization.viewElevations[e]));
               for (std::uint32_t c = 0; c < channels; ++c) {
                 double v = lobe * albedo[kind][c % 3] * (1.0 + 0.05 * (c / 3));
@@ -66,7 +68,8 @@ config::Document CompressorDocument(const std::string& body, const std::vector<s
   return config::Document::Parse(xml, "test.xml", config::Markers::FromEnvironment(args));
 }
 
-compress::CompressorConfig ParseCompressorConfig(const config::Document& document, const std::vector<std::string>& args) {
+compress::CompressorConfig ParseCompressorConfig(const config::Document& document,
+                                                 const std::vector<std::string>& args) {
   const config::Node root = document.Tool("Compressor");
   compress::CompressorConfig c = compress::ReadCompressorConfig(root, args);
   root.CheckAllUsed();
@@ -96,7 +99,8 @@ std::string BlockHfm10Pipeline(double threshold, const std::string& attributes) 
   std::string p = Hfm10Pipeline(threshold);
   for (const std::string from : {"type=\"SSIMScaling\"", "type=\"SSIM\""}) {
     const std::string to = (from == "type=\"SSIM\"" ? "type=\"BlockSSIM\"" : "type=\"BlockSSIMScaling\"") + attributes;
-    for (std::size_t at = p.find(from); at != std::string::npos; at = p.find(from, at + to.size())) p.replace(at, from.size(), to);
+    for (std::size_t at = p.find(from); at != std::string::npos; at = p.find(from, at + to.size()))
+      p.replace(at, from.size(), to);
   }
   return p;
 }

@@ -2,9 +2,9 @@
 // times one smooth angular function), and configs built from XML text, for the Compressor tests.
 #pragma once
 
-#include "compress/compressor_config.h"
 #include "btfcut/config/config.h"
 #include "btfcut/formats/onion_btf.h"
+#include "compress/compressor_config.h"
 
 #include <string>
 #include <vector>
@@ -25,7 +25,8 @@ SyntheticOnion WriteSyntheticOnion(const std::string& path, std::uint32_t width,
 
 // A <BTFCut><Compressor> document from `body` (the children of <Compressor>).
 config::Document CompressorDocument(const std::string& body, const std::vector<std::string>& args);
-compress::CompressorConfig ParseCompressorConfig(const config::Document& document, const std::vector<std::string>& args);
+compress::CompressorConfig ParseCompressorConfig(const config::Document& document,
+                                                 const std::vector<std::string>& args);
 
 // The hfm10 pipeline inline, with every threshold set to `threshold`; the luminance branch
 // compares with SSIM range `luminanceRange` (HDR: LogLuv's L moves 1/256 per stop).

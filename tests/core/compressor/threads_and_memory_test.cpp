@@ -4,9 +4,9 @@
 // run on the pool's workers (their thresholds: 65,536 values per call, 4 projection chunks).
 #include "compress/compressor.h"
 
-#include "compress/pipeline.h"
 #include "btfcut/errors.h"
 #include "btfcut/util/thread_pool.h"
+#include "compress/pipeline.h"
 #include "support/run_tool.h"
 #include "support/temp_dir.h"
 #include "test_data.h"
@@ -42,12 +42,13 @@ struct Outcome {
 };
 
 Outcome CompressOn(unsigned threads, const test::TempDir& dir, const std::string& name,
-               const std::function<void(compress::Pipeline&, std::uint64_t)>& afterTexel = {}) {
+                   const std::function<void(compress::Pipeline&, std::uint64_t)>& afterTexel = {}) {
   const std::vector<std::string> args = {dir.File("in.onionBTF"), dir.File(name)};
   const auto doc = test::CompressorDocument(IndexedBody(), args);
   util::SetThreads(threads);
   compress::CpuBackend cpu;
-  const compress::CompressionResult r = compress::Compress(test::ParseCompressorConfig(doc, args), cpu, nullptr, afterTexel);
+  const compress::CompressionResult r =
+      compress::Compress(test::ParseCompressorConfig(doc, args), cpu, nullptr, afterTexel);
   util::SetThreads(0);
   return {test::Slurp(args[1]), r.meanSsim};
 }
@@ -98,15 +99,17 @@ TEST(MemoryBudget, BelowWhatMustStayResidentTheRunStopsNamingTheBudget) {
   const std::string config = dir.File("compress.xml");
   std::ofstream(config) << "<BTFCut version=\"1.0\"><Compressor><OnionBTF><Source>BTFCUT_ARG1</Source></OnionBTF>"
                         << "<Compute backend=\"cpu\"/>" << IndexedBody() << "</Compressor></BTFCut>\n";
-  const test::ToolResult r = test::RunTool(
-      "compressor", fmt::format("'{}' '{}' '{}' --quiet --memory-budget 1MiB", config, input, output), dir.Path().string());
+  const test::ToolResult r =
+      test::RunTool("compressor", fmt::format("'{}' '{}' '{}' --quiet --memory-budget 1MiB", config, input, output),
+                    dir.Path().string());
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.err.find("memory budget exceeded"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--memory-budget"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(output));
   // A budget that is not a size is a usage error naming the option.
-  const test::ToolResult bad = test::RunTool(
-      "compressor", fmt::format("'{}' '{}' '{}' --quiet --memory-budget lots", config, input, output), dir.Path().string());
+  const test::ToolResult bad =
+      test::RunTool("compressor", fmt::format("'{}' '{}' '{}' --quiet --memory-budget lots", config, input, output),
+                    dir.Path().string());
   EXPECT_NE(bad.exitCode, 0);
   EXPECT_NE(bad.err.find("--memory-budget"), std::string::npos) << bad.err;
 }
@@ -133,9 +136,10 @@ TEST(ThreadPool, EveryIndexOnceAndTheFirstExceptionRethrown) {
     }
   });
   EXPECT_EQ(inner.load(), 60);
-  EXPECT_THROW(pool.ParallelFor(100, [](std::size_t begin, std::size_t) {
-                 if (begin > 0) throw DataError("f", "field", "piece failed");
-               }),
+  EXPECT_THROW(pool.ParallelFor(100,
+                                [](std::size_t begin, std::size_t) {
+                                  if (begin > 0) throw DataError("f", "field", "piece failed");
+                                }),
                DataError);
   // The pool still works after a failed job.
   std::atomic<std::size_t> sum{0};

@@ -219,9 +219,11 @@ TEST_F(BonnFiles, CropKeepsTheWindow) {
   const std::size_t spt = m.views.size() * m.lights.size() * 3;
   // FMF with (texel, channel) rows and PVF with (texel, channel) components exercise the window
   // on a factor whose rows pair texels with channels.
-  for (const auto& [variant, directionsInU] :
-       {std::pair{synth::BonnVariant::kDfmf, true}, {synth::BonnVariant::kFmf, false},
-        {synth::BonnVariant::kPvf, true}, {synth::BonnVariant::kPvf, false}, {synth::BonnVariant::kBdi, true}}) {
+  for (const auto& [variant, directionsInU] : {std::pair{synth::BonnVariant::kDfmf, true},
+                                               {synth::BonnVariant::kFmf, false},
+                                               {synth::BonnVariant::kPvf, true},
+                                               {synth::BonnVariant::kPvf, false},
+                                               {synth::BonnVariant::kBdi, true}}) {
     synth::BonnOptions options;
     options.variant = variant;
     options.scalarBytes = 4;
@@ -237,8 +239,8 @@ TEST_F(BonnFiles, CropKeepsTheWindow) {
     for (std::size_t y = 0; y < 4; ++y)
       for (std::size_t x = 0; x < 5; ++x)
         for (std::size_t s = 0; s < spt; ++s)
-          worst = std::max(worst, double(std::abs(decoded[(y * 5 + x) * spt + s] -
-                                                  truth[((y + 3) * 8 + x + 2) * spt + s])));
+          worst = std::max(worst,
+                           double(std::abs(decoded[(y * 5 + x) * spt + s] - truth[((y + 3) * 8 + x + 2) * spt + s])));
     // BDI stores halves: 2^-11 relative to samples below 1 (measured 2.9e-4); DFMF here floats.
     EXPECT_LT(worst, 1e-3) << static_cast<int>(variant) << " directions in U " << directionsInU;
   }
@@ -324,8 +326,8 @@ TEST_F(BonnFiles, RotationsOfThreeOrNineFloats) {
     three.insert(three.end(), at, at + 12);
   }
   three.insert(three.end(), bytes.begin() + static_cast<std::ptrdiff_t>(rotations + 72), bytes.end());
-  std::ofstream(dir_ / "rot3.btf", std::ios::binary).write(reinterpret_cast<const char*>(three.data()),
-                                                           static_cast<std::streamsize>(three.size()));
+  std::ofstream(dir_ / "rot3.btf", std::ios::binary)
+      .write(reinterpret_cast<const char*>(three.data()), static_cast<std::streamsize>(three.size()));
   const bonn::DfmfFile nine = bonn::ReadDfmf(file.string());
   const bonn::DfmfFile fewer = bonn::ReadDfmf((dir_ / "rot3.btf").string());
   ASSERT_EQ(nine.header.rotations.size(), 2u);
@@ -419,8 +421,8 @@ TEST_F(BonnFiles, ExecutablesWithTheBundledConfig) {
   for (const char* variant : {"dfmf", "bdi"}) {
     const fs::path file = dir_ / (std::string(variant) + ".btf"), out = dir_ / (std::string(variant) + ".tempBTF");
     const auto synth = btf::test::RunTool(
-        "synthesizer", fmt::format("'{}/materials/ubo2014_dome.xml' --bonn {} --components 24 '{}'", data, variant,
-                                   file.string()),
+        "synthesizer",
+        fmt::format("'{}/materials/ubo2014_dome.xml' --bonn {} --components 24 '{}'", data, variant, file.string()),
         dir_.string());
     ASSERT_EQ(synth.exitCode, 0) << synth.err;
     const auto run = btf::test::RunTool(
@@ -438,11 +440,10 @@ TEST_F(BonnFiles, ExecutablesWithTheBundledConfig) {
       EXPECT_LE(d.elevation, 75.0 * std::numbers::pi / 180 + 1e-6);
     }
   }
-  const auto bad = btf::test::RunTool(
-      "preprocessor",
-      fmt::format("'{}/configs/preprocess_bonn.xml' '{}' '{}'", data, (dir_ / "missing.btf").string(),
-                  (dir_ / "x.tempBTF").string()),
-      dir_.string());
+  const auto bad = btf::test::RunTool("preprocessor",
+                                      fmt::format("'{}/configs/preprocess_bonn.xml' '{}' '{}'", data,
+                                                  (dir_ / "missing.btf").string(), (dir_ / "x.tempBTF").string()),
+                                      dir_.string());
   EXPECT_EQ(bad.exitCode, 1);
   EXPECT_NE(bad.err.find("missing.btf"), std::string::npos) << bad.err;
 }

@@ -4,8 +4,8 @@
 
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/temp_btf.h"
-#include "btfcut/geometry/onion_slices.h"
 #include "btfcut/geometry/coordinates.h"
+#include "btfcut/geometry/onion_slices.h"
 
 #include <cmath>
 #include <cstring>

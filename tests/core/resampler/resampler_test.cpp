@@ -42,8 +42,8 @@ Errors CompareWithTruth(const std::string& path, const test::AnalyticBtf& spec) 
   const double limit = 75.0 * geometry::kPi / 180.0 + 1e-9;
   double sum = 0, sumTruth = 0, worst = 0;
   std::size_t n = 0;
-  test::ForEachOnionValue(path, [&](const geometry::Spherical& view, const geometry::Spherical& light,
-                                    std::uint64_t t, std::uint32_t c, float value) {
+  test::ForEachOnionValue(path, [&](const geometry::Spherical& view, const geometry::Spherical& light, std::uint64_t t,
+                                    std::uint32_t c, float value) {
     if (view.elevation > limit || light.elevation > limit) return;
     const double truth = spec.value(view, light, t, c);
     const double error = double{value} - truth;

@@ -21,8 +21,8 @@ constexpr double kDegree = geometry::kPi / 180.0;
 // btflib's dome 1: ten rings, azimuths wrapped into [-180, 180) degrees by btflib and back into
 // [0, 360) by our reader.
 std::vector<SphericalDirection> Dome151() {
-  const double rings[][3] = {{0, 1, 0},     {11, 6, 15},    {23.5, 12, 0}, {30, 12, 15}, {37.5, 12, 0},
-                             {45, 18, 0},   {52.5, 18, 7.5}, {60, 24, 0},  {67.5, 24, 7.5}, {75, 24, 0}};
+  const double rings[][3] = {{0, 1, 0},   {11, 6, 15},     {23.5, 12, 0}, {30, 12, 15},    {37.5, 12, 0},
+                             {45, 18, 0}, {52.5, 18, 7.5}, {60, 24, 0},   {67.5, 24, 7.5}, {75, 24, 0}};
   std::vector<SphericalDirection> directions;
   for (const auto& ring : rings) {
     for (int i = 0; i < static_cast<int>(ring[1]); ++i) {
@@ -64,12 +64,12 @@ struct Bands {
 
 Bands Compare(const std::string& path, const test::AnalyticBtf& spec) {
   Bands bands;
-  test::ForEachOnionValue(path, [&](const geometry::Spherical& view, const geometry::Spherical& light,
-                                    std::uint64_t t, std::uint32_t c, float value) {
+  test::ForEachOnionValue(path, [&](const geometry::Spherical& view, const geometry::Spherical& light, std::uint64_t t,
+                                    std::uint32_t c, float value) {
     if (view.elevation > 75 * kDegree + 1e-9 || light.elevation > 75 * kDegree + 1e-9) return;
-    Band& band = (view.elevation <= 15 * kDegree && light.elevation <= 15 * kDegree) ? bands.pole
+    Band& band = (view.elevation <= 15 * kDegree && light.elevation <= 15 * kDegree)   ? bands.pole
                  : (view.elevation >= 60 * kDegree || light.elevation >= 60 * kDegree) ? bands.grazing
-                                                                                        : bands.middle;
+                                                                                       : bands.middle;
     const double truth = spec.value(view, light, t, c);
     band.Add(double{value} - truth, truth);
   });
@@ -92,8 +92,7 @@ Bands ResampleAndCompare(const test::TempDir& dir, const test::AnalyticBtf& spec
                                    {"grazing", bands.grazing},
                                    {"middle", bands.middle}}) {
     std::cout << "[151x151 " << (type == InterpolatorType::kNearest ? "nearest" : "rbf") << "] " << name << ": "
-              << band.count << " values, relative RMS " << band.RelativeRms() << ", max |error| " << band.worst
-              << "\n";
+              << band.count << " values, relative RMS " << band.RelativeRms() << ", max |error| " << band.worst << "\n";
   }
   return bands;
 }

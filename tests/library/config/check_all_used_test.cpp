@@ -43,8 +43,7 @@ TEST(ConfigCheckAllUsed, UnknownElementIsReported) {
 }
 
 TEST(ConfigCheckAllUsed, UnreadToolIsAnUnknownElementOfTheRoot) {
-  const Document document =
-      Document::Parse(Config("  <Preprocessor/>\n  <Resampler/>\n"), "r.xml", TestMarkers());
+  const Document document = Document::Parse(Config("  <Preprocessor/>\n  <Resampler/>\n"), "r.xml", TestMarkers());
   document.Tool("Preprocessor");
   EXPECT_EQ(ConfigErrorOf([&] { document.Root().CheckAllUsed(); }).message,
             "r.xml:4: unknown element <Resampler> in <BTFCut> (known here: Preprocessor)");
@@ -57,8 +56,7 @@ TEST(ConfigCheckAllUsed, NothingReadSaysSo) {
 }
 
 TEST(ConfigCheckAllUsed, UnreadTextIsReported) {
-  const Document document =
-      Document::Parse(Config("  <Window size=\"3\">oops</Window>\n"), "w.xml", TestMarkers());
+  const Document document = Document::Parse(Config("  <Window size=\"3\">oops</Window>\n"), "w.xml", TestMarkers());
   document.Root().Child("Window").Get<int>("size");
   EXPECT_TRUE(Contains(ConfigErrorOf([&] { document.Root().CheckAllUsed(); }).message,
                        "w.xml:3: unexpected text 'oops' in <Window>"));

@@ -20,8 +20,8 @@ class ConfigFiles {
   ConfigFiles() {
     const char* base = std::getenv("BTFCUT_TEMP_DIR");
     const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::path(base != nullptr && *base != '\0' ? base : ::testing::TempDir()) /
-           "config_test" / (std::string(test->test_suite_name()) + "." + test->name());
+    dir_ = std::filesystem::path(base != nullptr && *base != '\0' ? base : ::testing::TempDir()) / "config_test" /
+           (std::string(test->test_suite_name()) + "." + test->name());
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }

@@ -35,9 +35,8 @@ TEST(ConfigDocument, MissingToolNamesTheRoot) {
 }
 
 TEST(ConfigDocument, RejectsWrongRootElement) {
-  const auto error = ConfigErrorOf([] {
-    Document::Parse("<?xml version=\"1.0\"?>\n\n<Config version=\"1.0\"/>", "r.xml", TestMarkers());
-  });
+  const auto error = ConfigErrorOf(
+      [] { Document::Parse("<?xml version=\"1.0\"?>\n\n<Config version=\"1.0\"/>", "r.xml", TestMarkers()); });
   EXPECT_EQ(error.file, "r.xml");
   EXPECT_EQ(error.line, 3);
   EXPECT_TRUE(Contains(error.message, "root element is <Config>"));
@@ -45,19 +44,16 @@ TEST(ConfigDocument, RejectsWrongRootElement) {
 }
 
 TEST(ConfigDocument, RejectsMissingOrWrongVersion) {
-  auto error =
-      ConfigErrorOf([] { Document::Parse("<BTFCut>\n</BTFCut>", "v.xml", TestMarkers()); });
+  auto error = ConfigErrorOf([] { Document::Parse("<BTFCut>\n</BTFCut>", "v.xml", TestMarkers()); });
   EXPECT_EQ(error.message, "v.xml:1: <BTFCut> needs version=\"1.0\"");
-  error = ConfigErrorOf(
-      [] { Document::Parse("<BTFCut\n  version=\"2.0\"/>", "v.xml", TestMarkers()); });
+  error = ConfigErrorOf([] { Document::Parse("<BTFCut\n  version=\"2.0\"/>", "v.xml", TestMarkers()); });
   EXPECT_EQ(error.line, 2);
   EXPECT_TRUE(Contains(error.message, "unsupported config version \"2.0\""));
 }
 
 TEST(ConfigDocument, MalformedXmlNamesFileAndLine) {
   ConfigFiles files;
-  const std::string path =
-      files.Write("broken.xml", "<BTFCut version=\"1.0\">\n  <A>\n    <B>\n  </A>\n</BTFCut>\n");
+  const std::string path = files.Write("broken.xml", "<BTFCut version=\"1.0\">\n  <A>\n    <B>\n  </A>\n</BTFCut>\n");
   const auto error = ConfigErrorOf([&] { Document::Load(path, TestMarkers()); });
   EXPECT_EQ(error.file, path);
   EXPECT_EQ(error.line, 4);
@@ -67,10 +63,8 @@ TEST(ConfigDocument, MalformedXmlNamesFileAndLine) {
 TEST(ConfigDocument, RejectsEmptyDocumentAndSecondRoot) {
   auto error = ConfigErrorOf([] { Document::Parse("", "empty.xml", TestMarkers()); });
   EXPECT_TRUE(Contains(error.message, "empty.xml:1: malformed XML"));
-  error = ConfigErrorOf([] {
-    Document::Parse("<BTFCut version=\"1.0\"/>\n<BTFCut version=\"1.0\"/>", "two.xml",
-                    TestMarkers());
-  });
+  error = ConfigErrorOf(
+      [] { Document::Parse("<BTFCut version=\"1.0\"/>\n<BTFCut version=\"1.0\"/>", "two.xml", TestMarkers()); });
   EXPECT_EQ(error.line, 2);
   EXPECT_TRUE(Contains(error.message, "second root element"));
 }
@@ -81,9 +75,9 @@ TEST(ConfigDocument, MissingTopLevelFileIsAnIoError) {
 }
 
 TEST(ConfigDocument, ChildLookup) {
-  const Document document = Document::Parse(
-      Config("  <Tool>\n    <Stage n=\"1\"/>\n    <Stage n=\"2\"/>\n    <Window/>\n  </Tool>\n"),
-      "c.xml", TestMarkers());
+  const Document document =
+      Document::Parse(Config("  <Tool>\n    <Stage n=\"1\"/>\n    <Stage n=\"2\"/>\n    <Window/>\n  </Tool>\n"),
+                      "c.xml", TestMarkers());
   const Node tool = document.Tool("Tool");
   EXPECT_FALSE(tool.Child("Absent"));
   EXPECT_FALSE(tool.Child("Absent").Valid());
@@ -100,33 +94,30 @@ TEST(ConfigDocument, ChildLookup) {
 }
 
 TEST(ConfigDocument, TextIsTrimmedAndRequired) {
-  const Document document = Document::Parse(
-      Config("  <Source>\n    BTFCUT_TEMP_DIR/a.onionBTF\n  </Source>\n  <Size> 11 </Size>\n"
-             "  <Empty/>\n  <Bad>eleven</Bad>\n"),
-      "t.xml", TestMarkers());
+  const Document document =
+      Document::Parse(Config("  <Source>\n    BTFCUT_TEMP_DIR/a.onionBTF\n  </Source>\n  <Size> 11 </Size>\n"
+                             "  <Empty/>\n  <Bad>eleven</Bad>\n"),
+                      "t.xml", TestMarkers());
   const Node root = document.Root();
   EXPECT_EQ(root.Child("Source").Text(), "/scratch/tmp/a.onionBTF");
   EXPECT_EQ(root.Child("Size").TextAs<int>(), 11);
-  EXPECT_EQ(ConfigErrorOf([&] { root.Child("Empty").Text(); }).message,
-            "t.xml:7: <Empty> needs text content");
+  EXPECT_EQ(ConfigErrorOf([&] { root.Child("Empty").Text(); }).message, "t.xml:7: <Empty> needs text content");
   EXPECT_EQ(ConfigErrorOf([&] { root.Child("Bad").TextAs<int>(); }).message,
             "t.xml:8: text of <Bad>: expected an integer, got 'eleven'");
 }
 
 TEST(ConfigDocument, FailLocatesTheElement) {
   const Document document = Document::Parse(Config("  <X/>\n"), "f.xml", TestMarkers());
-  EXPECT_EQ(ConfigErrorOf([&] { document.Root().Child("X").Fail("is wrong"); }).message,
-            "f.xml:3: is wrong");
+  EXPECT_EQ(ConfigErrorOf([&] { document.Root().Child("X").Fail("is wrong"); }).message, "f.xml:3: is wrong");
 }
 
 TEST(ConfigDocument, EffectiveXmlIsMergedSubstitutedAndClean) {
   ConfigFiles files;
-  files.Write("parts/window.xml",
-              "<Window size=\"11\" stride=\"BTFCUT_ARG1\">\n  <Inner/>\n</Window>\n");
-  const std::string path = files.Write(
-      "main.xml", Config("  <!-- a comment -->\n  <Tool out=\"BTFCUT_TEMP_DIR/x\">\n"
-                         "    <Window src=\"parts/window.xml\" size=\"5\"/>\n"
-                         "    <Target>\n      BTFCUT_DATA_DIR/t\n    </Target>\n  </Tool>\n"));
+  files.Write("parts/window.xml", "<Window size=\"11\" stride=\"BTFCUT_ARG1\">\n  <Inner/>\n</Window>\n");
+  const std::string path =
+      files.Write("main.xml", Config("  <!-- a comment -->\n  <Tool out=\"BTFCUT_TEMP_DIR/x\">\n"
+                                     "    <Window src=\"parts/window.xml\" size=\"5\"/>\n"
+                                     "    <Target>\n      BTFCUT_DATA_DIR/t\n    </Target>\n  </Tool>\n"));
   const std::string xml = Document::Load(path, TestMarkers({"7"})).EffectiveXml();
   EXPECT_EQ(xml,
             "<?xml version=\"1.0\"?>\n"

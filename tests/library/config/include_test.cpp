@@ -20,9 +20,8 @@ TEST(ConfigInclude, NestedIncludesResolveRelativeToTheIncludingFile) {
   const std::string pipeline = files.Write("pipelines/full.xml",
                                            "<Pipeline mode=\"full\">\n  <Stage name=\"init\"/>\n  "
                                            "<Stage src=\"stages/quant.xml\"/>\n</Pipeline>\n");
-  const std::string main = files.Write(
-      "main.xml",
-      Config("  <Compressor>\n    <Pipeline src=\"pipelines/full.xml\"/>\n  </Compressor>\n"));
+  const std::string main =
+      files.Write("main.xml", Config("  <Compressor>\n    <Pipeline src=\"pipelines/full.xml\"/>\n  </Compressor>\n"));
 
   const Document document = Document::Load(main, TestMarkers());
   const Node pipelineNode = document.Tool("Compressor").RequiredChild("Pipeline");
@@ -44,10 +43,9 @@ TEST(ConfigInclude, NestedIncludesResolveRelativeToTheIncludingFile) {
 
 TEST(ConfigInclude, IncludingAttributesWinAndChildrenFollowTheIncludedOnes) {
   ConfigFiles files;
-  files.Write("window.xml",
-              "<Window size=\"11\" overlap=\"2\">\n  <Weights kind=\"flat\"/>\n</Window>\n");
-  const std::string main = files.Write(
-      "main.xml", Config("  <Window src=\"window.xml\" size=\"5\">\n    <Extra/>\n  </Window>\n"));
+  files.Write("window.xml", "<Window size=\"11\" overlap=\"2\">\n  <Weights kind=\"flat\"/>\n</Window>\n");
+  const std::string main =
+      files.Write("main.xml", Config("  <Window src=\"window.xml\" size=\"5\">\n    <Extra/>\n  </Window>\n"));
   const Document document = Document::Load(main, TestMarkers());
   const Node window = document.Root().Child("Window");
   EXPECT_EQ(window.Get<int>("size"), 5);
@@ -61,15 +59,13 @@ TEST(ConfigInclude, IncludingAttributesWinAndChildrenFollowTheIncludedOnes) {
 
 TEST(ConfigInclude, ErrorsInIncludedContentNameTheIncludedFile) {
   ConfigFiles files;
-  const std::string included =
-      files.Write("parts/input.xml", "<Input\n  gamma=\"2.2\"\n  scale=\"big\"/>\n");
+  const std::string included = files.Write("parts/input.xml", "<Input\n  gamma=\"2.2\"\n  scale=\"big\"/>\n");
   const std::string main = files.Write("main.xml", Config("  <Input src=\"parts/input.xml\"/>\n"));
   const Document document = Document::Load(main, TestMarkers());
   const Node input = document.Root().Child("Input");
   EXPECT_DOUBLE_EQ(input.Get<double>("gamma"), 2.2);
   const auto error = ConfigErrorOf([&] { input.Get<double>("scale"); });
-  EXPECT_EQ(error.message,
-            included + ":3: attribute 'scale' of <Input>: expected a number, got 'big'");
+  EXPECT_EQ(error.message, included + ":3: attribute 'scale' of <Input>: expected a number, got 'big'");
 }
 
 TEST(ConfigInclude, MalformedIncludedFileNamesItsOwnLine) {
@@ -85,8 +81,7 @@ TEST(ConfigInclude, MalformedIncludedFileNamesItsOwnLine) {
 TEST(ConfigInclude, RootNameMustMatchTheIncludingElement) {
   ConfigFiles files;
   files.Write("stages.xml", "<Stages/>\n");
-  const std::string main =
-      files.Write("main.xml", Config("  <Tool>\n    <Pipeline src=\"stages.xml\"/>\n  </Tool>\n"));
+  const std::string main = files.Write("main.xml", Config("  <Tool>\n    <Pipeline src=\"stages.xml\"/>\n  </Tool>\n"));
   const auto error = ConfigErrorOf([&] { Document::Load(main, TestMarkers()); });
   EXPECT_EQ(error.file, main);
   EXPECT_EQ(error.line, 4);
@@ -96,8 +91,8 @@ TEST(ConfigInclude, RootNameMustMatchTheIncludingElement) {
 
 TEST(ConfigInclude, MissingFileIsAnErrorAtTheInclude) {
   ConfigFiles files;
-  const std::string main = files.Write(
-      "main.xml", Config("  <Tool>\n    <Pipeline\n      src=\"nope/p.xml\"/>\n  </Tool>\n"));
+  const std::string main =
+      files.Write("main.xml", Config("  <Tool>\n    <Pipeline\n      src=\"nope/p.xml\"/>\n  </Tool>\n"));
   const auto error = ConfigErrorOf([&] { Document::Load(main, TestMarkers()); });
   EXPECT_EQ(error.file, main);
   EXPECT_EQ(error.line, 5);  // the line of the src attribute itself
@@ -107,10 +102,8 @@ TEST(ConfigInclude, MissingFileIsAnErrorAtTheInclude) {
 
 TEST(ConfigInclude, CyclesAreErrorsAtTheClosingInclude) {
   ConfigFiles files;
-  const std::string a =
-      files.Write("a.xml", "<Pipeline>\n  <Stage src=\"sub/b.xml\"/>\n</Pipeline>\n");
-  const std::string b =
-      files.Write("sub/b.xml", "<Stage>\n\n  <Pipeline src=\"../a.xml\"/>\n</Stage>\n");
+  const std::string a = files.Write("a.xml", "<Pipeline>\n  <Stage src=\"sub/b.xml\"/>\n</Pipeline>\n");
+  const std::string b = files.Write("sub/b.xml", "<Stage>\n\n  <Pipeline src=\"../a.xml\"/>\n</Stage>\n");
   const std::string main = files.Write("main.xml", Config("  <Pipeline src=\"a.xml\"/>\n"));
   const auto error = ConfigErrorOf([&] { Document::Load(main, TestMarkers()); });
   EXPECT_EQ(error.file, b);
@@ -129,9 +122,8 @@ TEST(ConfigInclude, SelfIncludeOfTheTopLevelFileIsACycle) {
 TEST(ConfigInclude, TheSameFileMayBeIncludedTwice) {
   ConfigFiles files;
   files.Write("w.xml", "<Window size=\"3\"/>\n");
-  const std::string main =
-      files.Write("main.xml", Config("  <A>\n    <Window src=\"w.xml\"/>\n  </A>\n  <B>\n    "
-                                     "<Window src=\"w.xml\"/>\n  </B>\n"));
+  const std::string main = files.Write("main.xml", Config("  <A>\n    <Window src=\"w.xml\"/>\n  </A>\n  <B>\n    "
+                                                          "<Window src=\"w.xml\"/>\n  </B>\n"));
   const Document document = Document::Load(main, TestMarkers());
   EXPECT_EQ(document.Root().Child("A").Child("Window").Get<int>("size"), 3);
   EXPECT_EQ(document.Root().Child("B").Child("Window").Get<int>("size"), 3);
@@ -140,29 +132,27 @@ TEST(ConfigInclude, TheSameFileMayBeIncludedTwice) {
 TEST(ConfigInclude, IncludePathsMayUseMarkers) {
   ConfigFiles files;
   files.Write("shared/stages.xml", "<Stages count=\"2\"/>\n");
-  const std::string main =
-      files.Write("main.xml", Config("  <Stages src=\"BTFCUT_ARG1/stages.xml\"/>\n"));
+  const std::string main = files.Write("main.xml", Config("  <Stages src=\"BTFCUT_ARG1/stages.xml\"/>\n"));
   const Document document = Document::Load(main, TestMarkers({files.Path("shared")}));
   EXPECT_EQ(document.Root().Child("Stages").Get<int>("count"), 2);
 
   const auto error = ConfigErrorOf([&] { Document::Load(main, TestMarkers()); });
-  EXPECT_EQ(error.message,
-            main +
-                ":3: <Stages src=\"BTFCUT_ARG1/stages.xml\">: marker BTFCUT_ARG1 "
-                "needs command-line argument 1, but none was given after the config file");
+  EXPECT_EQ(error.message, main +
+                               ":3: <Stages src=\"BTFCUT_ARG1/stages.xml\">: marker BTFCUT_ARG1 "
+                               "needs command-line argument 1, but none was given after the config file");
 }
 
 TEST(ConfigInclude, DuplicateAttributeInOneElementIsAnError) {
-  const auto error = ConfigErrorOf(
-      [] { Document::Parse(Config("  <W a=\"1\"\n     a=\"2\"/>\n"), "d.xml", TestMarkers()); });
+  const auto error =
+      ConfigErrorOf([] { Document::Parse(Config("  <W a=\"1\"\n     a=\"2\"/>\n"), "d.xml", TestMarkers()); });
   EXPECT_EQ(error.message, "d.xml:4: duplicate attribute 'a' of <W>");
 }
 
 TEST(ConfigInclude, ParsedTextIncludesRelativeToItsName) {
   ConfigFiles files;
   files.Write("w.xml", "<Window size=\"9\"/>\n");
-  const Document document = Document::Parse(Config("  <Window src=\"w.xml\"/>\n"),
-                                            files.Path("generated.xml"), TestMarkers());
+  const Document document =
+      Document::Parse(Config("  <Window src=\"w.xml\"/>\n"), files.Path("generated.xml"), TestMarkers());
   EXPECT_EQ(document.Root().Child("Window").Get<int>("size"), 9);
 }
 

@@ -18,8 +18,8 @@ using testing::Contains;
 using testing::TestMarkers;
 
 std::string ValueOf(const std::string& value, std::vector<std::string> args = {}) {
-  const Document document = Document::Parse(Config("  <V v=\"" + value + "\"/>\n"),
-                                            "/etc/btf/m.xml", TestMarkers(std::move(args)));
+  const Document document =
+      Document::Parse(Config("  <V v=\"" + value + "\"/>\n"), "/etc/btf/m.xml", TestMarkers(std::move(args)));
   return document.Root().Child("V").Get<std::string>("v");
 }
 
@@ -42,8 +42,7 @@ TEST(ConfigMarkers, Argument10IsNotArgument1FollowedByZero) {
   EXPECT_EQ(ValueOf("BTFCUT_ARG1/BTFCUT_ARG10", args), "a1/a10");
   // With only one argument, ARG10 must be reported missing, not expand to "a10" via ARG1.
   const auto error = ConfigErrorOf([] { ValueOf("BTFCUT_ARG10", {"a1"}); });
-  EXPECT_TRUE(Contains(error.message,
-                       "marker BTFCUT_ARG10 needs command-line argument 10, but only 1 was given"));
+  EXPECT_TRUE(Contains(error.message, "marker BTFCUT_ARG10 needs command-line argument 10, but only 1 was given"));
 }
 
 TEST(ConfigMarkers, ReplacementsAreNotScannedAgain) {
@@ -58,45 +57,37 @@ TEST(ConfigMarkers, MarkersInTextAndInIncludedFiles) {
   const Node part = document.Root().Child("Part");
   EXPECT_EQ(part.Text(), "two");
   // BTFCUT_CONFIG_DIR is the top-level file's folder, also inside included files.
-  EXPECT_EQ(std::filesystem::path(part.Get<std::string>("dir")),
-            std::filesystem::absolute(files.Dir()));
+  EXPECT_EQ(std::filesystem::path(part.Get<std::string>("dir")), std::filesystem::absolute(files.Dir()));
 }
 
 TEST(ConfigMarkers, UnknownMarkerIsAnErrorWithLocation) {
   const auto error = ConfigErrorOf([] {
-    Document::Parse(Config("  <OpenCL\n    programsDir=\"BTFCUT_DATADIR/OpenCL\"/>\n"), "u.xml",
-                    TestMarkers());
+    Document::Parse(Config("  <OpenCL\n    programsDir=\"BTFCUT_DATADIR/OpenCL\"/>\n"), "u.xml", TestMarkers());
   });
   EXPECT_EQ(error.file, "u.xml");
   EXPECT_EQ(error.line, 4);
-  EXPECT_TRUE(Contains(error.message,
-                       "attribute 'programsDir' of <OpenCL>: unknown marker 'BTFCUT_DATADIR'"));
+  EXPECT_TRUE(Contains(error.message, "attribute 'programsDir' of <OpenCL>: unknown marker 'BTFCUT_DATADIR'"));
   EXPECT_TRUE(Contains(error.message, "known: BTFCUT_DATA_DIR"));
   // A known name that goes on is not that marker.
   EXPECT_TRUE(Contains(ConfigErrorOf([] { ValueOf("BTFCUT_TEMP_DIRECTORY"); }).message,
                        "unknown marker 'BTFCUT_TEMP_DIRECTORY'"));
-  EXPECT_TRUE(Contains(ConfigErrorOf([] { ValueOf("BTFCUT_ARG"); }).message,
-                       "unknown marker 'BTFCUT_ARG'"));
-  EXPECT_TRUE(Contains(ConfigErrorOf([] { ValueOf("BTFCUT_ARG1x", {"a"}); }).message,
-                       "unknown marker 'BTFCUT_ARG1x'"));
+  EXPECT_TRUE(Contains(ConfigErrorOf([] { ValueOf("BTFCUT_ARG"); }).message, "unknown marker 'BTFCUT_ARG'"));
+  EXPECT_TRUE(Contains(ConfigErrorOf([] { ValueOf("BTFCUT_ARG1x", {"a"}); }).message, "unknown marker 'BTFCUT_ARG1x'"));
 }
 
 TEST(ConfigMarkers, MissingArgumentInTextNamesTheIncludedFile) {
   ConfigFiles files;
-  const std::string part =
-      files.Write("sub/source.xml", "<Source>\n\n  <Path>BTFCUT_ARG3</Path>\n</Source>\n");
+  const std::string part = files.Write("sub/source.xml", "<Source>\n\n  <Path>BTFCUT_ARG3</Path>\n</Source>\n");
   const std::string main = files.Write("main.xml", Config("  <Source src=\"sub/source.xml\"/>\n"));
   const auto error = ConfigErrorOf([&] { Document::Load(main, TestMarkers({"a", "b"})); });
-  EXPECT_EQ(error.message,
-            part +
-                ":3: text of <Path>: marker BTFCUT_ARG3 needs command-line argument 3, "
-                "but only 2 were given after the config file");
+  EXPECT_EQ(error.message, part +
+                               ":3: text of <Path>: marker BTFCUT_ARG3 needs command-line argument 3, "
+                               "but only 2 were given after the config file");
 }
 
 TEST(ConfigMarkers, ArgumentZeroAndHugeArgumentsAreRejected) {
-  EXPECT_TRUE(
-      Contains(ConfigErrorOf([] { ValueOf("BTFCUT_ARG99999999999999999999999", {"a"}); }).message,
-               "needs command-line argument 99999999999999999999999, but only 1 was given"));
+  EXPECT_TRUE(Contains(ConfigErrorOf([] { ValueOf("BTFCUT_ARG99999999999999999999999", {"a"}); }).message,
+                       "needs command-line argument 99999999999999999999999, but only 1 was given"));
   EXPECT_TRUE(Contains(ConfigErrorOf([] { ValueOf("BTFCUT_ARG0", {"a"}); }).message,
                        "arguments are numbered from BTFCUT_ARG1"));
 }

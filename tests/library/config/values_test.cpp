@@ -20,8 +20,7 @@ using testing::TestMarkers;
 class ConfigValues : public ::testing::Test {
  protected:
   Node With(const std::string& value) {
-    document_ =
-        Document::Parse(Config("  <Input v=\"" + value + "\"/>\n"), "configs/x.xml", TestMarkers());
+    document_ = Document::Parse(Config("  <Input v=\"" + value + "\"/>\n"), "configs/x.xml", TestMarkers());
     return document_.Root().Child("Input");
   }
   template <typename T>
@@ -68,11 +67,9 @@ TEST_F(ConfigValues, SignedIntegers) {
 
 TEST_F(ConfigValues, UnsignedIntegers) {
   EXPECT_EQ(Value<unsigned>("4294967295"), std::numeric_limits<unsigned>::max());
-  EXPECT_EQ(Value<std::uint64_t>("18446744073709551615"),
-            std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(Value<std::uint64_t>("18446744073709551615"), std::numeric_limits<std::uint64_t>::max());
   EXPECT_EQ(ErrorFor<unsigned>("-1"), Prefix() + "expected a non-negative integer, got '-1'");
-  EXPECT_EQ(ErrorFor<unsigned>("4294967296"),
-            Prefix() + "expected an integer from 0 to 4294967295, got '4294967296'");
+  EXPECT_EQ(ErrorFor<unsigned>("4294967296"), Prefix() + "expected an integer from 0 to 4294967295, got '4294967296'");
   EXPECT_FALSE(ErrorFor<std::uint64_t>("18446744073709551616").empty());
 }
 
@@ -87,10 +84,8 @@ TEST_F(ConfigValues, FloatingPoint) {
   EXPECT_EQ(ErrorFor<double>("nan"), Prefix() + "expected a finite number, got 'nan'");
   EXPECT_EQ(ErrorFor<double>("inf"), Prefix() + "expected a finite number, got 'inf'");
   EXPECT_EQ(ErrorFor<float>("-Infinity"), Prefix() + "expected a finite number, got '-Infinity'");
-  EXPECT_EQ(ErrorFor<double>("1e999"),
-            Prefix() + "expected a number within the range of double, got '1e999'");
-  EXPECT_EQ(ErrorFor<float>("1e39"),
-            Prefix() + "expected a number within the range of float, got '1e39'");
+  EXPECT_EQ(ErrorFor<double>("1e999"), Prefix() + "expected a number within the range of double, got '1e999'");
+  EXPECT_EQ(ErrorFor<float>("1e39"), Prefix() + "expected a number within the range of float, got '1e39'");
   EXPECT_DOUBLE_EQ(Value<double>("1e39"), 1e39);
 }
 
@@ -126,12 +121,10 @@ TEST_F(ConfigValues, ByteSizes) {
   EXPECT_EQ(Value<ByteSize>("1TiB").bytes, std::uint64_t{1} << 40);
   EXPECT_EQ(Value<ByteSize>(".5KiB").bytes, 512U);
   EXPECT_EQ(Value<ByteSize>("256 MiB").bytes, 256U << 20);
-  EXPECT_EQ(Value<ByteSize>("18446744073709551615").bytes,
-            std::numeric_limits<std::uint64_t>::max());
+  EXPECT_EQ(Value<ByteSize>("18446744073709551615").bytes, std::numeric_limits<std::uint64_t>::max());
   EXPECT_EQ(Value<ByteSize>("0.0009765625KiB").bytes, 1U);
 
-  EXPECT_TRUE(Contains(ErrorFor<ByteSize>("lots"),
-                       "expected a byte size such as 1000000, 64KiB, 512MiB or 1.5GB"));
+  EXPECT_TRUE(Contains(ErrorFor<ByteSize>("lots"), "expected a byte size such as 1000000, 64KiB, 512MiB or 1.5GB"));
   EXPECT_TRUE(Contains(ErrorFor<ByteSize>("5XB"), "got '5XB'"));
   EXPECT_TRUE(Contains(ErrorFor<ByteSize>("5 kib"), "got '5 kib'"));
   EXPECT_TRUE(Contains(ErrorFor<ByteSize>("-5MB"), "got '-5MB'"));
@@ -140,15 +133,13 @@ TEST_F(ConfigValues, ByteSizes) {
   EXPECT_EQ(ErrorFor<ByteSize>("0.3KiB"), Prefix() + "'0.3KiB' is not a whole number of bytes");
   EXPECT_EQ(ErrorFor<ByteSize>("1.5"), Prefix() + "'1.5' is not a whole number of bytes");
   EXPECT_TRUE(Contains(ErrorFor<ByteSize>("16777216TiB"), "at most 18446744073709551615 bytes"));
-  EXPECT_TRUE(
-      Contains(ErrorFor<ByteSize>("18446744073709551616"), "at most 18446744073709551615 bytes"));
+  EXPECT_TRUE(Contains(ErrorFor<ByteSize>("18446744073709551616"), "at most 18446744073709551615 bytes"));
   EXPECT_TRUE(Contains(ErrorFor<ByteSize>("99999999999999999999999GB"), "at most"));
 }
 
 TEST_F(ConfigValues, MissingRequiredAttribute) {
   const Node node = With("1");
-  EXPECT_EQ(ConfigErrorOf([&] { node.Get<int>("gamma"); }).message,
-            "configs/x.xml:3: <Input> needs attribute 'gamma'");
+  EXPECT_EQ(ConfigErrorOf([&] { node.Get<int>("gamma"); }).message, "configs/x.xml:3: <Input> needs attribute 'gamma'");
 }
 
 TEST_F(ConfigValues, FallbacksAndFind) {
@@ -178,8 +169,7 @@ TEST_F(ConfigValues, RangesAreStatedAndNotClamped) {
   EXPECT_FALSE(ConfigErrorOf([&] { node.GetInRange("v", 0, 10, 5); }).message.empty());
 
   const Node size = With("2GiB");
-  EXPECT_EQ(size.GetInRange("v", ByteSize{0}, ByteSize{std::uint64_t{4} << 30}).bytes,
-            std::uint64_t{2} << 30);
+  EXPECT_EQ(size.GetInRange("v", ByteSize{0}, ByteSize{std::uint64_t{4} << 30}).bytes, std::uint64_t{2} << 30);
   EXPECT_EQ(ConfigErrorOf([&] { size.GetInRange("v", ByteSize{1}, ByteSize{1024}); }).message,
             Prefix() + "expected a value in [1, 1024], got '2GiB'");
 }

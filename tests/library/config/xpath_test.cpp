@@ -39,8 +39,7 @@ TEST_F(ConfigXPath, QueriesReachIntoIncludedFiles) {
   EXPECT_EQ(stages[0].Get<std::string>("name"), "init");
   EXPECT_EQ(stages[1].Where(), stagesPath_ + ":3");
 
-  const Node refine =
-      document_.Root().SelectOne("/BTFCut/Compressor/Pipeline/Stage[@name='refine']");
+  const Node refine = document_.Root().SelectOne("/BTFCut/Compressor/Pipeline/Stage[@name='refine']");
   ASSERT_TRUE(refine);
   EXPECT_EQ(refine.Get<int>("iterations"), 20);
   EXPECT_EQ(document_.Root().Select("//Stage[@iterations > 5]").size(), 1U);

@@ -2,10 +2,10 @@
 // golden codeBTFs decode to, and a codeBTF whose finite values or scales would overflow an
 // evaluation (written with valid checksums) is refused naming the node (found by fuzz_code_btf:
 // a stored 4.7e37 interpolated with a zero weight gave the NaN the Evaluator returned).
+#include "btfcut/mlvq/decoded_bounds.h"
 #include "btfcut/errors.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/code_btf_writer.h"
-#include "btfcut/mlvq/decoded_bounds.h"
 #include "btfcut/mlvq/texel_decoder.h"
 #include "support/temp_dir.h"
 
@@ -100,7 +100,8 @@ TEST(DecodedBounds, ScalesMultiplyAlongTheChainAndOnlyTheirProductIsRefused) {
     const auto& entry = code.pipeline.nodes[holder].entry;
     for (std::uint64_t r = 0; r < b.Rows(); ++r) {
       for (std::size_t c = 0; c < entry.size(); ++c) {
-        if (entry[c].kind == mlvq::FieldKind::kScale && entry[c].node == scaled) b.words[r * entry.size() + c] = mlvq::FloatToWord(value);
+        if (entry[c].kind == mlvq::FieldKind::kScale && entry[c].node == scaled)
+          b.words[r * entry.size() + c] = mlvq::FloatToWord(value);
       }
     }
     return b;

@@ -45,7 +45,9 @@ TEST(GoldenState, TodaysWriterGivesTheFrozenBytes) {
 }
 
 // Run by hand only (excluded from ctest), after a deliberate format change with a version bump.
-TEST(GoldenState, Regenerate) { format::WriteStateBtf(GoldenPath(format::kStateBtfVersion), ExpectedState(format::kStateBtfVersion)); }
+TEST(GoldenState, Regenerate) {
+  format::WriteStateBtf(GoldenPath(format::kStateBtfVersion), ExpectedState(format::kStateBtfVersion));
+}
 
 }  // namespace
 }  // namespace btf

@@ -48,9 +48,9 @@ TEST_P(TempBtfRoundTrip, HeaderAndSamplesSurviveWhateverTheEncoding) {
   reader.ReadLinear(5, 3, decoded);  // texels 5..7 span two blocks
   for (std::size_t i = 0; i < decoded.size(); ++i) {
     const float expected = linear[5 * h.SamplesPerTexel() + i];
-    const float tolerance = h.encoding.type == SampleType::kU8 ? 0.5f / 255.0f * 3.0f   // slope of gamma <= ~3 here
+    const float tolerance = h.encoding.type == SampleType::kU8    ? 0.5f / 255.0f * 3.0f  // slope of gamma <= ~3 here
                             : h.encoding.type == SampleType::kF16 ? std::abs(expected) / 2048.0f + 1e-7f
-                                                                   : 0.0f;
+                                                                  : 0.0f;
     EXPECT_NEAR(decoded[i], expected, tolerance) << "sample " << i;
   }
 }

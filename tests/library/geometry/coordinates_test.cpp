@@ -20,17 +20,15 @@ double AzimuthDistance(double a, double b) {
 }
 
 std::vector<double> Elevations() {
-  std::vector<double> values{0.0,     1e-12,          1e-9,       1e-5, kHalfPi - 1e-9,
-                             kHalfPi, kHalfPi + 1e-9, kPi - 1e-9, kPi};
+  std::vector<double> values{0.0, 1e-12, 1e-9, 1e-5, kHalfPi - 1e-9, kHalfPi, kHalfPi + 1e-9, kPi - 1e-9, kPi};
   for (int i = 0; i <= 90; ++i) values.push_back(kPi * i / 90.0);
   return values;
 }
 
 std::vector<double> Azimuths() {
-  std::vector<double> values{
-      0.0,   -0.0,   -1e-300,        -1e-18,         -1e-12,  -1e-6,
-      1e-12, kTwoPi, kTwoPi - 1e-12, kTwoPi + 1e-12, -kTwoPi, 3 * kTwoPi + 0.25,
-      -1e4,  1e6};
+  std::vector<double> values{0.0,   -0.0,   -1e-300,        -1e-18,         -1e-12,  -1e-6,
+                             1e-12, kTwoPi, kTwoPi - 1e-12, kTwoPi + 1e-12, -kTwoPi, 3 * kTwoPi + 0.25,
+                             -1e4,  1e6};
   for (int i = 0; i < 144; ++i) values.push_back(kTwoPi * i / 144.0);
   return values;
 }
@@ -64,8 +62,7 @@ TEST(Coordinates, SphericalCartesianRoundTripOnDenseGrid) {
         // Normal or anti-normal: the azimuth is undefined, only the direction must survive.
         EXPECT_LT(AngleBetween(SphericalToCartesian(back), direction), kTolerance);
       } else {
-        EXPECT_LT(AzimuthDistance(back.azimuth, azimuth), kTolerance)
-            << elevation << " " << azimuth;
+        EXPECT_LT(AzimuthDistance(back.azimuth, azimuth), kTolerance) << elevation << " " << azimuth;
       }
     }
   }

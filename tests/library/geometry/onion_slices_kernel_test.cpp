@@ -49,8 +49,7 @@ double Uniform(std::mt19937& engine) { return static_cast<double>(engine() >> 8)
 TEST_F(OnionSlicesKernel, MatchesDoubleReference) {
   std::vector<cl_float2> views;
   std::vector<cl_float2> lights;
-  auto add = [&](double viewElevation, double viewAzimuth, double lightElevation,
-                 double lightAzimuth) {
+  auto add = [&](double viewElevation, double viewAzimuth, double lightElevation, double lightAzimuth) {
     views.push_back({{static_cast<float>(viewElevation), static_cast<float>(viewAzimuth)}});
     lights.push_back({{static_cast<float>(lightElevation), static_cast<float>(lightAzimuth)}});
   };
@@ -58,8 +57,7 @@ TEST_F(OnionSlicesKernel, MatchesDoubleReference) {
   // view azimuth at grazing), and below the horizon.
   for (double view : {0.0, -1e-7, kTwoPi - 1e-6, 1.0, kPi}) {
     for (double elevation : {0.0, 1e-6, kHalfPi - 1e-6, kHalfPi, 2.0, kPi}) {
-      for (double offset : {0.0, kHalfPi, kPi, -kHalfPi, -1e-7, kTwoPi})
-        add(0.5, view, elevation, view + offset);
+      for (double offset : {0.0, kHalfPi, kPi, -kHalfPi, -1e-7, kTwoPi}) add(0.5, view, elevation, view + offset);
     }
   }
   std::mt19937 engine(20240611);
@@ -73,10 +71,8 @@ TEST_F(OnionSlicesKernel, MatchesDoubleReference) {
   const std::size_t count = views.size();
 
   const cl::Context& clContext = context_->ClContext();
-  cl::Buffer viewBuffer(clContext, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                        count * sizeof(cl_float2), views.data());
-  cl::Buffer lightBuffer(clContext, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                         count * sizeof(cl_float2), lights.data());
+  cl::Buffer viewBuffer(clContext, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, count * sizeof(cl_float2), views.data());
+  cl::Buffer lightBuffer(clContext, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, count * sizeof(cl_float2), lights.data());
   cl::Buffer outBuffer(clContext, CL_MEM_WRITE_ONLY, count * sizeof(cl_float2));
   cl::Kernel kernel = opencl::MakeKernel(program_, "OnionSlicesSmoke");
   kernel.setArg(0, viewBuffer);
@@ -98,19 +94,18 @@ TEST_F(OnionSlicesKernel, MatchesDoubleReference) {
     ASSERT_FALSE(std::isnan(got.alpha) || std::isnan(got.beta)) << i;
     // alpha is compared through the direction: it is undefined at beta = +-90 deg and its weight
     // there is cos(beta) -> 0, so a plain |alpha - alpha_ref| would flag harmless cases.
-    const double directionError =
-        AngleBetween(OnionSlicesToLight(viewAzimuth, got), SphericalToCartesian(light));
+    const double directionError = AngleBetween(OnionSlicesToLight(viewAzimuth, got), SphericalToCartesian(light));
     const double betaError = std::fabs(got.beta - reference.beta);
     worstDirection = std::max(worstDirection, directionError);
     worstBeta = std::max(worstBeta, betaError);
-    EXPECT_LT(directionError, kTolerance) << "item " << i << " view azimuth " << viewAzimuth
-                                          << " light " << light.elevation << "," << light.azimuth;
+    EXPECT_LT(directionError, kTolerance)
+        << "item " << i << " view azimuth " << viewAzimuth << " light " << light.elevation << "," << light.azimuth;
     EXPECT_LT(betaError, kTolerance) << "item " << i;
   }
   RecordProperty("worst_direction_error_rad", std::to_string(worstDirection));
   RecordProperty("worst_beta_error_rad", std::to_string(worstBeta));
-  std::printf("%zu directions on '%s': worst direction error %.3g rad, worst beta error %.3g rad\n",
-              count, context_->Info().deviceName.c_str(), worstDirection, worstBeta);
+  std::printf("%zu directions on '%s': worst direction error %.3g rad, worst beta error %.3g rad\n", count,
+              context_->Info().deviceName.c_str(), worstDirection, worstBeta);
 }
 
 }  // namespace

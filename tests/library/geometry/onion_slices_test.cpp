@@ -45,8 +45,7 @@ TEST(OnionSlices, RoundTripOverUpperHemisphere) {
   for (double view : ViewAzimuths()) {
     for (const Spherical& light : Lights(kHalfPi)) {
       const glm::dvec3 direction = SphericalToCartesian(light);
-      for (const OnionSlices slices :
-           {LightToOnionSlices(view, direction), SphericalToOnionSlices(view, light)}) {
+      for (const OnionSlices slices : {LightToOnionSlices(view, direction), SphericalToOnionSlices(view, light)}) {
         ASSERT_FALSE(std::isnan(slices.alpha) || std::isnan(slices.beta));
         ASSERT_LE(std::fabs(slices.alpha), kHalfPi + 1e-12);  // above the horizon
         ASSERT_LE(std::fabs(slices.beta), kHalfPi);
@@ -64,8 +63,7 @@ TEST(OnionSlices, RoundTripBelowHorizonIsDefined) {
       ASSERT_FALSE(std::isnan(slices.alpha) || std::isnan(slices.beta));
       ASSERT_GT(slices.alpha, -kPi);
       ASSERT_LE(slices.alpha, kPi);
-      EXPECT_LT(AngleBetween(OnionSlicesToLight(view, slices), SphericalToCartesian(light)),
-                kTolerance);
+      EXPECT_LT(AngleBetween(OnionSlicesToLight(view, slices), SphericalToCartesian(light)), kTolerance);
       if (std::cos(light.elevation) < -1e-9) {
         EXPECT_GT(std::fabs(slices.alpha), kHalfPi);
       }
@@ -112,9 +110,7 @@ TEST(OnionSlices, BetaPlusMinus90HasAlphaZero) {
   EXPECT_EQ(LightToOnionSlices(0.0, {-1, -0.0, -0.0}).alpha, 0.0);
   // Any alpha at beta = +-90 deg is the same direction.
   for (double alpha : {-1.0, 0.0, 2.0}) {
-    EXPECT_LT(
-        AngleBetween(OnionSlicesToLight(0.3, {alpha, kHalfPi}), {std::cos(0.3), std::sin(0.3), 0}),
-        1e-15);
+    EXPECT_LT(AngleBetween(OnionSlicesToLight(0.3, {alpha, kHalfPi}), {std::cos(0.3), std::sin(0.3), 0}), 1e-15);
   }
 }
 
@@ -144,8 +140,7 @@ TEST(OnionSlices, ThesisEquation31FailsWhereOursRoundTrips) {
   EXPECT_TRUE(std::isnan(ThesisEq31(view, nearGrazing).alpha));
   const OnionSlices robust = SphericalToOnionSlices(view, nearGrazing);
   EXPECT_FALSE(std::isnan(robust.alpha));
-  EXPECT_LT(AngleBetween(OnionSlicesToLight(view, robust), SphericalToCartesian(nearGrazing)),
-            1e-12);
+  EXPECT_LT(AngleBetween(OnionSlicesToLight(view, robust), SphericalToCartesian(nearGrazing)), 1e-12);
 }
 
 TEST(OnionSlices, SharedFloatHeaderMatchesDoubleReferenceInCpp) {
@@ -156,8 +151,7 @@ TEST(OnionSlices, SharedFloatHeaderMatchesDoubleReferenceInCpp) {
       const float viewF = static_cast<float>(view);
       const float elevationF = static_cast<float>(light.elevation);
       const float azimuthF = static_cast<float>(light.azimuth);
-      const shared::BtfOnionSlicesF got =
-          shared::BtfSphericalToOnionSlicesF(viewF, elevationF, azimuthF);
+      const shared::BtfOnionSlicesF got = shared::BtfSphericalToOnionSlicesF(viewF, elevationF, azimuthF);
       const Spherical exactInput{elevationF, azimuthF};
       const glm::dvec3 expected = SphericalToCartesian(exactInput);
       const OnionSlices gotD{got.alpha, got.beta};
@@ -166,11 +160,9 @@ TEST(OnionSlices, SharedFloatHeaderMatchesDoubleReferenceInCpp) {
       const shared::BtfDirectionF back = shared::BtfOnionSlicesToLightF(viewF, got);
       EXPECT_LT(AngleBetween({back.x, back.y, back.z}, expected), kFloatTolerance);
       const shared::BtfOnionSlicesF fromVector = shared::BtfLightToOnionSlicesF(
-          viewF, {static_cast<float>(expected.x), static_cast<float>(expected.y),
-                  static_cast<float>(expected.z)});
-      EXPECT_LT(
-          AngleBetween(OnionSlicesToLight(viewF, {fromVector.alpha, fromVector.beta}), expected),
-          kFloatTolerance);
+          viewF, {static_cast<float>(expected.x), static_cast<float>(expected.y), static_cast<float>(expected.z)});
+      EXPECT_LT(AngleBetween(OnionSlicesToLight(viewF, {fromVector.alpha, fromVector.beta}), expected),
+                kFloatTolerance);
     }
   }
 }

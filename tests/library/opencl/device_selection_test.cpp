@@ -25,8 +25,7 @@ TEST(DeviceOptions, ParsesTypesAndAppliesOverrides) {
   const DeviceOptions same = ApplyDeviceOverrides(fromConfig, std::nullopt, std::nullopt);
   EXPECT_EQ(same.device, "1");
   EXPECT_EQ(same.origin, "tool.xml:7");
-  const DeviceOptions overridden =
-      ApplyDeviceOverrides(fromConfig, std::nullopt, std::string("pthread"));
+  const DeviceOptions overridden = ApplyDeviceOverrides(fromConfig, std::nullopt, std::string("pthread"));
   EXPECT_EQ(overridden.platform, "0");
   EXPECT_EQ(overridden.device, "pthread");
   EXPECT_EQ(overridden.origin, "--device (over tool.xml:7)");
@@ -37,8 +36,7 @@ TEST(DeviceSelection, DefaultFindsADeviceAndPrefersGpus) {
   ASSERT_FALSE(devices.empty()) << "no OpenCL device: is PoCL installed?";
   const AvailableDevice chosen = SelectDevice({});
   bool anyGpu = false;
-  for (const AvailableDevice& device : devices)
-    anyGpu = anyGpu || device.info.type == DeviceType::kGpu;
+  for (const AvailableDevice& device : devices) anyGpu = anyGpu || device.info.type == DeviceType::kGpu;
   if (anyGpu) {
     EXPECT_EQ(chosen.info.type, DeviceType::kGpu);
   } else {
@@ -63,8 +61,7 @@ TEST(DeviceSelection, MatchesByIndexAndNameSubstring) {
 
   DeviceOptions byName;
   byName.platform = first.platformName.substr(0, 8);  // substring, any case
-  for (char& c : byName.platform)
-    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  for (char& c : byName.platform) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   byName.device = first.deviceName.substr(1, 6);
   const AvailableDevice chosen = SelectDevice(byName);
   EXPECT_EQ(chosen.info.platformName, first.platformName);

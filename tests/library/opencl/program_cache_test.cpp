@@ -61,15 +61,13 @@ TEST_F(ProgramCacheTest, SecondBuildIsACacheHit) {
   const std::size_t count = 1000;
   cl::Buffer out(context_->ClContext(), CL_MEM_WRITE_ONLY, (count + 64) * sizeof(cl_uint));
   std::vector<cl_uint> sentinel(count + 64, 0xdeadbeefu);
-  context_->Queue().enqueueWriteBuffer(out, CL_TRUE, 0, sentinel.size() * sizeof(cl_uint),
-                                       sentinel.data());
+  context_->Queue().enqueueWriteBuffer(out, CL_TRUE, 0, sentinel.size() * sizeof(cl_uint), sentinel.data());
   cl::Kernel kernel = MakeKernel(first, "Iota");
   kernel.setArg(0, out);
   kernel.setArg(1, static_cast<cl_uint>(count));
   Launch1D(context_->Queue(), kernel, count, 64).wait();
   std::vector<cl_uint> result(count + 64);
-  context_->Queue().enqueueReadBuffer(out, CL_TRUE, 0, result.size() * sizeof(cl_uint),
-                                      result.data());
+  context_->Queue().enqueueReadBuffer(out, CL_TRUE, 0, result.size() * sizeof(cl_uint), result.data());
   for (std::size_t i = 0; i < count; ++i) ASSERT_EQ(result[i], i + 7) << i;
   for (std::size_t i = count; i < result.size(); ++i) ASSERT_EQ(result[i], 0xdeadbeefu) << i;
   Launch1D(context_->Queue(), kernel, 0).wait();  // nothing to do is not an error
@@ -80,12 +78,10 @@ TEST_F(ProgramCacheTest, BuildFailureReportsNameAndLogWithOriginalFileLines) {
   // The error sits in an included header: the log must point at that header's line via #line.
   const char* temp = std::getenv("BTFCUT_TEMP_DIR");
   const std::filesystem::path dir =
-      std::filesystem::path(temp != nullptr ? temp
-                                            : std::filesystem::temp_directory_path().string()) /
+      std::filesystem::path(temp != nullptr ? temp : std::filesystem::temp_directory_path().string()) /
       "program_cache_test";
   std::filesystem::create_directories(dir / "broken");
-  std::ofstream(dir / "broken/helper.h")
-      << "// helper\nfloat Helper(float x) { return x * undefinedThing; }\n";
+  std::ofstream(dir / "broken/helper.h") << "// helper\nfloat Helper(float x) { return x * undefinedThing; }\n";
   std::ofstream(dir / "broken/broken.cl")
       << "#include \"helper.h\"\n__kernel void K(__global float* x) { x[0] = Helper(x[0]); }\n";
   ASSERT_EQ(setenv(kSourceDirVariable, dir.c_str(), 1), 0);
@@ -101,8 +97,7 @@ TEST_F(ProgramCacheTest, BuildFailureReportsNameAndLogWithOriginalFileLines) {
   ASSERT_FALSE(message.empty()) << "the build should have failed";
   EXPECT_EQ(code, CL_BUILD_PROGRAM_FAILURE);
   EXPECT_NE(message.find("CL_BUILD_PROGRAM_FAILURE"), std::string::npos) << message;
-  EXPECT_NE(message.find("'broken/broken.cl'"), std::string::npos)
-      << message;  // the program's name
+  EXPECT_NE(message.find("'broken/broken.cl'"), std::string::npos) << message;  // the program's name
   EXPECT_NE(message.find("build log:"), std::string::npos) << message;
   EXPECT_NE(message.find("undefinedThing"), std::string::npos) << message;     // the log itself
   EXPECT_NE(message.find("broken/helper.h:2"), std::string::npos) << message;  // #line worked

@@ -26,8 +26,7 @@ SourceReader MapReader(const std::map<std::string, std::string>& files) {
 TEST(SourceLoader, InlinesIncludesOnceWithLineDirectives) {
   const std::map<std::string, std::string> files{
       {"k/main.cl", "// main\n#include \"inc/b.h\"\n#include \"c.h\"\nkernel body\n"},
-      {"k/inc/b.h",
-       "b first\n  #  include \"c.h\"\nb last"},  // relative to k/inc/ first, then root
+      {"k/inc/b.h", "b first\n  #  include \"c.h\"\nb last"},  // relative to k/inc/ first, then root
       {"c.h", "c body\n"},
   };
   const std::string text = ResolveIncludes("k/main.cl", MapReader(files));
@@ -73,31 +72,27 @@ TEST(SourceLoader, BadIncludesFailWithFileAndLine) {
     EXPECT_NE(std::string(error.what()).find("missing.h"), std::string::npos) << error.what();
   }
   // <...> is the compiler's business (a shared header's C++ branch includes <cmath>).
-  EXPECT_EQ(ResolveIncludes("system.cl", MapReader(files)),
-            "#line 1 \"system.cl\"\n#include <stdio.h>\n");
+  EXPECT_EQ(ResolveIncludes("system.cl", MapReader(files)), "#line 1 \"system.cl\"\n#include <stdio.h>\n");
   EXPECT_THROW(ResolveIncludes("escape.cl", MapReader(files)), DataError);
   EXPECT_THROW(ResolveIncludes("absent.cl", MapReader(files)), IoError);
 }
 
 TEST(SourceLoader, LoadsEmbeddedSourcesWithTheSharedHeaderInlined) {
-  ASSERT_EQ(std::getenv(kSourceDirVariable), nullptr)
-      << "unset $BTFCUT_OPENCL_DIR to test embedded sources";
+  ASSERT_EQ(std::getenv(kSourceDirVariable), nullptr) << "unset $BTFCUT_OPENCL_DIR to test embedded sources";
   const std::string text = LoadSource("geometry/onion_slices_smoke.cl");
   EXPECT_EQ(text.rfind("#line 1 \"geometry/onion_slices_smoke.cl\"\n", 0), 0u);
   EXPECT_NE(text.find("#line 1 \"common/onion_slices.h\"\n"), std::string::npos);
   EXPECT_NE(text.find("BtfSphericalToOnionSlicesF"), std::string::npos);
   EXPECT_NE(text.find("__kernel void OnionSlicesSmoke"), std::string::npos);
   EXPECT_EQ(text.find("#include \"common/"), std::string::npos);
-  EXPECT_NE(ReadSource("common/onion_slices.h").find("BTF_COMMON_ONION_SLICES_H"),
-            std::string::npos);
+  EXPECT_NE(ReadSource("common/onion_slices.h").find("BTF_COMMON_ONION_SLICES_H"), std::string::npos);
   EXPECT_THROW(LoadSource("geometry/no_such_kernel.cl"), IoError);
 }
 
 TEST(SourceLoader, EnvironmentDirectoryOverridesEmbeddedSources) {
   const char* temp = std::getenv("BTFCUT_TEMP_DIR");
   const std::filesystem::path dir =
-      std::filesystem::path(temp != nullptr ? temp
-                                            : std::filesystem::temp_directory_path().string()) /
+      std::filesystem::path(temp != nullptr ? temp : std::filesystem::temp_directory_path().string()) /
       "source_loader_test";
   std::filesystem::create_directories(dir / "geometry");
   std::ofstream(dir / "geometry/onion_slices_smoke.cl") << "#include \"local.h\"\ndisk version\n";

@@ -92,7 +92,8 @@ TEST_F(BtfinfoTest, DumpsAnOnionBtfTexelWithAlphaBetaAndTheLightTheyStandFor) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::vector<std::string> lines = Split(r.out, '\n');
   ASSERT_EQ(lines.size(), 1u + h.discretization.ValuesPerChannel());
-  EXPECT_EQ(lines[0], "view_elevation_deg,view_azimuth_deg,light_elevation_deg,light_azimuth_deg,alpha_deg,beta_deg,Y,Cb,Cr,IR");
+  EXPECT_EQ(lines[0],
+            "view_elevation_deg,view_azimuth_deg,light_elevation_deg,light_azimuth_deg,alpha_deg,beta_deg,Y,Cb,Cr,IR");
   // The row of (view azimuth 1, view elevation 2, alpha 0, beta 1).
   const std::size_t rowIndex = ((1 * 3 + 2) * 3 + 0) * 2 + 1;
   const std::vector<std::string> row = Split(lines[1 + rowIndex], ',');
@@ -137,12 +138,14 @@ TEST_F(BtfinfoTest, KnowsAPcaBtfAndVerifiesIt) {
 // version we read (tests/library/formats/golden, and the Evaluator's codeBTF version 2).
 TEST_F(BtfinfoTest, PrintsEachFilesOwnVersion) {
   const std::string golden = BTFCUT_FORMATS_GOLDEN_DIR;
-  const std::pair<std::string, int> files[] = {
-      {golden + "/small_v1.tempBTF", 1},    {golden + "/small_v1.onionBTF", 1},
-      {golden + "/small_v1.pcaBTF", 1},     {golden + "/ldr_hfm10_v3.codeBTF", 3},
-      {std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF", 2},
-      {golden + "/state_v2.stateBTF", 2},   {golden + "/state_v3.stateBTF", 3},
-      {golden + "/state_v4.stateBTF", 4}};
+  const std::pair<std::string, int> files[] = {{golden + "/small_v1.tempBTF", 1},
+                                               {golden + "/small_v1.onionBTF", 1},
+                                               {golden + "/small_v1.pcaBTF", 1},
+                                               {golden + "/ldr_hfm10_v3.codeBTF", 3},
+                                               {std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF", 2},
+                                               {golden + "/state_v2.stateBTF", 2},
+                                               {golden + "/state_v3.stateBTF", 3},
+                                               {golden + "/state_v4.stateBTF", 4}};
   for (const auto& [path, version] : files) {
     const test::ToolResult json = test::RunTool("btfinfo", path + " --json", dir_.Path().string());
     ASSERT_EQ(json.exitCode, 0) << path << ": " << json.err;

@@ -30,7 +30,8 @@ class CompareTool : public ::testing::Test {
     dir_ = new btf::test::TempDir();
     // The bundled default material at 8 x 8 texels (same weave, lobes and 81 x 81 directions).
     std::string material = btf::test::Slurp(DataDir() + "/materials/default.xml");
-    material = std::regex_replace(material, std::regex("width=\"[0-9]+\" height=\"[0-9]+\""), "width=\"8\" height=\"8\"");
+    material =
+        std::regex_replace(material, std::regex("width=\"[0-9]+\" height=\"[0-9]+\""), "width=\"8\" height=\"8\"");
     std::ofstream(File("material.xml")) << material;
     Run("synthesizer", "'" + File("material.xml") + "' '" + File("raw") + "'");
     Run("preprocessor",

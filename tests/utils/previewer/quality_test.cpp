@@ -1,7 +1,7 @@
 // MSSIM / PSNR / RMSE: hand-computed cases, and agreement with scikit-image (an independent
 // implementation) on random, blurred, noisy and offset images.
-#include "btfcut/quality/image_quality.h"
 #include "btfcut/errors.h"
+#include "btfcut/quality/image_quality.h"
 #include "support/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -92,7 +92,7 @@ TEST(Psnr, HandComputed) {
   const std::vector<float> a(100, 0.5f);
   std::vector<float> b(100, 0.6f);
   EXPECT_NEAR(Rmse(a, b), 0.1, 1e-6);
-  EXPECT_NEAR(Psnr(a, b), 20.0, 1e-4);             // 10 log10(1 / 0.01)
+  EXPECT_NEAR(Psnr(a, b), 20.0, 1e-4);  // 10 log10(1 / 0.01)
   EXPECT_NEAR(Psnr(a, b, 255.0), 20.0 + 20 * std::log10(255.0), 1e-3);
   EXPECT_TRUE(std::isinf(Psnr(a, a)));
   EXPECT_FLOAT_EQ(AbsoluteDifference(a, b, 4.0f)[0], 0.4f);
@@ -112,11 +112,13 @@ TEST(Luminance, Rec709WeightsAndChannelRules) {
 TEST(MssimReference, MatchesScikitImage) {
   const char* python = std::getenv("BTFCUT_SKIMAGE_PYTHON");
   const char* script = std::getenv("BTFCUT_SKIMAGE_SCRIPT");
-  if (!python || !script) GTEST_SKIP() << "run through ctest -R previewer_mssim_vs_skimage (needs the scikit-image venv)";
+  if (!python || !script)
+    GTEST_SKIP() << "run through ctest -R previewer_mssim_vs_skimage (needs the scikit-image venv)";
   btf::test::TempDir dir;
   const auto write = [&](const Plane& p, const std::string& name) {
     std::ofstream out(dir.File(name), std::ios::binary);
-    out.write(reinterpret_cast<const char*>(p.values.data()), static_cast<std::streamsize>(p.values.size() * sizeof(double)));
+    out.write(reinterpret_cast<const char*>(p.values.data()),
+              static_cast<std::streamsize>(p.values.size() * sizeof(double)));
     return dir.File(name);
   };
   struct Case {

@@ -68,12 +68,14 @@ TEST_P(TempBtfSamplerTest, MatchesTheSynthesizerAtMeasuredDirections) {
         for (int x = 0; x < m.width; ++x) coords.push_back(At(x, y, m.views[v], m.lights[l]));
       std::vector<float> out(coords.size() * 3);
       sampler.Evaluate(coords, out);
-      for (std::size_t i = 0; i < out.size(); ++i) ASSERT_NEAR(out[i], truth[i], 1e-6f * (1 + truth[i])) << v << " " << l << " " << i;
+      for (std::size_t i = 0; i < out.size(); ++i)
+        ASSERT_NEAR(out[i], truth[i], 1e-6f * (1 + truth[i])) << v << " " << l << " " << i;
     }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Filters, TempBtfSamplerTest, ::testing::Values(DirectionFilter::kNearest, DirectionFilter::kShepard));
+INSTANTIATE_TEST_SUITE_P(Filters, TempBtfSamplerTest,
+                         ::testing::Values(DirectionFilter::kNearest, DirectionFilter::kShepard));
 
 TEST(TempBtfSampler, ShepardIsContinuousAndBoundedBetweenDirections) {
   btf::test::TempDir dir;
@@ -156,9 +158,11 @@ TEST_F(OnionSamplerTest, ExactOnEveryGridNode) {
         for (std::size_t e = 0; e < 3; ++e)
           for (std::size_t al = 0; al < 3; ++al)
             for (std::size_t b = 0; b < 3; ++b) {
-              const BtfCoordinate c = OnionAt(static_cast<int>(t % 3), static_cast<int>(t / 3), g.viewAzimuths[a], g.viewElevations[e], g.alphas[al], g.betas[b]);
+              const BtfCoordinate c = OnionAt(static_cast<int>(t % 3), static_cast<int>(t / 3), g.viewAzimuths[a],
+                                              g.viewElevations[e], g.alphas[al], g.betas[b]);
               for (std::uint32_t ch = 0; ch < 2; ++ch)
-                ASSERT_NEAR(Eval(s, c, static_cast<int>(ch)), Wiggly(t, a, e, al, b, ch), 2e-6f) << t << a << e << al << b;
+                ASSERT_NEAR(Eval(s, c, static_cast<int>(ch)), Wiggly(t, a, e, al, b, ch), 2e-6f)
+                    << t << a << e << al << b;
             }
   }
 }
@@ -181,7 +185,9 @@ TEST_F(OnionSamplerTest, LinearBetweenNodesAlongEachAxis) {
   // Bilinear in two axes at once: the product weights.
   const double e = 0.4, al = 0.5;  // halfway in both
   EXPECT_NEAR(Eval(s, OnionAt(0, 1, g.viewAzimuths[3], e, al, g.betas[0])),
-              0.25 * (Wiggly(3, 3, 0, 1, 0, 0) + Wiggly(3, 3, 1, 1, 0, 0) + Wiggly(3, 3, 0, 2, 0, 0) + Wiggly(3, 3, 1, 2, 0, 0)), 2e-5);
+              0.25 * (Wiggly(3, 3, 0, 1, 0, 0) + Wiggly(3, 3, 1, 1, 0, 0) + Wiggly(3, 3, 0, 2, 0, 0) +
+                      Wiggly(3, 3, 1, 2, 0, 0)),
+              2e-5);
 }
 
 TEST_F(OnionSamplerTest, AzimuthWrapsAndElevationsClamp) {
@@ -196,8 +202,10 @@ TEST_F(OnionSamplerTest, AzimuthWrapsAndElevationsClamp) {
   EXPECT_NEAR(Eval(s, OnionAt(1, 1, g.viewAzimuths[2], 1.3, g.alphas[0], g.betas[2])), Wiggly(4, 2, 2, 0, 2, 0), 2e-5);
   // Nearest snaps to the closer node instead.
   const OnionBtfSampler n = Make(OnionFilter::kNearest);
-  EXPECT_NEAR(Eval(n, OnionAt(1, 1, Radians(280), g.viewElevations[1], g.alphas[1], g.betas[1])), Wiggly(4, 3, 1, 1, 1, 0), 2e-6);
-  EXPECT_NEAR(Eval(n, OnionAt(1, 1, Radians(350), g.viewElevations[1], g.alphas[1], g.betas[1])), Wiggly(4, 0, 1, 1, 1, 0), 2e-6);
+  EXPECT_NEAR(Eval(n, OnionAt(1, 1, Radians(280), g.viewElevations[1], g.alphas[1], g.betas[1])),
+              Wiggly(4, 3, 1, 1, 1, 0), 2e-6);
+  EXPECT_NEAR(Eval(n, OnionAt(1, 1, Radians(350), g.viewElevations[1], g.alphas[1], g.betas[1])),
+              Wiggly(4, 0, 1, 1, 1, 0), 2e-6);
   EXPECT_NEAR(s.Info().fadeAboveElevation, Radians(75), 1e-12);
 }
 

@@ -14,8 +14,8 @@
 #include "btfcut/errors.h"
 #include "btfcut/image/image_file.h"
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include <cmath>
 
@@ -56,15 +56,16 @@ TEST(SceneGeometry, SphereSilhouetteAndFramesMatchGeometry) {
       ++inside;
       const BtfCoordinate& c = pass.raster.coords[p];
       const glm::dvec3 hit = ray.origin + (along - std::sqrt(1 - distance * distance)) * ray.direction;
-      EXPECT_NEAR(glm::length(glm::dvec3(c.normal) - hit), 0.0, 1e-5);      // normal = position on a unit sphere
-      EXPECT_NEAR(c.view.z, glm::dot(-ray.direction, hit), 1e-5);           // cos of the view angle
-      EXPECT_NEAR(c.light.z, hit.z, 1e-5);                                  // light along +z
+      EXPECT_NEAR(glm::length(glm::dvec3(c.normal) - hit), 0.0, 1e-5);  // normal = position on a unit sphere
+      EXPECT_NEAR(c.view.z, glm::dot(-ray.direction, hit), 1e-5);       // cos of the view angle
+      EXPECT_NEAR(c.light.z, hit.z, 1e-5);                              // light along +z
       EXPECT_GT(c.view.z, 0.0f);
     }
   }
   // Projected area of the sphere: pi (r / (d tan(fov/2)))^2 of the image, roughly.
   const double d = glm::length(cam.position), halfAngle = std::asin(1.0 / d);
-  const double expected = geometry::kPi * std::pow(std::tan(halfAngle) / std::tan(Radians(cam.fovDeg / 2)), 2) / 4 * size * size;
+  const double expected =
+      geometry::kPi * std::pow(std::tan(halfAngle) / std::tan(Radians(cam.fovDeg / 2)), 2) / 4 * size * size;
   EXPECT_NEAR(inside, expected, 0.03 * expected);
 }
 
@@ -132,7 +133,10 @@ TEST(CosineHandling, PlaneReproducesTheMeasuredTexelsWithoutASecondCosine) {
     double factor;      // what multiplies it
   };
   const double fade = std::cos(Radians(85)) / std::cos(Radians(75));
-  const Case cases[] = {{{0, 0}, 0, 1.0}, {{Radians(45), Radians(90)}, 2, 1.0}, {{Radians(85), Radians(0)}, 5, fade}, {{Radians(100), 0}, 0, 0.0}};
+  const Case cases[] = {{{0, 0}, 0, 1.0},
+                        {{Radians(45), Radians(90)}, 2, 1.0},
+                        {{Radians(85), Radians(0)}, 5, fade},
+                        {{Radians(100), 0}, 0, 0.0}};
   for (const Case& c : cases) {
     Scene scene = OneLight(ObjectType::kPlane, cam, 32, c.light);
     scene.lightings[0].directional[0].irradiance = 2.0;
@@ -142,7 +146,8 @@ TEST(CosineHandling, PlaneReproducesTheMeasuredTexelsWithoutASecondCosine) {
     const LightPass pass = r.Pass(0, 0);
     for (std::size_t p = 0; p < pass.raster.PixelCount(); ++p) {
       ASSERT_TRUE(pass.raster.valid[p]);
-      const std::size_t texel = static_cast<std::size_t>(std::floor(pass.raster.coords[p].y)) * 8 + static_cast<std::size_t>(std::floor(pass.raster.coords[p].x));
+      const std::size_t texel = static_cast<std::size_t>(std::floor(pass.raster.coords[p].y)) * 8 +
+                                static_cast<std::size_t>(std::floor(pass.raster.coords[p].x));
       for (int ch = 0; ch < 3; ++ch) {
         const double expected = 2.0 * c.factor * static_cast<double>(texels[texel * 3 + static_cast<std::size_t>(ch)]);
         ASSERT_NEAR(result.subImages[0].pixels[p * 3 + static_cast<std::size_t>(ch)], expected, 1e-5 * (1 + expected))
@@ -178,9 +183,11 @@ TEST(Environment, HaltonLightsConvergeToTheAnalyticIrradiance) {
   for (int count : {16, 256, 4096}) {
     const auto lights = HaltonLights(constant, count, 0.0);
     double worst = 0.0;
-    for (const glm::dvec3 normal : {glm::dvec3(0, 0, 1), glm::normalize(glm::dvec3(1, 2, -0.5)), glm::dvec3(0, -1, 0)}) {
+    for (const glm::dvec3 normal :
+         {glm::dvec3(0, 0, 1), glm::normalize(glm::dvec3(1, 2, -0.5)), glm::dvec3(0, -1, 0)}) {
       double sum = 0.0;
-      for (const auto& l : lights) sum += static_cast<double>(l.radiance[0]) * std::max(0.0, glm::dot(l.direction, normal)) / geometry::kPi;
+      for (const auto& l : lights)
+        sum += static_cast<double>(l.radiance[0]) * std::max(0.0, glm::dot(l.direction, normal)) / geometry::kPi;
       worst = std::max(worst, std::abs(sum - 1.0));
     }
     errors.push_back(worst);

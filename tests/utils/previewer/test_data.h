@@ -6,8 +6,8 @@
 #include "btfcut/formats/temp_btf.h"
 #include "synth/renderer.h"
 
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,7 +20,8 @@ inline format::TempBtfHeader WriteSynthTempBtf(const synth::Material& material, 
   header.material.source = "previewer test";
   header.material.width = static_cast<std::uint32_t>(material.width);
   header.material.height = static_cast<std::uint32_t>(material.height);
-  for (int c = 0; c < material.channels; ++c) header.material.channelNames.push_back(material.channels == 3 ? std::string(1, "RGB"[c]) : "S" + std::to_string(c));
+  for (int c = 0; c < material.channels; ++c)
+    header.material.channelNames.push_back(material.channels == 3 ? std::string(1, "RGB"[c]) : "S" + std::to_string(c));
   header.encoding = {SampleType::kF32, Transfer::kLinear, 2.2f};
   header.views = material.views;
   header.lights = material.lights;
@@ -52,7 +53,8 @@ inline format::OnionBtfHeader WriteOnionBtf(const std::string& path, int width, 
   header.material.source = "previewer test";
   header.material.width = static_cast<std::uint32_t>(width);
   header.material.height = static_cast<std::uint32_t>(height);
-  for (std::uint32_t c = 0; c < channels; ++c) header.material.channelNames.push_back(channels == 3 ? std::string(1, "RGB"[c]) : "S" + std::to_string(c));
+  for (std::uint32_t c = 0; c < channels; ++c)
+    header.material.channelNames.push_back(channels == 3 ? std::string(1, "RGB"[c]) : "S" + std::to_string(c));
   header.encoding = {SampleType::kF32, Transfer::kLinear, 2.2f};
   header.discretization = grid;
   header.resampler = "test";

@@ -1,7 +1,7 @@
 // The three layouts on disk: folder and file names, stored encodings against the ground truth,
 // defects (missing, duplicate, noise, JPEG quality) and byte-identical determinism.
-#include "synth/color.h"
 #include "synth/dataset_writer.h"
+#include "synth/color.h"
 #include "synth/renderer.h"
 #include "test_helpers.h"
 
@@ -126,8 +126,9 @@ TEST(DatasetWriter, AtriumHdrIsLinearFloatWithBonnNames) {
   EXPECT_EQ(image::ReadSpec(one.string()).format, "hdr");
   const std::vector<float> stored = image::ReadFloat(one.string()).pixels;
   const std::vector<float> truth = RenderImage(m, Deg(30, 180), Deg(0, 0));
-  for (std::size_t k = 0; k < truth.size(); ++k) EXPECT_NEAR(stored[k], truth[k], 0.01 * static_cast<double>(truth[k]));  // RGBE: 8-bit mantissa
-  EXPECT_GT(truth[0], 1.0f);  // above the range of an 8-bit format
+  for (std::size_t k = 0; k < truth.size(); ++k)
+    EXPECT_NEAR(stored[k], truth[k], 0.01 * static_cast<double>(truth[k]));  // RGBE: 8-bit mantissa
+  EXPECT_GT(truth[0], 1.0f);                                                 // above the range of an 8-bit format
 }
 
 TEST(DatasetWriter, SameMaterialSameBytesWhateverTheThreads) {

@@ -18,7 +18,9 @@ namespace {
 Material Parse(const std::string& body) {
   return ParseMaterialXml(fmt::format(R"(<BTFCut version="1.0"><Material name="t" width="4" height="4" channels="3">
 {}
-</Material></BTFCut>)", body), "hard.xml", config::Markers::FromEnvironment({"/tmp/out"}));
+</Material></BTFCut>)",
+                                      body),
+                          "hard.xml", config::Markers::FromEnvironment({"/tmp/out"}));
 }
 
 void ExpectConfigError(const std::string& body, const std::string& needle) {
@@ -61,7 +63,8 @@ TEST(HardCaseFeatures, EmissionAddsToReflection) {
 // puts almost every texel above 1e2. Both stay within the two colours.
 TEST(HardCaseFeatures, LogMixCoversEveryDecade) {
   const auto albedo = [](const char* mix) {
-    Material m = Parse(fmt::format(R"(<Albedo pattern="noise" scale="1" octaves="1" mix="{}" colorA="1e-4" colorB="1e4"/>)", mix));
+    Material m = Parse(
+        fmt::format(R"(<Albedo pattern="noise" scale="1" octaves="1" mix="{}" colorA="1e-4" colorB="1e4"/>)", mix));
     m.width = m.height = 16;
     return Renderer(m).Albedo();
   };
@@ -71,13 +74,16 @@ TEST(HardCaseFeatures, LogMixCoversEveryDecade) {
   EXPECT_LE(*logMax, 1e4f * 1.001f);
   EXPECT_LT(*logMax / *logMin, 1e9f);
   EXPECT_GT(*logMax / *logMin, 1e4f) << "noise of one cell per texel should span most of the 8 decades";
-  const auto below100 = [](const std::vector<float>& v) { return std::count_if(v.begin(), v.end(), [](float a) { return a < 1e2f; }); };
+  const auto below100 = [](const std::vector<float>& v) {
+    return std::count_if(v.begin(), v.end(), [](float a) { return a < 1e2f; });
+  };
   EXPECT_GT(below100(log), static_cast<long>(log.size() / 4));
   EXPECT_LT(below100(linear), static_cast<long>(linear.size() / 20));
 }
 
 TEST(HardCaseFeatures, ElevationBandAndDroppedDirections) {
-  Material m = Parse(R"(<Lights preset="ubo81" minElevation="75"/><Views preset="ubo81" maxElevation="30" drop="0 3"/>)");
+  Material m =
+      Parse(R"(<Lights preset="ubo81" minElevation="75"/><Views preset="ubo81" maxElevation="30" drop="0 3"/>)");
   ASSERT_EQ(m.lights.size(), 24u);  // the 75-degree ring of the 81 set
   for (const Direction& l : m.lights) EXPECT_NEAR(Degrees(l.elevation), 75, 1e-9);
   ASSERT_EQ(m.views.size(), 1u + 6 + 12 - 2);  // elevations 0, 15, 30 without indices 0 and 3
@@ -86,7 +92,8 @@ TEST(HardCaseFeatures, ElevationBandAndDroppedDirections) {
   EXPECT_NEAR(Degrees(m.views[1].azimuth), 60, 1e-9);
   EXPECT_NEAR(Degrees(m.views[2].azimuth), 180, 1e-9);  // 120 was index 3
   // Missing/Duplicate indices refer to the set after the band and the drops.
-  m = Parse(R"(<Lights drop="1"><Ring elevation="80" count="3"/></Lights><Defects><Missing view="0" light="1"/></Defects>)");
+  m = Parse(
+      R"(<Lights drop="1"><Ring elevation="80" count="3"/></Lights><Defects><Missing view="0" light="1"/></Defects>)");
   ASSERT_EQ(m.lights.size(), 2u);
   EXPECT_NEAR(Degrees(m.lights[1].azimuth), 240, 1e-9);
 }
@@ -108,8 +115,9 @@ TEST(HardCaseFeatures, MistakesAreConfigErrorsWithLines) {
   ExpectConfigError(R"(<Lights drop="1 1"><Ring elevation="80" count="3"/></Lights>)", "twice");
   ExpectConfigError(R"(<Lights drop="0 1 2"><Ring elevation="80" count="3"/></Lights>)", "every direction");
   ExpectConfigError(R"(<Lights drop=""><Ring elevation="80" count="3"/></Lights>)", "at least one");
-  ExpectConfigError(R"(<Lights drop="0"><Ring elevation="80" count="3"/></Lights><Defects><Missing view="0" light="2"/></Defects>)",
-                    "light");
+  ExpectConfigError(
+      R"(<Lights drop="0"><Ring elevation="80" count="3"/></Lights><Defects><Missing view="0" light="2"/></Defects>)",
+      "light");
 }
 
 // Code-built materials go through the same checks (Validate), without a file.

@@ -18,7 +18,9 @@ config::Markers TestMarkers() { return config::Markers::FromEnvironment({"/tmp/o
 Material Parse(const std::string& body, int channels = 3) {
   return ParseMaterialXml(fmt::format(R"(<BTFCut version="1.0"><Material name="t" width="4" height="4" channels="{}">
 {}
-</Material></BTFCut>)", channels, body), "test.xml", TestMarkers());
+</Material></BTFCut>)",
+                                      channels, body),
+                          "test.xml", TestMarkers());
 }
 
 TEST(MaterialXml, BundledMaterialsLoadAndRender) {
@@ -90,13 +92,13 @@ TEST(MaterialXml, MistakesAreConfigErrorsWithLines) {
       EXPECT_GT(e.Line(), 0);
     }
   };
-  fails(R"(<Albedo colourA="0.5"/>)", "colourA");                             // typo
-  fails(R"(<Sparkles/>)", "Sparkles");                                        // unknown element
-  fails(R"(<Albedo colorA="0.1 0.2"/>)", "colorA");                           // wrong count
-  fails(R"(<Specular alphaX="0"/>)", "alphaX");                               // out of range
-  fails(R"(<Specular model="lafortune" alphaX="0.2"/>)", "alphaX");           // not a Lafortune attribute
+  fails(R"(<Albedo colourA="0.5"/>)", "colourA");                    // typo
+  fails(R"(<Sparkles/>)", "Sparkles");                               // unknown element
+  fails(R"(<Albedo colorA="0.1 0.2"/>)", "colorA");                  // wrong count
+  fails(R"(<Specular alphaX="0"/>)", "alphaX");                      // out of range
+  fails(R"(<Specular model="lafortune" alphaX="0.2"/>)", "alphaX");  // not a Lafortune attribute
   fails(R"(<HeightField parallax="false" masking="true"/>)", "masking");
-  fails(R"(<Output layout="utia" format="png"/>)", "EXR", 5);                 // multispectral PNG
+  fails(R"(<Output layout="utia" format="png"/>)", "EXR", 5);  // multispectral PNG
   fails(R"(<Output layout="ubo2003" format="png"/>)", "layout");
   fails(R"(<Output layout="utia" format="png" colorSpace="xyz"/>)", "colorSpace");
   fails(R"(<Views preset="ubo81"/><Defects><Missing view="81" light="0"/></Defects>)", "view");

@@ -17,7 +17,9 @@ namespace {
 Material Parse(const std::string& body, int side = 8) {
   return ParseMaterialXml(fmt::format(R"(<BTFCut version="1.0"><Material name="t" width="{0}" height="{0}" channels="3">
 {1}
-</Material></BTFCut>)", side, body), "np.xml", config::Markers::FromEnvironment({"/tmp/out"}));
+</Material></BTFCut>)",
+                                      side, body),
+                          "np.xml", config::Markers::FromEnvironment({"/tmp/out"}));
 }
 
 // A constant albedo with drift 0.5 on a flat surface: texel (x, y) is the undrifted value times
@@ -36,7 +38,7 @@ TEST(NonPeriodicFeatures, DriftRampsBrightnessAcrossTheSample) {
       EXPECT_NEAR(b[k], a[k] * factor, 1e-6 * a[k]) << x << "," << y;
     }
   }
-  EXPECT_NEAR(b[0] / a[0], 0.5, 1e-6);             // 1 - drift at (0, 0)
+  EXPECT_NEAR(b[0] / a[0], 0.5, 1e-6);              // 1 - drift at (0, 0)
   EXPECT_NEAR(b[(63) * 3] / a[63 * 3], 1.5, 1e-6);  // 1 + drift at the far corner
 }
 
@@ -63,8 +65,8 @@ TEST(NonPeriodicFeatures, RoughnessVariationMakesEveryTexelsLobeItsOwn) {
   // The drift alone: a ramp in x, so the first and last column differ, rows do not.
   const Material m = Parse(R"(<Albedo colorA="0"/><Specular model="ggx" alpha="0.1" roughnessDrift="0.5"/>)");
   const std::vector<float> image = RenderImage(m, test::Deg(30, 0), test::Deg(30, 180));
-  EXPECT_GT(image[0], 1.5f * image[7 * 3]);      // smoother (x = 0) peaks higher than x = 7
-  EXPECT_FLOAT_EQ(image[0], image[8 * 7 * 3]);   // same column, another row
+  EXPECT_GT(image[0], 1.5f * image[7 * 3]);     // smoother (x = 0) peaks higher than x = 7
+  EXPECT_FLOAT_EQ(image[0], image[8 * 7 * 3]);  // same column, another row
 }
 
 TEST(NonPeriodicFeatures, OutOfRangeAndMisplacedAttributesAreConfigErrors) {

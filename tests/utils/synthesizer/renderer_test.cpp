@@ -58,7 +58,8 @@ TEST(Renderer, GgxDistributionIsNormalised) {
     for (int j = 0; j < np; ++j) {
       const double phi = (j + 0.5) * 2 * std::numbers::pi / np;
       const glm::dvec3 h(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-      sum += GgxDistribution(h, 0.1, 0.4) * h.z * std::sin(theta) * (std::numbers::pi / 2 / nt) * (2 * std::numbers::pi / np);
+      sum += GgxDistribution(h, 0.1, 0.4) * h.z * std::sin(theta) * (std::numbers::pi / 2 / nt) *
+             (2 * std::numbers::pi / np);
     }
   }
   EXPECT_NEAR(sum, 1.0, 2e-3);
@@ -167,7 +168,8 @@ TEST(Renderer, AnisotropyShowsUnderRotation) {
   EXPECT_LT(rotated({.color = {1, 1, 1}, .alphaX = 0.2, .alphaY = 0.2}), 1e-5);
   EXPECT_GT(rotated({.color = {1, 1, 1}, .alphaX = 0.1, .alphaY = 0.5}), 0.2);
   EXPECT_GT(rotated({.model = LobeModel::kLafortune, .color = {1, 1, 1}, .cx = -1.0, .cy = -0.3, .exponent = 10}), 0.2);
-  EXPECT_LT(rotated({.model = LobeModel::kLafortune, .color = {1, 1, 1}, .cx = -1.0, .cy = -1.0, .exponent = 10}), 1e-5);
+  EXPECT_LT(rotated({.model = LobeModel::kLafortune, .color = {1, 1, 1}, .cx = -1.0, .cy = -1.0, .exponent = 10}),
+            1e-5);
 }
 
 // Light bleeding smooths the shadowed irradiance: less spatial variance, same mean within 2 %.

@@ -50,7 +50,8 @@ CodeBtfSampler::CodeBtfSampler(CodeBtfSamplerOptions options)
   info_.texture = {static_cast<int>(m.width), static_cast<int>(m.height)};
   info_.foreshortening = options_.foreshortening;
   info_.fadeAboveElevation = options_.fadeAboveElevation.value_or(kDefaultFadeDeg * geometry::kPi / 180.0);
-  if (m.materials.size() > 1) log::Info("codeBTF {}: material '{}' ({} of {})", options_.file, m.name, m.materialIndex, m.materials.size());
+  if (m.materials.size() > 1)
+    log::Info("codeBTF {}: material '{}' ({} of {})", options_.file, m.name, m.materialIndex, m.materials.size());
   log::Info("codeBTF {}: {}x{} texels, {} channels, {} nodes, {:.1f} KiB codebooks, {} ({:.3f} s to load)",
             options_.file, m.width, m.height, m.channelNames.size(), m.nodes,
             static_cast<double>(m.codebookBytes) / 1024.0,

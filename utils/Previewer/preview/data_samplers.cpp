@@ -15,13 +15,15 @@ namespace {
 void CheckBudget(const std::string& file, std::uint64_t values, std::uint64_t budget) {
   const std::uint64_t bytes = values * sizeof(float);
   if (bytes / sizeof(float) != values || bytes > budget)
-    throw Error(fmt::format("{}: the sampler holds the whole BTF as floats ({:.1f} MiB), more than its memory "
-                            "budget of {:.1f} MiB (raise <Sampler memory=...>)",
-                            file, static_cast<double>(bytes) / 1048576.0, static_cast<double>(budget) / 1048576.0));
+    throw Error(
+        fmt::format("{}: the sampler holds the whole BTF as floats ({:.1f} MiB), more than its memory "
+                    "budget of {:.1f} MiB (raise <Sampler memory=...>)",
+                    file, static_cast<double>(bytes) / 1048576.0, static_cast<double>(budget) / 1048576.0));
 }
 
 template <typename Reader>
-std::vector<float> LoadAll(const std::string& file, Reader& reader, std::uint64_t texels, std::uint64_t valuesPerTexel) {
+std::vector<float> LoadAll(const std::string& file, Reader& reader, std::uint64_t texels,
+                           std::uint64_t valuesPerTexel) {
   std::vector<float> data(texels * valuesPerTexel);
   // In slices, so a huge file does not need a second full-size buffer inside the reader.
   const std::uint64_t step = std::max<std::uint64_t>(1, (std::uint64_t{64} << 20) / (valuesPerTexel * 4));
@@ -62,9 +64,10 @@ TempBtfSampler::TempBtfSampler(TempBtfSamplerOptions options)
 }
 
 std::string TempBtfSampler::Describe() const {
-  return fmt::format("tempBTF {}: {}, {} directions{}", options_.file, SpatialName(options_.spatial),
-                     options_.directions == DirectionFilter::kNearest ? "nearest" : "Shepard",
-                     options_.directions == DirectionFilter::kNearest ? "" : fmt::format(" (k = {})", options_.neighbours));
+  return fmt::format(
+      "tempBTF {}: {}, {} directions{}", options_.file, SpatialName(options_.spatial),
+      options_.directions == DirectionFilter::kNearest ? "nearest" : "Shepard",
+      options_.directions == DirectionFilter::kNearest ? "" : fmt::format(" (k = {})", options_.neighbours));
 }
 
 void TempBtfSampler::Evaluate(std::span<const BtfCoordinate> coords, std::span<float> out) const {
@@ -98,7 +101,9 @@ OnionBtfSampler::OnionBtfSampler(OnionBtfSamplerOptions options)
   format::OnionBtfReader reader(options_.file);
   CheckBudget(options_.file, header_.material.TexelCount() * header_.ValuesPerTexel(), options_.memoryBudget);
   const auto& d = header_.discretization;
-  const auto sorted = [](const std::vector<double>& v) { return std::is_sorted(v.begin(), v.end()) && std::adjacent_find(v.begin(), v.end()) == v.end(); };
+  const auto sorted = [](const std::vector<double>& v) {
+    return std::is_sorted(v.begin(), v.end()) && std::adjacent_find(v.begin(), v.end()) == v.end();
+  };
   if (!sorted(d.viewAzimuths) || !sorted(d.viewElevations) || !sorted(d.alphas) || !sorted(d.betas))
     throw DataError(options_.file, "discretization", "the grid coordinates must increase strictly along each axis");
   if (d.viewAzimuths.front() < 0 || d.viewAzimuths.back() >= geometry::kTwoPi)
@@ -114,7 +119,8 @@ OnionBtfSampler::OnionBtfSampler(OnionBtfSamplerOptions options)
 
 std::string OnionBtfSampler::Describe() const {
   return fmt::format("onionBTF {}: {}, {} over (viewAzimuth, viewElevation, alpha, beta)", options_.file,
-                     SpatialName(options_.spatial), options_.angular == OnionFilter::kNearest ? "nearest" : "multilinear");
+                     SpatialName(options_.spatial),
+                     options_.angular == OnionFilter::kNearest ? "nearest" : "multilinear");
 }
 
 void OnionBtfSampler::Evaluate(std::span<const BtfCoordinate> coords, std::span<float> out) const {

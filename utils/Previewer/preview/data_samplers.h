@@ -15,10 +15,10 @@ namespace btf::preview {
 
 struct DataSamplerOptions {
   std::string file;
-  SpatialFilter spatial = SpatialFilter::kNearest;        // nearest: 4D, bilinear: 6D
+  SpatialFilter spatial = SpatialFilter::kNearest;  // nearest: 4D, bilinear: 6D
   Foreshortening foreshortening = Foreshortening::kIncluded;
-  std::optional<double> fadeAboveElevation;               // radians; empty: from the data (see below)
-  std::uint64_t memoryBudget = std::uint64_t{4} << 30;    // linear floats held in memory
+  std::optional<double> fadeAboveElevation;             // radians; empty: from the data (see below)
+  std::uint64_t memoryBudget = std::uint64_t{4} << 30;  // linear floats held in memory
 };
 
 struct TempBtfSamplerOptions : DataSamplerOptions {

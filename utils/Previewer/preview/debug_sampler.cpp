@@ -31,7 +31,8 @@ DebugSampler::DebugSampler(DebugSamplerOptions options) : options_(options) {
 }
 
 std::string DebugSampler::Describe() const {
-  static const char* const kNames[] = {"texture", "normal", "view", "light", "elevations", "onion", "lambert", "checker"};
+  static const char* const kNames[] = {"texture",    "normal", "view",    "light",
+                                       "elevations", "onion",  "lambert", "checker"};
   return fmt::format("debug ({})", kNames[static_cast<int>(options_.mode)]);
 }
 
@@ -45,20 +46,28 @@ void DebugSampler::Evaluate(std::span<const BtfCoordinate> coords, std::span<flo
       case DebugMode::kTexture:
         put(Fraction(c.x, info_.texture.width), Fraction(c.y, info_.texture.height), 0.0f);
         break;
-      case DebugMode::kNormal: half(c.normal); break;
-      case DebugMode::kView: half(c.view); break;
-      case DebugMode::kLight: half(c.light); break;
+      case DebugMode::kNormal:
+        half(c.normal);
+        break;
+      case DebugMode::kView:
+        half(c.view);
+        break;
+      case DebugMode::kLight:
+        half(c.light);
+        break;
       case DebugMode::kElevations: {
         const auto v = geometry::CartesianToSpherical(glm::dvec3(c.view));
         const auto l = geometry::CartesianToSpherical(glm::dvec3(c.light));
-        put(static_cast<float>(v.elevation / geometry::kHalfPi), static_cast<float>(l.elevation / geometry::kHalfPi), 0.0f);
+        put(static_cast<float>(v.elevation / geometry::kHalfPi), static_cast<float>(l.elevation / geometry::kHalfPi),
+            0.0f);
         break;
       }
       case DebugMode::kOnion: {
         const auto v = geometry::CartesianToSpherical(glm::dvec3(c.view));
         const auto s = geometry::LightToOnionSlices(v.azimuth, glm::dvec3(c.light));
         put(static_cast<float>((s.alpha + geometry::kHalfPi) / geometry::kPi),
-            static_cast<float>((s.beta + geometry::kHalfPi) / geometry::kPi), static_cast<float>(v.azimuth / geometry::kTwoPi));
+            static_cast<float>((s.beta + geometry::kHalfPi) / geometry::kPi),
+            static_cast<float>(v.azimuth / geometry::kTwoPi));
         break;
       }
       case DebugMode::kLambert:

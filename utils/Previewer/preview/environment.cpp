@@ -45,7 +45,8 @@ EnvironmentMap GenerateEnvironment(const std::string& name, int width, int heigh
   if (width < 2 || height < 1 || width > 8192 || height > 4096)
     throw Error(fmt::format("a {}x{} environment map is outside 2x1 .. 8192x4096", width, height));
   EnvironmentMap map{width, height, std::vector<float>(static_cast<std::size_t>(width) * height * 3)};
-  const glm::dvec3 sun = geometry::SphericalToCartesian({geometry::kHalfPi - 40.0 * geometry::kPi / 180.0, 30.0 * geometry::kPi / 180.0});
+  const glm::dvec3 sun =
+      geometry::SphericalToCartesian({geometry::kHalfPi - 40.0 * geometry::kPi / 180.0, 30.0 * geometry::kPi / 180.0});
   for (int j = 0; j < height; ++j) {
     for (int i = 0; i < width; ++i) {
       const geometry::Spherical s{(j + 0.5) / height * geometry::kPi, (i + 0.5) / width * geometry::kTwoPi};
@@ -71,7 +72,8 @@ EnvironmentMap GenerateEnvironment(const std::string& name, int width, int heigh
 }
 
 EnvironmentMap LoadEnvironment(const EnvironmentLight& light) {
-  if (light.file.empty()) return GenerateEnvironment(light.generate, light.generateWidth, light.generateHeight, light.scale);
+  if (light.file.empty())
+    return GenerateEnvironment(light.generate, light.generateWidth, light.generateHeight, light.scale);
   image::FloatImage image = image::ReadFloat(light.file);
   const int w = image.spec.width, h = image.spec.height, ch = image.spec.channels;
   if (w < 2 || h < 1 || ch < 1) throw DataError(light.file, "", "an environment map needs at least 2x1 pixels");
@@ -101,7 +103,8 @@ std::vector<VirtualLight> HaltonLights(const EnvironmentMap& map, int count, dou
     const glm::dvec3 world{mapDirection.x * std::cos(rotation) - mapDirection.y * std::sin(rotation),
                            mapDirection.x * std::sin(rotation) + mapDirection.y * std::cos(rotation), z};
     const glm::dvec3 radiance = map.Radiance(mapDirection) * share;
-    lights.push_back({world, {static_cast<float>(radiance.x), static_cast<float>(radiance.y), static_cast<float>(radiance.z)}});
+    lights.push_back(
+        {world, {static_cast<float>(radiance.x), static_cast<float>(radiance.y), static_cast<float>(radiance.z)}});
   }
   return lights;
 }

@@ -30,7 +30,7 @@ EnvironmentMap LoadEnvironment(const EnvironmentLight& light);
 EnvironmentMap GenerateEnvironment(const std::string& name, int width, int height, double scale);
 
 struct VirtualLight {
-  glm::dvec3 direction;        // world, unit, towards the light
+  glm::dvec3 direction;           // world, unit, towards the light
   std::array<float, 3> radiance;  // L(direction) * (4 pi / count): the light's share of the sphere
 };
 

@@ -48,8 +48,7 @@ DirectionSet::DirectionSet(const std::vector<geometry::Spherical>& directions) {
   for (const auto& d : directions) vectors_.push_back(geometry::SphericalToCartesian(d));
 }
 
-int DirectionSet::Weights(const glm::dvec3& direction, DirectionFilter filter, int k, int* index,
-                          float* weight) const {
+int DirectionSet::Weights(const glm::dvec3& direction, DirectionFilter filter, int k, int* index, float* weight) const {
   const glm::dvec3 q = glm::normalize(direction);
   if (filter == DirectionFilter::kNearest || vectors_.size() == 1) {
     int best = 0;

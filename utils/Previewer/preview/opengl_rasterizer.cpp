@@ -24,22 +24,16 @@ namespace {
 
 gl::Mesh MeshOf(const Object& object) {
   switch (object.type) {
-    case ObjectType::kPlane: return gl::MakePlane(object.size, object.tiltDeg);
-    case ObjectType::kSphere: return gl::MakeSphere(object.radius, object.segments);
-    case ObjectType::kCylinder: return gl::MakeCylinder(object.radius, object.height, object.segments);
-    case ObjectType::kMesh: return gl::ReadObj(object.file);
+    case ObjectType::kPlane:
+      return gl::MakePlane(object.size, object.tiltDeg);
+    case ObjectType::kSphere:
+      return gl::MakeSphere(object.radius, object.segments);
+    case ObjectType::kCylinder:
+      return gl::MakeCylinder(object.radius, object.height, object.segments);
+    case ObjectType::kMesh:
+      return gl::ReadObj(object.file);
   }
   throw InternalError("unknown object type");
-}
-
-const char* GeometryName(ObjectType type) {
-  switch (type) {
-    case ObjectType::kPlane: return "plane";
-    case ObjectType::kSphere: return "sphere";
-    case ObjectType::kCylinder: return "cylinder";
-    case ObjectType::kMesh: return "mesh";
-  }
-  return "?";
 }
 
 // The Previewer's mapping is gaining an orientation (image rows against v, the default, or along
@@ -47,8 +41,10 @@ const char* GeometryName(ObjectType type) {
 // Its first enumerator (value 0) is the image orientation.
 bool RowsRunAgainstV(const Mapping& mapping) {
   return [](const auto& m) {
-    if constexpr (requires { m.orientation; }) return m.orientation == decltype(m.orientation){};
-    else return false;
+    if constexpr (requires { m.orientation; })
+      return m.orientation == decltype(m.orientation){};
+    else
+      return false;
   }(mapping);
 }
 
@@ -60,7 +56,8 @@ double Seconds(std::chrono::steady_clock::time_point start) {
 
 OpenGlRasterizer::OpenGlRasterizer(Scene scene, TextureInfo texture, gl::Context* context)
     : scene_(std::move(scene)), texture_(texture), context_(context), lights_(scene_.lightings.size()) {
-  if (scene_.cameras.empty() || scene_.lightings.empty()) throw Error("a scene needs at least one camera and one lighting");
+  if (scene_.cameras.empty() || scene_.lightings.empty())
+    throw Error("a scene needs at least one camera and one lighting");
   if (!context_) {
     ownContext_ = std::make_unique<gl::Context>(gl::ContextOptions{});
     context_ = ownContext_.get();
@@ -105,7 +102,8 @@ void OpenGlRasterizer::SetCamera(int camera, const Camera& value) {
 }
 
 void OpenGlRasterizer::SetLighting(int lighting, const Lighting& value) {
-  if (value.directional.empty() && !value.environment) throw Error(fmt::format("lighting '{}' has no light", value.label));
+  if (value.directional.empty() && !value.environment)
+    throw Error(fmt::format("lighting '{}' has no light", value.label));
   scene_.lightings.at(static_cast<std::size_t>(lighting)) = value;
   lights_[static_cast<std::size_t>(lighting)].reset();
 }

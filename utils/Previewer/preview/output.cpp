@@ -54,7 +54,8 @@ void WriteOutputs(const RenderResult& result, const OutputOptions& options) {
         bytes[p] = ToneMap(sum / static_cast<float>(tiled.channels), options.exposure);
       }
     }
-    image::Write(options.png, tiled.width, tiled.height, outChannels, image::PixelType::kU8, std::as_bytes(std::span(bytes)));
+    image::Write(options.png, tiled.width, tiled.height, outChannels, image::PixelType::kU8,
+                 std::as_bytes(std::span(bytes)));
   }
 }
 

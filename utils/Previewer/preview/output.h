@@ -13,10 +13,10 @@ namespace btf::preview {
 // piecewise curve, no other operator), so an exposure of 0 shows the BTF's values as measured
 // LDR data would be shown. 1 channel: grey; 3: RGB; any other count: grey of the channel mean.
 struct OutputOptions {
-  std::string png;       // empty: none
-  std::string exr;       // empty: none
-  double exposure = 0.0; // stops, PNG only
-  int columns = 0;       // sub-images per row; 0: all in one row
+  std::string png;        // empty: none
+  std::string exr;        // empty: none
+  double exposure = 0.0;  // stops, PNG only
+  int columns = 0;        // sub-images per row; 0: all in one row
 };
 
 struct TiledImage {

@@ -52,7 +52,8 @@ PatternRasterizer::PatternRasterizer(const AngularPattern& pattern, TextureInfo 
     throw Error(fmt::format("{}: the angular pattern lays out a .tempBTF or .onionBTF file", pattern.file));
   }
   if (static_cast<long>(columns_) * cellSize_ > 16384 || static_cast<long>(rows_) * cellSize_ > 16384)
-    throw Error(fmt::format("{}: a {}x{} angular layout with cells of {} pixels is too large", pattern.file, columns_, rows_, cellSize_));
+    throw Error(fmt::format("{}: a {}x{} angular layout with cells of {} pixels is too large", pattern.file, columns_,
+                            rows_, cellSize_));
   width_ = columns_ * cellSize_;
   height_ = rows_ * cellSize_;
   for (const auto& t : texels_) {

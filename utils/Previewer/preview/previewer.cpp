@@ -21,11 +21,16 @@ std::unique_ptr<Sampler> MakeSampler(const SamplerConfig& config) {
   return std::visit(
       [](const auto& o) -> std::unique_ptr<Sampler> {
         using T = std::decay_t<decltype(o)>;
-        if constexpr (std::is_same_v<T, TempBtfSamplerOptions>) return std::make_unique<TempBtfSampler>(o);
-        else if constexpr (std::is_same_v<T, OnionBtfSamplerOptions>) return std::make_unique<OnionBtfSampler>(o);
-        else if constexpr (std::is_same_v<T, DebugSamplerOptions>) return std::make_unique<DebugSampler>(o);
-        else if constexpr (std::is_same_v<T, CodeBtfSamplerOptions>) return std::make_unique<CodeBtfSampler>(o);
-        else return std::make_unique<DumpSampler>(o);
+        if constexpr (std::is_same_v<T, TempBtfSamplerOptions>)
+          return std::make_unique<TempBtfSampler>(o);
+        else if constexpr (std::is_same_v<T, OnionBtfSamplerOptions>)
+          return std::make_unique<OnionBtfSampler>(o);
+        else if constexpr (std::is_same_v<T, DebugSamplerOptions>)
+          return std::make_unique<DebugSampler>(o);
+        else if constexpr (std::is_same_v<T, CodeBtfSamplerOptions>)
+          return std::make_unique<CodeBtfSampler>(o);
+        else
+          return std::make_unique<DumpSampler>(o);
       },
       config);
 }
@@ -34,10 +39,14 @@ std::unique_ptr<Rasterizer> MakeRasterizer(const RasterizerConfig& config, Textu
   return std::visit(
       [&](const auto& o) -> std::unique_ptr<Rasterizer> {
         using T = std::decay_t<decltype(o)>;
-        if constexpr (std::is_same_v<T, Scene>) return std::make_unique<SceneRasterizer>(o, texture);
-        else if constexpr (std::is_same_v<T, FileRasterConfig>) return std::make_unique<FileRasterizer>(o.file);
-        else if constexpr (std::is_same_v<T, OpenGlSceneConfig>) return MakeOpenGlRasterizer(o.scene, texture);
-        else return std::make_unique<PatternRasterizer>(o, texture);
+        if constexpr (std::is_same_v<T, Scene>)
+          return std::make_unique<SceneRasterizer>(o, texture);
+        else if constexpr (std::is_same_v<T, FileRasterConfig>)
+          return std::make_unique<FileRasterizer>(o.file);
+        else if constexpr (std::is_same_v<T, OpenGlSceneConfig>)
+          return MakeOpenGlRasterizer(o.scene, texture);
+        else
+          return std::make_unique<PatternRasterizer>(o, texture);
       },
       config);
 }
@@ -54,13 +63,14 @@ RenderResult RunPreviewer(const PreviewerConfig& config, cli::Report* report) {
   const RenderStats& s = result.stats;
   const RasterEffects effects = rasterizer->Effects();
   log::Info("{} sub-image(s) of {}x{}: {} passes ({} skipped), {} evaluations in {:.3f} s ({:.3g} evaluations/s), {}",
-            result.subImages.size(), result.width, result.height, s.passes, s.passesSkipped, s.evaluations, s.sampleSeconds,
-            s.EvaluationsPerSecond(), sampler->Describe());
+            result.subImages.size(), result.width, result.height, s.passes, s.passesSkipped, s.evaluations,
+            s.sampleSeconds, s.EvaluationsPerSecond(), sampler->Describe());
   if (report) {
     report->Set("sampler.type", sampler->Info().name);
     report->Set("sampler.description", sampler->Describe());
     report->Set("sampler.channels", sampler->Info().channelNames);
-    report->Set("sampler.foreshortening", sampler->Info().foreshortening == Foreshortening::kIncluded ? "included" : "excluded");
+    report->Set("sampler.foreshortening",
+                sampler->Info().foreshortening == Foreshortening::kIncluded ? "included" : "excluded");
     report->Set("sampler.fadeAboveDeg", sampler->Info().fadeAboveElevation * 180.0 / geometry::kPi);
     report->Set("rasterizer.type", rasterizer->Name());
     report->Set("effects.geometry", effects.geometry);
@@ -107,8 +117,8 @@ QualityResult RunQuality(const QualityConfig& config, cli::Report* report) {
   const image::FloatImage a = image::ReadFloat(config.reference);
   const image::FloatImage b = image::ReadFloat(config.test);
   if (a.spec.width != b.spec.width || a.spec.height != b.spec.height || a.spec.channels != b.spec.channels)
-    throw Error(fmt::format("{} ({}x{}x{}) and {} ({}x{}x{}) differ in size", config.reference, a.spec.width, a.spec.height,
-                            a.spec.channels, config.test, b.spec.width, b.spec.height, b.spec.channels));
+    throw Error(fmt::format("{} ({}x{}x{}) and {} ({}x{}x{}) differ in size", config.reference, a.spec.width,
+                            a.spec.height, a.spec.channels, config.test, b.spec.width, b.spec.height, b.spec.channels));
   quality::SsimOptions options;
   options.dynamicRange = config.dynamicRange;
   QualityResult r;
@@ -120,15 +130,19 @@ QualityResult RunQuality(const QualityConfig& config, cli::Report* report) {
     const std::vector<float> diff = quality::AbsoluteDifference(a.pixels, b.pixels, config.differenceScale);
     const bool exr = config.difference.ends_with(".exr");
     if (exr) {
-      image::Write(config.difference, a.spec.width, a.spec.height, a.spec.channels, image::PixelType::kF32, std::as_bytes(std::span(diff)));
+      image::Write(config.difference, a.spec.width, a.spec.height, a.spec.channels, image::PixelType::kF32,
+                   std::as_bytes(std::span(diff)));
     } else {
       std::vector<std::uint8_t> bytes(diff.size());
       for (std::size_t i = 0; i < diff.size(); ++i)
-        bytes[i] = static_cast<std::uint8_t>(std::lround(std::clamp(static_cast<double>(diff[i]) / config.dynamicRange, 0.0, 1.0) * 255.0));
-      image::Write(config.difference, a.spec.width, a.spec.height, a.spec.channels, image::PixelType::kU8, std::as_bytes(std::span(bytes)));
+        bytes[i] = static_cast<std::uint8_t>(
+            std::lround(std::clamp(static_cast<double>(diff[i]) / config.dynamicRange, 0.0, 1.0) * 255.0));
+      image::Write(config.difference, a.spec.width, a.spec.height, a.spec.channels, image::PixelType::kU8,
+                   std::as_bytes(std::span(bytes)));
     }
   }
-  log::Info("MSSIM {:.6f} (luminance, L = {}), PSNR {:.3f} dB, RMSE {:.6g}", r.mssim, config.dynamicRange, r.psnr, r.rmse);
+  log::Info("MSSIM {:.6f} (luminance, L = {}), PSNR {:.3f} dB, RMSE {:.6g}", r.mssim, config.dynamicRange, r.psnr,
+            r.rmse);
   if (report) {
     report->Set("quality.mssim", r.mssim);
     report->Set("quality.psnr", std::isfinite(r.psnr) ? nlohmann::json(r.psnr) : nlohmann::json("inf"));
@@ -142,7 +156,8 @@ QualityResult RunQuality(const QualityConfig& config, cli::Report* report) {
 int Main(int argc, char** argv) {
   cli::Tool tool(cli::ToolSpec{
       .name = "previewer",
-      .summary = "Renders preview images of tempBTF / onionBTF / codeBTF data (rasterizer + sampler), compares an original with its "
+      .summary = "Renders preview images of tempBTF / onionBTF / codeBTF data (rasterizer + sampler), compares an "
+                 "original with its "
                  "codeBTF (compare.xml), or compares two images (MSSIM, PSNR).",
       .arguments = "[ARGS] (as the config uses them: BTFCUT_ARG1, ...)",
       .configElement = "Previewer",

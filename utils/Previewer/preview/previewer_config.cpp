@@ -30,16 +30,19 @@ glm::dvec3 Vec3(const config::Node& node, std::string_view attribute, glm::dvec3
 // "elevationDeg azimuthDeg", degrees as in the data sets' file names.
 geometry::Spherical Direction(const config::Node& node, std::string_view attribute) {
   const auto v = Numbers(node, attribute, 2);
-  if (v[0] < 0 || v[0] > 180) node.Fail(fmt::format("attribute '{}': elevation {} is outside [0, 180] deg", attribute, v[0]));
+  if (v[0] < 0 || v[0] > 180)
+    node.Fail(fmt::format("attribute '{}': elevation {} is outside [0, 180] deg", attribute, v[0]));
   return {v[0] * kDeg, geometry::WrapAzimuth(v[1] * kDeg)};
 }
 
 void ReadDataOptions(const config::Node& n, DataSamplerOptions& o) {
   o.file = n.Get<std::string>("file");
-  o.spatial = n.GetEnum<SpatialFilter>("spatial", {{"nearest", SpatialFilter::kNearest}, {"bilinear", SpatialFilter::kBilinear}},
+  o.spatial = n.GetEnum<SpatialFilter>("spatial",
+                                       {{"nearest", SpatialFilter::kNearest}, {"bilinear", SpatialFilter::kBilinear}},
                                        SpatialFilter::kNearest);
   o.foreshortening = n.GetEnum<Foreshortening>(
-      "foreshortening", {{"included", Foreshortening::kIncluded}, {"excluded", Foreshortening::kExcluded}}, Foreshortening::kIncluded);
+      "foreshortening", {{"included", Foreshortening::kIncluded}, {"excluded", Foreshortening::kExcluded}},
+      Foreshortening::kIncluded);
   if (n.Has("fadeAboveDeg")) {
     const std::string fade = n.Get<std::string>("fadeAboveDeg");
     if (fade != "auto") o.fadeAboveElevation = n.GetInRange<double>("fadeAboveDeg", 1.0, 90.0) * kDeg;
@@ -53,40 +56,49 @@ TextureInfo ReadTexture(const config::Node& n) {
 
 // The Evaluator's modes (thesis 6.4) under the names the configs use.
 eval::Interpolation ReadInterpolation(const config::Node& n) {
-  return n.GetEnum<eval::Interpolation>(
-      "interpolation",
-      {{"nearest", eval::Interpolation::kNearest}, {"4d", eval::Interpolation::kAngular4D}, {"6d", eval::Interpolation::kFull6D}},
-      eval::Interpolation::kAngular4D);
+  return n.GetEnum<eval::Interpolation>("interpolation",
+                                        {{"nearest", eval::Interpolation::kNearest},
+                                         {"4d", eval::Interpolation::kAngular4D},
+                                         {"6d", eval::Interpolation::kFull6D}},
+                                        eval::Interpolation::kAngular4D);
 }
 
 eval::Backend ReadBackend(const config::Node& n) {
-  return n.GetEnum<eval::Backend>("backend", {{"auto", eval::Backend::kAuto}, {"opencl", eval::Backend::kOpenCL}, {"cpu", eval::Backend::kCpu}},
-                                  eval::Backend::kAuto);
+  return n.GetEnum<eval::Backend>(
+      "backend", {{"auto", eval::Backend::kAuto}, {"opencl", eval::Backend::kOpenCL}, {"cpu", eval::Backend::kCpu}},
+      eval::Backend::kAuto);
 }
 
 SamplerConfig ParseSampler(const config::Node& n) {
   const std::string type = n.GetEnum<std::string>(
-      "type", {{"tempBTF", "tempBTF"}, {"onionBTF", "onionBTF"}, {"debug", "debug"}, {"dump", "dump"}, {"codeBTF", "codeBTF"}});
+      "type",
+      {{"tempBTF", "tempBTF"}, {"onionBTF", "onionBTF"}, {"debug", "debug"}, {"dump", "dump"}, {"codeBTF", "codeBTF"}});
   if (type == "tempBTF") {
     TempBtfSamplerOptions o;
     ReadDataOptions(n, o);
-    o.directions = n.GetEnum<DirectionFilter>("directions", {{"nearest", DirectionFilter::kNearest}, {"shepard", DirectionFilter::kShepard}},
-                                              DirectionFilter::kNearest);
+    o.directions = n.GetEnum<DirectionFilter>(
+        "directions", {{"nearest", DirectionFilter::kNearest}, {"shepard", DirectionFilter::kShepard}},
+        DirectionFilter::kNearest);
     o.neighbours = n.GetInRange<int>("neighbours", 1, DirectionSet::kMaxNeighbours, 3);
     return o;
   }
   if (type == "onionBTF") {
     OnionBtfSamplerOptions o;
     ReadDataOptions(n, o);
-    o.angular = n.GetEnum<OnionFilter>("angular", {{"nearest", OnionFilter::kNearest}, {"multilinear", OnionFilter::kMultilinear}},
+    o.angular = n.GetEnum<OnionFilter>("angular",
+                                       {{"nearest", OnionFilter::kNearest}, {"multilinear", OnionFilter::kMultilinear}},
                                        OnionFilter::kMultilinear);
     return o;
   }
   if (type == "debug") {
     DebugSamplerOptions o;
-    o.mode = n.GetEnum<DebugMode>("mode", {{"texture", DebugMode::kTexture}, {"normal", DebugMode::kNormal}, {"view", DebugMode::kView},
-                                           {"light", DebugMode::kLight}, {"elevations", DebugMode::kElevations},
-                                           {"onion", DebugMode::kOnion}, {"lambert", DebugMode::kLambert},
+    o.mode = n.GetEnum<DebugMode>("mode", {{"texture", DebugMode::kTexture},
+                                           {"normal", DebugMode::kNormal},
+                                           {"view", DebugMode::kView},
+                                           {"light", DebugMode::kLight},
+                                           {"elevations", DebugMode::kElevations},
+                                           {"onion", DebugMode::kOnion},
+                                           {"lambert", DebugMode::kLambert},
                                            {"checker", DebugMode::kChecker}});
     o.texture = ReadTexture(n);
     o.checkerSize = n.GetInRange<int>("checkerSize", 1, 4096, 8);
@@ -107,10 +119,13 @@ SamplerConfig ParseSampler(const config::Node& n) {
   // A material of a set (codeBTF version 3): by name or by index, default the first.
   o.materialName = n.Get<std::string>("material", "");
   o.materialIndex = n.GetInRange<std::uint32_t>("materialIndex", 0, 4095, 0);
-  if (n.Has("material") && n.Has("materialIndex")) n.Fail("give the codeBTF's material by name (material) or by materialIndex, not both");
-  if (n.Has("material") && o.materialName.empty()) n.Fail("attribute 'material' of <Sampler>: expected a material name, got \"\"");
+  if (n.Has("material") && n.Has("materialIndex"))
+    n.Fail("give the codeBTF's material by name (material) or by materialIndex, not both");
+  if (n.Has("material") && o.materialName.empty())
+    n.Fail("attribute 'material' of <Sampler>: expected a material name, got \"\"");
   o.foreshortening = n.GetEnum<Foreshortening>(
-      "foreshortening", {{"included", Foreshortening::kIncluded}, {"excluded", Foreshortening::kExcluded}}, Foreshortening::kIncluded);
+      "foreshortening", {{"included", Foreshortening::kIncluded}, {"excluded", Foreshortening::kExcluded}},
+      Foreshortening::kIncluded);
   if (n.Has("fadeAboveDeg")) {
     const std::string fade = n.Get<std::string>("fadeAboveDeg");
     if (fade != "auto") o.fadeAboveElevation = n.GetInRange<double>("fadeAboveDeg", 1.0, 90.0) * kDeg;
@@ -169,18 +184,22 @@ Scene ParseScene(const config::Node& n) {
   for (const config::Node& c : n.Children("Camera")) s.cameras.push_back(ParseCamera(c, i++));
   if (s.cameras.empty()) n.Fail("a <Scene> needs at least one <Camera>");
   const config::Node o = n.RequiredChild("Object");
-  s.object.type = o.GetEnum<ObjectType>("type", {{"plane", ObjectType::kPlane}, {"sphere", ObjectType::kSphere},
-                                                  {"cylinder", ObjectType::kCylinder}, {"mesh", ObjectType::kMesh}});
+  s.object.type = o.GetEnum<ObjectType>("type", {{"plane", ObjectType::kPlane},
+                                                 {"sphere", ObjectType::kSphere},
+                                                 {"cylinder", ObjectType::kCylinder},
+                                                 {"mesh", ObjectType::kMesh}});
   if (s.object.type == ObjectType::kMesh) {
     // Relative to the file the element came from, so a scene and its mesh travel together.
     const std::filesystem::path file = o.Get<std::string>("file");
-    s.object.file = file.is_absolute() ? file.string() : (std::filesystem::path(o.File()).parent_path() / file).string();
+    s.object.file =
+        file.is_absolute() ? file.string() : (std::filesystem::path(o.File()).parent_path() / file).string();
   } else if (s.object.type == ObjectType::kPlane) {
     s.object.size = o.GetInRange<double>("size", 1e-6, 1e6, s.object.size);
     s.object.tiltDeg = o.GetInRange<double>("tiltDeg", -89.0, 89.0, s.object.tiltDeg);
   } else {
     s.object.radius = o.GetInRange<double>("radius", 1e-6, 1e6, s.object.radius);
-    if (s.object.type == ObjectType::kCylinder) s.object.height = o.GetInRange<double>("height", 1e-6, 1e6, s.object.height);
+    if (s.object.type == ObjectType::kCylinder)
+      s.object.height = o.GetInRange<double>("height", 1e-6, 1e6, s.object.height);
     s.object.segments = o.GetInRange<int>("segments", 3, 16384, s.object.segments);
   }
   if (const config::Node m = n.Child("Mapping")) {
@@ -189,9 +208,10 @@ Scene ParseScene(const config::Node& n) {
     s.mapping.offsetU = m.GetInRange<double>("offsetU", -1e6, 1e6, s.mapping.offsetU);
     s.mapping.offsetV = m.GetInRange<double>("offsetV", -1e6, 1e6, s.mapping.offsetV);
     s.mapping.orientation = m.GetEnum<TextureOrientation>(
-        "orientation", {{"image", TextureOrientation::kImage}, {"frame", TextureOrientation::kFrame}}, TextureOrientation::kImage);
-    s.mapping.tiling = m.GetEnum<Tiling>("tiling", {{"repeat", Tiling::kRepeat}, {"clamp", Tiling::kClamp}, {"once", Tiling::kOnce}},
-                                         Tiling::kRepeat);
+        "orientation", {{"image", TextureOrientation::kImage}, {"frame", TextureOrientation::kFrame}},
+        TextureOrientation::kImage);
+    s.mapping.tiling = m.GetEnum<Tiling>(
+        "tiling", {{"repeat", Tiling::kRepeat}, {"clamp", Tiling::kClamp}, {"once", Tiling::kOnce}}, Tiling::kRepeat);
   }
   i = 0;
   for (const config::Node& l : n.Children("Lighting")) s.lightings.push_back(ParseLighting(l, i++));
@@ -237,14 +257,16 @@ PreviewerConfig ParsePreviewerConfig(const config::Node& n) {
   }
   c.sampler = ParseSampler(n.RequiredChild("Sampler"));
   const config::Node r = n.RequiredChild("Rasterizer");
-  const std::string type = r.GetEnum<std::string>("type", {{"scene", "scene"}, {"pattern", "pattern"}, {"file", "file"}, {"opengl", "opengl"}});
+  const std::string type = r.GetEnum<std::string>(
+      "type", {{"scene", "scene"}, {"pattern", "pattern"}, {"file", "file"}, {"opengl", "opengl"}});
   if (type == "scene") {
     c.rasterizer = ParseScene(r.RequiredChild("Scene"));
   } else if (type == "pattern") {
     const std::string kind = r.GetEnum<std::string>("kind", {{"texels", "texels"}, {"angular", "angular"}});
     if (kind == "texels") {
       TexelsPattern p;
-      for (const config::Node& d : r.Children("Directions")) p.pairs.push_back({Direction(d, "view"), Direction(d, "light")});
+      for (const config::Node& d : r.Children("Directions"))
+        p.pairs.push_back({Direction(d, "view"), Direction(d, "light")});
       if (p.pairs.empty()) r.Fail("a texels pattern needs at least one <Directions view=\"el az\" light=\"el az\"/>");
       c.rasterizer = p;
     } else {

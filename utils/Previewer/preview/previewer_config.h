@@ -18,8 +18,8 @@
 
 namespace btf::preview {
 
-using SamplerConfig =
-    std::variant<TempBtfSamplerOptions, OnionBtfSamplerOptions, DebugSamplerOptions, DumpSamplerOptions, CodeBtfSamplerOptions>;
+using SamplerConfig = std::variant<TempBtfSamplerOptions, OnionBtfSamplerOptions, DebugSamplerOptions,
+                                   DumpSamplerOptions, CodeBtfSamplerOptions>;
 
 struct FileRasterConfig {
   std::string file;
@@ -49,10 +49,10 @@ struct CompareConfig {
   std::string outDir;
   eval::Interpolation interpolation = eval::Interpolation::kAngular4D;
   eval::Backend backend = eval::Backend::kAuto;
-  std::vector<Scene> scenes;       // rendered in order; their sub-images are tiled into one image
-  double exposure = 0.0;           // PNG tone mapping (output.h)
-  float differenceScale = 4.0f;    // Appendix B
-  int columns = 0;                 // sub-images per row; 0: one row
+  std::vector<Scene> scenes;     // rendered in order; their sub-images are tiled into one image
+  double exposure = 0.0;         // PNG tone mapping (output.h)
+  float differenceScale = 4.0f;  // Appendix B
+  int columns = 0;               // sub-images per row; 0: one row
 };
 
 struct PreviewerConfig {

@@ -14,11 +14,11 @@ namespace btf::preview {
 // One BTF query. Directions follow geometry/coordinates.h: unit vectors in the local frame of the
 // surface (z = normal, x = texture columns, y = texture rows), pointing away from the surface.
 struct BtfCoordinate {
-  float x = 0.0f;              // texture position in texels (continuous; texel i covers [i, i+1))
+  float x = 0.0f;  // texture position in texels (continuous; texel i covers [i, i+1))
   float y = 0.0f;
-  glm::vec3 view{0, 0, 1};     // towards the camera
-  glm::vec3 light{0, 0, 1};    // towards the light
-  glm::vec3 normal{0, 0, 1};   // world-space normal: not a BTF coordinate, kept for the Debug sampler
+  glm::vec3 view{0, 0, 1};    // towards the camera
+  glm::vec3 light{0, 0, 1};   // towards the light
+  glm::vec3 normal{0, 0, 1};  // world-space normal: not a BTF coordinate, kept for the Debug sampler
 };
 
 // A width x height grid of coordinates; pixels with valid[i] == 0 show nothing (background).
@@ -48,7 +48,7 @@ struct LightPass {
 
 // What a rasterizer needs to know about the texture it maps (from the sampler's data).
 struct TextureInfo {
-  int width = 256;   // texels
+  int width = 256;  // texels
   int height = 256;
 };
 

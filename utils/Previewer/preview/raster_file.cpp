@@ -29,11 +29,15 @@ std::string Clip(const std::string& label) { return label.size() > kMaxLabel ? l
 
 RasterFileWriter::RasterFileWriter(std::string path, int width, int height, std::vector<std::string> subImageLabels,
                                    std::vector<int> passCounts)
-    : path_(std::move(path)), width_(width), height_(height), labels_(std::move(subImageLabels)),
+    : path_(std::move(path)),
+      width_(width),
+      height_(height),
+      labels_(std::move(subImageLabels)),
       passCounts_(std::move(passCounts)) {
   if (width_ < 1 || height_ < 1 || width_ > static_cast<int>(kMaxSize) || height_ > static_cast<int>(kMaxSize) ||
       labels_.empty() || labels_.size() > kMaxSubImages || labels_.size() != passCounts_.size())
-    throw Error(fmt::format("{}: cannot store a {}x{} raster with {} sub-images", path_, width_, height_, labels_.size()));
+    throw Error(
+        fmt::format("{}: cannot store a {}x{} raster with {} sub-images", path_, width_, height_, labels_.size()));
   io::ByteWriter header;
   header.Put(kRasterFileVersion);
   header.Put(static_cast<std::uint32_t>(width_));
@@ -97,7 +101,8 @@ RasterFileReader::RasterFileReader(std::string path) : path_(std::move(path)) {
   io::ByteReader r(std::span<const std::byte>(head).subspan(8), path_);
   const std::uint32_t version = r.Get<std::uint32_t>("version");
   if (version != kRasterFileVersion)
-    throw DataError(path_, "version", fmt::format("version {} is not supported (this build reads {})", version, kRasterFileVersion));
+    throw DataError(path_, "version",
+                    fmt::format("version {} is not supported (this build reads {})", version, kRasterFileVersion));
   width_ = static_cast<int>(r.GetU32InRange("width", 1, kMaxSize));
   height_ = static_cast<int>(r.GetU32InRange("height", 1, kMaxSize));
   const std::uint32_t subImages = r.GetU32InRange("subImageCount", 1, kMaxSubImages);
@@ -117,13 +122,15 @@ RasterFileReader::RasterFileReader(std::string path) : path_(std::move(path)) {
   for (std::uint32_t s = 0; s < subImages; ++s) {
     for (int p = 0; p < passCounts_[s]; ++p) {
       std::uint32_t labelLength = 0;
-      if (offset + 4 > fileSize) throw DataError(path_, "pass", fmt::format("the file ends before pass {} of sub-image {}", p, s));
+      if (offset + 4 > fileSize)
+        throw DataError(path_, "pass", fmt::format("the file ends before pass {} of sub-image {}", p, s));
       in_.seekg(static_cast<std::streamoff>(offset));
       in_.read(reinterpret_cast<char*>(&labelLength), 4);
       if (!in_ || labelLength > kMaxLabel) throw DataError(path_, "passLabel", "bad label length");
       offsets_[s].push_back(offset);
       offset += 4 + labelLength + 12 + pixelBytes + 4;
-      if (offset > fileSize) throw DataError(path_, "pass", fmt::format("the file ends inside pass {} of sub-image {}", p, s));
+      if (offset > fileSize)
+        throw DataError(path_, "pass", fmt::format("the file ends inside pass {} of sub-image {}", p, s));
     }
   }
   if (offset != fileSize)
@@ -134,7 +141,7 @@ LightPass RasterFileReader::ReadPass(int subImage, int pass) {
   if (subImage < 0 || subImage >= static_cast<int>(offsets_.size()) || pass < 0 || pass >= PassCount(subImage))
     throw InternalError(fmt::format("{}: no pass {} of sub-image {}", path_, pass, subImage));
   const std::uint64_t start = offsets_[subImage][pass];
-  const std::uint64_t end = pass + 1 < PassCount(subImage) ? offsets_[subImage][pass + 1]
+  const std::uint64_t end = pass + 1 < PassCount(subImage)                     ? offsets_[subImage][pass + 1]
                             : subImage + 1 < static_cast<int>(offsets_.size()) ? offsets_[subImage + 1][0]
                                                                                : std::filesystem::file_size(path_);
   std::vector<std::byte> block(end - start);
@@ -145,7 +152,8 @@ LightPass RasterFileReader::ReadPass(int subImage, int pass) {
   std::uint32_t crc;
   std::memcpy(&crc, block.data() + block.size() - 4, 4);
   if (io::ChecksumMismatch(io::Crc32(std::span<const std::byte>(block).first(block.size() - 4)), crc))
-    throw DataError(path_, "passCrc", fmt::format("pass {} of sub-image {}: checksum mismatch (corrupt file)", pass, subImage));
+    throw DataError(path_, "passCrc",
+                    fmt::format("pass {} of sub-image {}: checksum mismatch (corrupt file)", pass, subImage));
   io::ByteReader r(std::span<const std::byte>(block).first(block.size() - 4), path_);
   LightPass out;
   out.label = r.GetString("passLabel", kMaxLabel);
@@ -172,7 +180,8 @@ LightPass RasterFileReader::ReadPass(int subImage, int pass) {
       for (const glm::vec3* v : {&c.view, &c.light}) {
         const float len = std::sqrt(v->x * v->x + v->y * v->y + v->z * v->z);
         if (std::abs(len - 1.0f) > 1e-3f)
-          throw DataError(path_, v == &c.view ? "view" : "light", fmt::format("pixel {}: not a unit vector (length {})", i, len));
+          throw DataError(path_, v == &c.view ? "view" : "light",
+                          fmt::format("pixel {}: not a unit vector (length {})", i, len));
       }
     }
   }

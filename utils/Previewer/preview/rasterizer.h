@@ -16,7 +16,7 @@ struct RasterEffects {
   int directionalLights = 0;
   int environmentLights = 0;  // virtual lights placed on an environment map
   bool environmentMap = false;
-  std::string geometry;       // "plane", "sphere", "cylinder", "texels", "angular", "file"
+  std::string geometry;  // "plane", "sphere", "cylinder", "texels", "angular", "file"
 };
 
 // The OpenGL (mesh) rasterizer of the thesis is not written yet; it will implement this interface
@@ -26,7 +26,7 @@ class Rasterizer {
  public:
   virtual ~Rasterizer() = default;
   virtual std::string Name() const = 0;
-  virtual int Width() const = 0;   // every sub-image has the same size
+  virtual int Width() const = 0;  // every sub-image has the same size
   virtual int Height() const = 0;
   virtual int SubImageCount() const = 0;
   virtual std::vector<std::string> SubImageLabels() const = 0;

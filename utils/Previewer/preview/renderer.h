@@ -12,8 +12,8 @@
 namespace btf::preview {
 
 struct RenderOptions {
-  int threads = 2;             // evaluation threads (the machines are shared: 2 by default)
-  std::size_t batch = 4096;    // coordinates per Evaluate() call
+  int threads = 2;           // evaluation threads (the machines are shared: 2 by default)
+  std::size_t batch = 4096;  // coordinates per Evaluate() call
   // A progress bar on stderr (cli::Progress). previewer_int renders a frame at a time and turns it
   // off: a bar per frame would be a log line per frame.
   bool progress = true;
@@ -21,19 +21,21 @@ struct RenderOptions {
 
 struct SubImage {
   std::string label;
-  std::vector<float> pixels;        // width * height * channels, linear
-  std::vector<std::uint8_t> mask;   // 1 where any pass had a valid pixel
+  std::vector<float> pixels;       // width * height * channels, linear
+  std::vector<std::uint8_t> mask;  // 1 where any pass had a valid pixel
 };
 
 struct RenderStats {
   std::uint64_t passes = 0;
-  std::uint64_t passesSkipped = 0;      // no pixel had the light above its horizon
-  std::uint64_t evaluations = 0;        // coordinates the sampler evaluated
-  std::uint64_t belowHorizon = 0;       // valid pixels whose light was below the horizon (not evaluated)
-  std::uint64_t faded = 0;              // evaluations scaled by the horizon fade
-  double rasterSeconds = 0.0;           // building passes
-  double sampleSeconds = 0.0;           // Evaluate() and accumulation
-  double EvaluationsPerSecond() const { return sampleSeconds > 0 ? static_cast<double>(evaluations) / sampleSeconds : 0.0; }
+  std::uint64_t passesSkipped = 0;  // no pixel had the light above its horizon
+  std::uint64_t evaluations = 0;    // coordinates the sampler evaluated
+  std::uint64_t belowHorizon = 0;   // valid pixels whose light was below the horizon (not evaluated)
+  std::uint64_t faded = 0;          // evaluations scaled by the horizon fade
+  double rasterSeconds = 0.0;       // building passes
+  double sampleSeconds = 0.0;       // Evaluate() and accumulation
+  double EvaluationsPerSecond() const {
+    return sampleSeconds > 0 ? static_cast<double>(evaluations) / sampleSeconds : 0.0;
+  }
 };
 
 struct RenderResult {

@@ -28,12 +28,12 @@ namespace btf::preview {
 enum class Foreshortening { kIncluded, kExcluded };
 
 struct SamplerInfo {
-  std::string name;                        // "tempBTF", "onionBTF", "debug", "dump"
-  std::vector<std::string> channelNames;   // output channels
-  TextureInfo texture;                     // texel grid, for the rasterizer's mapping
+  std::string name;                       // "tempBTF", "onionBTF", "debug", "dump"
+  std::vector<std::string> channelNames;  // output channels
+  TextureInfo texture;                    // texel grid, for the rasterizer's mapping
   Foreshortening foreshortening = Foreshortening::kIncluded;
   double fadeAboveElevation = 1.5707963267948966;  // radians; pi/2: no fade
-  bool wantsRaster = false;                // Dump: needs whole passes through ObservePass()
+  bool wantsRaster = false;                        // Dump: needs whole passes through ObservePass()
   std::uint32_t Channels() const { return static_cast<std::uint32_t>(channelNames.size()); }
 };
 

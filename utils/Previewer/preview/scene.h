@@ -23,6 +23,21 @@ struct Camera {
 
 enum class ObjectType { kPlane, kSphere, kCylinder, kMesh };
 
+// The name the scene XML and the effects report use for it.
+inline const char* GeometryName(ObjectType type) {
+  switch (type) {
+    case ObjectType::kPlane:
+      return "plane";
+    case ObjectType::kSphere:
+      return "sphere";
+    case ObjectType::kCylinder:
+      return "cylinder";
+    case ObjectType::kMesh:
+      return "mesh";
+  }
+  return "?";
+}
+
 // plane: a size x size square through the origin, normal +z tilted by tiltDeg about +x;
 // sphere: radius about the origin; cylinder: radius, height along z centred on the origin, the
 // side only (no caps; the inner side seen through the openings is masked out).
@@ -34,8 +49,8 @@ struct Object {
   double tiltDeg = 0.0;
   double radius = 1.0;
   double height = 2.0;
-  std::string file;   // mesh
-  int segments = 256; // sphere, cylinder under the OpenGL rasterizer
+  std::string file;    // mesh
+  int segments = 256;  // sphere, cylinder under the OpenGL rasterizer
 };
 
 enum class Tiling { kRepeat, kClamp, kOnce };
@@ -49,8 +64,8 @@ enum class Tiling { kRepeat, kClamp, kOnce };
 enum class TextureOrientation { kImage, kFrame };
 
 // The object's (u, v) in [0, 1]^2 become texture positions (u * tilesU + offsetU) * width,
-// (v' * tilesV + offsetV) * height with v' = 1 - v (kImage) or v (kFrame). repeat: the texture tiles; clamp: one tile, edges stretched;
-// once: one tile, the rest masked out.
+// (v' * tilesV + offsetV) * height with v' = 1 - v (kImage) or v (kFrame). repeat: the texture tiles; clamp: one tile,
+// edges stretched; once: one tile, the rest masked out.
 struct Mapping {
   double tilesU = 1.0, tilesV = 1.0;
   double offsetU = 0.0, offsetV = 0.0;
@@ -68,12 +83,12 @@ struct DirectionalLight {
 // elevation from +z (top row = zenith), approximated by `lights` virtual directional lights on a
 // Halton (2, 3) sequence over the sphere (thesis 6.5.1), each carrying L(direction) * 4 pi / lights.
 struct EnvironmentLight {
-  std::string file;            // EXR / HDR; or, when empty, the procedural map `generate`
-  std::string generate;        // "constant" (radiance = scale everywhere) | "sky" (sky, sun, ground)
+  std::string file;      // EXR / HDR; or, when empty, the procedural map `generate`
+  std::string generate;  // "constant" (radiance = scale everywhere) | "sky" (sky, sun, ground)
   int generateWidth = 64, generateHeight = 32;
   int lights = 256;
-  double scale = 1.0;          // multiplies the map's radiance
-  double rotationDeg = 0.0;    // about +z
+  double scale = 1.0;        // multiplies the map's radiance
+  double rotationDeg = 0.0;  // about +z
 };
 
 struct Lighting {

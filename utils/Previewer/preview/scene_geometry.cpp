@@ -88,10 +88,14 @@ Ray CameraRay(const Camera& camera, int width, int height, int column, int row) 
 
 std::optional<SurfaceHit> Intersect(const Object& object, const Ray& ray) {
   switch (object.type) {
-    case ObjectType::kPlane: return Plane(object, ray);
-    case ObjectType::kSphere: return Sphere(object, ray);
-    case ObjectType::kCylinder: return Cylinder(object, ray);
-    case ObjectType::kMesh: return std::nullopt;  // meshes go through the OpenGL rasterizer only
+    case ObjectType::kPlane:
+      return Plane(object, ray);
+    case ObjectType::kSphere:
+      return Sphere(object, ray);
+    case ObjectType::kCylinder:
+      return Cylinder(object, ray);
+    case ObjectType::kMesh:
+      return std::nullopt;  // meshes go through the OpenGL rasterizer only
   }
   return std::nullopt;
 }

@@ -31,9 +31,7 @@ std::vector<SceneLight> BuildSceneLights(const Lighting& l, double& environmentS
   return lights;
 }
 
-int SceneSubImageCount(const Scene& scene) {
-  return static_cast<int>(scene.cameras.size() * scene.lightings.size());
-}
+int SceneSubImageCount(const Scene& scene) { return static_cast<int>(scene.cameras.size() * scene.lightings.size()); }
 
 std::vector<std::string> SceneSubImageLabels(const Scene& scene) {
   std::vector<std::string> labels;

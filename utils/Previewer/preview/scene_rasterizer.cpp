@@ -19,21 +19,12 @@ double Seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-const char* GeometryName(ObjectType type) {
-  switch (type) {
-    case ObjectType::kPlane: return "plane";
-    case ObjectType::kSphere: return "sphere";
-    case ObjectType::kCylinder: return "cylinder";
-    case ObjectType::kMesh: return "mesh";
-  }
-  return "?";
-}
-
 }  // namespace
 
 SceneRasterizer::SceneRasterizer(Scene scene, TextureInfo texture)
     : scene_(std::move(scene)), texture_(texture), lights_(scene_.lightings.size()) {
-  if (scene_.cameras.empty() || scene_.lightings.empty()) throw Error("a scene needs at least one camera and one lighting");
+  if (scene_.cameras.empty() || scene_.lightings.empty())
+    throw Error("a scene needs at least one camera and one lighting");
   if (scene_.object.type == ObjectType::kMesh) throw Error("a mesh object needs <Rasterizer type=\"opengl\">");
   effects_.geometry = GeometryName(scene_.object.type);
   for (const Lighting& l : scene_.lightings) {
@@ -108,7 +99,8 @@ LightPass SceneRasterizer::Pass(int subImage, int pass) {
   for (std::size_t p = 0; p < out.raster.PixelCount(); ++p) {
     if (!out.raster.valid[p]) continue;
     const SurfaceFrame& f = frames_[p];
-    out.raster.coords[p].light = glm::normalize(glm::vec3(glm::dot(l, f.tangent), glm::dot(l, f.bitangent), glm::dot(l, f.normal)));
+    out.raster.coords[p].light =
+        glm::normalize(glm::vec3(glm::dot(l, f.tangent), glm::dot(l, f.bitangent), glm::dot(l, f.normal)));
   }
   return out;
 }

@@ -10,9 +10,10 @@ InteractiveConfig ParseInteractiveConfig(const config::Node& n) {
   c.scene = ParseScene(n.RequiredChild("Scene"));
   if (const config::Node v = n.Child("View")) {
     c.view.lighting = v.GetEnum<LightingMode>(
-        "lighting", {{"directional", LightingMode::kDirectional}, {"environment", LightingMode::kEnvironment}}, c.view.lighting);
-    c.view.interpolation = v.GetEnum<Interpolation>("interpolation", {{"4D", Interpolation::k4D}, {"6D", Interpolation::k6D}},
-                                                    c.view.interpolation);
+        "lighting", {{"directional", LightingMode::kDirectional}, {"environment", LightingMode::kEnvironment}},
+        c.view.lighting);
+    c.view.interpolation = v.GetEnum<Interpolation>(
+        "interpolation", {{"4D", Interpolation::k4D}, {"6D", Interpolation::k6D}}, c.view.interpolation);
     c.view.exposure = v.GetInRange<double>("exposure", -64.0, 64.0, c.view.exposure);
     c.view.threads = v.GetInRange<int>("threads", 1, 256, c.view.threads);
     c.view.orbitDegPerFrame = v.GetInRange<double>("orbitDegPerFrame", -180.0, 180.0, c.view.orbitDegPerFrame);

@@ -16,8 +16,8 @@ enum class Interpolation { k4D, k6D };  // 4D: angular only (nearest texel); 6D:
 struct ViewOptions {
   LightingMode lighting = LightingMode::kDirectional;
   Interpolation interpolation = Interpolation::k6D;
-  double exposure = 0.0;    // stops, as the Previewer's PNG
-  int threads = 2;          // evaluation threads of the C++ samplers
+  double exposure = 0.0;          // stops, as the Previewer's PNG
+  int threads = 2;                // evaluation threads of the C++ samplers
   double orbitDegPerFrame = 0.0;  // scripted runs: turn the camera by this much each frame
 };
 

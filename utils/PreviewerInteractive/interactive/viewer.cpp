@@ -3,8 +3,8 @@
 #include "interactive/viewer.h"
 
 #include "btfcut/cli/tool.h"
-#include "btfcut/evaluator.h"
 #include "btfcut/errors.h"
+#include "btfcut/evaluator.h"
 #include "btfcut/image/image_file.h"
 #include "btfcut/log.h"
 #include "preview/opengl_rasterizer.h"
@@ -13,7 +13,9 @@
 #include "rasterizer_gl/gl_context.h"
 #include "rasterizer_gl/program.h"
 
+// epoxy first: GLFW's header includes the system GL header unless a loader's came before.
 #include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 #include <glm/geometric.hpp>
 
@@ -48,7 +50,8 @@ struct Orbit {
     return o;
   }
   Camera ToCamera() const {
-    const glm::dvec3 d{std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth), std::sin(elevation)};
+    const glm::dvec3 d{std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                       std::sin(elevation)};
     return {label, target + distance * d, target, up, fovDeg};
   }
 };
@@ -77,14 +80,25 @@ void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods
   Input& in = InputOf(window);
   switch (key) {
     case GLFW_KEY_ESCAPE:
-    case GLFW_KEY_Q: glfwSetWindowShouldClose(window, GLFW_TRUE); break;
-    case GLFW_KEY_UP: MoveLight(in, -5 * kDeg, 0); break;
-    case GLFW_KEY_DOWN: MoveLight(in, 5 * kDeg, 0); break;
-    case GLFW_KEY_LEFT: MoveLight(in, 0, -10 * kDeg); break;
-    case GLFW_KEY_RIGHT: MoveLight(in, 0, 10 * kDeg); break;
+    case GLFW_KEY_Q:
+      glfwSetWindowShouldClose(window, GLFW_TRUE);
+      break;
+    case GLFW_KEY_UP:
+      MoveLight(in, -5 * kDeg, 0);
+      break;
+    case GLFW_KEY_DOWN:
+      MoveLight(in, 5 * kDeg, 0);
+      break;
+    case GLFW_KEY_LEFT:
+      MoveLight(in, 0, -10 * kDeg);
+      break;
+    case GLFW_KEY_RIGHT:
+      MoveLight(in, 0, 10 * kDeg);
+      break;
     case GLFW_KEY_L:
       if (action == GLFW_PRESS && in.environmentAvailable) {
-        in.lighting = in.lighting == LightingMode::kDirectional ? LightingMode::kEnvironment : LightingMode::kDirectional;
+        in.lighting =
+            in.lighting == LightingMode::kDirectional ? LightingMode::kEnvironment : LightingMode::kDirectional;
         in.lightDirty = true;
       }
       break;
@@ -94,7 +108,8 @@ void OnKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods
         in.samplerDirty = true;
       }
       break;
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -202,7 +217,8 @@ void WriteScreenshot(const std::string& path, int width, int height) {
   gl::CheckGl("reading the screenshot");
   const std::size_t row = static_cast<std::size_t>(width) * 3;
   for (int y = 0; y < height; ++y)
-    std::copy_n(bottomUp.data() + static_cast<std::size_t>(height - 1 - y) * row, row, image.data() + static_cast<std::size_t>(y) * row);
+    std::copy_n(bottomUp.data() + static_cast<std::size_t>(height - 1 - y) * row, row,
+                image.data() + static_cast<std::size_t>(y) * row);
   image::Write(path, width, height, 3, image::PixelType::kU8, std::as_bytes(std::span(image)));
 }
 
@@ -263,7 +279,8 @@ ViewerStats RunViewer(const InteractiveConfig& config, const ScriptOptions& scri
     double frameSum = 0, rasterSum = 0, sampleSum = 0;
     std::uint64_t evaluations = 0;
     auto titleTime = std::chrono::steady_clock::now();
-    for (int frame = 0; !glfwWindowShouldClose(context.Window()) && (script.frames <= 0 || frame < script.frames); ++frame) {
+    for (int frame = 0; !glfwWindowShouldClose(context.Window()) && (script.frames <= 0 || frame < script.frames);
+         ++frame) {
       const auto frameStart = std::chrono::steady_clock::now();
       glfwPollEvents();
       if (frame > 0 && config.view.orbitDegPerFrame != 0.0) {
@@ -308,10 +325,11 @@ ViewerStats RunViewer(const InteractiveConfig& config, const ScriptOptions& scri
       stats.evaluationsPerFrame = result.stats.evaluations;
       if (Since(titleTime) > 0.5 || last) {
         titleTime = std::chrono::steady_clock::now();
-        const std::string title = fmt::format(
-            "previewer_int | {} | {} | {} | {:.2f} Mevals/s | {:.0f} ms/frame", sampler->Describe(),
-            in.lighting == LightingMode::kEnvironment ? "environment" : "directional",
-            in.interpolation == Interpolation::k6D ? "6D" : "4D", result.stats.EvaluationsPerSecond() * 1e-6, frameSeconds * 1e3);
+        const std::string title =
+            fmt::format("previewer_int | {} | {} | {} | {:.2f} Mevals/s | {:.0f} ms/frame", sampler->Describe(),
+                        in.lighting == LightingMode::kEnvironment ? "environment" : "directional",
+                        in.interpolation == Interpolation::k6D ? "6D" : "4D",
+                        result.stats.EvaluationsPerSecond() * 1e-6, frameSeconds * 1e3);
         glfwSetWindowTitle(context.Window(), title.c_str());
         log::Debug("{}", title);
       }
@@ -332,13 +350,15 @@ ViewerStats RunViewer(const InteractiveConfig& config, const ScriptOptions& scri
 int InteractiveMain(int argc, char** argv) {
   cli::Tool tool(cli::ToolSpec{
       .name = "previewer_int",
-      .summary = "Interactive BTF previewer: orbit (left drag, scroll), light (arrows, right drag), L lighting, I 4D/6D, Esc.",
+      .summary =
+          "Interactive BTF previewer: orbit (left drag, scroll), light (arrows, right drag), L lighting, I 4D/6D, Esc.",
       .arguments = "[ARGS] (as the config uses them: BTFCUT_ARG1, ...)",
       .configElement = "PreviewerInteractive",
       .usesOpenCL = false,  // a codeBTF <Sampler> names its platform and device itself
   });
   ScriptOptions script;
-  tool.App().add_option("--frames", script.frames, "close after N frames (scripted runs); 0: until the window closes")
+  tool.App()
+      .add_option("--frames", script.frames, "close after N frames (scripted runs); 0: until the window closes")
       ->check(CLI::NonNegativeNumber);
   tool.App().add_option("--screenshot", script.screenshot, "write the last frame as PNG (needs --frames)");
   return tool.Run(argc, argv, [&](cli::RunContext& context) {
@@ -346,9 +366,10 @@ int InteractiveMain(int argc, char** argv) {
     context.FinishConfig();
     if (!script.screenshot.empty() && script.frames <= 0) throw UsageError("--screenshot needs --frames N");
     const ViewerStats s = RunViewer(config, script);
-    log::Info("{} frames, {:.1f} ms/frame (G-buffer {:.1f} ms, sampling {:.1f} ms), {:.3g} evaluations/s, {} per frame, {}", s.frames,
-              s.meanFrameSeconds * 1e3, s.meanRasterSeconds * 1e3, s.meanSampleSeconds * 1e3, s.evaluationsPerSecond,
-              s.evaluationsPerFrame, s.sampler);
+    log::Info(
+        "{} frames, {:.1f} ms/frame (G-buffer {:.1f} ms, sampling {:.1f} ms), {:.3g} evaluations/s, {} per frame, {}",
+        s.frames, s.meanFrameSeconds * 1e3, s.meanRasterSeconds * 1e3, s.meanSampleSeconds * 1e3,
+        s.evaluationsPerSecond, s.evaluationsPerFrame, s.sampler);
     cli::Report& report = context.GetReport();
     report.Set("viewer.frames", s.frames);
     report.Set("viewer.meanFrameSeconds", s.meanFrameSeconds);

@@ -16,10 +16,10 @@ struct ScriptOptions {
 
 struct ViewerStats {
   int frames = 0;
-  double meanFrameSeconds = 0.0;      // whole frame: G-buffer, evaluation, upload, draw
-  double meanRasterSeconds = 0.0;     // G-buffer draw + read-back
-  double meanSampleSeconds = 0.0;     // evaluation and accumulation
-  double evaluationsPerSecond = 0.0;  // over all frames' sampling time
+  double meanFrameSeconds = 0.0;          // whole frame: G-buffer, evaluation, upload, draw
+  double meanRasterSeconds = 0.0;         // G-buffer draw + read-back
+  double meanSampleSeconds = 0.0;         // evaluation and accumulation
+  double evaluationsPerSecond = 0.0;      // over all frames' sampling time
   std::uint64_t evaluationsPerFrame = 0;  // of the last frame
   std::string driver;
   std::string sampler;

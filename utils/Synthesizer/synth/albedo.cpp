@@ -20,14 +20,12 @@ std::vector<float> FromImage(const Material& m) {
   const int c = img.spec.channels;
   if (c != 1 && c != m.channels) {
     throw DataError(m.albedo.file, "channels",
-                    fmt::format("albedo image has {} channels, the material {} (1 is also accepted)", c,
-                                m.channels));
+                    fmt::format("albedo image has {} channels, the material {} (1 is also accepted)", c, m.channels));
   }
   std::vector<float> out(static_cast<std::size_t>(m.width) * m.height * m.channels);
   for (int y = 0; y < m.height; ++y) {
     for (int x = 0; x < m.width; ++x) {
-      const std::size_t src = (static_cast<std::size_t>(y % img.spec.height) * img.spec.width +
-                               x % img.spec.width) * c;
+      const std::size_t src = (static_cast<std::size_t>(y % img.spec.height) * img.spec.width + x % img.spec.width) * c;
       for (int k = 0; k < m.channels; ++k) {
         const float stored = std::max(0.0f, img.pixels[src + (c == 1 ? 0 : k)]);
         out[(static_cast<std::size_t>(y) * m.width + x) * m.channels + k] =
@@ -62,8 +60,11 @@ std::vector<float> BakeAlbedo(const Material& m) {
       double mix = 0.0, shade = 1.0;
       switch (a.pattern) {
         case Pattern::kConstant:
-        case Pattern::kImage: break;
-        case Pattern::kNoise: mix = noise[t]; break;
+        case Pattern::kImage:
+          break;
+        case Pattern::kNoise:
+          mix = noise[t];
+          break;
         case Pattern::kWeave: {
           const WeaveSample s = Weave(x + 0.5, y + 0.5, a.scale);
           mix = s.warpOnTop ? 0.0 : 1.0;
@@ -82,7 +83,8 @@ std::vector<float> BakeAlbedo(const Material& m) {
       }
       for (int k = 0; k < m.channels; ++k) {
         const double ca = a.colorA[k], cb = a.colorB[k];
-        const double base = a.logMix ? std::exp(std::log(ca) + (std::log(cb) - std::log(ca)) * mix) : ca + (cb - ca) * mix;
+        const double base =
+            a.logMix ? std::exp(std::log(ca) + (std::log(cb) - std::log(ca)) * mix) : ca + (cb - ca) * mix;
         const double value = base * shade * DriftFactor(a.drift, x, y, m.width, m.height);
         out[t * m.channels + k] = static_cast<float>(value);
       }

@@ -192,7 +192,8 @@ void WriteBonnFile(const Material& m, const BonnOptions& options, const std::str
   const bool threeChannelModel =
       options.colorModel != bonn::ColorModel::kRgb && options.colorModel != bonn::ColorModel::kLogRgb;
   if (threeChannelModel && channels != 3)
-    throw Error(fmt::format("colour model {} needs 3 channels, the material has {}", ToString(options.colorModel), channels));
+    throw Error(
+        fmt::format("colour model {} needs 3 channels, the material has {}", ToString(options.colorModel), channels));
   bonn::ColorDecoding color;
   color.model = options.colorModel;
   color.epsilon = options.logEpsilon;

@@ -27,9 +27,9 @@ struct BonnOptions {
   // principal components span (light, channel) and the weights are per texel, false = the
   // components span (texel, channel) and the weights are per light.
   bool directionsInU = true;
-  bool legacyHeader = false;     // PVF: the legacy header (magic 301074, no meta data; RGB only)
-  bool logDynamicRange = false;  // FMF: factorise log(x + logEpsilon), reduction method set
-  bool cosineFlag = false;       // store radiance times the light's cos(theta), flag set
+  bool legacyHeader = false;            // PVF: the legacy header (magic 301074, no meta data; RGB only)
+  bool logDynamicRange = false;         // FMF: factorise log(x + logEpsilon), reduction method set
+  bool cosineFlag = false;              // store radiance times the light's cos(theta), flag set
   std::uint32_t scanLinesPerChunk = 4;  // BDI
   std::vector<std::uint8_t> mask;       // BDI: width*height, 0 = texel left out; empty = all stored
 };

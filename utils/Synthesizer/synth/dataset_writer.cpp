@@ -30,8 +30,7 @@ bool IsBonnLayout(Layout layout) { return layout != Layout::kUtia; }
 
 std::string Angles(const char* sep, Direction view, Direction light, int lightAzimuthShift = 0) {
   return fmt::format("tl{:03}{}pl{:03}{}tv{:03}{}pv{:03}", ElevationDegrees(light), sep,
-                     AzimuthDegrees(light) + lightAzimuthShift, sep, ElevationDegrees(view), sep,
-                     AzimuthDegrees(view));
+                     AzimuthDegrees(light) + lightAzimuthShift, sep, ElevationDegrees(view), sep, AzimuthDegrees(view));
 }
 
 // UTIA has no running numbers; its duplicate spells the light azimuth + 360 (the same direction).
@@ -42,7 +41,8 @@ std::string DuplicateFileName(const OutputParams& output, int duplicateIndex, in
 }
 
 bool Contains(const std::vector<DirectionPair>& list, int view, int light) {
-  return std::any_of(list.begin(), list.end(), [&](const DirectionPair& p) { return p.view == view && p.light == light; });
+  return std::any_of(list.begin(), list.end(),
+                     [&](const DirectionPair& p) { return p.view == view && p.light == light; });
 }
 
 void CheckNamesUnique(const Material& m) {
@@ -69,7 +69,8 @@ void PrepareFolder(const Material& m, const std::filesystem::path& outDir, const
     // Only folders that look like ours: a typo in OUT_DIR must not delete someone's data.
     const std::regex ours(R"(tv\d{3}_pv\d{3})");
     for (const fs::directory_entry& entry : fs::directory_iterator(outDir)) {
-      if (entry.is_directory() && std::regex_match(entry.path().filename().string(), ours)) fs::remove_all(entry.path());
+      if (entry.is_directory() && std::regex_match(entry.path().filename().string(), ours))
+        fs::remove_all(entry.path());
     }
   }
   for (const Direction& v : m.views) {
@@ -95,7 +96,8 @@ class Encoder {
     if (m_.defects.noiseSigma > 0.0) {
       const std::uint32_t seed = HashMix(m_.seed, m_.defects.noiseSeed, 0x5e5e);
       for (std::size_t k = 0; k < radiance.size(); ++k)
-        radiance[k] += static_cast<float>(m_.defects.noiseSigma * Gaussian(seed, runningNumber, static_cast<std::uint32_t>(k)));
+        radiance[k] +=
+            static_cast<float>(m_.defects.noiseSigma * Gaussian(seed, runningNumber, static_cast<std::uint32_t>(k)));
     }
     for (float& value : radiance) value = std::max(0.0f, value);  // no format here stores negative light
     if (o.format == ImageFormat::kJpeg || o.format == ImageFormat::kPng) {
@@ -110,7 +112,8 @@ class Encoder {
       for (std::size_t t = 0; t < radiance.size(); t += 3) {
         const double rgb[3] = {radiance[t], radiance[t + 1], radiance[t + 2]};
         for (int r = 0; r < 3; ++r)
-          radiance[t + r] = static_cast<float>(kRgbToXyz[r][0] * rgb[0] + kRgbToXyz[r][1] * rgb[1] + kRgbToXyz[r][2] * rgb[2]);
+          radiance[t + r] =
+              static_cast<float>(kRgbToXyz[r][0] * rgb[0] + kRgbToXyz[r][1] * rgb[1] + kRgbToXyz[r][2] * rgb[2]);
       }
     }
     image::Write(path, m_.width, m_.height, m_.channels, image::PixelType::kF32, std::as_bytes(std::span(radiance)),
@@ -128,10 +131,14 @@ class Encoder {
 
 std::string Extension(ImageFormat format) {
   switch (format) {
-    case ImageFormat::kJpeg: return "jpg";
-    case ImageFormat::kPng: return "png";
-    case ImageFormat::kExr: return "exr";
-    case ImageFormat::kHdr: return "hdr";
+    case ImageFormat::kJpeg:
+      return "jpg";
+    case ImageFormat::kPng:
+      return "png";
+    case ImageFormat::kExr:
+      return "exr";
+    case ImageFormat::kHdr:
+      return "hdr";
   }
   return "";
 }
@@ -148,8 +155,9 @@ std::string ImageFileName(const OutputParams& output, int runningNumber, Directi
 
 std::vector<std::string> ChannelNames(const OutputParams& output, int channels) {
   if (!output.channelNames.empty()) return output.channelNames;
-  if (channels == 3) return output.colorSpace == ColorSpace::kXyz ? std::vector<std::string>{"X", "Y", "Z"}
-                                                                  : std::vector<std::string>{"R", "G", "B"};
+  if (channels == 3)
+    return output.colorSpace == ColorSpace::kXyz ? std::vector<std::string>{"X", "Y", "Z"}
+                                                 : std::vector<std::string>{"R", "G", "B"};
   if (channels == 1) return {"Y"};
   const int digits = static_cast<int>(fmt::format("{}", channels - 1).size());
   std::vector<std::string> names;
@@ -163,7 +171,8 @@ std::vector<std::string> DatasetFiles(const Material& m) {
   for (int v = 0; v < static_cast<int>(m.views.size()); ++v) {
     for (int l = 0; l < lights; ++l) {
       if (Contains(m.defects.missing, v, l)) continue;
-      files.push_back(ViewFolderName(m.views[v]) + "/" + ImageFileName(m.output, v * lights + l, m.views[v], m.lights[l]));
+      files.push_back(ViewFolderName(m.views[v]) + "/" +
+                      ImageFileName(m.output, v * lights + l, m.views[v], m.lights[l]));
     }
   }
   const int total = static_cast<int>(m.views.size()) * lights;
@@ -183,7 +192,8 @@ DatasetSummary WriteDataset(const Material& m, const std::filesystem::path& outD
 
   const int views = static_cast<int>(m.views.size()), lights = static_cast<int>(m.lights.size());
   const int total = views * lights;
-  const int toWrite = total - static_cast<int>(m.defects.missing.size()) + static_cast<int>(m.defects.duplicates.size());
+  const int toWrite =
+      total - static_cast<int>(m.defects.missing.size()) + static_cast<int>(m.defects.duplicates.size());
   std::atomic<int> nextLight{0}, done{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
@@ -204,7 +214,8 @@ DatasetSummary WriteDataset(const Material& m, const std::filesystem::path& outD
           const bool missing = Contains(m.defects.missing, v, l);
           std::vector<int> duplicates;
           for (std::size_t k = 0; k < m.defects.duplicates.size(); ++k)
-            if (m.defects.duplicates[k].view == v && m.defects.duplicates[k].light == l) duplicates.push_back(static_cast<int>(k));
+            if (m.defects.duplicates[k].view == v && m.defects.duplicates[k].light == l)
+              duplicates.push_back(static_cast<int>(k));
           if (missing && duplicates.empty()) continue;
           const int number = v * lights + l;
           const std::filesystem::path folder = outDir / ViewFolderName(m.views[v]);
@@ -217,7 +228,8 @@ DatasetSummary WriteDataset(const Material& m, const std::filesystem::path& outD
           for (int k : duplicates) {
             // Same running number for the noise: a duplicate is the same measurement stored twice.
             std::vector<float> copy = image;
-            encoder.Write((folder / DuplicateFileName(m.output, k, total, m.views[v], m.lights[l])).string(), copy, number);
+            encoder.Write((folder / DuplicateFileName(m.output, k, total, m.views[v], m.lights[l])).string(), copy,
+                          number);
             report(++done);
           }
         }

@@ -32,18 +32,14 @@ std::vector<Direction> WithinElevations(const std::vector<Direction>& directions
   return kept;
 }
 
-std::vector<Ring> Ubo81Rings() {
-  return {{0, 1, 0}, {15, 6, 0}, {30, 12, 0}, {45, 18, 0}, {60, 20, 0}, {75, 24, 0}};
-}
+std::vector<Ring> Ubo81Rings() { return {{0, 1, 0}, {15, 6, 0}, {30, 12, 0}, {45, 18, 0}, {60, 20, 0}, {75, 24, 0}}; }
 
 std::vector<Ring> Ubo151Rings() {
-  return {{0, 1, 0},     {11, 6, 15},    {23.5, 12, 0}, {30, 12, 15}, {37.5, 12, 0},
-          {45, 18, 0},   {52.5, 18, 7.5}, {60, 24, 0},  {67.5, 24, 7.5}, {75, 24, 0}};
+  return {{0, 1, 0},   {11, 6, 15},     {23.5, 12, 0}, {30, 12, 15},    {37.5, 12, 0},
+          {45, 18, 0}, {52.5, 18, 7.5}, {60, 24, 0},   {67.5, 24, 7.5}, {75, 24, 0}};
 }
 
-int ElevationDegrees(Direction direction) {
-  return static_cast<int>(std::lround(Degrees(direction.elevation)));
-}
+int ElevationDegrees(Direction direction) { return static_cast<int>(std::lround(Degrees(direction.elevation))); }
 
 int AzimuthDegrees(Direction direction) {
   // Rounded before wrapping so that 359.9999 becomes 0, never 360.

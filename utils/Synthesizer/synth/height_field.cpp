@@ -38,8 +38,7 @@ HeightField::HeightField(const Material& m) : width_(m.width), height_(m.height)
         if (p.pattern == Pattern::kWeave) {
           const WeaveSample s = Weave(x + 0.5, y + 0.5, p.scale);
           // The top thread is round across and bulges over the crossing below it.
-          h = std::sqrt(std::sin(std::numbers::pi * s.across)) *
-              (0.6 + 0.4 * std::sin(std::numbers::pi * s.along));
+          h = std::sqrt(std::sin(std::numbers::pi * s.across)) * (0.6 + 0.4 * std::sin(std::numbers::pi * s.along));
         } else {
           const TileSample s = Tiles(x + 0.5, y + 0.5, p.scale, std::max(1.0, p.scale / 8.0));
           h = std::min(1.0, s.edgeDistance);  // one-texel bevel
@@ -138,7 +137,10 @@ glm::dvec2 HeightField::ViewLookup(int i, int j, const glm::dvec3& view, bool ex
   double hit = z;
   for (int k = 0; k < 12 && above > hit; ++k) {  // bisection between the last point above and below
     const double mid = 0.5 * (above + hit);
-    if (below(mid)) hit = mid; else above = mid;
+    if (below(mid))
+      hit = mid;
+    else
+      above = mid;
   }
   return {i + hit * dx, j + hit * dy};
 }

@@ -5,8 +5,8 @@
 #include "btfcut/errors.h"
 #include "synth/material_check.h"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 namespace btf::synth {
 
@@ -63,8 +63,7 @@ std::string FindProblem(const Material& m) {
       return "GGX roughness alphaX, alphaY must be > 0";
     if (lobe.model == LobeModel::kLafortune && !(lobe.exponent >= 0)) return "Lafortune exponent must be >= 0";
   }
-  if (m.subsurface.enabled && (!(m.subsurface.radius > 0) || m.subsurface.fraction < 0 ||
-                               m.subsurface.fraction > 1))
+  if (m.subsurface.enabled && (!(m.subsurface.radius > 0) || m.subsurface.fraction < 0 || m.subsurface.fraction > 1))
     return "subsurface radius must be > 0 and fraction in 0..1";
   if (const std::string p = FindOutputProblem(m.output, m.channels); !p.empty()) return p;
   if (m.views.empty() || m.lights.empty()) return "the view and light sets must not be empty";

@@ -18,10 +18,10 @@ struct AlbedoParams {
   std::vector<float> colorA;  // per channel (size == channels); pattern value 0 / warp / tile
   std::vector<float> colorB;  // per channel; pattern value 1 / weft / grout
   double scale = 8.0;
-  int octaves = 3;            // noise only
-  double grout = 1.0;         // tiles only: grout width in texels
-  std::string file;           // image only: read through btf::image::ReadFloat, tiled
-  double fileGamma = 1.0;     // image only: linear = stored^fileGamma
+  int octaves = 3;         // noise only
+  double grout = 1.0;      // tiles only: grout width in texels
+  std::string file;        // image only: read through btf::image::ReadFloat, tiled
+  double fileGamma = 1.0;  // image only: linear = stored^fileGamma
   // Mix A..B geometrically (A^(1-t) B^t) instead of linearly: an albedo spanning decades (HDR
   // stress cases) then covers every decade evenly instead of sitting near the brighter end.
   bool logMix = false;
@@ -48,11 +48,11 @@ enum class LobeModel { kGgx, kLafortune };
 
 struct SpecularLobe {
   LobeModel model = LobeModel::kGgx;
-  std::vector<float> color;  // per channel: Schlick F0 (fresnel) or plain scale
-  double alphaX = 0.2;       // GGX roughness along the tangent
-  double alphaY = 0.2;       // ... and along the bitangent
-  double rotation = 0.0;     // radians: tangent azimuth in the surface plane
-  bool fresnel = true;       // GGX only
+  std::vector<float> color;                                // per channel: Schlick F0 (fresnel) or plain scale
+  double alphaX = 0.2;                                     // GGX roughness along the tangent
+  double alphaY = 0.2;                                     // ... and along the bitangent
+  double rotation = 0.0;                                   // radians: tangent azimuth in the surface plane
+  bool fresnel = true;                                     // GGX only
   double cx = -1.0, cy = -1.0, cz = 1.0, exponent = 20.0;  // Lafortune only
   // GGX only: spatially varying roughness. Per texel both alphas are multiplied by
   // (1 + roughnessVariation (2 n - 1)) (n: value noise of feature size roughnessScale, in [0, 1])
@@ -77,11 +77,11 @@ enum class ColorSpace { kRgb, kXyz };
 struct OutputParams {
   Layout layout = Layout::kUbo2003;
   ImageFormat format = ImageFormat::kJpeg;
-  double gamma = 2.2;                   // JPEG: stored = linear^(1/gamma)
+  double gamma = 2.2;                        // JPEG: stored = linear^(1/gamma)
   ColorSpace colorSpace = ColorSpace::kRgb;  // EXR, 3 channels only
-  double intensity = 1.0;               // light irradiance at normal incidence ...
-  double exposure = 0.0;                // ... times 2^exposure (stops)
-  std::vector<std::string> channelNames;  // EXR; empty: R,G,B / X,Y,Z / Y / S0..Sn
+  double intensity = 1.0;                    // light irradiance at normal incidence ...
+  double exposure = 0.0;                     // ... times 2^exposure (stops)
+  std::vector<std::string> channelNames;     // EXR; empty: R,G,B / X,Y,Z / Y / S0..Sn
   double LightScale() const;
 };
 
@@ -93,9 +93,9 @@ struct DirectionPair {
 // Faults of real data sets, for the error paths of readers. Applied by the writer only: the
 // renderer always returns the clean ground truth.
 struct DefectParams {
-  double noiseSigma = 0.0;         // additive Gaussian, linear units, seeded per file
+  double noiseSigma = 0.0;  // additive Gaussian, linear units, seeded per file
   std::uint32_t noiseSeed = 0;
-  int jpegQuality = 95;            // low values give block artefacts
+  int jpegQuality = 95;                   // low values give block artefacts
   std::vector<DirectionPair> missing;     // not written (their running numbers stay unused)
   std::vector<DirectionPair> duplicates;  // written a second time under another name
 };

@@ -18,17 +18,21 @@ std::vector<float> Channels(const Node& node, std::string_view attribute, int ch
   if (!node.Has(attribute)) return std::vector<float>(channels, fallback);
   std::vector<float> values = node.GetList<float>(attribute);
   if (values.size() != 1 && static_cast<int>(values.size()) != channels)
-    node.Fail(fmt::format("attribute '{}' needs 1 or {} values (one per channel), got {}", attribute, channels, values.size()));
+    node.Fail(fmt::format("attribute '{}' needs 1 or {} values (one per channel), got {}", attribute, channels,
+                          values.size()));
   for (const float value : values) {
-    if (!(value >= 0.0f) || value > 1e6f) node.Fail(fmt::format("attribute '{}': {} is not a number in 0..1e6", attribute, value));
+    if (!(value >= 0.0f) || value > 1e6f)
+      node.Fail(fmt::format("attribute '{}': {} is not a number in 0..1e6", attribute, value));
   }
   if (values.size() == 1) values.assign(channels, values[0]);
   return values;
 }
 
-const std::vector<std::pair<std::string, Pattern>> kPatterns = {
-    {"constant", Pattern::kConstant}, {"noise", Pattern::kNoise}, {"weave", Pattern::kWeave},
-    {"tiles", Pattern::kTiles}, {"image", Pattern::kImage}};
+const std::vector<std::pair<std::string, Pattern>> kPatterns = {{"constant", Pattern::kConstant},
+                                                                {"noise", Pattern::kNoise},
+                                                                {"weave", Pattern::kWeave},
+                                                                {"tiles", Pattern::kTiles},
+                                                                {"image", Pattern::kImage}};
 
 AlbedoParams ParseAlbedo(const Node& n, const Material& m) {
   AlbedoParams a;
@@ -64,7 +68,8 @@ HeightFieldParams ParseHeightField(const Node& n) {
   h.masking = n.Get<bool>("masking", false);
   h.shadows = n.Get<bool>("shadows", true);
   h.normals = n.Get<bool>("normals", true);
-  if (h.masking && !h.parallax) n.Fail("masking=\"true\" needs parallax=\"true\" (masking is the exact form of parallax)");
+  if (h.masking && !h.parallax)
+    n.Fail("masking=\"true\" needs parallax=\"true\" (masking is the exact form of parallax)");
   return h;
 }
 
@@ -98,12 +103,14 @@ OutputParams ParseOutput(const Node& n, int channels) {
   if (!n) return o;
   o.layout = n.GetEnum("layout", {{"ubo2003", Layout::kUbo2003}, {"utia", Layout::kUtia}, {"atrium", Layout::kAtrium}},
                        Layout::kUbo2003);
-  const ImageFormat byLayout = o.layout == Layout::kUbo2003 ? ImageFormat::kJpeg
+  const ImageFormat byLayout = o.layout == Layout::kUbo2003  ? ImageFormat::kJpeg
                                : o.layout == Layout::kAtrium ? ImageFormat::kHdr
-                               : channels == 3              ? ImageFormat::kPng
-                                                            : ImageFormat::kExr;
-  o.format = n.GetEnum("format", {{"jpg", ImageFormat::kJpeg}, {"png", ImageFormat::kPng}, {"exr", ImageFormat::kExr},
-                                  {"hdr", ImageFormat::kHdr}}, byLayout);
+                               : channels == 3               ? ImageFormat::kPng
+                                                             : ImageFormat::kExr;
+  o.format = n.GetEnum(
+      "format",
+      {{"jpg", ImageFormat::kJpeg}, {"png", ImageFormat::kPng}, {"exr", ImageFormat::kExr}, {"hdr", ImageFormat::kHdr}},
+      byLayout);
   if (o.format == ImageFormat::kJpeg) o.gamma = n.GetInRange("gamma", 0.1, 10.0, 2.2);
   if (o.format == ImageFormat::kExr) {
     o.colorSpace = n.GetEnum("colorSpace", {{"rgb", ColorSpace::kRgb}, {"xyz", ColorSpace::kXyz}}, ColorSpace::kRgb);
@@ -122,12 +129,14 @@ std::vector<Ring> ParseRings(const Node& n) {
     if (!rings.empty()) n.Fail("give either preset or <Ring> elements, not both");
     return preset == 1 ? Ubo151Rings() : Ubo81Rings();
   }
-  if (rings.empty()) n.Fail("needs preset=\"ubo81\" or \"ubo151\" or at least one <Ring elevation count azimuthOffset>");
+  if (rings.empty())
+    n.Fail("needs preset=\"ubo81\" or \"ubo151\" or at least one <Ring elevation count azimuthOffset>");
   std::vector<Ring> list;
   for (const Node& r : rings) {
     list.push_back({r.GetInRange("elevation", 0.0, 90.0), r.GetInRange("count", 1, 3600),
                     r.GetInRange("azimuthOffset", -360.0, 360.0, 0.0)});
-    if (list.back().elevationDeg == 0.0 && list.back().count != 1) r.Fail("the ring at elevation 0 is one direction (count=\"1\")");
+    if (list.back().elevationDeg == 0.0 && list.back().count != 1)
+      r.Fail("the ring at elevation 0 is one direction (count=\"1\")");
   }
   return list;
 }
@@ -147,7 +156,8 @@ std::vector<Direction> ParseDirections(const Node& n) {
     for (const int index : n.GetList<int>("drop")) {
       if (index < 0 || index >= static_cast<int>(set.size()))
         n.Fail(fmt::format("drop: {} is not a direction index in 0..{}", index, set.size() - 1));
-      if (std::find(drop.begin(), drop.end(), index) != drop.end()) n.Fail(fmt::format("drop: index {} given twice", index));
+      if (std::find(drop.begin(), drop.end(), index) != drop.end())
+        n.Fail(fmt::format("drop: index {} given twice", index));
       drop.push_back(index);
     }
     if (drop.empty()) n.Fail("drop needs at least one direction index");

@@ -36,8 +36,7 @@ int Wrap(long i, int n) {
 
 }  // namespace
 
-std::vector<float> PeriodicValueNoise(int width, int height, double scale, int octaves,
-                                      std::uint32_t seed) {
+std::vector<float> PeriodicValueNoise(int width, int height, double scale, int octaves, std::uint32_t seed) {
   std::vector<double> sum(static_cast<std::size_t>(width) * height, 0.0);
   double amplitude = 1.0;
   for (int octave = 0; octave < octaves; ++octave) {
@@ -65,8 +64,7 @@ std::vector<float> PeriodicValueNoise(int width, int height, double scale, int o
   const auto [lo, hi] = std::minmax_element(sum.begin(), sum.end());
   const double low = *lo, range = *hi - *lo;
   std::vector<float> out(sum.size());
-  for (std::size_t k = 0; k < sum.size(); ++k)
-    out[k] = range > 0 ? static_cast<float>((sum[k] - low) / range) : 0.5f;
+  for (std::size_t k = 0; k < sum.size(); ++k) out[k] = range > 0 ? static_cast<float>((sum[k] - low) / range) : 0.5f;
   return out;
 }
 

@@ -13,8 +13,7 @@ double Hash01(std::uint32_t a, std::uint32_t b = 0, std::uint32_t c = 0, std::ui
 
 // width*height values stretched to [0, 1]; fBm of value noise whose lattice wraps around the
 // image (period = image size), so tiled images show no seams. `scale`: lattice cell in texels.
-std::vector<float> PeriodicValueNoise(int width, int height, double scale, int octaves,
-                                      std::uint32_t seed);
+std::vector<float> PeriodicValueNoise(int width, int height, double scale, int octaves, std::uint32_t seed);
 
 // Plain weave of period `period` texels: warp threads run along y, weft along x, each period/2 wide.
 struct WeaveSample {

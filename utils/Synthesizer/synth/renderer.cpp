@@ -22,8 +22,7 @@ long Wrap(long i, int n) {
 }
 
 // Bilinear, wrapping lookup into a width*height*stride map; writes `stride` values.
-void SampleMap(const std::vector<float>& map, int width, int height, int stride, double x, double y,
-               float* out) {
+void SampleMap(const std::vector<float>& map, int width, int height, int stride, double x, double y, float* out) {
   const double fx0 = std::floor(x), fy0 = std::floor(y);
   const long x0 = static_cast<long>(fx0), y0 = static_cast<long>(fy0);
   const double fx = x - fx0, fy = y - fy0;
@@ -47,14 +46,16 @@ std::vector<float> GaussianBlur(const std::vector<float>& in, int width, int hei
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       double acc = 0.0;
-      for (int k = -radius; k <= radius; ++k) acc += kernel[k + radius] * static_cast<double>(in[static_cast<std::size_t>(y) * width + Wrap(x + k, width)]);
+      for (int k = -radius; k <= radius; ++k)
+        acc += kernel[k + radius] * static_cast<double>(in[static_cast<std::size_t>(y) * width + Wrap(x + k, width)]);
       tmp[static_cast<std::size_t>(y) * width + x] = static_cast<float>(acc);
     }
   }
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       double acc = 0.0;
-      for (int k = -radius; k <= radius; ++k) acc += kernel[k + radius] * static_cast<double>(tmp[static_cast<std::size_t>(Wrap(y + k, height)) * width + x]);
+      for (int k = -radius; k <= radius; ++k)
+        acc += kernel[k + radius] * static_cast<double>(tmp[static_cast<std::size_t>(Wrap(y + k, height)) * width + x]);
       out[static_cast<std::size_t>(y) * width + x] = static_cast<float>(acc);
     }
   }
@@ -69,7 +70,8 @@ std::vector<float> BakeRoughness(const Material& m, const SpecularLobe& lobe, st
   std::vector<float> factor(texels, 1.0f);
   std::vector<float> noise;
   if (lobe.roughnessVariation > 0.0)
-    noise = PeriodicValueNoise(m.width, m.height, lobe.roughnessScale, 3, m.seed ^ kRoughnessSalt ^ (lobeIndex * 0x9e37u));
+    noise =
+        PeriodicValueNoise(m.width, m.height, lobe.roughnessScale, 3, m.seed ^ kRoughnessSalt ^ (lobeIndex * 0x9e37u));
   for (int y = 0; y < m.height; ++y) {
     for (int x = 0; x < m.width; ++x) {
       const std::size_t t = static_cast<std::size_t>(y) * m.width + x;
@@ -118,14 +120,16 @@ LightState Renderer::PrepareLight(Direction light) const {
     for (int x = 0; x < m.width; ++x) {
       const std::size_t t = static_cast<std::size_t>(y) * m.width + x;
       const double cosine = std::max(0.0, glm::dot(heights_->Normal(x, y), state.vector));
-      state.irradiance[t] = static_cast<float>(intensity * cosine * (state.shadow.empty() ? 1.0 : static_cast<double>(state.shadow[t])));
+      state.irradiance[t] =
+          static_cast<float>(intensity * cosine * (state.shadow.empty() ? 1.0 : static_cast<double>(state.shadow[t])));
     }
   }
   if (m.subsurface.enabled) {
     const std::vector<float> blurred = GaussianBlur(state.irradiance, m.width, m.height, m.subsurface.radius);
     const double f = m.subsurface.fraction;
     for (std::size_t t = 0; t < texels; ++t)
-      state.irradiance[t] = static_cast<float>((1.0 - f) * static_cast<double>(state.irradiance[t]) + f * static_cast<double>(blurred[t]));
+      state.irradiance[t] = static_cast<float>((1.0 - f) * static_cast<double>(state.irradiance[t]) +
+                                               f * static_cast<double>(blurred[t]));
   }
   return state;
 }
@@ -157,7 +161,8 @@ void Renderer::Render(Direction view, const LightState& light, std::span<float> 
         for (int c = 0; c < channels; ++c) albedo[c] = albedo_[t + c];
         irradiance = static_cast<float>(light.uniformIrradiance);
       }
-      for (int c = 0; c < channels; ++c) px[c] = static_cast<float>(static_cast<double>(albedo[c] * irradiance) / std::numbers::pi);
+      for (int c = 0; c < channels; ++c)
+        px[c] = static_cast<float>(static_cast<double>(albedo[c] * irradiance) / std::numbers::pi);
       for (std::size_t c = 0; c < m.emission.size(); ++c) px[c] += m.emission[c];
       if (!m.specular.empty() && visibility > 0.0f) {
         for (std::size_t k = 0; k < m.specular.size(); ++k) {

@@ -16,8 +16,8 @@ namespace btf::synth {
 struct LightState {
   Direction direction;
   glm::dvec3 vector{0, 0, 1};
-  std::vector<float> shadow;      // width*height visibility in [0, 1]; empty: fully lit
-  std::vector<float> irradiance;  // width*height diffuse irradiance; empty: uniform
+  std::vector<float> shadow;       // width*height visibility in [0, 1]; empty: fully lit
+  std::vector<float> irradiance;   // width*height diffuse irradiance; empty: uniform
   double uniformIrradiance = 0.0;  // when `irradiance` is empty
 };
 
@@ -29,7 +29,7 @@ class Renderer {
   explicit Renderer(Material material);
 
   const Material& GetMaterial() const { return material_; }
-  const std::vector<float>& Albedo() const { return albedo_; }         // width*height*channels
+  const std::vector<float>& Albedo() const { return albedo_; }                    // width*height*channels
   const HeightField* Heights() const { return heights_ ? &*heights_ : nullptr; }  // null: flat
 
   LightState PrepareLight(Direction light) const;

@@ -31,8 +31,8 @@ double GgxLambda(const glm::dvec3& w, double ax, double ay) {
   return 0.5 * (std::sqrt(1.0 + t2) - 1.0);
 }
 
-void AddSpecular(const SpecularLobe& lobe, const ShadingFrame& f, const glm::dvec3& light,
-                 const glm::dvec3& view, double scale, std::span<float> out) {
+void AddSpecular(const SpecularLobe& lobe, const ShadingFrame& f, const glm::dvec3& light, const glm::dvec3& view,
+                 double scale, std::span<float> out) {
   const glm::dvec3 l(glm::dot(light, f.tangent), glm::dot(light, f.bitangent), glm::dot(light, f.normal));
   const glm::dvec3 v(glm::dot(view, f.tangent), glm::dot(view, f.bitangent), glm::dot(view, f.normal));
   if (l.z <= 0.0 || v.z <= 0.0) return;

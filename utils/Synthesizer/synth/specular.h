@@ -24,7 +24,7 @@ double GgxLambda(const glm::dvec3& w, double alphaX, double alphaY);
 
 // Adds scale * BRDF(light, view) * cos(light, normal) per channel to `out` (world directions,
 // unit length, pointing away from the surface). Nothing is added below either horizon.
-void AddSpecular(const SpecularLobe& lobe, const ShadingFrame& frame, const glm::dvec3& light,
-                 const glm::dvec3& view, double scale, std::span<float> out);
+void AddSpecular(const SpecularLobe& lobe, const ShadingFrame& frame, const glm::dvec3& light, const glm::dvec3& view,
+                 double scale, std::span<float> out);
 
 }  // namespace btf::synth

@@ -31,7 +31,8 @@ struct ExportResult {
 };
 
 // Throws DataError naming the input file and field for an unreadable input, btf::Error for an
-// impossible option (more components than the rank) or a material beyond the memory budget. Nothing appears at `output` on failure.
+// impossible option (more components than the rank) or a material beyond the memory budget. Nothing appears at `output`
+// on failure.
 ExportResult Export(const ExportOptions& options);
 
 }  // namespace btf::exporter

@@ -130,7 +130,7 @@ struct MaterialInfo {
   bool hdr = false;
   std::uint32_t counts[4] = {};  // samples of thetaV, phiV, alpha, beta
   std::uint32_t nodes = 0;
-  std::uint64_t codebookBytes = 0;  // unpacked codebooks in memory (and on the device)
+  std::uint64_t codebookBytes = 0;     // unpacked codebooks in memory (and on the device)
   std::vector<std::string> materials;  // every material of the file, in order (one for most files)
   std::uint32_t materialIndex = 0;     // which of them this is (`name` is materials[materialIndex])
 };
@@ -151,29 +151,24 @@ class BTFCUT_EVAL_API Material {
 
   // out: queries.size() x Channels() floats (linear, the material's channels).
   void Evaluate(std::span<const Query> queries, std::span<float> out, const EvalSettings& s = {});
-  void Evaluate(std::span<const CartesianQuery> queries, std::span<float> out,
-                const EvalSettings& s = {});
+  void Evaluate(std::span<const CartesianQuery> queries, std::span<float> out, const EvalSettings& s = {});
   // The C++ path regardless of the backend: the reference the OpenCL path is tested against.
-  void EvaluateCpu(std::span<const Query> queries, std::span<float> out,
-                   const EvalSettings& s = {}) const;
-  void EvaluateCpu(std::span<const CartesianQuery> queries, std::span<float> out,
-                   const EvalSettings& s = {}) const;
+  void EvaluateCpu(std::span<const Query> queries, std::span<float> out, const EvalSettings& s = {}) const;
+  void EvaluateCpu(std::span<const CartesianQuery> queries, std::span<float> out, const EvalSettings& s = {}) const;
   // The image kernel (OpenCL only, at most 4 channels): coordsA holds width x height RGBA float
   // texels (x, y, viewAzimuth, viewElevation), coordsB (lightAzimuth, lightElevation, -, -); out
   // gets RGBA floats (missing channels 0, alpha 1).
   void EvaluateImage(std::uint32_t width, std::uint32_t height, std::span<const float> coordsA,
-                     std::span<const float> coordsB, std::span<float> out,
-                     const EvalSettings& s = {});
+                     std::span<const float> coordsB, std::span<float> out, const EvalSettings& s = {});
 
   LightDistribution LightDistributionAt(float x, float y, float viewAzimuth, float viewElevation,
                                         Wrap wrap = Wrap::kTile) const;
   // LightDistributionAt(...).Sample / .Pdf for a batch (the view vectors of CartesianQuery; the
   // light is ignored by SampleLights): queries at the same texel and nearest view sample share
   // one tabulation, which is what makes a renderer's wavefront affordable. u1, u2, out: one per query.
-  void SampleLights(std::span<const CartesianQuery> queries, std::span<const float> u1,
-                    std::span<const float> u2, std::span<LightSample> out, Wrap wrap = Wrap::kTile) const;
-  void LightPdfs(std::span<const CartesianQuery> queries, std::span<float> out,
-                 Wrap wrap = Wrap::kTile) const;
+  void SampleLights(std::span<const CartesianQuery> queries, std::span<const float> u1, std::span<const float> u2,
+                    std::span<LightSample> out, Wrap wrap = Wrap::kTile) const;
+  void LightPdfs(std::span<const CartesianQuery> queries, std::span<float> out, Wrap wrap = Wrap::kTile) const;
 
   // The generated OpenCL C program for an interpolation mode (built or not).
   std::string GeneratedSource(Interpolation interpolation) const;

@@ -40,9 +40,11 @@ void CompareNode::LoadState(const std::string& path, const format::StateBtfNode&
   // The comparison order must be a permutation of the rows.
   std::vector<std::uint8_t> seen(codebook_.Rows(), 0);
   for (std::uint32_t r : state.extra) {
-    if (r >= seen.size() || seen[r]++) throw DataError(path, fmt::format("node '{}'", Layout().id), "comparison order is not a permutation of the rows");
+    if (r >= seen.size() || seen[r]++)
+      throw DataError(path, fmt::format("node '{}'", Layout().id), "comparison order is not a permutation of the rows");
   }
-  if (state.extra.size() != seen.size()) throw DataError(path, fmt::format("node '{}'", Layout().id), "comparison order misses rows");
+  if (state.extra.size() != seen.size())
+    throw DataError(path, fmt::format("node '{}'", Layout().id), "comparison order misses rows");
   order_ = state.extra;
   // Reconstructed rows depend only on the (append-only) codebooks: rebuilt on demand, and so is
   // the candidate index (it depends only on the rows).
@@ -80,7 +82,8 @@ void CompareNode::ReconstructInto(std::span<const std::uint32_t> rows, float* ou
   std::vector<ReconTask> tasks(rows.size());
   for (std::uint32_t i = 0; i < rows.size(); ++i) tasks[i] = {i, 0};
   scratch_.assign(rows.size() * samples * node.planeChannels, 0.0f);
-  ReconstructRows(rows, tasks, ReconTarget{scratch_.data(), static_cast<std::uint32_t>(rows.size()), samples, node.planeChannels});
+  ReconstructRows(rows, tasks,
+                  ReconTarget{scratch_.data(), static_cast<std::uint32_t>(rows.size()), samples, node.planeChannels});
   CopyNodeChannels(scratch_.data(), rows.size() * samples, node, out);
 }
 
@@ -111,12 +114,14 @@ std::uint32_t CompareNode::CachedRun(std::uint32_t first, std::uint32_t last) co
 std::span<const float> CompareNode::Candidates(std::uint32_t first, std::uint32_t last) {
   const std::uint64_t block = state_.BlockSamples(Layout().depth) * Layout().channelCount;
   CacheUpTo(last);
-  if (first < last && CachedRun(first, last) == last) return std::span<const float>(cache_.Row(first), std::uint64_t{last - first} * block);
+  if (first < last && CachedRun(first, last) == last)
+    return std::span<const float>(cache_.Row(first), std::uint64_t{last - first} * block);
   // Rows across chunks or past the cache (or no cache): cached rows copied, the rest reconstructed.
   candidates_.resize(std::uint64_t{last - first} * block);
   std::uint32_t row = first;
   for (; row < last && settings_.cache && row < cache_.Rows(); ++row) {
-    std::copy_n(cache_.Row(row), block, candidates_.begin() + static_cast<std::ptrdiff_t>(std::uint64_t{row - first} * block));
+    std::copy_n(cache_.Row(row), block,
+                candidates_.begin() + static_cast<std::ptrdiff_t>(std::uint64_t{row - first} * block));
   }
   if (row < last) ReconstructRange(row, last, candidates_.data() + std::uint64_t{row - first} * block);
   return candidates_;
@@ -148,7 +153,8 @@ std::span<const float* const> CompareNode::RowPointers(std::span<const std::uint
   if (!uncachedRows_.empty()) ReconstructInto(uncachedRows_, uncached_.data());
   rowPointers_.resize(rows.size());
   for (std::size_t j = 0, u = 0; j < rows.size(); ++j) {
-    rowPointers_[j] = settings_.cache && rows[j] < cache_.Rows() ? cache_.Row(rows[j]) : uncached_.data() + (u++) * block;
+    rowPointers_[j] =
+        settings_.cache && rows[j] < cache_.Rows() ? cache_.Row(rows[j]) : uncached_.data() + (u++) * block;
   }
   return rowPointers_;
 }
@@ -157,7 +163,8 @@ std::span<const float> CompareNode::CandidateRows(std::span<const std::uint32_t>
   const std::uint64_t block = state_.BlockSamples(Layout().depth) * Layout().channelCount;
   const std::span<const float* const> pointers = RowPointers(rows);
   ordered_.resize(rows.size() * block);
-  for (std::size_t i = 0; i < rows.size(); ++i) std::copy_n(pointers[i], block, ordered_.begin() + static_cast<std::ptrdiff_t>(i * block));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    std::copy_n(pointers[i], block, ordered_.begin() + static_cast<std::ptrdiff_t>(i * block));
   return ordered_;
 }
 
@@ -178,12 +185,14 @@ void CompareNode::SearchInOrder(const PreparedBlocks& prepared, std::size_t task
   std::vector<std::uint32_t> pending(taskCount);
   for (std::uint32_t i = 0; i < pending.size(); ++i) pending[i] = i;
   std::vector<SearchResult> local(taskCount);
-  for (std::size_t at = 0; at < order_.size() && !pending.empty(); at += chunk, chunk = std::min<std::size_t>(chunk * 2, 1024)) {
-    const std::span<const std::uint32_t> rows = std::span<const std::uint32_t>(order_).subspan(at, std::min(chunk, order_.size() - at));
+  for (std::size_t at = 0; at < order_.size() && !pending.empty();
+       at += chunk, chunk = std::min<std::size_t>(chunk * 2, 1024)) {
+    const std::span<const std::uint32_t> rows =
+        std::span<const std::uint32_t>(order_).subspan(at, std::min(chunk, order_.size() - at));
     std::fill(local.begin(), local.end(), SearchResult{});
     stats_.comparisons += std::uint64_t{pending.size()} * rows.size() * variants_.count;
-    unit_.Compare(prepared, pending, CandidateRows(rows), static_cast<std::uint32_t>(rows.size()), 0, settings_.threshold,
-                  terminateEarly, local);
+    unit_.Compare(prepared, pending, CandidateRows(rows), static_cast<std::uint32_t>(rows.size()), 0,
+                  settings_.threshold, terminateEarly, local);
     std::vector<std::uint32_t> still;
     for (std::uint32_t t : pending) {
       SearchResult& r = results[t];
@@ -229,7 +238,8 @@ void CompareNode::SearchIndexed(const PreparedBlocks& prepared, Task task, std::
     const std::vector<float> scattered = ScatterIntoVariants(query_, 1, node.channelCount, variants_);
     nearest_.clear();
     for (std::uint32_t v = 0; v < variants_.count; ++v) {
-      candidateIndex_->Nearest(std::span<const float>(scattered).subspan(v * query_.size(), query_.size()), share, variantNearest_);
+      candidateIndex_->Nearest(std::span<const float>(scattered).subspan(v * query_.size(), query_.size()), share,
+                               variantNearest_);
       for (const std::uint32_t row : variantNearest_) {
         if (std::find(nearest_.begin(), nearest_.end(), row) == nearest_.end()) nearest_.push_back(row);
       }
@@ -366,9 +376,11 @@ void CompareNode::Reconstruct(std::span<const ReconTask> tasks, std::span<const 
   std::uint32_t maxRow = 0;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     rows[i] = tokens[i * width];
-    if (rows[i] >= codebook_.Rows()) throw InternalError(fmt::format("node '{}': token row {} out of range", node.id, rows[i]));
+    if (rows[i] >= codebook_.Rows())
+      throw InternalError(fmt::format("node '{}': token row {} out of range", node.id, rows[i]));
     if (node.scaling) factors[i] = WordToFloat(tokens[i * width + 1]);
-    if (node.HasSymmetry()) variants[i] = variants_.IndexOf(mlvq::TokenSymmetry(node, tokens.subspan(i * width, width)));
+    if (node.HasSymmetry())
+      variants[i] = variants_.IndexOf(mlvq::TokenSymmetry(node, tokens.subspan(i * width, width)));
     maxRow = std::max(maxRow, rows[i] + 1);
   }
   if (settings_.cache) {
@@ -378,12 +390,20 @@ void CompareNode::Reconstruct(std::span<const ReconTask> tasks, std::span<const 
     std::vector<std::uint32_t> sourceOffset(tasks.size()), targetOffset(tasks.size());
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       sourceOffset[i] = static_cast<std::uint32_t>(i * samples * node.channelCount);
-      targetOffset[i] = static_cast<std::uint32_t>((tasks[i].slot * target.slotSamples + tasks[i].offset) *
-                                                       target.planeChannels + node.channelFirst);
+      targetOffset[i] = static_cast<std::uint32_t>(
+          (tasks[i].slot * target.slotSamples + tasks[i].offset) * target.planeChannels + node.channelFirst);
     }
-    GatherInput in{source, sourceOffset, factors, targetOffset, static_cast<std::uint32_t>(samples), node.channelCount,
-                   target.planeChannels, variants_.source, variants};
-    state_.backend->Gather(in, std::span<float>(target.data, std::uint64_t{target.slots} * target.slotSamples * target.planeChannels));
+    GatherInput in{source,
+                   sourceOffset,
+                   factors,
+                   targetOffset,
+                   static_cast<std::uint32_t>(samples),
+                   node.channelCount,
+                   target.planeChannels,
+                   variants_.source,
+                   variants};
+    state_.backend->Gather(
+        in, std::span<float>(target.data, std::uint64_t{target.slots} * target.slotSamples * target.planeChannels));
     return;
   }
   ReconstructRows(rows, tasks, target);

@@ -27,7 +27,8 @@ class FindOrPassNode final : public CompareNode {
 
 }  // namespace
 
-std::unique_ptr<Node> MakeFindOrPassNode(PipelineState& state, std::uint32_t index, const NodeConfig* config, CompareUnit* unit) {
+std::unique_ptr<Node> MakeFindOrPassNode(PipelineState& state, std::uint32_t index, const NodeConfig* config,
+                                         CompareUnit* unit) {
   return std::make_unique<FindOrPassNode>(state, index, *unit, config->settings);
 }
 

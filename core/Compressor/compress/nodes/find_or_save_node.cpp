@@ -38,7 +38,8 @@ class FindOrSaveNode final : public CompareNode {
 
 }  // namespace
 
-std::unique_ptr<Node> MakeFindOrSaveNode(PipelineState& state, std::uint32_t index, const NodeConfig* config, CompareUnit* unit) {
+std::unique_ptr<Node> MakeFindOrSaveNode(PipelineState& state, std::uint32_t index, const NodeConfig* config,
+                                         CompareUnit* unit) {
   return std::make_unique<FindOrSaveNode>(state, index, *unit, config->settings);
 }
 

@@ -13,10 +13,11 @@ class LookupNode final : public Node {
   void Compress(std::span<const Task> tasks, std::vector<std::uint32_t>& tokens) override {
     stats_.tasks += tasks.size();
     std::vector<std::uint32_t> childTokens;
-    Child(0).Compress(tasks, childTokens);  // compression forward: the tasks as they are
+    Child(0).Compress(tasks, childTokens);            // compression forward: the tasks as they are
     for (std::size_t i = 0; i < tasks.size(); ++i) {  // compression return: one row per token
       tokens.push_back(static_cast<std::uint32_t>(codebook_.Rows()));
-      codebook_.words.insert(codebook_.words.end(), childTokens.begin() + static_cast<std::ptrdiff_t>(i * codebook_.columns),
+      codebook_.words.insert(codebook_.words.end(),
+                             childTokens.begin() + static_cast<std::ptrdiff_t>(i * codebook_.columns),
                              childTokens.begin() + static_cast<std::ptrdiff_t>((i + 1) * codebook_.columns));
       ++stats_.created;
     }

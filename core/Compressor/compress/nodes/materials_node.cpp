@@ -38,9 +38,11 @@ void MaterialsNode::CompressTexel(std::uint64_t texel) {
   std::vector<std::uint32_t> tokens;
   const Task whole[1] = {{0}};
   Child(0).Compress(whole, tokens);
-  if (tokens.size() != codebook_.columns) throw InternalError("Materials: the child returned a token of the wrong size");
+  if (tokens.size() != codebook_.columns)
+    throw InternalError("Materials: the child returned a token of the wrong size");
   const std::uint64_t row = RowOf(texel);
-  std::copy(tokens.begin(), tokens.end(), codebook_.words.begin() + static_cast<std::ptrdiff_t>(row * codebook_.columns));
+  std::copy(tokens.begin(), tokens.end(),
+            codebook_.words.begin() + static_cast<std::ptrdiff_t>(row * codebook_.columns));
   ++written_.at(row);
   ++stats_.tasks;
 }

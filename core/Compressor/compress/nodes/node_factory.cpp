@@ -7,13 +7,20 @@ namespace btf::compress {
 NodeMaker FindNodeType(mlvq::NodeType type) {
   using mlvq::NodeType;
   switch (type) {
-    case NodeType::kFindOrSave: return &MakeFindOrSaveNode;
-    case NodeType::kFindOrPass: return &MakeFindOrPassNode;
-    case NodeType::kFindOrSplit: return &MakeFindOrSplitNode;
-    case NodeType::kLookup: return &MakeLookupNode;
-    case NodeType::kSplitChannels: return &MakeSplitChannelsNode;
-    case NodeType::kTransform: return &MakeTransformNode;
-    case NodeType::kMaterials: return nullptr;
+    case NodeType::kFindOrSave:
+      return &MakeFindOrSaveNode;
+    case NodeType::kFindOrPass:
+      return &MakeFindOrPassNode;
+    case NodeType::kFindOrSplit:
+      return &MakeFindOrSplitNode;
+    case NodeType::kLookup:
+      return &MakeLookupNode;
+    case NodeType::kSplitChannels:
+      return &MakeSplitChannelsNode;
+    case NodeType::kTransform:
+      return &MakeTransformNode;
+    case NodeType::kMaterials:
+      return nullptr;
   }
   return nullptr;
 }

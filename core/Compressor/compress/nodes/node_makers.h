@@ -4,14 +4,14 @@
 
 #include "compress/node.h"
 
+#include <type_traits>
+
 namespace btf::compress {
 
-std::unique_ptr<Node> MakeFindOrSaveNode(PipelineState& state, std::uint32_t index, const NodeConfig* config, CompareUnit* unit);
-std::unique_ptr<Node> MakeFindOrPassNode(PipelineState& state, std::uint32_t index, const NodeConfig* config, CompareUnit* unit);
-std::unique_ptr<Node> MakeFindOrSplitNode(PipelineState& state, std::uint32_t index, const NodeConfig* config, CompareUnit* unit);
-std::unique_ptr<Node> MakeLookupNode(PipelineState& state, std::uint32_t index, const NodeConfig* config, CompareUnit* unit);
-std::unique_ptr<Node> MakeSplitChannelsNode(PipelineState& state, std::uint32_t index, const NodeConfig* config, CompareUnit* unit);
-std::unique_ptr<Node> MakeTransformNode(PipelineState& state, std::uint32_t index, const NodeConfig* config, CompareUnit* unit);
+// Each has NodeMaker's signature (compress/node.h), declared through its function type.
+using NodeMakerFunction = std::remove_pointer_t<NodeMaker>;
+NodeMakerFunction MakeFindOrSaveNode, MakeFindOrPassNode, MakeFindOrSplitNode, MakeLookupNode, MakeSplitChannelsNode,
+    MakeTransformNode;
 
 // Restores a codebook from a snapshot (CompareNode and Lookup): the row width must be the layout's.
 void LoadCodebook(const std::string& path, const mlvq::NodeLayout& node, const format::StateBtfNode& state,

@@ -40,7 +40,8 @@ class SplitChannelsNode final : public Node {
 
 }  // namespace
 
-std::unique_ptr<Node> MakeSplitChannelsNode(PipelineState& state, std::uint32_t index, const NodeConfig*, CompareUnit*) {
+std::unique_ptr<Node> MakeSplitChannelsNode(PipelineState& state, std::uint32_t index, const NodeConfig*,
+                                            CompareUnit*) {
   return std::make_unique<SplitChannelsNode>(state, index);
 }
 

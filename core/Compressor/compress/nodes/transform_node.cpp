@@ -46,12 +46,19 @@ class TransformNode final : public Node {
       float* dst = target.At(task.slot, task.offset);
       if (node.transform == BTF_TRANSFORM_IDENTITY) {
         for (std::uint64_t s = 0; s < samples; ++s) {
-          std::copy_n(src + s * node.outputChannels, node.channelCount, dst + s * target.planeChannels + node.channelFirst);
+          std::copy_n(src + s * node.outputChannels, node.channelCount,
+                      dst + s * target.planeChannels + node.channelFirst);
         }
         continue;
       }
-      TransformInput t{std::span<const float>(src, samples * node.outputChannels), samples, node.outputChannels, 0,
-                       target.planeChannels, node.channelFirst, node.transform, true};
+      TransformInput t{std::span<const float>(src, samples * node.outputChannels),
+                       samples,
+                       node.outputChannels,
+                       0,
+                       target.planeChannels,
+                       node.channelFirst,
+                       node.transform,
+                       true};
       state_.backend->Transform(t, std::span<float>(dst, (samples - 1) * target.planeChannels + node.channelFirst + 3));
     }
   }
