@@ -3,13 +3,13 @@
 
 #include "btfcut/errors.h"
 #include "btfcut/formats/code_btf.h"
-#include "btfcut/formats/code_btf_writer.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/pca_btf.h"
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/formats/temp_btf.h"
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <numbers>
 
@@ -138,7 +138,8 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
     case format::Kind::kCodeBtf: {
       // The whole file is validated on reading (sizes, structure, every section's checksum).
       const format::CodeBtf code = format::ReadCodeBtf(path);
-      summary["container"] = {{"version", format::FileVersion(path)}, {"file_bytes", format::CodeBtfFileBytes(code)}};
+      // ReadCodeBtf checked the file's size against its header for the file's own version.
+      summary["container"] = {{"version", format::FileVersion(path)}, {"file_bytes", std::filesystem::file_size(path)}};
       summary["material"] = Material(code.material);
       const auto& d = code.discretization;
       summary["discretization"] = {

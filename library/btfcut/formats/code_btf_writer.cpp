@@ -22,7 +22,7 @@ void PutFields(io::ByteWriter& out, const std::vector<mlvq::Field>& fields) {
 
 // A packed codebook's descriptor (its bit stream follows the header): rows, column groups with
 // their Huffman tables, the group of each column, stream bytes and CRC.
-void PutPacked(io::ByteWriter& out, const mlvq::PackedCodebook& cb) {
+void PutPacked(io::ByteWriter& out, const mlvq::PackedCodebook& cb, std::uint32_t version) {
   out.Put<std::uint64_t>(cb.rows);
   out.Put<std::uint32_t>(static_cast<std::uint32_t>(cb.groups.size()));
   for (const auto& g : cb.groups) {
@@ -31,6 +31,10 @@ void PutPacked(io::ByteWriter& out, const mlvq::PackedCodebook& cb) {
     out.Put<float>(g.minimum);
     out.Put<float>(g.maximum);
     out.Put<std::uint32_t>(g.minInt);
+    if (version < 2) {  // version 1 had no Huffman coding
+      if (!g.huffman.empty()) throw InternalError("codeBTF version 1 cannot hold Huffman-coded groups");
+      continue;
+    }
     out.Put<std::uint32_t>(static_cast<std::uint32_t>(g.huffman.size()));
     for (const mlvq::HuffmanCode& h : g.huffman) {
       out.Put<std::uint32_t>(h.symbol);
@@ -43,7 +47,7 @@ void PutPacked(io::ByteWriter& out, const mlvq::PackedCodebook& cb) {
   out.Put<std::uint32_t>(io::Crc32(cb.bits));
 }
 
-std::vector<std::byte> EncodeHeader(const CodeBtf& code) {
+std::vector<std::byte> EncodeHeader(const CodeBtf& code, std::uint32_t version) {
   io::ByteWriter out;
   PutMaterialAndDiscretization(out, code.material, code.discretization);
   out.PutString(code.compressor);
@@ -69,12 +73,16 @@ std::vector<std::byte> EncodeHeader(const CodeBtf& code) {
   out.Put<std::uint32_t>(static_cast<std::uint32_t>(code.codebooks.size()));
   for (const auto& s : code.codebooks) {
     out.Put<std::uint32_t>(s.node);
-    PutPacked(out, s.codebook);
+    PutPacked(out, s.codebook, version);
+  }
+  if (version < 3) {  // one material per file before version 3
+    if (!code.moreMaterials.empty()) throw InternalError("codeBTF versions before 3 hold one material");
+    return out.Bytes();
   }
   out.Put<std::uint32_t>(static_cast<std::uint32_t>(code.moreMaterials.size()));
   for (const auto& m : code.moreMaterials) {
     PutMaterial(out, m.material);
-    PutPacked(out, m.root);
+    PutPacked(out, m.root, version);
   }
   return out.Bytes();
 }
@@ -82,17 +90,18 @@ std::vector<std::byte> EncodeHeader(const CodeBtf& code) {
 }  // namespace
 
 std::uint64_t CodeBtfFileBytes(const CodeBtf& code) {
-  std::uint64_t bytes = kPreambleBytes + EncodeHeader(code).size();
+  std::uint64_t bytes = kPreambleBytes + EncodeHeader(code, kCodeBtfVersion).size();
   for (const auto& s : code.codebooks) bytes += s.codebook.bits.size();
   for (const auto& m : code.moreMaterials) bytes += m.root.bits.size();
   return bytes;
 }
 
-void WriteCodeBtf(const std::string& path, const CodeBtf& code) {
-  const std::vector<std::byte> header = EncodeHeader(code);
+void WriteCodeBtf(const std::string& path, const CodeBtf& code, std::uint32_t version) {
+  if (version < 1 || version > kCodeBtfVersion) throw InternalError(fmt::format("no codeBTF version {}", version));
+  const std::vector<std::byte> header = EncodeHeader(code, version);
   if (header.size() > kMaxHeaderBytes) throw InternalError("codeBTF header exceeds 64 MiB");
   io::AtomicFile file(path);
-  WriteCheckedHeader(file, Magic(Kind::kCodeBtf), kCodeBtfVersion, header);
+  WriteCheckedHeader(file, Magic(Kind::kCodeBtf), version, header);
   for (const auto& s : code.codebooks) file.Write(s.codebook.bits);
   for (const auto& m : code.moreMaterials) file.Write(m.root.bits);
   file.Commit();

@@ -9,8 +9,10 @@
 
 namespace btf::format {
 
-// Writes atomically (io::AtomicFile). Throws InternalError when `code` is inconsistent.
-void WriteCodeBtf(const std::string& path, const CodeBtf& code);
+// Writes atomically (io::AtomicFile). Throws InternalError when `code` is inconsistent. `version`:
+// the current one; earlier layouts (1: no Huffman tables, 2: one material) only for the golden
+// files the reader keeps being tested against (InternalError when `code` needs a later version).
+void WriteCodeBtf(const std::string& path, const CodeBtf& code, std::uint32_t version = kCodeBtfVersion);
 // Bytes WriteCodeBtf would write (the compression ratio's denominator).
 std::uint64_t CodeBtfFileBytes(const CodeBtf& code);
 

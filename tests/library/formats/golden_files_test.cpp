@@ -1,4 +1,4 @@
-// Frozen tempBTF, onionBTF, pcaBTF and codeBTF files (golden/, and the Evaluator's codeBTF v2
+// Frozen tempBTF, onionBTF, pcaBTF and codeBTF v1/v3 files (golden/, and the Evaluator's codeBTF v2
 // files): each must keep reading as the values it was written from, today's writers must give the
 // same bytes, and every truncated or corrupted copy must fail cleanly. Regenerate rewrites the
 // files of the current versions (run by hand only, after a deliberate format change).
@@ -27,6 +27,7 @@ const std::string kOnionGolden = kGoldenDir + "/small_v1.onionBTF";
 const std::string kPcaGolden = kGoldenDir + "/small_v1.pcaBTF";
 const std::string kCodeV2Golden = std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF";
 const std::string kCodeV3Golden = kGoldenDir + "/ldr_hfm10_v3.codeBTF";
+const std::string kCodeV1Golden = kGoldenDir + "/ldr_hfm10_v1.codeBTF";  // no Huffman tables yet
 const std::string kCodeExpected = kGoldenDir + "/ldr_hfm10.expected";
 
 // Values exact in f32: sample i of the file is i / 8.
@@ -62,7 +63,8 @@ std::vector<float> DecodeCorners(const std::string& path) {
   mlvq::TexelDecoder decoder(code, path);
   std::vector<float> values(2 * decoder.ValuesPerTexel());
   decoder.DecodeTexel(0, 0, std::span(values).first(decoder.ValuesPerTexel()));
-  decoder.DecodeTexel(code.material.width - 1, code.material.height - 1, std::span(values).last(decoder.ValuesPerTexel()));
+  decoder.DecodeTexel(code.material.width - 1, code.material.height - 1,
+                      std::span(values).last(decoder.ValuesPerTexel()));
   std::vector<float> sampled;
   for (std::size_t i = 0; i < values.size(); i += 13) sampled.push_back(values[i]);
   return sampled;
@@ -95,12 +97,17 @@ TEST(GoldenFiles, OnionBtfReadsAsWritten) {
 
 TEST(GoldenFiles, PcaBtfReadsAsWritten) { EXPECT_EQ(format::ReadPcaBtf(kPcaGolden), test::SmallPcaBtf(8)); }
 
-TEST(GoldenFiles, CodeBtfVersions2And3DecodeToTheFrozenValues) {
+TEST(GoldenFiles, CodeBtfVersions1To3DecodeToTheFrozenValues) {
   const std::vector<float> expected = ReadExpected(kCodeExpected);
   ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(DecodeCorners(kCodeV1Golden), expected);
   EXPECT_EQ(DecodeCorners(kCodeV2Golden), expected);
   EXPECT_EQ(DecodeCorners(kCodeV3Golden), expected);
   EXPECT_EQ(format::ReadCodeBtf(kCodeV3Golden), format::ReadCodeBtf(kCodeV2Golden));
+  EXPECT_EQ(format::ReadCodeBtf(kCodeV1Golden), format::ReadCodeBtf(kCodeV2Golden));
+  // Not the same file read three times: each version's layout differs.
+  EXPECT_NE(test::Slurp(kCodeV1Golden).size(), test::Slurp(kCodeV2Golden).size());
+  EXPECT_NE(test::Slurp(kCodeV2Golden).size(), test::Slurp(kCodeV3Golden).size());
 }
 
 // The golden files of the current versions, written by today's writers into `dir`.
@@ -114,13 +121,16 @@ void WriteCurrentVersions(const std::string& dir) {
   onion.Commit();
   format::WritePcaBtf(dir + "/small_v1.pcaBTF", test::SmallPcaBtf(8));
   format::WriteCodeBtf(dir + "/ldr_hfm10_v3.codeBTF", format::ReadCodeBtf(kCodeV2Golden));
+  // Version 1 (the layout before Huffman coding) from the same content: the writer keeps that layout
+  // for this file only, so that the reader's version-1 path stays tested.
+  format::WriteCodeBtf(dir + "/ldr_hfm10_v1.codeBTF", format::ReadCodeBtf(kCodeV2Golden), 1);
 }
 
 // The writers of today give the frozen bytes (the shared header parts included).
 TEST(GoldenFiles, TodaysWritersGiveTheFrozenBytes) {
   test::TempDir dir;
   WriteCurrentVersions(dir.Path().string());
-  for (const std::string& golden : {kTempGolden, kOnionGolden, kPcaGolden, kCodeV3Golden}) {
+  for (const std::string& golden : {kTempGolden, kOnionGolden, kPcaGolden, kCodeV3Golden, kCodeV1Golden}) {
     const std::string name = std::filesystem::path(golden).filename().string();
     EXPECT_EQ(test::Slurp(dir.File(name)), test::Slurp(golden)) << name;
   }
@@ -131,8 +141,9 @@ TEST(GoldenFiles, EveryDamagedCopyFails) {
   const std::string bad = dir.File("bad");
   test::ExpectEveryTruncationAndFlipFails(test::Slurp(kTempGolden), bad, [](const std::string& p) { ReadTemp(p); });
   test::ExpectEveryTruncationAndFlipFails(test::Slurp(kOnionGolden), bad, [](const std::string& p) { ReadOnion(p); });
-  test::ExpectEveryTruncationAndFlipFails(test::Slurp(kPcaGolden), bad, [](const std::string& p) { format::ReadPcaBtf(p); });
-  for (const std::string& code : {kCodeV2Golden, kCodeV3Golden}) {
+  test::ExpectEveryTruncationAndFlipFails(test::Slurp(kPcaGolden), bad,
+                                          [](const std::string& p) { format::ReadPcaBtf(p); });
+  for (const std::string& code : {kCodeV1Golden, kCodeV2Golden, kCodeV3Golden}) {
     test::ExpectEveryTruncationAndFlipFails(test::Slurp(code), bad, [](const std::string& p) { DecodeCorners(p); });
   }
 }

@@ -138,18 +138,22 @@ TEST_F(BtfinfoTest, KnowsAPcaBtfAndVerifiesIt) {
 // version we read (tests/library/formats/golden, and the Evaluator's codeBTF version 2).
 TEST_F(BtfinfoTest, PrintsEachFilesOwnVersion) {
   const std::string golden = BTFCUT_FORMATS_GOLDEN_DIR;
-  const std::pair<std::string, int> files[] = {{golden + "/small_v1.tempBTF", 1},
-                                               {golden + "/small_v1.onionBTF", 1},
-                                               {golden + "/small_v1.pcaBTF", 1},
-                                               {golden + "/ldr_hfm10_v3.codeBTF", 3},
-                                               {std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF", 2},
-                                               {golden + "/state_v2.stateBTF", 2},
-                                               {golden + "/state_v3.stateBTF", 3},
-                                               {golden + "/state_v4.stateBTF", 4}};
+  const std::pair<std::string, int> files[] = {
+      {golden + "/small_v1.tempBTF", 1},     {golden + "/small_v1.onionBTF", 1},
+      {golden + "/small_v1.pcaBTF", 1},      {golden + "/ldr_hfm10_v1.codeBTF", 1},
+      {golden + "/ldr_hfm10_v3.codeBTF", 3}, {std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF", 2},
+      {golden + "/state_v2.stateBTF", 2},    {golden + "/state_v3.stateBTF", 3},
+      {golden + "/state_v4.stateBTF", 4}};
   for (const auto& [path, version] : files) {
     const test::ToolResult json = test::RunTool("btfinfo", path + " --json", dir_.Path().string());
     ASSERT_EQ(json.exitCode, 0) << path << ": " << json.err;
-    EXPECT_EQ(nlohmann::json::parse(json.out)["container"]["version"], version) << path;
+    const auto summary = nlohmann::json::parse(json.out);
+    EXPECT_EQ(summary["container"]["version"], version) << path;
+    // The file's own size (a codeBTF's was once today's layout's size of its content: 2,020 bytes
+    // for the 1,960-byte version-1 file).
+    if (summary["container"].contains("file_bytes")) {
+      EXPECT_EQ(summary["container"]["file_bytes"].get<std::uint64_t>(), std::filesystem::file_size(path)) << path;
+    }
     const test::ToolResult text = test::RunTool("btfinfo", path, dir_.Path().string());
     EXPECT_NE(text.out.find(fmt::format("version:               {}\n", version)), std::string::npos) << text.out;
   }
