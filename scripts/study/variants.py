@@ -35,6 +35,25 @@ def set_threshold(pipeline, value):
             n.set("threshold", str(value))
 
 
+def set_leaf_threshold(pipeline, value):
+    """The threshold of every compare node below the colour transform (the bundled pipelines' P2,
+    P1, I2, I1: the luminance and chrominance leaves); the nodes above keep theirs. Applied after
+    `threshold` (knob order), so that "threshold=T leafThreshold=L" is T above and L below."""
+    nodes = {n.get("id"): n for n in _nodes(pipeline)}
+    below, todo = set(), [n.get("child") for n in nodes.values() if n.get("type") == "Transform"]
+    while todo:
+        node = nodes.get(todo.pop())
+        if node is None or node.get("id") in below:
+            continue
+        below.add(node.get("id"))
+        todo += [node.get("child")] + [o.get("target") for o in node.findall("Output")]
+    if not below:
+        raise ValueError("leafThreshold: the pipeline has no Transform node to be below of")
+    for i in below:
+        if "threshold" in nodes[i].attrib:
+            nodes[i].set("threshold", str(value))
+
+
 def set_search(pipeline, mode):
     for n in _nodes(pipeline):
         if "compare" in n.attrib:
@@ -97,6 +116,7 @@ def keep_modifiers(pipeline, which):
 PIPELINE_EDITS = {
     "modifiers": keep_modifiers,
     "threshold": set_threshold,
+    "leafThreshold": set_leaf_threshold,
     "search": set_search,
     "prune": set_prune,
     "index": set_index,
