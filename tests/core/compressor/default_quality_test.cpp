@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -16,12 +17,15 @@ namespace {
 
 std::string DataDir() { return test::BundledDataDir(); }
 
-// Measured with the tuned defaults on this 8 x 8 material: mean SSIM 0.96, relative RMSE 0.17,
-// ratio about 1:22-28. The previous window-SSIM defaults gave mean SSIM below 0.9 and a
-// relative RMSE above 0.4 on such materials: these bounds catch a return to them.
+// Measured with the bundled defaults on this 8 x 8 material: mean SSIM 0.9875, relative RMSE
+// 0.108, ratio 1:15.5 (leaves at 0.99; with every node at 0.97: SSIM 0.96, RMSE 0.17, 1:22-28:
+// eight texels hold half a period of the weave, so the strict leaves cost bytes here and save
+// them from 64 x 64 on). The previous window-SSIM defaults gave mean SSIM below 0.9 and a relative
+// RMSE above 0.4 on such materials: these bounds catch a return to them, with room (ratio: 23 %)
+// for other platforms' rounding in the resampler and the index.
 constexpr double kMinSsim = 0.94;
 constexpr double kMaxRelativeRmse = 0.21;
-constexpr double kMinRatio = 15;
+constexpr double kMinRatio = 12;
 
 TEST(DefaultQuality, SmallSynthesizedMaterialReachesTheBound) {
   test::TempDir dir;
@@ -34,6 +38,7 @@ TEST(DefaultQuality, SmallSynthesizedMaterialReachesTheBound) {
   const auto report = nlohmann::json::parse(test::Slurp(dir.File("r.json")));
   const double ssim = report["quality"]["mean_ssim"], rel = report["quality"]["relative_rmse"];
   const double ratio = report["compression_ratio"];
+  std::printf("[ figures ] default weave 8x8: mean SSIM %.4f, relative RMSE %.4f, ratio 1:%.1f\n", ssim, rel, ratio);
   // Bounds of the tuned defaults (docs/compressor.md, "Choosing the compare unit and thresholds").
   EXPECT_GE(ssim, kMinSsim) << "relative RMSE " << rel << ", ratio 1:" << ratio;
   EXPECT_LE(rel, kMaxRelativeRmse) << "mean SSIM " << ssim << ", ratio 1:" << ratio;

@@ -19,9 +19,12 @@ namespace {
 
 constexpr std::uint32_t kCounts[4] = {4, 3, 5, 5};
 
-// Measured on this 8 x 8 input (OpenCL on PoCL): relative RMSE 0.015 and mean SSIM 0.9998 with
-// range="auto", 0.51 and 0.89 with the former range="1". The bounds leave a factor 3 (1 - SSIM:
-// 50) for other backends' float rounding and first-match order, and fail with the old behaviour.
+// Measured on this 8 x 8 input (OpenCL on PoCL) with the bundled pipeline (leaves at 0.99): relative
+// RMSE 0.0069 and mean SSIM 0.9998 with range="auto", 0.1655 and 0.9966 with the former range="1"
+// (with the leaves at 0.97 it was 0.015 / 0.9998 against 0.51 / 0.89). The RMSE bound leaves a
+// factor 7 for other backends' float rounding and first-match order and fails with the old
+// behaviour (a factor 3.3 above it); the SSIM bound guards the auto range only, since the strict
+// leaves now keep even the old range's SSIM above it.
 constexpr double kMaxHdrRelativeRmse = 0.05;
 constexpr double kMinHdrSsim = 0.99;
 
@@ -72,9 +75,8 @@ TEST(HdrRange, AutoRangeKeepsTheQualityOfHdrData) {
               f, automatic["mean_ssim"].get<double>(), fixed["mean_ssim"].get<double>());
   EXPECT_LT(a, kMaxHdrRelativeRmse);
   EXPECT_GT(automatic["mean_ssim"].get<double>(), kMinHdrSsim);
-  // The old behaviour (an explicit numeric range still works) is what the bounds catch.
+  // The old behaviour (an explicit numeric range still works) is what the RMSE bound catches.
   EXPECT_GT(f, kMaxHdrRelativeRmse);
-  EXPECT_LT(fixed["mean_ssim"].get<double>(), kMinHdrSsim);
 }
 
 TEST(HdrRange, LdrCodeBtfIsTheSameWithAutoAndWithOne) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -22,8 +23,9 @@ std::string DataDir() { return test::BundledDataDir(); }
 // other platforms' float rounding in the resampler and the index (the candidate index's FLANN
 // tree is deterministic here, but libm and PoCL differ between machines); a return to the
 // unrefined codebooks (or anything as bad) fails it.
-constexpr double kMeasuredRelativeRmse = 0.1199;  // ratio 1:15.4, mean SSIM 0.984
-constexpr double kMeasuredUnrefined = 0.1445;     // ratio 1:15.8, mean SSIM 0.978
+// (Leaves at 0.99 since the strict-leaves default; with every node at 0.97 it was 0.1199 at 1:15.4.)
+constexpr double kMeasuredRelativeRmse = 0.1017;  // ratio 1:11.6, mean SSIM 0.989
+constexpr double kMeasuredUnrefined = 0.1279;
 constexpr double kMaxRelativeRmse = 1.10 * kMeasuredRelativeRmse;
 
 TEST(NonPeriodicQuality, SmallStoneReachesTheBoundAndTheRefinementPays) {
@@ -43,10 +45,13 @@ TEST(NonPeriodicQuality, SmallStoneReachesTheBoundAndTheRefinementPays) {
   const auto refined = nlohmann::json::parse(test::Slurp(dir.File("r.json")));
   const auto plain = nlohmann::json::parse(test::Slurp(dir.File("u.json")));
   const double rel = refined["quality"]["relative_rmse"], relPlain = plain["quality"]["relative_rmse"];
+  std::printf("[ figures ] stone_rough 8x8: relative RMSE %.4f (unrefined %.4f), ratio 1:%.1f, mean SSIM %.4f\n", rel,
+              relPlain, refined["compression_ratio"].get<double>(), refined["quality"]["mean_ssim"].get<double>());
   EXPECT_LE(rel, kMaxRelativeRmse) << "unrefined " << relPlain << ", measured " << kMeasuredRelativeRmse;
   // The refinement must lower the error clearly (measured kMeasuredUnrefined -> kMeasuredRelativeRmse,
-  // -17 %; the bound asks for 5 %). It keeps every index, so the files differ in size only where a
-  // column group's Huffman code changes (+2.3 % measured: refined scales spread wider); 4 %.
+  // -20 %; the bound asks for 5 %). It keeps every index, so the files differ in size only where a
+  // column group's Huffman code changes (+2.3 % measured with uniform thresholds: refined scales
+  // spread wider); 4 %.
   EXPECT_LT(rel, 0.95 * relPlain) << "measured " << kMeasuredUnrefined << " -> " << kMeasuredRelativeRmse;
   const double bytes = refined["output"]["bytes"], bytesPlain = plain["output"]["bytes"];
   EXPECT_NEAR(bytes, bytesPlain, 0.04 * bytesPlain);
