@@ -17,29 +17,12 @@ using mlvq::NodeType;
 
 namespace {
 
-float WordFloat(std::uint32_t word) {
-  float f;
-  std::memcpy(&f, &word, sizeof f);
-  return f;
-}
-
 void Prefetch(const void* address) { __builtin_prefetch(address, 0, 3); }
 
 }  // namespace
 
 BatchDecoder::BatchDecoder(const Model& model, int interpolation) : model_(model), interpolation_(interpolation) {
   const auto& nodes = model.code.pipeline.nodes;
-  childWidth_.resize(nodes.size());
-  strides_.resize(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const auto& n = nodes[i];
-    if (!n.children.empty()) childWidth_[i] = static_cast<std::uint32_t>(nodes[n.children[0]].token.size());
-    std::uint64_t stride = 1;
-    for (int k = 3; k >= 0; --k) {
-      strides_[i][k] = stride;
-      if (static_cast<std::uint32_t>(k) >= n.depth) stride *= model.counts[k];
-    }
-  }
   if (nodes.empty() || nodes[0].type != NodeType::kMaterials || nodes[0].channelFirst != 0 ||
       nodes[0].channelCount != model.channels) {
     throw InternalError("BatchDecoder: the root must be Materials over every channel");
@@ -141,7 +124,7 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
         for (std::size_t q = 0; q < n; ++q) tokens[q] = words + std::uint64_t{parentTokens[q][0]} * columns;
         break;
       case Source::kSplit: {
-        const std::uint32_t depth = nodes[p.node].depth, width = childWidth_[p.node];
+        const std::uint32_t depth = nodes[p.node].depth, width = model_.steps[p.node].childWidth;
         for (std::size_t q = 0; q < n; ++q) {
           const shared::BtfTaps& t = parentCoords[q].d[depth];
           tokens[q] = words + std::uint64_t{parentTokens[q][0]} * columns + std::uint64_t{v.tap ? t.i1 : t.i0} * width;
@@ -169,7 +152,7 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
       for (std::size_t q = 0; q < n; ++q) Prefetch(own.words.data() + std::uint64_t{tokens[q][0]} * columns);
       break;
     case NodeType::kFindOrSplit: {
-      const std::uint32_t width = childWidth_[v.node];
+      const std::uint32_t width = model_.steps[v.node].childWidth;
       for (std::size_t q = 0; q < n; ++q) {
         const std::uint32_t* row = own.words.data() + std::uint64_t{tokens[q][0]} * columns;
         const shared::BtfTaps& t = coords[q].d[node.depth];
@@ -185,8 +168,8 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
         std::uint64_t low = 0, high = 0;
         for (std::uint32_t j = 0; j < dims; ++j) {
           const shared::BtfTaps& t = coords[q].d[node.depth + j];
-          low += std::uint64_t{t.i0} * strides_[v.node][node.depth + j];
-          high += std::uint64_t{t.i1} * strides_[v.node][node.depth + j];
+          low += std::uint64_t{t.i0} * model_.steps[v.node].strides[node.depth + j];
+          high += std::uint64_t{t.i1} * model_.steps[v.node].strides[node.depth + j];
         }
         Prefetch(row + low * node.channelCount);
         Prefetch(row + high * node.channelCount);
@@ -222,7 +205,7 @@ void SumCorners(const std::uint32_t* row, const Coords& c, std::uint32_t depth, 
       if (interpolate) weight = weight * (upper ? t.w : 1.0f - t.w);
     }
     const std::uint32_t* values = row + sample * channels;
-    for (std::uint32_t k = 0; k < channels; ++k) sum[k] = sum[k] + weight * WordFloat(values[k]);
+    for (std::uint32_t k = 0; k < channels; ++k) sum[k] = sum[k] + weight * mlvq::WordToFloat(values[k]);
   }
   for (std::uint32_t k = 0; k < channels; ++k) out[k * BatchDecoder::kBatch] = scale ? sum[k] * *scale : sum[k];
 }
@@ -237,14 +220,14 @@ void BatchDecoder::LeafValues(const Visit& v, std::uint32_t index, std::size_t n
   const mlvq::Codebook& book = model_.books[v.node];
   const std::uint32_t count = node.channelCount;
   const bool interpolate = interpolation_ != BTF_INTERP_NEAREST;
-  const auto& strides = strides_[v.node];
+  const auto& strides = model_.steps[v.node].strides;
   std::vector<float> wide(count > 3 ? count : 0);  // multispectral leaves only: no allocation per batch
   // One instantiation per channel count, so that the corner sums inline into the loop.
   const auto each = [&](auto channels) {
     for (std::size_t q = 0; q < n; ++q) {
       const std::uint32_t* row = book.words.data() + std::uint64_t{tokens[q][0]} * book.columns;
       float scale = 1.0f;
-      if (node.scaling) scale = WordFloat(tokens[q][1]);
+      if (node.scaling) scale = mlvq::WordToFloat(tokens[q][1]);
       SumCorners<decltype(channels)::value>(row, coords[q], node.depth, count, strides, interpolate,
                                             node.scaling ? &scale : nullptr, out + q, wide.data());
     }
@@ -275,7 +258,7 @@ void BatchDecoder::Combine(const Visit& v, std::uint32_t index, std::size_t n, S
   const auto scale = [&] {
     if (!node.scaling) return;
     for (std::size_t q = 0; q < n; ++q) {
-      const float f = WordFloat(tokens[q][1]);
+      const float f = mlvq::WordToFloat(tokens[q][1]);
       for (std::uint32_t k = 0; k < count; ++k) out[k * kBatch + q] = out[k * kBatch + q] * f;
     }
   };
@@ -331,9 +314,8 @@ void BatchDecoder::Combine(const Visit& v, std::uint32_t index, std::size_t n, S
   }
 }
 
-void BatchDecoder::Evaluate(const Coords* coords, std::size_t n, float* out, Scratch& s) const {
+void BatchDecoder::Evaluate(std::size_t n, float* out, Scratch& s) const {
   if (n > kBatch) throw InternalError("BatchDecoder::Evaluate: more queries than a batch");
-  std::copy(coords, coords + n, s.coords.begin());
   for (std::uint32_t i = 0; i < visits_.size(); ++i) FindTokens(visits_[i], i, n, s);
   for (std::uint32_t i = static_cast<std::uint32_t>(visits_.size()); i-- > 0;) Combine(visits_[i], i, n, s);
   const float* root = s.values.data() + visits_[0].value;

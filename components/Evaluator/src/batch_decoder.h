@@ -31,8 +31,10 @@ class BatchDecoder {
   };
   Scratch MakeScratch() const;
 
-  // n <= kBatch queries' coordinates; out: n x channels floats, query-major.
-  void Evaluate(const Coords* coords, std::size_t n, float* out, Scratch& scratch) const;
+  // Where the next batch's coordinates go (kBatch of them; the root's slot, written in place).
+  static Coords* Queries(Scratch& scratch) { return scratch.coords.data(); }
+  // The first n <= kBatch queries of Queries(scratch); out: n x channels floats, query-major.
+  void Evaluate(std::size_t n, float* out, Scratch& scratch) const;
 
  private:
   // How a visit finds its token (the words its node's decoding starts from).
@@ -67,8 +69,6 @@ class BatchDecoder {
   std::vector<Visit> visits_;  // pre-order: every parent before its children
   std::uint32_t slots_ = 1;
   std::uint32_t valueFloats_ = 0;
-  std::vector<std::uint32_t> childWidth_;              // by node: token words of its (first) child
-  std::vector<std::array<std::uint64_t, 4>> strides_;  // by node (FindOrSave): samples per step
 };
 
 }  // namespace btf::eval

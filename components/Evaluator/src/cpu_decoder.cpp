@@ -16,14 +16,6 @@ CpuDecoder::CpuDecoder(const Model& model) : model_(model) {
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const auto& n = nodes[i];
     NodeInfo& info = info_[i];
-    if (!n.children.empty()) {
-      info.childWidth = static_cast<std::uint32_t>(nodes[n.children[0]].token.size());
-    }
-    std::uint64_t stride = 1;
-    for (int k = 3; k >= 0; --k) {
-      info.strides[k] = stride;
-      if (static_cast<std::uint32_t>(k) >= n.depth) stride *= model.counts[k];
-    }
     info.scratch = scratchSize_;
     // Every node of a tree is active at most once at a time: a fixed slice per node suffices.
     if (n.type == NodeType::kTransform) {
@@ -48,6 +40,7 @@ void CpuDecoder::Eval(std::uint32_t index, const std::uint32_t* token, const Coo
   if (node.HasSymmetry()) mapped = MapCoords(model_, query, node, token);
   const Coords& c = node.HasSymmetry() ? mapped : query;
   const NodeInfo& info = info_[index];
+  const NodeSteps& steps = model_.steps[index];
   const std::uint32_t first = node.channelFirst;
   const std::uint32_t count = node.channelCount;
   float* tmp = scratch + info.scratch;
@@ -91,9 +84,9 @@ void CpuDecoder::Eval(std::uint32_t index, const std::uint32_t* token, const Coo
     case NodeType::kFindOrSplit: {
       const std::uint32_t* row = book.words.data() + std::uint64_t{token[0]} * book.columns;
       const shared::BtfTaps& t = c.d[node.depth];
-      Eval(node.children[0], row + std::uint64_t{t.i0} * info.childWidth, c, interpolation, out, scratch);
+      Eval(node.children[0], row + std::uint64_t{t.i0} * steps.childWidth, c, interpolation, out, scratch);
       if (interpolate) {
-        Eval(node.children[0], row + std::uint64_t{t.i1} * info.childWidth, c, interpolation, tmp, scratch);
+        Eval(node.children[0], row + std::uint64_t{t.i1} * steps.childWidth, c, interpolation, tmp, scratch);
         lerpInto(out, tmp, t.w);
       }
       scale();
@@ -110,7 +103,7 @@ void CpuDecoder::Eval(std::uint32_t index, const std::uint32_t* token, const Coo
         for (std::uint32_t j = 0; j < dims; ++j) {
           const shared::BtfTaps& t = c.d[node.depth + j];
           const bool upper = (corner >> j) & 1u;
-          sample += std::uint64_t{upper ? t.i1 : t.i0} * info.strides[node.depth + j];
+          sample += std::uint64_t{upper ? t.i1 : t.i0} * steps.strides[node.depth + j];
           if (interpolate) weight = weight * (upper ? t.w : 1.0f - t.w);
         }
         const std::uint32_t* values = row + sample * count;

@@ -19,9 +19,7 @@ class CpuDecoder {
 
  private:
   struct NodeInfo {
-    std::uint32_t childWidth = 0;   // token words of the (first) child
-    std::uint64_t strides[4] = {};  // FindOrSave: samples per step of each remaining dimension
-    std::size_t scratch = 0;        // this node's own scratch floats start here
+    std::size_t scratch = 0;  // this node's own scratch floats start here
   };
   void Eval(std::uint32_t node, const std::uint32_t* token, const Coords& query, int interpolation, float* out,
             float* scratch) const;

@@ -119,11 +119,11 @@ struct Material::Impl {
       }
       const BatchDecoder& batch = *batches[static_cast<std::size_t>(mode)];
       BatchDecoder::Scratch scratch = batch.MakeScratch();
-      Coords coords[BatchDecoder::kBatch];
+      Coords* coords = BatchDecoder::Queries(scratch);
       for (std::size_t i = begin; i < end; i += BatchDecoder::kBatch) {
         const std::size_t n = std::min(BatchDecoder::kBatch, end - i);
         for (std::size_t k = 0; k < n; ++k) coords[k] = coordsOf(i + k);
-        batch.Evaluate(coords, n, out + i * channels, scratch);
+        batch.Evaluate(n, out + i * channels, scratch);
       }
     };
     unsigned threads = options.cpuThreads ? options.cpuThreads : std::thread::hardware_concurrency();

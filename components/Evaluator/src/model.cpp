@@ -97,6 +97,17 @@ Model LoadModel(const std::string& path, const std::string& materialName, std::u
     }
     m.codebookBytes += book.words.size() * sizeof(std::uint32_t);
   }
+  const auto& nodes = m.code.pipeline.nodes;
+  m.steps.resize(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const auto& n = nodes[i];
+    if (!n.children.empty()) m.steps[i].childWidth = static_cast<std::uint32_t>(nodes[n.children[0]].token.size());
+    std::uint64_t stride = 1;
+    for (int k = 3; k >= 0; --k) {
+      m.steps[i].strides[static_cast<std::size_t>(k)] = stride;
+      if (static_cast<std::uint32_t>(k) >= n.depth) stride *= m.counts[k];
+    }
+  }
   return m;
 }
 

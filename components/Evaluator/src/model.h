@@ -6,11 +6,19 @@
 #include "btfcut/mlvq/codebook.h"
 #include "evaluator/evaluator_common.h"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace btf::eval {
+
+// What both C++ decoders index a node's row with: the token words of its (first) child (a split's
+// stride between taps) and, per dimension, the samples one step of it spans in the node's block.
+struct NodeSteps {
+  std::uint32_t childWidth = 0;
+  std::array<std::uint64_t, 4> strides{};
+};
 
 struct Model {
   std::string path;
@@ -24,6 +32,7 @@ struct Model {
   float inverseSteps[4] = {};
   std::uint32_t width = 0, height = 0, channels = 0;
   std::uint64_t codebookBytes = 0;
+  std::vector<NodeSteps> steps;  // by node
 };
 
 // Throws DataError/IoError (btf::) for anything a decoder cannot trust, UsageError for a material

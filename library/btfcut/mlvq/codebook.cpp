@@ -14,9 +14,6 @@
 
 namespace btf::mlvq {
 
-float WordToFloat(std::uint32_t word) { return std::bit_cast<float>(word); }
-std::uint32_t FloatToWord(float value) { return std::bit_cast<std::uint32_t>(value); }
-
 std::uint64_t PackedCodebook::RowBits() const {
   std::uint64_t bitsPerRow = 0;
   for (std::uint8_t g : columnGroup) bitsPerRow += g < groups.size() ? groups[g].bits : 0;

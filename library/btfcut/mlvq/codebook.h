@@ -6,6 +6,7 @@
 #include "btfcut/mlvq/huffman.h"
 #include "btfcut/mlvq/pipeline_layout.h"
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -24,8 +25,9 @@ struct Codebook {
   bool operator==(const Codebook&) const = default;
 };
 
-float WordToFloat(std::uint32_t word);
-std::uint32_t FloatToWord(float value);
+// Inline: the decoders call them once per value read.
+inline float WordToFloat(std::uint32_t word) { return std::bit_cast<float>(word); }
+inline std::uint32_t FloatToWord(float value) { return std::bit_cast<std::uint32_t>(value); }
 
 // How one group of columns is stored. Stored as u8: never renumber.
 enum class GroupCoding : std::uint8_t {

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -46,11 +47,20 @@ std::vector<double> TransformBounds(std::uint32_t transform, const std::vector<d
   if (transform == BTF_TRANSFORM_IDENTITY) return in;
   if (in.size() != 3) return std::vector<double>(3, kInfinity);
   if (transform == BTF_TRANSFORM_YCBCR) {
-    // common/color_transforms.h BtfYCbCrToRgb: offsets then the 3 x 3 matrix, row by row.
-    const double y = in[0] + 16.0 / 255.0, cb = in[1] + 128.0 / 255.0, cr = in[2] + 128.0 / 255.0;
-    return {1.164382627 * y + 0.000006686 * cb + 1.596025944 * cr,
-            1.164382627 * y + 0.391761293 * cb + 0.812970299 * cr,
-            1.164382627 * y + 2.017234950 * cb + 0.000001823 * cr};
+    // Affine (f(x) = M x + f(0)): |f(x)_i| <= sum_j |M_ij| |x_j| + |f(0)_i|, with M's columns read off
+    // the transform itself (f(e_j) - f(0)), so that the bound follows any change to its coefficients.
+    const auto f = [&](float c0, float c1, float c2) {
+      const shared::BtfColor3 v = shared::BtfApplyTransform(transform, 1, shared::BtfMakeColor3(c0, c1, c2));
+      return std::array<double, 3>{v.c0, v.c1, v.c2};
+    };
+    const std::array<double, 3> origin = f(0.0f, 0.0f, 0.0f);
+    const std::array<std::array<double, 3>, 3> unit = {f(1.0f, 0.0f, 0.0f), f(0.0f, 1.0f, 0.0f), f(0.0f, 0.0f, 1.0f)};
+    std::vector<double> out(3);
+    for (std::size_t i = 0; i < 3; ++i) {
+      out[i] = std::fabs(origin[i]);
+      for (std::size_t j = 0; j < 3; ++j) out[i] += std::fabs(unit[j][i] - origin[i]) * in[j];
+    }
+    return out;
   }
   if (transform == BTF_TRANSFORM_LOGLUV) {
     // BtfLogLuvToRgb: luminance = exp2(256 L - 64); v' is used only above 1e-12 (else 9/19).
