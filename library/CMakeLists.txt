@@ -19,7 +19,7 @@ set(src ${CMAKE_CURRENT_SOURCE_DIR}/btfcut)
 set(decode_sources
   formats/code_btf.cpp formats/checked_header.cpp formats/material_codec.cpp formats/file_kind.cpp
   formats/onion_btf_header.cpp
-  mlvq/codebook.cpp mlvq/decoded_bounds.cpp mlvq/huffman.cpp mlvq/pipeline_layout.cpp mlvq/symmetry.cpp mlvq/texel_decoder.cpp)
+  mlvq/codebook.cpp mlvq/decoded_bounds.cpp mlvq/huffman.cpp mlvq/pipeline_layout.cpp mlvq/symmetry.cpp mlvq/reference_decoder.cpp)
 set(encode_sources
   formats/code_btf_writer.cpp formats/checked_header_writer.cpp formats/material_codec_writer.cpp
   mlvq/codebook_packing.cpp mlvq/huffman_lengths.cpp)

@@ -7,7 +7,7 @@
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/geometry/onion_slices.h"
 #include "btfcut/io/atomic_file.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "synth/material_xml.h"
 #include "synth/renderer.h"
 

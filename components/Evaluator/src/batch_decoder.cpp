@@ -1,7 +1,7 @@
 // Two passes over the visit plan per batch: down (pre-order) every visit's token pointer for every
 // query, prefetching the rows its node reads; up (reverse pre-order) every visit's values from its
-// children's, with CpuDecoder::Eval's arithmetic in its order (lerp a + w (b - a), corners summed
-// from 0 in corner order, the scale last), so that both paths give the same floats.
+// children's, with mlvq::PointDecoder::Eval's arithmetic (the decode reference) in its order (lerp a + w (b - a),
+// corners summed from 0 in corner order, the scale last), so that both paths give the same floats.
 #include "batch_decoder.h"
 
 #include "btfcut/errors.h"
@@ -184,7 +184,7 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
 namespace {
 
 // One query's FindOrSave block: the corners' weighted values summed from 0 in corner order, then
-// scaled (CpuDecoder's order). kChannels > 0: that many channels in registers; 0: `count`.
+// scaled (the reference's order). kChannels > 0: that many channels in registers; 0: `count`.
 template <std::uint32_t kChannels>
 void SumCorners(const std::uint32_t* row, const Coords& c, std::uint32_t depth, std::uint32_t count,
                 const std::array<std::uint64_t, 4>& strides, bool interpolate, const float* scale, float* out,

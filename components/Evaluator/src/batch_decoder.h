@@ -4,7 +4,7 @@
 // at load; every visit then runs as a loop over the batch. Token loads of different queries are
 // independent and in flight together, and each visit prefetches the rows its children read, so a
 // random batch waits on the memory once per level rather than once per row (docs/evaluator.md,
-// "The limit"). Same taps, operations and order as CpuDecoder, the one-query reference: the
+// "The limit"). Same taps, operations and order as mlvq::PointDecoder, the one-query decode reference: the
 // results are equal bit for bit (tests/components/evaluator/batch_decoder_test.cpp).
 #pragma once
 

@@ -1,5 +1,6 @@
 // Per-node OpenCL C fragments, specialised with every size of the file (channel ranges, strides,
-// token widths) so that the compiler sees constants; the same steps as cpu_decoder.cpp.
+// token widths) so that the compiler sees constants; the same steps as the decode reference
+// (library/btfcut/mlvq/reference_decoder.cpp).
 #include "code_generator.h"
 
 #include "btfcut/errors.h"
@@ -50,7 +51,7 @@ std::string Scale(const mlvq::NodeLayout& n) {
          });
 }
 
-// The rotating and mirroring modifiers (CpuDecoder::MapCoords): the node and its subtree read the
+// The rotating and mirroring modifiers (mlvq::MapTaps): the node and its subtree read the
 // stored block at the mapped taps.
 std::string MapCoords(const mlvq::NodeLayout& n) {
   if (!n.HasSymmetry()) return {};

@@ -3,7 +3,6 @@
 #include "btfcut/evaluator.h"
 
 #include "batch_decoder.h"
-#include "cpu_decoder.h"
 #include "model.h"
 #include "opencl_path.h"
 
@@ -86,7 +85,7 @@ std::vector<float> LuminanceWeights(const format::CodeBtf& code) {
 struct Material::Impl {
   Options options;
   Model model;
-  std::unique_ptr<CpuDecoder> cpu;
+  std::unique_ptr<mlvq::PointDecoder> cpu;   // the decode reference (Options::cpuReferencePath)
   std::unique_ptr<BatchDecoder> batches[3];  // by BTF_INTERP_* mode
   std::unique_ptr<OpenClPath> cl;
   MaterialInfo info;
@@ -154,7 +153,8 @@ Material Material::Load(const std::string& path, const Options& options) {
     impl->options = options;
     const auto start = std::chrono::steady_clock::now();
     impl->model = LoadModel(path, options.materialName, options.materialIndex);
-    impl->cpu = std::make_unique<CpuDecoder>(impl->model);
+    impl->cpu = std::make_unique<mlvq::PointDecoder>(impl->model.code.pipeline, impl->model.books, impl->model.counts,
+                                                     impl->model.width);
     for (int mode : {BTF_INTERP_NEAREST, BTF_INTERP_ANGULAR, BTF_INTERP_FULL}) {
       impl->batches[mode] = std::make_unique<BatchDecoder>(impl->model, mode);
     }

@@ -3,7 +3,6 @@
 #include "model.h"
 
 #include "btfcut/errors.h"
-#include "common/azimuth_symmetry.h"
 
 #include <cmath>
 #include <limits>
@@ -97,17 +96,7 @@ Model LoadModel(const std::string& path, const std::string& materialName, std::u
     }
     m.codebookBytes += book.words.size() * sizeof(std::uint32_t);
   }
-  const auto& nodes = m.code.pipeline.nodes;
-  m.steps.resize(nodes.size());
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const auto& n = nodes[i];
-    if (!n.children.empty()) m.steps[i].childWidth = static_cast<std::uint32_t>(nodes[n.children[0]].token.size());
-    std::uint64_t stride = 1;
-    for (int k = 3; k >= 0; --k) {
-      m.steps[i].strides[static_cast<std::size_t>(k)] = stride;
-      if (static_cast<std::uint32_t>(k) >= n.depth) stride *= m.counts[k];
-    }
-  }
+  m.steps = mlvq::ComputeNodeSteps(m.code.pipeline, m.counts);
   return m;
 }
 
@@ -123,19 +112,6 @@ Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float vie
   for (int k = 0; k < 4; ++k) {
     c.d[k] = shared::BtfAxisTaps(m.axes[k].data(), m.counts[k], values[k], k == 0, nearest);
   }
-  return c;
-}
-
-Coords MapCoords(const Model& m, const Coords& query, const mlvq::NodeLayout& node, const std::uint32_t* token) {
-  Coords c = query;
-  const unsigned rotation = node.rotate ? token[node.RotationWord()] : 0u;
-  const unsigned mirror = node.mirror ? token[node.MirrorWord()] : 0u;
-  if (node.depth == 0) {
-    c.d[0].i0 = shared::BtfAzimuthSource(c.d[0].i0, m.counts[0], rotation, mirror);
-    c.d[0].i1 = shared::BtfAzimuthSource(c.d[0].i1, m.counts[0], rotation, mirror);
-  }
-  c.d[2].i0 = shared::BtfAlphaSource(c.d[2].i0, m.counts[2], mirror);
-  c.d[2].i1 = shared::BtfAlphaSource(c.d[2].i1, m.counts[2], mirror);
   return c;
 }
 

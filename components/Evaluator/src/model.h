@@ -4,6 +4,7 @@
 
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/mlvq/codebook.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "evaluator/evaluator_common.h"
 
 #include <array>
@@ -12,13 +13,6 @@
 #include <vector>
 
 namespace btf::eval {
-
-// What both C++ decoders index a node's row with: the token words of its (first) child (a split's
-// stride between taps) and, per dimension, the samples one step of it spans in the node's block.
-struct NodeSteps {
-  std::uint32_t childWidth = 0;
-  std::array<std::uint64_t, 4> strides{};
-};
 
 struct Model {
   std::string path;
@@ -32,25 +26,23 @@ struct Model {
   float inverseSteps[4] = {};
   std::uint32_t width = 0, height = 0, channels = 0;
   std::uint64_t codebookBytes = 0;
-  std::vector<NodeSteps> steps;  // by node
+  std::vector<mlvq::NodeSteps> steps;  // by node (mlvq::ComputeNodeSteps)
 };
 
 // Throws DataError/IoError (btf::) for anything a decoder cannot trust, UsageError for a material
 // the file does not hold. The material: `materialName` when not empty, else `materialIndex`.
 Model LoadModel(const std::string& path, const std::string& materialName = "", std::uint32_t materialIndex = 0);
 
-// The taps of one query, computed the same way by the C++ path and the generated code.
-struct Coords {
-  shared::BtfTaps x, y;
-  shared::BtfTaps d[4];
-};
+// The taps of one query, computed the same way by the C++ paths and the generated code.
+using Coords = mlvq::QueryTaps;
 
 // wrap: BTF_WRAP_*; interpolation: BTF_INTERP_*. Alpha and beta come from common/onion_slices.h.
 Coords MakeCoords(const Model& m, float x, float y, float viewAzimuth, float viewElevation, float alpha, float beta,
                   int interpolation, int wrap);
 
-// The taps a node with the rotating or mirroring modifier, and its subtree, read its stored block
-// at (token: the node's own token; common/azimuth_symmetry.h).
-Coords MapCoords(const Model& m, const Coords& query, const mlvq::NodeLayout& node, const std::uint32_t* token);
+// The taps a node with the rotating or mirroring modifier, and its subtree, read (mlvq::MapTaps).
+inline Coords MapCoords(const Model& m, const Coords& query, const mlvq::NodeLayout& node, const std::uint32_t* token) {
+  return mlvq::MapTaps(m.counts, query, node, token);
+}
 
 }  // namespace btf::eval

@@ -11,7 +11,7 @@
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/log.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "compress/cells.h"
 #include "compress/comparison_images.h"
 #include "compress/leaf_refinement.h"

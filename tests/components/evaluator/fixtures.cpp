@@ -3,6 +3,7 @@
 #include "fixtures.h"
 
 #include "btfcut/geometry/onion_slices.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "compress/backend.h"
 #include "compress/compressor.h"
 
@@ -170,6 +171,51 @@ void ExpectBatchedPathEqualsReference(const std::string& path, std::size_t count
       }
     }
   }
+}
+
+std::uint64_t ExpectPointDecoderEqualsTexelDecoder(const std::string& path) {
+  const format::CodeBtf code = format::SelectMaterial(format::ReadCodeBtf(path), 0);
+  const std::vector<mlvq::Codebook> books = format::UnpackCodebooks(path, code);
+  std::uint32_t counts[mlvq::kDimensions];
+  code.Counts(counts);
+  mlvq::TexelDecoder texels(code, path);
+  const mlvq::PointDecoder points(code.pipeline, books, counts, code.material.width);
+  const std::uint32_t channels = code.material.Channels();
+  std::vector<float> texel(texels.ValuesPerTexel()), value(channels), scratch(points.ScratchSize());
+  // Zero weights make every lerp a + 0 (b - a) = a and every other corner's share 0 exactly, so
+  // the interpolating modes must give the sample itself too: no tolerance.
+  const auto tap = [](std::uint32_t i) { return shared::BtfMakeTaps(i, i, 0.0f); };
+  std::uint64_t compared = 0, differ = 0;
+  for (std::uint32_t ty = 0; ty < code.material.height; ++ty) {
+    for (std::uint32_t tx = 0; tx < code.material.width; ++tx) {
+      texels.DecodeTexel(tx, ty, texel);
+      mlvq::QueryTaps q;
+      q.x = tap(tx);
+      q.y = tap(ty);
+      std::uint64_t sample = 0;
+      for (std::uint32_t a = 0; a < counts[0]; ++a)
+        for (std::uint32_t e = 0; e < counts[1]; ++e)
+          for (std::uint32_t al = 0; al < counts[2]; ++al)
+            for (std::uint32_t b = 0; b < counts[3]; ++b, ++sample) {
+              q.d[0] = tap(a);
+              q.d[1] = tap(e);
+              q.d[2] = tap(al);
+              q.d[3] = tap(b);
+              for (int mode : {BTF_INTERP_NEAREST, BTF_INTERP_ANGULAR, BTF_INTERP_FULL}) {
+                points.Evaluate(q, mode, value.data(), scratch.data());
+                for (std::uint32_t c = 0; c < channels; ++c, ++compared) {
+                  if (value[c] != texel[sample * channels + c] && differ++ == 0) {
+                    ADD_FAILURE() << path << ": texel (" << tx << ", " << ty << ") sample " << sample << " channel "
+                                  << c << " mode " << mode << ": " << value[c] << " vs "
+                                  << texel[sample * channels + c];
+                  }
+                }
+              }
+            }
+    }
+  }
+  EXPECT_EQ(differ, 0u) << "of " << compared;
+  return compared;
 }
 
 std::vector<eval::Query> RandomQueries(std::size_t n, std::uint32_t seed, float spread) {

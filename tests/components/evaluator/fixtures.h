@@ -46,6 +46,10 @@ void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval
 // end short of 64 and thread chunks split them). Tolerance none: the same float operations in the
 // same order (the build enables no FMA contraction), so the floats must be equal bit for bit.
 void ExpectBatchedPathEqualsReference(const std::string& path, std::size_t count = 10007, std::uint32_t seed = 7);
+// The decode reference's two operations agree: mlvq::PointDecoder at the taps of every grid sample
+// of every texel (weights 0, in every interpolation mode) gives mlvq::TexelDecoder's value for it,
+// exactly. Returns the number of values compared.
+std::uint64_t ExpectPointDecoderEqualsTexelDecoder(const std::string& path);
 
 std::vector<eval::Query> RandomQueries(std::size_t n, std::uint32_t seed, float spread = 1.0f);
 std::vector<eval::CartesianQuery> ToCartesian(const std::vector<eval::Query>& q);

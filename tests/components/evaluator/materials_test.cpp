@@ -7,7 +7,7 @@
 #include "btfcut/evaluator_c.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/geometry/onion_slices.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "compress/compressor.h"
 #include "support/temp_dir.h"
 

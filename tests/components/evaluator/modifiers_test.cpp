@@ -4,8 +4,8 @@
 #include "fixtures.h"
 
 #include "btfcut/formats/code_btf.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "btfcut/mlvq/symmetry.h"
-#include "btfcut/mlvq/texel_decoder.h"
 #include "compress/backend.h"
 #include "compress/compressor.h"
 #include "core/compressor/rotated_onion.h"
@@ -108,6 +108,12 @@ TEST(EvaluatorModifiers, OpenCLEqualsCppInEveryModeWrapAndInputForm) {
 
 TEST(EvaluatorModifiers, TheBatchedCppPathEqualsTheReferenceWithRotationsAndMirrors) {
   test::ExpectBatchedPathEqualsReference(Shared().codePath);
+}
+
+// The decode reference's point walk maps taps (mlvq::MapTaps), its texel walk permutes samples
+// (mlvq::SourceSamples): the same symmetry twice, so they must agree at every sample.
+TEST(EvaluatorModifiers, PointAndTexelDecodingAgreeWithRotationsAndMirrors) {
+  test::ExpectPointDecoderEqualsTexelDecoder(Shared().codePath);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 #include "compress/compressor.h"
 
 #include "btfcut/formats/code_btf.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "compress/pipeline.h"
 #include "support/run_tool.h"
 #include "support/temp_dir.h"

@@ -4,7 +4,7 @@
 #include "btfcut/formats/code_btf_writer.h"
 
 #include "btfcut/errors.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "compress/compressor.h"
 #include "support/temp_dir.h"
 #include "test_data.h"

@@ -7,7 +7,7 @@
 #include "btfcut/errors.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/code_btf_writer.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "compress/pipeline.h"
 #include "support/run_tool.h"
 #include "support/temp_dir.h"

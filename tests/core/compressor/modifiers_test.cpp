@@ -11,7 +11,7 @@
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/geometry/coordinates.h"
 #include "btfcut/geometry/onion_slices.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "btfcut/opencl/context.h"
 #include "rotated_onion.h"
 #include "support/run_tool.h"

@@ -4,7 +4,7 @@
 #include "compress/compressor.h"
 
 #include "btfcut/errors.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "btfcut/opencl/context.h"
 #include "compress/pipeline.h"
 #include "support/temp_dir.h"

@@ -3,7 +3,7 @@
 #include "compress/compressor.h"
 
 #include "btfcut/formats/code_btf.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "support/temp_dir.h"
 #include "test_data.h"
 

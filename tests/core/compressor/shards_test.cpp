@@ -8,7 +8,7 @@
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/state_btf.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "support/run_tool.h"
 #include "support/temp_dir.h"
 #include "test_data.h"

@@ -2,7 +2,7 @@
 // the real executable, separates luminance and chrominance at its level and decodes close to the
 // input.
 #include "btfcut/formats/code_btf.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "support/run_tool.h"
 #include "support/temp_dir.h"
 #include "test_data.h"

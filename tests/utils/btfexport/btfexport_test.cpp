@@ -7,7 +7,7 @@
 
 #include "btfcut/formats/bonn_dfmf.h"
 #include "btfcut/geometry/onion_slices.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "preprocess/bonn_btf_reader.h"
 
 #include <nlohmann/json.hpp>

@@ -4,7 +4,9 @@
 #include "support/run_tool.h"
 #include "support/temp_dir.h"
 
+#include "btfcut/formats/code_btf.h"
 #include "btfcut/geometry/onion_slices.h"
+#include "btfcut/mlvq/reference_decoder.h"
 
 #include <nlohmann/json.hpp>
 
@@ -105,6 +107,42 @@ TEST_F(BtfinfoTest, DumpsAnOnionBtfTexelWithAlphaBetaAndTheLightTheyStandFor) {
   EXPECT_NEAR(std::stod(row[3]), light.azimuth * 180 / M_PI, 1e-3);
   const std::uint64_t texel = 1 * 3 + 1;
   EXPECT_FLOAT_EQ(std::stof(row[9]), values[texel * h.ValuesPerTexel() + h.ValueIndex(1, 2, 0, 1, 3)]);
+}
+
+TEST_F(BtfinfoTest, DumpsACodeBtfTexelAsTheDecodeReferenceGivesIt) {
+  const std::string code = std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/hdr_hfm10.codeBTF";  // HDR: LogLuv inverse
+  const format::CodeBtf file = format::ReadCodeBtf(code);
+  const std::uint32_t x = file.material.width - 1, y = file.material.height / 2;
+  mlvq::TexelDecoder decoder(file, code);
+  std::vector<float> decoded(decoder.ValuesPerTexel());
+  decoder.DecodeTexel(x, y, decoded);
+  const test::ToolResult r =
+      test::RunTool("btfinfo", fmt::format("{} --texel {} {}", code, x, y), dir_.Path().string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::vector<std::string> lines = Split(r.out, '\n');
+  const std::uint32_t channels = file.material.Channels();
+  ASSERT_EQ(lines.size(), 1u + decoded.size() / channels);
+  EXPECT_EQ(lines[0].rfind(
+                "view_elevation_deg,view_azimuth_deg,light_elevation_deg,light_azimuth_deg,alpha_deg,beta_deg,", 0),
+            0u)
+      << lines[0];
+  // %.9g round-trips a float: every value is the decoder's exactly, row by row in grid order.
+  std::size_t nonzero = 0;
+  for (std::size_t s = 0; s + 1 < lines.size(); ++s) {
+    const std::vector<std::string> row = Split(lines[1 + s], ',');
+    ASSERT_EQ(row.size(), 6u + channels) << s;
+    for (std::uint32_t c = 0; c < channels; ++c) {
+      ASSERT_EQ(std::stof(row[6 + c]), decoded[s * channels + c]) << "sample " << s << " channel " << c;
+      nonzero += decoded[s * channels + c] != 0.0f;
+    }
+  }
+  EXPECT_GT(nonzero, decoded.size() / 2);
+  // The set has one material: another is a usage error naming the count; --material on an onionBTF too.
+  const test::ToolResult other =
+      test::RunTool("btfinfo", fmt::format("{} --texel 0 0 --material 1", code), dir_.Path().string());
+  EXPECT_EQ(other.exitCode, 2);
+  EXPECT_NE(other.err.find("holds 1 material"), std::string::npos) << other.err;
+  EXPECT_EQ(test::RunTool("btfinfo", tempPath_ + " --texel 0 0 --material 1", dir_.Path().string()).exitCode, 2);
 }
 
 TEST_F(BtfinfoTest, KnowsAPcaBtfAndVerifiesIt) {

@@ -5,7 +5,7 @@
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/texel_file.h"
-#include "btfcut/mlvq/texel_decoder.h"
+#include "btfcut/mlvq/reference_decoder.h"
 
 #include <memory>
 #include <optional>
