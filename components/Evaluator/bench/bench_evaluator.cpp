@@ -99,7 +99,8 @@ int main(int argc, char** argv) {
   app.add_flag("!--no-side-by-side", sideBySide,
                "skip the precise-math OpenCL build that otherwise runs alternately with the default");
   // Filters: a figure of interest without paying for the others (the JSON keys stay the same).
-  std::vector<std::string> modeFilter = {"nearest", "4d", "6d"}, backendFilter = {"opencl", "cpu"};
+  std::vector<std::string> modeFilter = {"nearest", "4d", "6d"}, backendFilter = {"opencl", "cpu"},
+                           setFilter = {"random", "coherent"};
   app.add_option("--mode", modeFilter, "interpolation modes to run (repeatable)")
       ->check(CLI::IsMember({"nearest", "4d", "6d"}))
       ->capture_default_str();
@@ -107,6 +108,9 @@ int main(int argc, char** argv) {
                  "backends to run (repeatable; opencl includes the precise-math build; cpu_reference: the C++ path "
                  "one query at a time, as before the batched path, run alternately with cpu)")
       ->check(CLI::IsMember({"opencl", "cpu", "cpu_reference"}))
+      ->capture_default_str();
+  app.add_option("--set", setFilter, "query sets to run (repeatable; e.g. one set alone under a profiler)")
+      ->check(CLI::IsMember({"random", "coherent"}))
       ->capture_default_str();
   return tool.Run(argc, argv, [&](btf::cli::RunContext& run) {
     nlohmann::json out;
@@ -183,6 +187,7 @@ int main(int argc, char** argv) {
     for (const auto& [modeName, mode] : modes) {
       if (!wanted(modeFilter, modeName)) continue;
       for (const char* setName : {"random", "coherent"}) {
+        if (!wanted(setFilter, setName)) continue;
         const bool random = std::string(setName) == "random";
         std::vector<std::vector<double>> walls(contenders.size()), kernels(contenders.size());
         std::vector<std::vector<float>> values(contenders.size());

@@ -185,13 +185,15 @@ namespace {
 
 // One query's FindOrSave block: the corners' weighted values summed from 0 in corner order, then
 // scaled (the reference's order). kChannels > 0: that many channels in registers; 0: `count`.
-template <std::uint32_t kChannels>
+// kDims > 0: the leaf's dimensions (4 - depth) known at compile time, so the corner and weight
+// loops unroll; 0: `4 - depth`. The weight of a corner is 1 times each dimension's factor in
+// dimension order, as in the reference, so unrolling changes no rounding.
+template <std::uint32_t kChannels, std::uint32_t kDims, bool kInterpolate>
 void SumCorners(const std::uint32_t* row, const Coords& c, std::uint32_t depth, std::uint32_t count,
-                const std::array<std::uint64_t, 4>& strides, bool interpolate, const float* scale, float* out,
-                float* acc) {
+                const std::array<std::uint64_t, 4>& strides, const float* scale, float* out, float* acc) {
   const std::uint32_t channels = kChannels > 0 ? kChannels : count;
-  const std::uint32_t dims = 4 - depth;
-  const std::uint32_t corners = interpolate ? 1u << dims : 1u;
+  const std::uint32_t dims = kDims > 0 ? kDims : 4 - depth;
+  const std::uint32_t corners = kInterpolate ? 1u << dims : 1u;
   float local[kChannels > 0 ? kChannels : 1];
   float* sum = kChannels > 0 ? local : acc;
   for (std::uint32_t k = 0; k < channels; ++k) sum[k] = 0.0f;
@@ -202,7 +204,7 @@ void SumCorners(const std::uint32_t* row, const Coords& c, std::uint32_t depth, 
       const shared::BtfTaps& t = c.d[depth + j];
       const bool upper = (corner >> j) & 1u;
       sample += std::uint64_t{upper ? t.i1 : t.i0} * strides[depth + j];
-      if (interpolate) weight = weight * (upper ? t.w : 1.0f - t.w);
+      if (kInterpolate) weight = weight * (upper ? t.w : 1.0f - t.w);
     }
     const std::uint32_t* values = row + sample * channels;
     for (std::uint32_t k = 0; k < channels; ++k) sum[k] = sum[k] + weight * mlvq::WordToFloat(values[k]);
@@ -222,28 +224,43 @@ void BatchDecoder::LeafValues(const Visit& v, std::uint32_t index, std::size_t n
   const bool interpolate = interpolation_ != BTF_INTERP_NEAREST;
   const auto& strides = model_.steps[v.node].strides;
   std::vector<float> wide(count > 3 ? count : 0);  // multispectral leaves only: no allocation per batch
-  // One instantiation per channel count, so that the corner sums inline into the loop.
-  const auto each = [&](auto channels) {
+  // One instantiation per channel count, leaf dimension count and mode, so that the corner sums
+  // inline into the loop and unroll (the bundled pipelines' leaves: 1 or 2 channels, 1 dimension).
+  const auto each = [&](auto channels, auto dims, auto interpolating) {
     for (std::size_t q = 0; q < n; ++q) {
       const std::uint32_t* row = book.words.data() + std::uint64_t{tokens[q][0]} * book.columns;
       float scale = 1.0f;
       if (node.scaling) scale = mlvq::WordToFloat(tokens[q][1]);
-      SumCorners<decltype(channels)::value>(row, coords[q], node.depth, count, strides, interpolate,
-                                            node.scaling ? &scale : nullptr, out + q, wide.data());
+      SumCorners<decltype(channels)::value, decltype(dims)::value, decltype(interpolating)::value>(
+          row, coords[q], node.depth, count, strides, node.scaling ? &scale : nullptr, out + q, wide.data());
+    }
+  };
+  const auto withDims = [&](auto channels) {
+    using D1 = std::integral_constant<std::uint32_t, 1>;
+    using D2 = std::integral_constant<std::uint32_t, 2>;
+    using Dn = std::integral_constant<std::uint32_t, 0>;
+    if (!interpolate) return each(channels, Dn{}, std::false_type{});  // one corner whatever the depth
+    switch (4 - node.depth) {
+      case 1:
+        return each(channels, D1{}, std::true_type{});
+      case 2:
+        return each(channels, D2{}, std::true_type{});
+      default:
+        return each(channels, Dn{}, std::true_type{});
     }
   };
   switch (count) {
     case 1:
-      each(std::integral_constant<std::uint32_t, 1>{});
+      withDims(std::integral_constant<std::uint32_t, 1>{});
       break;
     case 2:
-      each(std::integral_constant<std::uint32_t, 2>{});
+      withDims(std::integral_constant<std::uint32_t, 2>{});
       break;
     case 3:
-      each(std::integral_constant<std::uint32_t, 3>{});
+      withDims(std::integral_constant<std::uint32_t, 3>{});
       break;
     default:
-      each(std::integral_constant<std::uint32_t, 0>{});
+      withDims(std::integral_constant<std::uint32_t, 0>{});
       break;
   }
 }

@@ -197,7 +197,9 @@ void PointDecoder::Eval(std::uint32_t index, const std::uint32_t* token, const Q
   };
   const bool interpolate = interpolation != BTF_INTERP_NEAREST;
   const Codebook& book = books_[index];
-  const auto entry = [&](const std::uint32_t* t) { return book.words.data() + std::uint64_t{TokenRow(t)} * book.columns; };
+  const auto entry = [&](const std::uint32_t* t) {
+    return book.words.data() + std::uint64_t{TokenRow(t)} * book.columns;
+  };
   switch (node.type) {
     case NodeType::kMaterials: {
       const std::uint32_t child = node.children[0];

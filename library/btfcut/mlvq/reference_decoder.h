@@ -80,8 +80,8 @@ class TexelDecoder {
 class PointDecoder {
  public:
   // books: by node (format::UnpackCodebooks), kept by reference; width: the material's texels per row.
-  PointDecoder(const PipelineLayout& layout, std::span<const Codebook> books, const std::uint32_t (&counts)[kDimensions],
-               std::uint32_t width);
+  PointDecoder(const PipelineLayout& layout, std::span<const Codebook> books,
+               const std::uint32_t (&counts)[kDimensions], std::uint32_t width);
   // Floats of scratch one thread needs for Evaluate.
   std::size_t ScratchSize() const { return scratchSize_; }
   // out: the root plane's channels. interpolation: BTF_INTERP_*.
@@ -95,7 +95,7 @@ class PointDecoder {
   std::span<const Codebook> books_;
   std::uint32_t counts_[kDimensions] = {};
   std::uint32_t width_ = 0;
-  std::vector<NodeSteps> steps_;       // by node
+  std::vector<NodeSteps> steps_;        // by node
   std::vector<std::size_t> scratchAt_;  // by node: where its own scratch floats start
   std::size_t scratchSize_ = 0;
 };

@@ -12,8 +12,9 @@ namespace {
 
 TEST(ReferenceDecoder, PointAndTexelDecodingAgreeOnTheValidationAndHdrPipelines) {
   // 8 x 8 texels x the test grid x 3 channels x 3 modes: the count shows the loop ran.
-  EXPECT_GT(test::ExpectPointDecoderEqualsTexelDecoder(test::CompressedFile("hfm10", test::Hfm10Pipeline(0.95)).codePath),
-            100'000u);
+  EXPECT_GT(
+      test::ExpectPointDecoderEqualsTexelDecoder(test::CompressedFile("hfm10", test::Hfm10Pipeline(0.95)).codePath),
+      100'000u);
   test::ExpectPointDecoderEqualsTexelDecoder(
       test::CompressedFile("hdr", test::Hfm10Pipeline(0.95, 1.0 / 256), 4, 3, true).codePath);
 }
