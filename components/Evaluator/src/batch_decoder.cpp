@@ -27,11 +27,11 @@ BatchDecoder::BatchDecoder(const Model& model, int interpolation) : model_(model
       nodes[0].channelCount != model.channels) {
     throw InternalError("BatchDecoder: the root must be Materials over every channel");
   }
-  Plan(0, -1, Source::kNone, 0, 0, -1);
+  Plan(0, -1, Source::kNone, 0, 0, -1, interpolation);
 }
 
 std::uint32_t BatchDecoder::Plan(std::uint32_t node, std::int32_t parent, Source source, std::uint32_t tap,
-                                 std::uint32_t offset, std::int64_t valueAt) {
+                                 std::uint32_t offset, std::int64_t valueAt, int mode, bool corner) {
   const auto& nodes = model_.code.pipeline.nodes;
   const mlvq::NodeLayout& n = nodes[node];
   const auto index = static_cast<std::uint32_t>(visits_.size());
@@ -41,7 +41,9 @@ std::uint32_t BatchDecoder::Plan(std::uint32_t node, std::int32_t parent, Source
           .source = source,
           .tap = tap,
           .offset = offset,
-          .slot = n.HasSymmetry() ? slots_++ : inherited};
+          .slot = n.HasSymmetry() || corner ? slots_++ : inherited,
+          .mode = mode,
+          .corner = corner};
   if (valueAt >= 0) {
     v.value = static_cast<std::uint32_t>(valueAt);  // the parent's block (or its channels): combined in place
   } else {
@@ -52,22 +54,22 @@ std::uint32_t BatchDecoder::Plan(std::uint32_t node, std::int32_t parent, Source
   // Children whose values the parent keeps as they are (or changes in place) write into its block.
   const std::int64_t shared = v.value;
   std::vector<std::uint32_t> children;
-  const bool interpolate = interpolation_ != BTF_INTERP_NEAREST;
+  const bool interpolate = mode != BTF_INTERP_NEAREST;
   switch (n.type) {
     case NodeType::kMaterials: {
-      const std::uint32_t corners = interpolation_ == BTF_INTERP_FULL ? 4 : 1;
+      const std::uint32_t corners = mode == BTF_INTERP_FULL ? 4 : 1;
       for (std::uint32_t k = 0; k < corners; ++k) {
-        children.push_back(Plan(n.children[0], index, Source::kTexel, k, 0, k == 0 ? shared : -1));
+        children.push_back(Plan(n.children[0], index, Source::kTexel, k, 0, k == 0 ? shared : -1, mode));
       }
       break;
     }
     case NodeType::kFindOrPass:
     case NodeType::kLookup:
-      children.push_back(Plan(n.children[0], index, Source::kRow, 0, 0, shared));
+      children.push_back(Plan(n.children[0], index, Source::kRow, 0, 0, shared, mode));
       break;
     case NodeType::kFindOrSplit:
-      children.push_back(Plan(n.children[0], index, Source::kSplit, 0, 0, shared));
-      if (interpolate) children.push_back(Plan(n.children[0], index, Source::kSplit, 1, 0, -1));
+      children.push_back(Plan(n.children[0], index, Source::kSplit, 0, 0, shared, mode));
+      if (interpolate) children.push_back(Plan(n.children[0], index, Source::kSplit, 1, 0, -1, mode));
       break;
     case NodeType::kFindOrSave:
       break;
@@ -75,15 +77,22 @@ std::uint32_t BatchDecoder::Plan(std::uint32_t node, std::int32_t parent, Source
       std::uint32_t at = 0;
       for (std::uint32_t child : n.children) {
         const std::int64_t channels = nodes[child].channelFirst - n.channelFirst;
-        children.push_back(Plan(child, index, Source::kOffset, 0, at, shared + channels * std::int64_t{kBatch}));
+        children.push_back(Plan(child, index, Source::kOffset, 0, at, shared + channels * std::int64_t{kBatch}, mode));
         at += static_cast<std::uint32_t>(nodes[child].token.size());
       }
       break;
     }
     case NodeType::kTransform:
+      if (interpolate && mlvq::BlendsAfterInverse(n)) {
+        // The subtree at every corner below, nearest there, each into a block of its own.
+        for (std::uint32_t k = 0; k < 1u << (mlvq::kDimensions - n.depth); ++k) {
+          children.push_back(Plan(n.children[0], index, Source::kSame, k, 0, -1, BTF_INTERP_NEAREST, true));
+        }
+        break;
+      }
       // In place per query: all three inputs are read before the outputs are written.
       children.push_back(
-          Plan(n.children[0], index, Source::kSame, 0, 0, n.outputChannels == n.channelCount ? shared : -1));
+          Plan(n.children[0], index, Source::kSame, 0, 0, n.outputChannels == n.channelCount ? shared : -1, mode));
       break;
   }
   visits_[index].children = std::move(children);
@@ -138,7 +147,14 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
         for (std::size_t q = 0; q < n; ++q) tokens[q] = parentTokens[q];
         break;
     }
-    if (node.HasSymmetry()) {
+    if (v.corner) {
+      Coords* mapped = s.coords.data() + std::size_t{v.slot} * kBatch;
+      const std::uint32_t depth = nodes[p.node].depth;
+      for (std::size_t q = 0; q < n; ++q) mapped[q] = mlvq::CornerTaps(parentCoords[q], depth, v.tap);
+      if (node.HasSymmetry()) {
+        for (std::size_t q = 0; q < n; ++q) mapped[q] = MapCoords(model_, mapped[q], node, tokens[q]);
+      }
+    } else if (node.HasSymmetry()) {
       Coords* mapped = s.coords.data() + std::size_t{v.slot} * kBatch;
       for (std::size_t q = 0; q < n; ++q) mapped[q] = MapCoords(model_, parentCoords[q], node, tokens[q]);
     }
@@ -221,7 +237,7 @@ void BatchDecoder::LeafValues(const Visit& v, std::uint32_t index, std::size_t n
   float* out = s.values.data() + v.value;
   const mlvq::Codebook& book = model_.books[v.node];
   const std::uint32_t count = node.channelCount;
-  const bool interpolate = interpolation_ != BTF_INTERP_NEAREST;
+  const bool interpolate = v.mode != BTF_INTERP_NEAREST;
   const auto& strides = model_.steps[v.node].strides;
   std::vector<float> wide(count > 3 ? count : 0);  // multispectral leaves only: no allocation per batch
   // One instantiation per channel count, leaf dimension count and mode, so that the corner sums
@@ -312,6 +328,23 @@ void BatchDecoder::Combine(const Visit& v, std::uint32_t index, std::size_t n, S
     case NodeType::kSplitChannels:
       break;
     case NodeType::kTransform: {
+      if (v.children.size() > 1) {
+        // The LogLuv blend (mlvq::BlendsAfterInverse): each corner inverted, then summed from 0
+        // with its weight in corner order, as the reference does.
+        for (std::uint32_t k = 0; k < count; ++k) std::fill_n(out + k * kBatch, n, 0.0f);
+        for (std::uint32_t corner = 0; corner < v.children.size(); ++corner) {
+          const float* in = child(corner);
+          for (std::size_t q = 0; q < n; ++q) {
+            const shared::BtfColor3 c = shared::BtfApplyTransform(
+                node.transform, 1, shared::BtfMakeColor3(in[q], in[kBatch + q], in[2 * kBatch + q]));
+            const float w = mlvq::CornerWeight(coords[q], node.depth, corner);
+            out[q] = out[q] + w * c.c0;
+            out[kBatch + q] = out[kBatch + q] + w * c.c1;
+            out[2 * kBatch + q] = out[2 * kBatch + q] + w * c.c2;
+          }
+        }
+        break;
+      }
       const float* in = child(0);
       if (node.transform == BTF_TRANSFORM_IDENTITY) {
         if (in != out) {

@@ -53,13 +53,17 @@ class BatchDecoder {
     std::uint32_t tap = 0;
     std::uint32_t offset = 0;
     std::uint32_t slot = 0;               // coordinates slot (a node with symmetry maps its parent's)
+    int mode = 0;                         // BTF_INTERP_* of this visit (nearest below a LogLuv blend)
+    bool corner = false;                  // a LogLuv Transform's child at corner `tap` (mlvq::CornerTaps)
     std::uint32_t value = 0;              // first float of its value block in Scratch::values
     std::vector<std::uint32_t> children;  // visit indices, in the reference's order
   };
 
   // valueAt >= 0: the visit writes its values there (its parent's block), else into a block of its own.
+  // mode: the interpolation of this subtree; corner: the visit reads its parent's taps collapsed
+  // onto corner `tap` of the dimensions below the parent (a LogLuv Transform's blend).
   std::uint32_t Plan(std::uint32_t node, std::int32_t parent, Source source, std::uint32_t tap, std::uint32_t offset,
-                     std::int64_t valueAt);
+                     std::int64_t valueAt, int mode, bool corner = false);
   void FindTokens(const Visit& v, std::uint32_t index, std::size_t n, Scratch& s) const;
   void Combine(const Visit& v, std::uint32_t index, std::size_t n, Scratch& s) const;
   void LeafValues(const Visit& v, std::uint32_t index, std::size_t n, Scratch& s) const;

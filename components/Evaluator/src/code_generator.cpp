@@ -4,6 +4,7 @@
 #include "code_generator.h"
 
 #include "btfcut/errors.h"
+#include "btfcut/mlvq/reference_decoder.h"
 #include "btfcut/opencl/source_loader.h"
 #include "common/color_transforms.h"
 
@@ -243,6 +244,32 @@ class Generator {
         break;
       }
       case NodeType::kTransform: {
+        if (interpolate && mlvq::BlendsAfterInverse(n)) {
+          // The LogLuv blend (mlvq::BlendsAfterInverse): the subtree at every corner of the
+          // dimensions below, its taps collapsed there (i0 = i1, weight 0: the interpolating
+          // functions then give the corner's value), inverted, summed in linear RGB.
+          body += PerChannel(first, count, [](std::uint32_t k) { return fmt::format("  out[{}] = 0.0f;\n", k); });
+          for (std::uint32_t corner = 0; corner < 1u << (4 - n.depth); ++corner) {
+            std::string collapse, weight = "1.0f";
+            for (std::uint32_t dim = n.depth; dim < 4; ++dim) {
+              const bool upper = (corner >> (dim - n.depth)) & 1u;
+              collapse += fmt::format("    at.d[{0}].i0 = at.d[{0}].i1 = c->d[{0}].{1};\n    at.d[{0}].w = 0.0f;\n",
+                                      dim, upper ? "i1" : "i0");
+              weight = fmt::format("({} * {})", weight,
+                                   upper ? fmt::format("c->d[{}].w", dim) : fmt::format("(1.0f - c->d[{}].w)", dim));
+            }
+            body += fmt::format(
+                "  {{\n    BtfCoords at = *c;\n{}    float t[{}];\n    {}(&at, g, token, t);\n"
+                "    const BtfColor3 v = BtfApplyTransform({}u, 1, BtfMakeColor3(t[0], t[1], t[2]));\n"
+                "    const float w = {};\n"
+                "    out[{}] = out[{}] + w * v.c0;\n    out[{}] = out[{}] + w * v.c1;\n    out[{}] = out[{}] + w * "
+                "v.c2;\n"
+                "  }}\n",
+                collapse, n.outputChannels, child(0), n.transform, weight, first, first, first + 1, first + 1,
+                first + 2, first + 2);
+          }
+          break;
+        }
         body += fmt::format("  float t[{}];\n  {}(c, g, token, t);\n", n.outputChannels, child(0));
         if (n.transform == BTF_TRANSFORM_IDENTITY) {
           body +=

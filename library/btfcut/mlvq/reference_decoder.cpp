@@ -39,6 +39,25 @@ std::vector<NodeSteps> ComputeNodeSteps(const PipelineLayout& layout, const std:
   return steps;
 }
 
+QueryTaps CornerTaps(const QueryTaps& taps, std::uint32_t depth, std::uint32_t corner) {
+  QueryTaps c = taps;
+  for (std::uint32_t j = 0; depth + j < kDimensions; ++j) {
+    shared::BtfTaps& t = c.d[depth + j];
+    const std::uint32_t i = (corner >> j) & 1u ? t.i1 : t.i0;
+    t = shared::BtfMakeTaps(i, i, 0.0f);
+  }
+  return c;
+}
+
+float CornerWeight(const QueryTaps& taps, std::uint32_t depth, std::uint32_t corner) {
+  float weight = 1.0f;
+  for (std::uint32_t j = 0; depth + j < kDimensions; ++j) {
+    const shared::BtfTaps& t = taps.d[depth + j];
+    weight = weight * ((corner >> j) & 1u ? t.w : 1.0f - t.w);
+  }
+  return weight;
+}
+
 QueryTaps MapTaps(const std::uint32_t (&counts)[kDimensions], const QueryTaps& query, const NodeLayout& node,
                   const std::uint32_t* token) {
   QueryTaps c = query;
@@ -265,8 +284,22 @@ void PointDecoder::Eval(std::uint32_t index, const std::uint32_t* token, const Q
       break;
     }
     case NodeType::kTransform:
-      Eval(node.children[0], token, c, interpolation, tmp, scratch);
-      InverseTransformSample(node, tmp, out);
+      if (!interpolate || !BlendsAfterInverse(node)) {
+        Eval(node.children[0], token, c, interpolation, tmp, scratch);
+        InverseTransformSample(node, tmp, out);
+        break;
+      }
+      // Blended in linear RGB, corner by corner (BlendsAfterInverse).
+      for (std::uint32_t k = 0; k < count; ++k) out[first + k] = 0.0f;
+      for (std::uint32_t corner = 0; corner < 1u << (kDimensions - node.depth); ++corner) {
+        Eval(node.children[0], token, CornerTaps(c, node.depth, corner), BTF_INTERP_NEAREST, tmp, scratch);
+        const shared::BtfColor3 v =
+            shared::BtfApplyTransform(node.transform, 1, shared::BtfMakeColor3(tmp[0], tmp[1], tmp[2]));
+        const float w = CornerWeight(c, node.depth, corner);
+        out[first + 0] = out[first + 0] + w * v.c0;
+        out[first + 1] = out[first + 1] + w * v.c1;
+        out[first + 2] = out[first + 2] + w * v.c2;
+      }
       break;
   }
 }

@@ -14,6 +14,7 @@
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/mlvq/codebook.h"
 #include "btfcut/mlvq/pipeline_layout.h"
+#include "common/color_transforms.h"
 #include "evaluator/evaluator_common.h"
 
 #include <array>
@@ -34,6 +35,19 @@ inline float TokenScale(const NodeLayout& node, const std::uint32_t* token) {
 // values, the node's channels of `out` (from channelFirst) receive the inverse transform.
 void InverseTransformSample(const NodeLayout& node, const float* in, float* out);
 
+// A Transform whose inverse is not affine (LogLuv: luminance is stored as its logarithm). Below it
+// a query's interpolation must not happen in the stored space: thesis 6.4.3 lerps every node's
+// values in that node's own space, which for LogLuv blends log-luminance, i.e. takes the geometric
+// mean of neighbouring samples, and renders HDR materials dark where neighbouring directions differ
+// (measured on slate_hdr: 4D renders 45 % darker on average than the onionBTF they came from,
+// nearest ones 7 %). So the point decoder evaluates such a node's subtree at each corner of the
+// dimensions below it (nearest taps there), inverts each corner, and blends in linear RGB with the
+// corners' weights, as the onionBTF's own sampler does. Affine transforms (YCbCr) commute with the
+// blend and keep the one interpolated evaluation.
+inline bool BlendsAfterInverse(const NodeLayout& node) {
+  return node.type == NodeType::kTransform && node.transform == BTF_TRANSFORM_LOGLUV;
+}
+
 // What a node's row is indexed with: the token words of its (first) child (a split's stride
 // between taps) and, per dimension, the samples one step of it spans in the node's block.
 struct NodeSteps {
@@ -47,6 +61,12 @@ struct QueryTaps {
   shared::BtfTaps x, y;
   shared::BtfTaps d[kDimensions];
 };
+
+// Corner `corner` of the dimensions from `depth` on (bit j: dimension depth + j at its upper tap):
+// those taps collapsed onto it (i0 = i1, weight 0), the others as they are; and its weight, 1 times
+// each dimension's factor in dimension order (the order of a leaf's corner weights).
+QueryTaps CornerTaps(const QueryTaps& taps, std::uint32_t depth, std::uint32_t corner);
+float CornerWeight(const QueryTaps& taps, std::uint32_t depth, std::uint32_t corner);
 
 // The taps a node with the rotating or mirroring modifier, and its subtree, read its stored block
 // at (token: the node's own token; common/azimuth_symmetry.h).

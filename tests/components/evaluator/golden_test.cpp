@@ -69,6 +69,8 @@ eval::Material LoadCpu(const std::string& path) {
 
 // Writes golden/<name>.codeBTF and <name>.expected. Run once, on purpose only:
 //   BTFCUT_REGENERATE_GOLDEN=1 build/tests/test_evaluator --gtest_filter=Golden.Regenerate
+// BTFCUT_REGENERATE_GOLDEN=expected keeps the frozen codeBTFs and rewrites only what the Evaluator
+// decodes them to (an intended change of the decoding: say which in the commit).
 TEST(Golden, Regenerate) {
   if (!std::getenv("BTFCUT_REGENERATE_GOLDEN")) GTEST_SKIP() << "set BTFCUT_REGENERATE_GOLDEN=1 to rewrite golden/";
   const test::Compressed* files[] = {
@@ -76,8 +78,10 @@ TEST(Golden, Regenerate) {
       &test::CompressedFile("golden_hdr", test::Hfm10Pipeline(0.95, 1.0 / 256), 4, 3, true)};
   for (int f = 0; f < 2; ++f) {
     const std::string target = kGoldenDir + "/" + kGoldenNames[f];
-    std::filesystem::copy_file(files[f]->codePath, target + ".codeBTF",
-                               std::filesystem::copy_options::overwrite_existing);
+    if (std::string(std::getenv("BTFCUT_REGENERATE_GOLDEN")) != "expected") {
+      std::filesystem::copy_file(files[f]->codePath, target + ".codeBTF",
+                                 std::filesystem::copy_options::overwrite_existing);
+    }
     eval::Material m = LoadCpu(target + ".codeBTF");
     std::ofstream out(target + ".expected");
     out << "# mode wrap x y viewAzimuth viewElevation lightAzimuth lightElevation values (C++ path)\n";
