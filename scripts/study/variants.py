@@ -30,9 +30,11 @@ def _nodes(pipeline):
 # --- pipeline edits (on an ElementTree of a <Pipeline> file) ---------------------------------
 
 def set_threshold(pipeline, value):
+    """Every compare node's threshold, for LDR and HDR inputs alike (hdrThreshold dropped)."""
     for n in _nodes(pipeline):
         if "threshold" in n.attrib:
             n.set("threshold", str(value))
+            n.attrib.pop("hdrThreshold", None)
 
 
 def set_leaf_threshold(pipeline, value):
@@ -52,6 +54,7 @@ def set_leaf_threshold(pipeline, value):
     for i in below:
         if "threshold" in nodes[i].attrib:
             nodes[i].set("threshold", str(value))
+            nodes[i].attrib.pop("hdrThreshold", None)
 
 
 def set_search(pipeline, mode):

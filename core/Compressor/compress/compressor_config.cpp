@@ -88,6 +88,7 @@ PipelineConfig ReadPipelineConfig(const config::Node& element) {
     if (compares) {
       c.compare = n.Get<std::string>("compare");
       c.settings = ReadSettings(n, c.settings);
+      if (n.Has("hdrThreshold")) c.hdrThreshold = n.GetInRange<double>("hdrThreshold", -1.0, 1.0);
       c.rotate = n.Get<bool>("rotate", false);
       c.mirror = n.Get<bool>("mirror", false);
     }

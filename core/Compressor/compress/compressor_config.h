@@ -46,6 +46,9 @@ struct NodeConfig {
   bool rotate = false;
   bool mirror = false;
   NodeSettings settings;
+  // FindOr* nodes: the threshold for an HDR input (its settings' threshold for LDR ones and when
+  // absent); stage overrides apply to both.
+  std::optional<double> hdrThreshold;
 };
 
 // What a compare unit compares: set by the pipeline for range="auto", not configurable

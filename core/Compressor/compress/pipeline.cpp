@@ -136,6 +136,8 @@ Pipeline::Pipeline(const PipelineConfig& config, const format::OnionBtfHeader& h
     const NodeMaker maker = FindNodeType(n.type);
     if (!maker) n.where.Fail(fmt::format("node type {} cannot be created here", mlvq::ToString(n.type)));
     defaults_[i + 1] = n.settings;
+    if (n.hdrThreshold && header.material.dynamicRange == DynamicRange::kHdr)
+      defaults_[i + 1].threshold = *n.hdrThreshold;
     state_.nodes[i + 1] = maker(state_, static_cast<std::uint32_t>(i + 1), &n, nodeUnits[i + 1]);
   }
 }

@@ -26,10 +26,12 @@
        less and the file grows. Measured at 64 x 64 against the uniform 0.97 (docs/accuracy-vs-time.md,
        "Strict leaves"): the default weave 442 KB -> 83 KB at 39.0 -> 40.1 dB rendered, stone_rough
        406 -> 324 KB at 39.8 -> 39.4 dB (+0.2 dB at equal bytes), lacquer_glossy +0.2 dB at equal
-       bytes; slate_hdr (LogLuv leaves) pays 38 % more bytes for -0.1 dB: for HDR materials
-       threshold="0.97" on these four nodes stays the better choice. -->
-  <Node id="P2" type="FindOrSplit" compare="ssim" child="P1" threshold="0.99"/>
-  <Node id="P1" type="FindOrSave" compare="ssimScaling" threshold="0.99"/>
-  <Node id="I2" type="FindOrSplit" compare="ssim" child="I1" threshold="0.99"/>
-  <Node id="I1" type="FindOrSave" compare="ssim" threshold="0.99"/>
+       bytes. HDR inputs (LogLuv leaves) keep 0.97 (hdrThreshold): on slate_hdr, decoded with the
+       linear-RGB blend of LogLuv, 0.99 leaves cost 29-54 % more bytes for the same or a lower
+       rendered PSNR (0.97 above: 1:103, 22.43 dB against 1:143, 22.42 dB; docs/accuracy-vs-time.md,
+       "HDR after the LogLuv fix"). -->
+  <Node id="P2" type="FindOrSplit" compare="ssim" child="P1" threshold="0.99" hdrThreshold="0.97"/>
+  <Node id="P1" type="FindOrSave" compare="ssimScaling" threshold="0.99" hdrThreshold="0.97"/>
+  <Node id="I2" type="FindOrSplit" compare="ssim" child="I1" threshold="0.99" hdrThreshold="0.97"/>
+  <Node id="I1" type="FindOrSave" compare="ssim" threshold="0.99" hdrThreshold="0.97"/>
 </Pipeline>

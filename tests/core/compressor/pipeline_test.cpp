@@ -12,7 +12,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -98,6 +102,40 @@ TEST(Pipeline, DecoderReproducesTheCompressorsReconstructionBitForBit) {
   for (const auto& [texel, values] : run.rebuilt) {
     for (std::uint64_t i = 0; i < perTexel; ++i)
       ASSERT_EQ(run.decoded[texel * perTexel + i], values[i]) << texel << " " << i;
+  }
+}
+
+// hdrThreshold (the bundled pipeline's leaves: 0.99, 0.97 for HDR inputs) is the threshold of HDR
+// inputs only: with it, an HDR input compresses to the bytes of a pipeline whose leaves say that
+// threshold, and an LDR input to the bytes of one without the attribute.
+TEST(Pipeline, HdrThresholdIsTheThresholdOfHdrInputsOnly) {
+  const auto leaves = [](const std::string& attributes) {
+    std::string p = test::Hfm10Pipeline(0.95);
+    for (const char* id : {"P2", "P1", "I2", "I1"}) {
+      const std::size_t node = p.find(fmt::format("<Node id=\"{}\"", id));
+      const std::size_t at = p.find("threshold=\"0.95\"", node);
+      p.replace(at, std::string("threshold=\"0.95\"").size(), attributes);
+    }
+    return p;
+  };
+  const auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  for (const bool hdr : {true, false}) {
+    SCOPED_TRACE(hdr ? "HDR input" : "LDR input");
+    std::map<std::string, std::string> files;
+    for (const char* attributes :
+         {"threshold=\"0.99\" hdrThreshold=\"0.9\"", "threshold=\"0.99\"", "threshold=\"0.9\""}) {
+      test::TempDir dir;
+      compress::CpuBackend cpu;
+      CompressSynthetic(dir, leaves(attributes) + kOneStage + kRaw, cpu, 8, 3, hdr);
+      files[attributes] = bytes(dir.File("out.codeBTF"));
+    }
+    const std::string& both = files["threshold=\"0.99\" hdrThreshold=\"0.9\""];
+    ASSERT_NE(files["threshold=\"0.99\""], files["threshold=\"0.9\""])
+        << "the two thresholds must give different files";
+    EXPECT_EQ(both == files[hdr ? "threshold=\"0.9\"" : "threshold=\"0.99\""], true);
   }
 }
 
