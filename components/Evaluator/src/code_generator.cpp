@@ -89,14 +89,35 @@ class Generator {
     const auto& nodes = m_.code.pipeline.nodes;
     GeneratedProgram program;
     std::string declarations, members, parameters, init, functions;
+    // The subtrees below a LogLuv blend also get a nearest copy ("_N"), which the blend calls at
+    // each corner: a quarter of the interpolating subtree's work there.
+    std::vector<bool> nearestCopy(nodes.size(), false);
+    if (interpolation_ != BTF_INTERP_NEAREST) {
+      std::vector<std::uint32_t> todo;
+      for (std::uint32_t i = 0; i < nodes.size(); ++i) {
+        if (mlvq::BlendsAfterInverse(nodes[i])) todo.insert(todo.end(), nodes[i].children.begin(), nodes[i].children.end());
+      }
+      while (!todo.empty()) {
+        const std::uint32_t i = todo.back();
+        todo.pop_back();
+        if (nearestCopy[i]) continue;
+        nearestCopy[i] = true;
+        todo.insert(todo.end(), nodes[i].children.begin(), nodes[i].children.end());
+      }
+    }
     for (std::uint32_t i = 0; i < nodes.size(); ++i) {
-      const NodeCode code = Node(i);
+      const NodeCode code = Node(i, interpolation_, "");
       declarations += code.declarations;
       members += code.globals;
       parameters += code.parameters;
       init += code.initialization;
       functions += code.functions;
       if (!code.parameters.empty()) program.bufferNodes.push_back(i);
+      if (nearestCopy[i]) {
+        const NodeCode nearest = Node(i, BTF_INTERP_NEAREST, "_N");
+        declarations += nearest.declarations;
+        functions += nearest.functions;
+      }
     }
     std::string globals;
     for (int k = 0; k < 4; ++k) {
@@ -147,11 +168,13 @@ class Generator {
     if (!found) throw InternalError("evaluator template lacks marker " + marker);
   }
 
-  NodeCode Node(std::uint32_t index) {
+  // mode: the interpolation this node's function is generated for; suffix: appended to its name and
+  // its children's ("_N": the nearest copy a LogLuv blend calls at each corner).
+  NodeCode Node(std::uint32_t index, int mode, const std::string& suffix) {
     const auto& nodes = m_.code.pipeline.nodes;
     const mlvq::NodeLayout& n = nodes[index];
     NodeCode code;
-    const std::string& name = names_[index];
+    const std::string name = names_[index] + suffix;
     code.declarations = fmt::format("/* node {} '{}': {} */\nBTF_NODE_FUNCTION void {}{};\n", index, n.id,
                                     mlvq::ToString(n.type), name, kSignature);
     const bool hasBook = mlvq::HasCodebook(n.type);
@@ -161,16 +184,16 @@ class Generator {
       code.parameters = fmt::format("__global const uint* book_{}, ", index);
       code.initialization = fmt::format("  g.book_{0} = book_{0};\n", index);
     }
-    const bool interpolate = interpolation_ != BTF_INTERP_NEAREST;
+    const bool interpolate = mode != BTF_INTERP_NEAREST;
     const std::uint32_t first = n.channelFirst, count = n.channelCount, pc = n.planeChannels;
     std::string body = MapCoords(n);
-    const auto child = [&](std::size_t k) { return names_[n.children[k]]; };
+    const auto child = [&](std::size_t k) { return names_[n.children[k]] + suffix; };
     switch (n.type) {
       case NodeType::kMaterials: {
         const auto row = [&](const char* tx, const char* ty) {
           return fmt::format("g->book_{} + (c->{}.i0 * {}u + c->{}.i0) * {}u", index, ty, m_.width, tx, columns);
         };
-        if (interpolation_ != BTF_INTERP_FULL) {
+        if (mode != BTF_INTERP_FULL) {
           body += fmt::format("  {}(c, g, {}, out);\n", child(0), row("x", "y"));
         } else {
           const auto at = [&](const char* ix, const char* iy) {
@@ -245,9 +268,8 @@ class Generator {
       }
       case NodeType::kTransform: {
         if (interpolate && mlvq::BlendsAfterInverse(n)) {
-          // The LogLuv blend (mlvq::BlendsAfterInverse): the subtree at every corner of the
-          // dimensions below, its taps collapsed there (i0 = i1, weight 0: the interpolating
-          // functions then give the corner's value), inverted, summed in linear RGB.
+          // The LogLuv blend (mlvq::BlendsAfterInverse): the subtree's nearest copy at every corner
+          // of the dimensions below, its taps collapsed there, inverted, summed in linear RGB.
           body += PerChannel(first, count, [](std::uint32_t k) { return fmt::format("  out[{}] = 0.0f;\n", k); });
           for (std::uint32_t corner = 0; corner < 1u << (4 - n.depth); ++corner) {
             std::string collapse, weight = "1.0f";
@@ -265,7 +287,8 @@ class Generator {
                 "    out[{}] = out[{}] + w * v.c0;\n    out[{}] = out[{}] + w * v.c1;\n    out[{}] = out[{}] + w * "
                 "v.c2;\n"
                 "  }}\n",
-                collapse, n.outputChannels, child(0), n.transform, weight, first, first, first + 1, first + 1,
+                collapse, n.outputChannels, names_[n.children[0]] + "_N", n.transform, weight, first, first, first + 1,
+                first + 1,
                 first + 2, first + 2);
           }
           break;

@@ -135,6 +135,9 @@ TEST(Evaluator, EveryPipelineLayoutCompilesAndAgreesOnPoCL) {
     o.backend = eval::Backend::kOpenCL;
     eval::Material m = eval::Material::Load(path, o);
     test::ExpectPathsAgree(m, q, Interpolation::kAngular4D, eval::Wrap::kTile, false);
+    // HDR: the LogLuv blend's generated corners (nearest subtree copies) in 6D too, where each of
+    // the four texels blends its own corners.
+    if (name == "hdr") test::ExpectPathsAgree(m, q, Interpolation::kFull6D, eval::Wrap::kClamp, true);
   }
 }
 
