@@ -95,7 +95,8 @@ class Generator {
     if (interpolation_ != BTF_INTERP_NEAREST) {
       std::vector<std::uint32_t> todo;
       for (std::uint32_t i = 0; i < nodes.size(); ++i) {
-        if (mlvq::BlendsAfterInverse(nodes[i])) todo.insert(todo.end(), nodes[i].children.begin(), nodes[i].children.end());
+        if (mlvq::BlendsAfterInverse(nodes[i]))
+          todo.insert(todo.end(), nodes[i].children.begin(), nodes[i].children.end());
       }
       while (!todo.empty()) {
         const std::uint32_t i = todo.back();
@@ -288,8 +289,7 @@ class Generator {
                 "v.c2;\n"
                 "  }}\n",
                 collapse, n.outputChannels, names_[n.children[0]] + "_N", n.transform, weight, first, first, first + 1,
-                first + 1,
-                first + 2, first + 2);
+                first + 1, first + 2, first + 2);
           }
           break;
         }
