@@ -141,6 +141,22 @@ TEST(Evaluator, EveryPipelineLayoutCompilesAndAgreesOnPoCL) {
   }
 }
 
+// Below a LogLuv blend the generator adds nearest copies of the subtree (the corners' calls), only
+// in the interpolating modes and only for the nodes under the blend.
+TEST(Evaluator, GeneratedCodeHasNearestCopiesOnlyBelowALogLuvBlend) {
+  eval::Material hdr = LoadCpu(std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/hdr_hfm10.codeBTF");
+  const std::string angular = hdr.GeneratedSource(Interpolation::kAngular4D);
+  for (const char* name : {"Evaluate_LC_N(", "Evaluate_P2_N(", "Evaluate_P1_N(", "Evaluate_I2_N(", "Evaluate_I1_N("})
+    EXPECT_NE(angular.find(name), std::string::npos) << name;
+  for (const char* name : {"Evaluate_P4_N(", "Evaluate_M_N(", "Evaluate_YCC_N("})
+    EXPECT_EQ(angular.find(name), std::string::npos) << name;
+  EXPECT_EQ(hdr.GeneratedSource(Interpolation::kNearest).find("_N("), std::string::npos);
+  EXPECT_EQ(LoadCpu(std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF")
+                .GeneratedSource(Interpolation::kAngular4D)
+                .find("_N("),
+            std::string::npos);
+}
+
 TEST(Evaluator, GeneratedCodeHasEveryNodeFunctionAndBothKernels) {
   const auto& c = Hfm10();
   eval::Material m = LoadCpu(c.codePath);
