@@ -147,16 +147,15 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
         for (std::size_t q = 0; q < n; ++q) tokens[q] = parentTokens[q];
         break;
     }
+    // Own coordinates: the parent's collapsed onto a LogLuv corner, then mapped by a symmetry.
+    Coords* own = s.coords.data() + std::size_t{v.slot} * kBatch;
+    const Coords* from = parentCoords;
     if (v.corner) {
-      Coords* mapped = s.coords.data() + std::size_t{v.slot} * kBatch;
-      const std::uint32_t depth = nodes[p.node].depth;
-      for (std::size_t q = 0; q < n; ++q) mapped[q] = mlvq::CornerTaps(parentCoords[q], depth, v.tap);
-      if (node.HasSymmetry()) {
-        for (std::size_t q = 0; q < n; ++q) mapped[q] = MapCoords(model_, mapped[q], node, tokens[q]);
-      }
-    } else if (node.HasSymmetry()) {
-      Coords* mapped = s.coords.data() + std::size_t{v.slot} * kBatch;
-      for (std::size_t q = 0; q < n; ++q) mapped[q] = MapCoords(model_, parentCoords[q], node, tokens[q]);
+      for (std::size_t q = 0; q < n; ++q) own[q] = mlvq::CornerTaps(parentCoords[q], nodes[p.node].depth, v.tap);
+      from = own;
+    }
+    if (node.HasSymmetry()) {
+      for (std::size_t q = 0; q < n; ++q) own[q] = MapCoords(model_, from[q], node, tokens[q]);
     }
   }
   // The rows this node reads, requested now: its children (or its values) need them next.

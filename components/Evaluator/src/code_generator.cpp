@@ -45,6 +45,17 @@ std::string Lerp(const char* a, const char* b, const std::string& w, std::uint32
   });
 }
 
+// mlvq::CornerWeight as an expression: 1 times each dimension's factor from `depth` on, in order.
+std::string CornerWeight(std::uint32_t depth, std::uint32_t corner) {
+  std::string weight = "1.0f";
+  for (std::uint32_t dim = depth; dim < 4; ++dim) {
+    const bool upper = (corner >> (dim - depth)) & 1u;
+    weight = fmt::format("({} * {})", weight,
+                         upper ? fmt::format("c->d[{}].w", dim) : fmt::format("(1.0f - c->d[{}].w)", dim));
+  }
+  return weight;
+}
+
 std::string Scale(const mlvq::NodeLayout& n) {
   if (!n.scaling) return {};
   return "  const float s = as_float(token[1]);\n" + PerChannel(n.channelFirst, n.channelCount, [](std::uint32_t k) {
@@ -240,16 +251,12 @@ class Generator {
         }
         const std::uint32_t corners = interpolate ? 1u << dims : 1u;
         for (std::uint32_t corner = 0; corner < corners; ++corner) {
-          std::string sample = "0u", weight = "1.0f";
+          std::string sample = "0u";
           for (std::uint32_t j = 0; j < dims; ++j) {
             const std::uint32_t dim = n.depth + j;
-            const bool upper = (corner >> j) & 1u;
-            sample = fmt::format("{} + c->d[{}].{} * {}u", sample, dim, upper ? "i1" : "i0", strides[dim]);
-            if (interpolate) {
-              weight = fmt::format("({} * {})", weight,
-                                   upper ? fmt::format("c->d[{}].w", dim) : fmt::format("(1.0f - c->d[{}].w)", dim));
-            }
+            sample = fmt::format("{} + c->d[{}].{} * {}u", sample, dim, (corner >> j) & 1u ? "i1" : "i0", strides[dim]);
           }
+          const std::string weight = interpolate ? CornerWeight(n.depth, corner) : "1.0f";
           body += fmt::format("  {{\n    const uint s = ({}) * {}u;\n    const float w = {};\n", sample, count, weight);
           body += PerChannel(0, count, [&](std::uint32_t k) {
             return fmt::format("    out[{0}] = out[{0}] + w * as_float(row[s + {1}u]);\n", first + k, k);
@@ -273,14 +280,12 @@ class Generator {
           // of the dimensions below, its taps collapsed there, inverted, summed in linear RGB.
           body += PerChannel(first, count, [](std::uint32_t k) { return fmt::format("  out[{}] = 0.0f;\n", k); });
           for (std::uint32_t corner = 0; corner < 1u << (4 - n.depth); ++corner) {
-            std::string collapse, weight = "1.0f";
+            std::string collapse;
             for (std::uint32_t dim = n.depth; dim < 4; ++dim) {
-              const bool upper = (corner >> (dim - n.depth)) & 1u;
               collapse += fmt::format("    at.d[{0}].i0 = at.d[{0}].i1 = c->d[{0}].{1};\n    at.d[{0}].w = 0.0f;\n",
-                                      dim, upper ? "i1" : "i0");
-              weight = fmt::format("({} * {})", weight,
-                                   upper ? fmt::format("c->d[{}].w", dim) : fmt::format("(1.0f - c->d[{}].w)", dim));
+                                      dim, (corner >> (dim - n.depth)) & 1u ? "i1" : "i0");
             }
+            const std::string weight = CornerWeight(n.depth, corner);
             body += fmt::format(
                 "  {{\n    BtfCoords at = *c;\n{}    float t[{}];\n    {}(&at, g, token, t);\n"
                 "    const BtfColor3 v = BtfApplyTransform({}u, 1, BtfMakeColor3(t[0], t[1], t[2]));\n"

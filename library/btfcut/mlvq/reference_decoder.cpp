@@ -261,13 +261,11 @@ void PointDecoder::Eval(std::uint32_t index, const std::uint32_t* token, const Q
       const std::uint32_t corners = interpolate ? 1u << dims : 1u;
       for (std::uint32_t k = 0; k < count; ++k) out[first + k] = 0.0f;
       for (std::uint32_t corner = 0; corner < corners; ++corner) {
-        float weight = 1.0f;
+        const float weight = interpolate ? CornerWeight(c, node.depth, corner) : 1.0f;
         std::uint64_t sample = 0;
         for (std::uint32_t j = 0; j < dims; ++j) {
           const shared::BtfTaps& t = c.d[node.depth + j];
-          const bool upper = (corner >> j) & 1u;
-          sample += std::uint64_t{upper ? t.i1 : t.i0} * steps.strides[node.depth + j];
-          if (interpolate) weight = weight * (upper ? t.w : 1.0f - t.w);
+          sample += std::uint64_t{(corner >> j) & 1u ? t.i1 : t.i0} * steps.strides[node.depth + j];
         }
         const std::uint32_t* values = row + sample * count;
         for (std::uint32_t k = 0; k < count; ++k) out[first + k] = out[first + k] + weight * WordToFloat(values[k]);

@@ -7,6 +7,7 @@
 #include "btfcut/mlvq/reference_decoder.h"
 #include "btfcut/opencl/context.h"
 #include "compress/pipeline.h"
+#include "library/formats/format_fixtures.h"
 #include "support/temp_dir.h"
 #include "test_data.h"
 
@@ -15,8 +16,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <set>
 
@@ -118,24 +117,20 @@ TEST(Pipeline, HdrThresholdIsTheThresholdOfHdrInputsOnly) {
     }
     return p;
   };
-  const auto bytes = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
   for (const bool hdr : {true, false}) {
     SCOPED_TRACE(hdr ? "HDR input" : "LDR input");
-    std::map<std::string, std::string> files;
+    std::map<std::string, std::vector<char>> files;
     for (const char* attributes :
          {"threshold=\"0.99\" hdrThreshold=\"0.9\"", "threshold=\"0.99\"", "threshold=\"0.9\""}) {
       test::TempDir dir;
       compress::CpuBackend cpu;
       CompressSynthetic(dir, leaves(attributes) + kOneStage + kRaw, cpu, 8, 3, hdr);
-      files[attributes] = bytes(dir.File("out.codeBTF"));
+      files[attributes] = test::ReadAll(dir.File("out.codeBTF"));
     }
-    const std::string& both = files["threshold=\"0.99\" hdrThreshold=\"0.9\""];
+    const std::vector<char>& both = files["threshold=\"0.99\" hdrThreshold=\"0.9\""];
     ASSERT_NE(files["threshold=\"0.99\""], files["threshold=\"0.9\""])
         << "the two thresholds must give different files";
-    EXPECT_EQ(both == files[hdr ? "threshold=\"0.9\"" : "threshold=\"0.99\""], true);
+    EXPECT_TRUE(both == files[hdr ? "threshold=\"0.9\"" : "threshold=\"0.99\""]);
   }
 }
 
