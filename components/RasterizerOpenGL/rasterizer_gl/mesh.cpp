@@ -134,12 +134,14 @@ class ObjParser {
     const std::size_t n = Index(corner.substr(s2 + 1), normals_.size(), "normal");
     const auto key = std::make_tuple(v, t, n);
     if (const auto it = corners_.find(key); it != corners_.end()) return it->second;
-    const glm::vec3 normal = normals_[n];
-    const float length = glm::length(normal);
-    if (!(length > 1e-12f)) Fail(fmt::format("normal {} has zero length", n + 1));
+    // In double: the squared length of a finite float normal such as (5, 0, 1.8e35) overflows a float,
+    // and dividing by an infinite length would give a zero normal, then a NaN tangent frame.
+    const glm::dvec3 normal(normals_[n]);
+    const double length = glm::length(normal);
+    if (!(length > 1e-12)) Fail(fmt::format("normal {} has zero length", n + 1));
     Vertex vertex;
     vertex.position = positions_[v];
-    vertex.normal = normal / length;
+    vertex.normal = glm::vec3(normal / length);
     vertex.uv = uvs_[t];
     const auto index = static_cast<std::uint32_t>(mesh_.vertices.size());
     mesh_.vertices.push_back(vertex);
@@ -257,7 +259,9 @@ void ComputeTangents(Mesh& mesh) {
     Vertex& v = mesh.vertices[k];
     const glm::dvec3 n(v.normal);
     glm::dvec3 t = tangents[k] - n * glm::dot(n, tangents[k]);
-    if (glm::length(t) < 1e-12) {
+    // Not finite where positions far apart overflow their float difference or the (u, v) system is
+    // near singular: the fallback frame is as valid as a direction of no meaning.
+    if (!(glm::length(t) >= 1e-12) || !std::isfinite(glm::length(t))) {
       // Unused vertex or degenerate mapping: any perpendicular direction keeps the frame valid.
       t = std::abs(n.x) < 0.9 ? glm::cross(n, glm::dvec3(1, 0, 0)) : glm::cross(n, glm::dvec3(0, 1, 0));
     }

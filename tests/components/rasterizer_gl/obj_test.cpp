@@ -50,6 +50,24 @@ TEST(Obj, QuadsAreFannedAndNegativeIndicesCountBack) {
   EXPECT_FLOAT_EQ(mirrored.vertices[0].tangent.w, -1.0f);
 }
 
+// Finite values at the ends of float range: a normal whose squared length overflows a float, and
+// positions whose differences overflow. The fuzzer found the first giving a zero normal and a NaN
+// frame; the reader must give unit vectors, exactly perpendicular to 1e-6 (float rounding).
+TEST(Obj, ExtremeFiniteValuesGiveAUnitFrame) {
+  const Mesh m = ParseObj(
+      "v 3e38 0 0\nv -3e38 0 0\nv 0 3e38 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 5 0 1.7e35\n"
+      "f 1/1/1 2/2/1 3/3/1\n",
+      "extreme.obj");
+  ASSERT_EQ(m.vertices.size(), 3u);
+  for (const Vertex& v : m.vertices) {
+    EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-6f);
+    EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
+    const glm::vec3 t(v.tangent);
+    EXPECT_NEAR(glm::length(t), 1.0f, 1e-6f);
+    EXPECT_NEAR(glm::dot(t, v.normal), 0.0f, 1e-6f);
+  }
+}
+
 void ExpectError(const std::string& text, const std::string& where, const std::string& what) {
   try {
     ParseObj(text, "bad.obj");
