@@ -127,8 +127,8 @@ PIPELINE_EDITS = {
     "spectral": lambda p, on: make_spectral(p) if on else None,
 }
 
-OPTION_ATTRS = {"floatBits": "floatBits", "huffman": "huffman", "optimize": "optimizeCodebooks",
-                "refine": "refine"}
+OPTION_ATTRS = {"floatBits": "floatBits", "hdrLuminanceBits": "hdrLuminanceBits", "huffman": "huffman",
+                "optimize": "optimizeCodebooks", "refine": "refine"}
 
 
 def compressor_config(configs_dir, base, out_dir, edits):

@@ -2,6 +2,8 @@
 // seeded random projection, and a FLANN k-means tree grown row by row.
 #include "compress/candidate_index.h"
 
+#include "compress/compare_range.h"
+
 #include "btfcut/errors.h"
 #include "btfcut/util/thread_pool.h"
 
@@ -37,8 +39,15 @@ unsigned int RebuildSeed(std::uint64_t seed, std::uint64_t row) {
 }  // namespace
 
 CandidateIndex::CandidateIndex(std::uint64_t samples, std::uint32_t channels, bool scaling, double c1, double c2,
-                               const CandidateIndexConfig& config, std::uint64_t seed)
-    : samples_(samples), channels_(channels), scaling_(scaling), c1_(c1), c2_(c2), config_(config), seed_(seed) {
+                               const CandidateIndexConfig& config, std::uint64_t seed, bool squareRoot)
+    : samples_(samples),
+      channels_(channels),
+      scaling_(scaling),
+      c1_(c1),
+      c2_(c2),
+      squareRoot_(squareRoot),
+      config_(config),
+      seed_(seed) {
   if (samples_ == 0 || channels_ == 0 || config_.candidates == 0 || config_.dimensions == 0) {
     throw InternalError("CandidateIndex: empty blocks or zero candidates/dimensions");
   }
@@ -71,6 +80,12 @@ CandidateIndex::~CandidateIndex() = default;
 void CandidateIndex::Describe(const float* block, float* descriptor) const {
   const std::uint64_t n = samples_;
   const std::uint32_t k = channels_;
+  std::vector<float> roots;
+  if (squareRoot_) {
+    roots.resize(n * k);
+    for (std::uint64_t i = 0; i < n * k; ++i) roots[i] = static_cast<float>(SignedSquareRoot(block[i]));
+    block = roots.data();
+  }
   // Per channel sum and sum of squares in double, one pass (the variance only scales the
   // descriptor; double keeps E[y^2] - mu^2 exact enough for blocks of up to 10^6 values).
   std::vector<double> sum(k, 0.0), sum2(k, 0.0);

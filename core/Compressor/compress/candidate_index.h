@@ -29,8 +29,10 @@ class CandidateIndex {
   // Blocks of `samples` x `channels` values (channel fastest). `scaling`: blocks are compared up
   // to a scale factor, so descriptors are taken of the block divided by its mean. c1, c2: the
   // SSIM constants of the compare unit. `seed` makes every rebuild reproducible (stateBTF).
+  // `squareRoot`: rows and queries are the stored linear values, described by their signed square
+  // roots (the compare unit's kSquareRoot domain).
   CandidateIndex(std::uint64_t samples, std::uint32_t channels, bool scaling, double c1, double c2,
-                 const CandidateIndexConfig& config, std::uint64_t seed);
+                 const CandidateIndexConfig& config, std::uint64_t seed, bool squareRoot = false);
   ~CandidateIndex();
   CandidateIndex(const CandidateIndex&) = delete;
   CandidateIndex& operator=(const CandidateIndex&) = delete;
@@ -53,6 +55,7 @@ class CandidateIndex {
   std::uint32_t channels_;
   bool scaling_;
   double c1_, c2_;
+  bool squareRoot_;
   CandidateIndexConfig config_;
   std::uint64_t seed_;
   std::uint32_t dimensions_;

@@ -12,8 +12,26 @@ CompareRange AutoCompareRange(const mlvq::PipelineLayout& layout, std::uint32_t 
   for (const mlvq::NodeLayout& t : layout.nodes) {
     if (t.type == mlvq::NodeType::kTransform && n.plane != 0 && t.outputPlane == n.plane) transform = t.transform;
   }
-  // Plane 0 (the input), identity and YCbCr: values of order 1, unchanged from the thesis. (Linear
-  // HDR RGB has no fixed span; the bundled pipelines send HDR data through LogLuv.)
+  // Plane 0 of an HDR input (the levels above its LogLuv transform: linear RGB spanning decades).
+  // Compared as stored, a block is judged by its peaks: texels whose darker directions differ
+  // pass 0.97, and the renders (tone-mapped) are grainy. On square roots (a gamma-2 tone curve
+  // that keeps a physical zero, so SSIM's luminance term still compares ratios, and commutes with
+  // scaling: f on roots is f^2 in linear) the dark samples count as the images count them.
+  // Measured on slate_hdr at 64 x 64 (docs/accuracy-vs-time.md, "HDR: the upper levels on square
+  // roots"): +0.45 .. +2.5 dB rendered at the same thresholds (-4 .. +21 % bytes), which turns
+  // the PCA's lead at equal bytes into MLVQ's (+0.75 dB at 1:345, +2.7 dB at 1:118). On LDR
+  // stone_rough it cost 48 % more bytes for +0.3 dB, so LDR inputs keep the stored values.
+  if (n.plane == 0) {
+    for (const mlvq::NodeLayout& t : layout.nodes) {
+      if (t.type == mlvq::NodeType::kTransform && t.transform == BTF_TRANSFORM_LOGLUV)
+        return {1.0, CompareDomain::kSquareRoot};
+    }
+    return {};
+  }
+  // Identity and YCbCr: values of order 1, unchanged from the thesis. YCbCr's chroma compared as
+  // its offset from grey (as u'v' below) was measured and does not pay: stone_rough at the
+  // default, range 1: 322,692 B, 39.54 dB against 324,413 B, 39.41 dB; range 0.25: 413,952 B,
+  // 39.55 dB (docs/accuracy-vs-time.md).
   if (transform != BTF_TRANSFORM_LOGLUV) return {};
   // Chroma only. The same luminance term cannot see offsets from a mean far from 0 (u' ~ 0.2,
   // v' ~ 0.47: 0.97 allowed about 0.05 in u'v', ten times a visible step), so chroma is compared

@@ -5,6 +5,7 @@
 #include "btfcut/mlvq/pipeline_layout.h"
 #include "compress/compressor_config.h"
 
+#include <cmath>
 #include <cstdint>
 
 namespace btf::compress {
@@ -18,15 +19,20 @@ inline constexpr double kLogLuvChromaRange = 0.4;
 // float the tempBTF holds); above it SSIM is a relative measure (constants negligible).
 inline constexpr double kLinearLuminanceRange = 0x1p-24;
 
+// The value CompareDomain::kSquareRoot compares of a linear one (the compare unit and the
+// candidate index must agree on it).
+inline double SignedSquareRoot(double v) { return v < 0 ? -std::sqrt(-v) : std::sqrt(v); }
+
 struct CompareRange {
   double range = 1.0;
   CompareDomain domain = CompareDomain::kStored;
   bool operator==(const CompareRange&) const = default;
 };
 
-// What `node` of a resolved `layout` compares: {1, false} above any transform and after YCbCr
-// or identity (the thesis' setting, LDR unchanged); after LogLuv chroma {kLogLuvChromaRange,
-// chroma offset}, L alone {kLinearLuminanceRange, luminance}, L with chroma {kLogLuvRangeStops / 256}.
+// What `node` of a resolved `layout` compares: {1, stored} after YCbCr or identity and above the
+// transform of an LDR input (the thesis' setting); above the LogLuv transform of an HDR input
+// {1, square roots}; after LogLuv chroma {kLogLuvChromaRange, chroma offset}, L alone
+// {kLinearLuminanceRange, luminance}, L with chroma {kLogLuvRangeStops / 256, stored}.
 CompareRange AutoCompareRange(const mlvq::PipelineLayout& layout, std::uint32_t node);
 
 }  // namespace btf::compress

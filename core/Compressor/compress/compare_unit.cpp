@@ -3,6 +3,7 @@
 #include "compress/compare_unit.h"
 
 #include "btfcut/errors.h"
+#include "compress/compare_range.h"
 
 #include "common/mlvq_ssim.h"
 #include "compressor/block_ssim.h"
@@ -37,11 +38,13 @@ void IntoVariants(SsimPrepared& prepared, std::size_t tasks, std::uint32_t chann
 
 // The value a unit compares of channel `channel` of its plane (compare_range.h): the stored one,
 // the luminance of LogLuv's L (color_transforms.h; L capped at 2^40 = 1e12 so that the squares
-// the SSIM sums stay finite in float), or u'v' less the white point LogLuv gives black.
+// the SSIM sums stay finite in float), u'v' less the white point LogLuv gives black, or the
+// signed square root of linear RGB.
 double Compared(float value, CompareDomain domain, std::uint32_t channel) {
   const double v = value;
   if (domain == CompareDomain::kLuminance) return std::exp2(256.0 * std::min(v, (40.0 + 64.0) / 256.0) - 64.0);
   if (domain == CompareDomain::kChromaOffset) return v - (channel == 1 ? 4.0 / 19.0 : 9.0 / 19.0);
+  if (domain == CompareDomain::kSquareRoot) return SignedSquareRoot(v);
   return v;
 }
 
@@ -99,6 +102,8 @@ std::unique_ptr<CandidateIndex> SsimCompareUnit::MakeIndex(std::uint64_t samples
                                                            std::uint64_t seed) const {
   // The descriptors approximate the block SSIM; the window SSIM is another metric.
   if (!block_ || !index_.enabled) return nullptr;
+  if (domain_ == CompareDomain::kSquareRoot)
+    return std::make_unique<CandidateIndex>(samples, channels, scaling_, c1_, c2_, index_, seed, true);
   if (domain_ != CompareDomain::kStored) {
     // The index describes the stored rows. Relative SSIM on luminance depends on differences of
     // L, SSIM on chroma offsets on differences of u'v' (near neutral), not on their ratios, so the
@@ -219,24 +224,39 @@ void SsimCompareUnit::CompareCandidates(const PreparedBlocks& preparedBlocks, st
   // With an index the candidates are the nearest rows: the bound (two passes over each candidate)
   // would cost more than the comparisons it saves.
   const bool pruning = block_ && prune_ && !index_.enabled && terminateEarly;
-  if (!rows.empty() && (domain_ != CompareDomain::kStored || pruning)) {
-    // Both read the candidates back to back.
-    gathered_.resize(std::size_t{count} * prepared.elements);
-    for (std::uint32_t m = 0; m < count; ++m) {
-      std::copy_n(rows[m], prepared.elements,
-                  gathered_.begin() + static_cast<std::ptrdiff_t>(std::size_t{m} * prepared.elements));
-    }
-    candidates = gathered_;
-    rows = {};
-  }
+  const std::uint32_t e = prepared.elements;
   if (domain_ != CompareDomain::kStored) {
-    // The candidates in the domain Prepare put the input in (channel fastest).
-    domainCandidates_.resize(std::size_t{count} * prepared.elements);
-    for (std::size_t i = 0; i < domainCandidates_.size(); ++i) {
-      const auto channel = prepared.channelFirst + static_cast<std::uint32_t>(i % prepared.channelCount);
-      domainCandidates_[i] = static_cast<float>(Compared(candidates[i], domain_, channel));
+    // The candidates in the domain Prepare put the input in (channel fastest), read from where
+    // they lie. Square roots in float: the same values as SignedSquareRoot (a square root rounded
+    // once to float), without the per-value domain dispatch of Compared (P4 converts 16 rows of
+    // 40,656 values per task). Rows given in place stay rows (pointers into the converted copy), so
+    // the index's few nearest rows keep the C++ path, as in the stored domain (opencl_backend.cpp).
+    domainCandidates_.resize(std::size_t{count} * e);
+    for (std::uint32_t m = 0; m < count; ++m) {
+      const float* y = rows.empty() ? candidates.data() + std::size_t{m} * e : rows[m];
+      float* out = domainCandidates_.data() + std::size_t{m} * e;
+      if (domain_ == CompareDomain::kSquareRoot) {
+        for (std::uint32_t i = 0; i < e; ++i) out[i] = std::copysign(std::sqrt(std::abs(y[i])), y[i]);
+      } else {
+        for (std::uint32_t i = 0; i < e; ++i)
+          out[i] = static_cast<float>(Compared(y[i], domain_, prepared.channelFirst + i % prepared.channelCount));
+      }
     }
     candidates = domainCandidates_;
+    if (!rows.empty() && !pruning) {
+      domainRows_.resize(count);
+      for (std::uint32_t m = 0; m < count; ++m) domainRows_[m] = domainCandidates_.data() + std::size_t{m} * e;
+      rows = domainRows_;
+    } else {
+      rows = {};
+    }
+  } else if (!rows.empty() && pruning) {
+    // The bound reads the candidates back to back.
+    gathered_.resize(std::size_t{count} * e);
+    for (std::uint32_t m = 0; m < count; ++m)
+      std::copy_n(rows[m], e, gathered_.begin() + static_cast<std::ptrdiff_t>(std::size_t{m} * e));
+    candidates = gathered_;
+    rows = {};
   }
   const std::uint32_t elements_ = prepared.elements;
   const float centreWeight_ = prepared.centreWeight;
@@ -311,13 +331,17 @@ void SsimCompareUnit::CompareCandidates(const PreparedBlocks& preparedBlocks, st
   in.c1 = c1_;
   in.c2 = c2_;
   // Outside the stored domain the coefficient stays 1 (compare_range.h: it multiplies stored values).
-  in.scaling = scaling_ && domain_ == CompareDomain::kStored;
+  in.scaling = ScalesInDomain();
   if (pruning) {
     PruneByBound(prepared, which, candidates, count, threshold);
     if (variants > 1) SpreadOverVariants(n, count, variants);
     in.skip = skip_;
   }
   backend_.Compare(in, similarity_, scale_);
+  if (domain_ == CompareDomain::kSquareRoot) {
+    // f on square roots is f |f| on the linear values the token's coefficient multiplies.
+    for (float& f : scale_) f *= std::abs(f);
+  }
   if (pruning) {
     for (std::size_t p = 0; p < skip_.size(); ++p) {
       if (skip_[p]) similarity_[p] = bound_[p];
@@ -386,9 +410,7 @@ void SsimCompareUnit::PruneByBound(const PreparedBlocks& preparedBlocks, std::sp
     const float inputMean = prepared.mean[which[i]];
     for (std::uint32_t m = 0; m < count; ++m) {
       const double* st = &candidateStats_[std::size_t{m} * (k * 2 + 1)];
-      const double f = scaling_ && domain_ == CompareDomain::kStored
-                           ? shared::BtfScalingCoefficient(inputMean, static_cast<float>(st[2 * k]))
-                           : 1.0;
+      const double f = ScalesInDomain() ? shared::BtfScalingCoefficient(inputMean, static_cast<float>(st[2 * k])) : 1.0;
       double bound = 0;
       for (std::uint32_t c = 0; c < k; ++c) {
         const double muX = bs[2 * c], varX = std::max(0.0f, bs[2 * c + 1]), sdX = std::sqrt(varX);

@@ -123,6 +123,11 @@ class SsimCompareUnit final : public CompareUnit {
   void PruneByBound(const PreparedBlocks& prepared, std::span<const std::uint32_t> which,
                     std::span<const float> candidates, std::uint32_t count, double threshold);
   void SpreadOverVariants(std::size_t tasks, std::uint32_t count, std::uint32_t variants);
+  // Whether the scaling coefficient is searched: in the stored values and on square roots (where
+  // it maps to a linear one); in the LogLuv domains it would multiply L or u'v' and stays 1.
+  bool ScalesInDomain() const {
+    return scaling_ && (domain_ == CompareDomain::kStored || domain_ == CompareDomain::kSquareRoot);
+  }
   bool scaling_;
   bool block_;
   bool prune_;
@@ -134,6 +139,7 @@ class SsimCompareUnit final : public CompareUnit {
   std::vector<float> bound_;
   float c1_, c2_;
   std::vector<float> subStats_, subCentre_, subMean_, cutoff_, similarity_, scale_, domainCandidates_, gathered_;
+  std::vector<const float*> domainRows_;  // rows in place, converted: pointers into domainCandidates_
 };
 
 using CompareUnitMaker = std::function<std::unique_ptr<CompareUnit>(const CompareUnitConfig&, Backend&)>;

@@ -54,9 +54,11 @@ struct NodeConfig {
 // What a compare unit compares: set by the pipeline for range="auto", not configurable
 // (compress/compare_range.h). Outside kStored the scaling coefficient stays 1.
 enum class CompareDomain : std::uint8_t {
-  kStored,       // the stored values
-  kLuminance,    // LogLuv's L as luminance, exp2(256 L - 64)
-  kChromaOffset  // LogLuv's u'v' less the white point (4/19, 9/19): 0 is neutral
+  kStored,        // the stored values
+  kLuminance,     // LogLuv's L as luminance, exp2(256 L - 64)
+  kChromaOffset,  // LogLuv's u'v' less the white point (4/19, 9/19): 0 is neutral
+  kSquareRoot     // the signed square root of linear values (a gamma-2 tone curve); scaling by f
+                  // there is scaling by f^2 in linear, so the coefficient is searched
 };
 
 struct CompareUnitConfig {

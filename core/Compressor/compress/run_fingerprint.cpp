@@ -100,6 +100,11 @@ const std::vector<std::string_view>& ResumeFreeSettings() {
   return kFree;
 }
 
+// The decisions of the search, versioned: bumped when one configuration gives other bytes than the
+// build before (the config text cannot say so), so that a stateBTF of that build is refused.
+// 1: the search until session 9; 2: the levels above an HDR input's LogLuv compare square roots.
+constexpr int kSearchVersion = 2;
+
 std::string RunFingerprint(const CompressorConfig& config, const std::string& backend) {
   if (!config.where) throw InternalError("RunFingerprint of a CompressorConfig not read from a <Compressor> element");
   std::string f;
@@ -112,8 +117,8 @@ std::string RunFingerprint(const CompressorConfig& config, const std::string& ba
     const Identity id = IdentityOf(config.materials[i].path);
     f += fmt::format("input[{}] bytes = {}\ninput[{}] crc32 = {:08x}\n", i, id.bytes, i, id.crc);
   }
-  f += fmt::format("backend = {}\nformat codeBTF = {}\nformat stateBTF = {}\n", backend, format::kCodeBtfVersion,
-                   format::kStateBtfVersion);
+  f += fmt::format("backend = {}\nformat codeBTF = {}\nformat stateBTF = {}\nsearch = {}\n", backend,
+                   format::kCodeBtfVersion, format::kStateBtfVersion, kSearchVersion);
   return f;
 }
 

@@ -29,7 +29,9 @@
        bytes. HDR inputs (LogLuv leaves) keep 0.97 (hdrThreshold): on slate_hdr, decoded with the
        linear-RGB blend of LogLuv, 0.99 leaves cost 29-54 % more bytes for the same or a lower
        rendered PSNR (0.97 above: 1:103, 22.43 dB against 1:143, 22.42 dB; docs/accuracy-vs-time.md,
-       "HDR after the LogLuv fix"). -->
+       "HDR after the LogLuv fix"). With the levels above comparing square roots, leaves at 0.9
+       render slate_hdr better still (25.18 dB at 1:137 against 24.95 dB at 1:118) but double the
+       linear error of the HDR hard cases (grazing: relative RMSE 0.13 -> 0.22): not the default. -->
   <Node id="P2" type="FindOrSplit" compare="ssim" child="P1" threshold="0.99" hdrThreshold="0.97"/>
   <Node id="P1" type="FindOrSave" compare="ssimScaling" threshold="0.99" hdrThreshold="0.97"/>
   <Node id="I2" type="FindOrSplit" compare="ssim" child="I1" threshold="0.99" hdrThreshold="0.97"/>

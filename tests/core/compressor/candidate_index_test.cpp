@@ -170,6 +170,28 @@ TEST(CandidateIndex, HardBlocksStayFiniteAndFewRowsReturnAll) {
   EXPECT_TRUE(none.empty());
 }
 
+// squareRoot: the index describes a linear block by its signed square roots, exactly as a plain
+// index describes the roots themselves (the compare unit's kSquareRoot domain), black and
+// negative values included.
+TEST(CandidateIndex, SquareRootIndexDescribesTheRoots) {
+  const std::uint64_t samples = 300;  // projected (300 x 3 values > the 32 dimensions)
+  const std::uint32_t k = 3;
+  std::mt19937 random(11);
+  std::vector<float> linear = RandomBlock(random, samples * k, 0.0f, 1e4f), roots(linear.size());
+  linear[0] = 0.0f;
+  linear[1] = -4.0f;
+  for (std::size_t i = 0; i < linear.size(); ++i)
+    roots[i] = linear[i] < 0 ? -std::sqrt(-linear[i]) : std::sqrt(linear[i]);
+  const compress::CandidateIndex squareRoot(samples, k, true, kC1, kC2, {}, 4, true),
+      plain(samples, k, true, kC1, kC2, {}, 4);
+  std::vector<float> a(squareRoot.Dimensions()), b(plain.Dimensions()), c(plain.Dimensions());
+  squareRoot.Describe(linear.data(), a.data());
+  plain.Describe(roots.data(), b.data());
+  plain.Describe(linear.data(), c.data());
+  EXPECT_EQ(a, b);
+  EXPECT_GT(SquaredDistance(a, c), 1e-3);  // and the transform is not the identity
+}
+
 std::string IndexedPipeline(bool index) {
   return test::BlockHfm10Pipeline(0.97, index ? " index=\"true\" candidates=\"3\"" : " index=\"false\"");
 }

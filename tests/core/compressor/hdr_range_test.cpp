@@ -1,6 +1,9 @@
 // range="auto" on HDR data (docs/compressor.md, "HDR"): a tiny synthetic onionBTF over 1e-4 .. 1e4
 // through the bundled compress.xml keeps its quality where the former fixed range="1" lost it,
-// LDR codeBTFs are byte-identical with auto and with 1, and a range is a number or "auto".
+// LDR codeBTFs are byte-identical with auto and with 1, a range is a number or "auto", and what
+// "auto" resolves to for each kind of node.
+#include "common/color_transforms.h"
+#include "compress/compare_range.h"
 #include "compress/compressor.h"
 #include "support/run_tool.h"
 #include "support/temp_dir.h"
@@ -19,9 +22,10 @@ namespace {
 
 constexpr std::uint32_t kCounts[4] = {4, 3, 5, 5};
 
-// Measured on this 8 x 8 input (OpenCL on PoCL) with the bundled pipeline (leaves at 0.99): relative
-// RMSE 0.0069 and mean SSIM 0.9998 with range="auto", 0.1655 and 0.9966 with the former range="1"
-// (with the leaves at 0.97 it was 0.015 / 0.9998 against 0.51 / 0.89). The RMSE bound leaves a
+// Measured on this 8 x 8 input (OpenCL on PoCL) with the bundled pipeline: relative RMSE 0.0072 and
+// mean SSIM 0.9998 with range="auto" (the levels above LogLuv on square roots), 0.1786 and 0.9673
+// with the former range="1" (0.0069 / 0.9998 against 0.1655 / 0.9966 before the square roots, with
+// the leaves at 0.99; with the leaves at 0.97, 0.015 / 0.9998 against 0.51 / 0.89). The RMSE bound leaves a
 // factor 7 for other backends' float rounding and first-match order and fails with the old
 // behaviour (a factor 3.3 above it); the SSIM bound guards the auto range only, since the strict
 // leaves now keep even the old range's SSIM above it.
@@ -88,6 +92,38 @@ TEST(HdrRange, LdrCodeBtfIsTheSameWithAutoAndWithOne) {
   const std::string a = test::Slurp(dir.File("auto.codeBTF")), b = test::Slurp(dir.File("one.codeBTF"));
   ASSERT_FALSE(a.empty());
   EXPECT_TRUE(a == b) << "codeBTF sizes " << a.size() << ", " << b.size();
+}
+
+// The bundled layout's kinds of node: P4 above the transform (plane 0), the transform, P1 on its
+// first channel, I2 on the other two. Above LogLuv (an HDR input) the levels compare square
+// roots with range 1; above YCbCr (LDR) the stored values, exactly as before (so LDR files keep
+// their bytes); below LogLuv luminance and chroma offsets, below YCbCr the stored values.
+TEST(HdrRange, AutoResolvesPerNodeFromTheTransformInFront) {
+  const auto layout = [](std::uint32_t transform) {
+    mlvq::PipelineLayout l;
+    l.nodes.resize(5);
+    l.nodes[1].type = mlvq::NodeType::kFindOrSplit;
+    l.nodes[1].channelCount = 3;
+    l.nodes[2].type = mlvq::NodeType::kTransform;
+    l.nodes[2].transform = transform;
+    l.nodes[2].outputPlane = 1;
+    for (std::uint32_t leaf : {3u, 4u}) {
+      l.nodes[leaf].type = mlvq::NodeType::kFindOrSave;
+      l.nodes[leaf].plane = 1;
+      l.nodes[leaf].channelFirst = leaf == 3 ? 0 : 1;
+      l.nodes[leaf].channelCount = leaf == 3 ? 1 : 2;
+    }
+    return l;
+  };
+  using compress::CompareDomain;
+  using compress::CompareRange;
+  const mlvq::PipelineLayout hdr = layout(BTF_TRANSFORM_LOGLUV), ldr = layout(BTF_TRANSFORM_YCBCR);
+  EXPECT_EQ(compress::AutoCompareRange(hdr, 1), (CompareRange{1.0, CompareDomain::kSquareRoot}));
+  EXPECT_EQ(compress::AutoCompareRange(hdr, 3),
+            (CompareRange{compress::kLinearLuminanceRange, CompareDomain::kLuminance}));
+  EXPECT_EQ(compress::AutoCompareRange(hdr, 4),
+            (CompareRange{compress::kLogLuvChromaRange, CompareDomain::kChromaOffset}));
+  for (std::uint32_t node : {1u, 3u, 4u}) EXPECT_EQ(compress::AutoCompareRange(ldr, node), CompareRange{}) << node;
 }
 
 TEST(HdrRange, RangeIsANumberOrAuto) {

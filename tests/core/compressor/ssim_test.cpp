@@ -206,5 +206,32 @@ TEST(BlockSsim, ConstantBlocksAndScalingStayFinite) {
   EXPECT_TRUE(std::isfinite(CompareOne(scaled, black, 4, {0.1f, 0.2f, 0, 0}).bestSimilarity));
 }
 
+// The square-root domain (range="auto" on the levels above an HDR input's LogLuv transform,
+// compare_range.h): a candidate a quarter of the input in linear matches with the linear
+// coefficient 4 (2 on square roots, squared), and errors in dark samples weigh more than at the
+// peak, where the stored domain ranks them the other way (values from 0.01 to 16, as an HDR
+// block spans; the SSIMs are hand-checked: stored 0.99999 / 0.99804, square roots 0.99814 / 0.99956).
+TEST(BlockSsim, SquareRootDomainScalesInLinearAndWeighsTheDarkSamples) {
+  CpuBackend cpu;
+  CompareUnitConfig roots;
+  roots.domain = CompareDomain::kSquareRoot;
+  const std::vector<float> x = {0.01f, 0.02f, 0.5f, 1.0f, 4.0f, 16.0f};
+  const Window w = MakeWindow({1.0f}, 0, 6, x);
+  SsimCompareUnit scaled(roots, true, true, cpu);
+  std::vector<float> quarter = x;
+  for (float& v : quarter) v /= 4;
+  const SearchResult q = CompareOne(scaled, w, 6, quarter);
+  EXPECT_NEAR(q.bestScale, 4.0, 1e-5);  // float sums of square roots: 1e-5 relative
+  EXPECT_NEAR(q.bestSimilarity, 1.0, 1e-6);
+
+  std::vector<float> dark = x, peak = x;
+  dark[0] = 0.06f;
+  dark[1] = 0.0f;
+  peak[5] = 16.8f;
+  SsimCompareUnit rootsPlain(roots, false, true, cpu), storedPlain(CompareUnitConfig{}, false, true, cpu);
+  EXPECT_LT(CompareOne(rootsPlain, w, 6, dark).bestSimilarity, CompareOne(rootsPlain, w, 6, peak).bestSimilarity);
+  EXPECT_GT(CompareOne(storedPlain, w, 6, dark).bestSimilarity, CompareOne(storedPlain, w, 6, peak).bestSimilarity);
+}
+
 }  // namespace
 }  // namespace btf::compress
