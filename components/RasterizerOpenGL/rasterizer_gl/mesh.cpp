@@ -259,10 +259,10 @@ void ComputeTangents(Mesh& mesh) {
     Vertex& v = mesh.vertices[k];
     const glm::dvec3 n(v.normal);
     glm::dvec3 t = tangents[k] - n * glm::dot(n, tangents[k]);
-    // Not finite where positions far apart overflow their float difference or the (u, v) system is
-    // near singular: the fallback frame is as valid as a direction of no meaning.
-    if (!(glm::length(t) >= 1e-12) || !std::isfinite(glm::length(t))) {
-      // Unused vertex or degenerate mapping: any perpendicular direction keeps the frame valid.
+    const double length = glm::length(t);
+    if (!(length >= 1e-12) || !std::isfinite(length)) {
+      // Unused vertex, degenerate mapping, or not finite (positions far apart overflow their float
+      // difference): any perpendicular direction keeps the frame valid.
       t = std::abs(n.x) < 0.9 ? glm::cross(n, glm::dvec3(1, 0, 0)) : glm::cross(n, glm::dvec3(0, 1, 0));
     }
     t = glm::normalize(t);

@@ -83,7 +83,7 @@ void CandidateIndex::Describe(const float* block, float* descriptor) const {
   std::vector<float> roots;
   if (squareRoot_) {
     roots.resize(n * k);
-    for (std::uint64_t i = 0; i < n * k; ++i) roots[i] = static_cast<float>(SignedSquareRoot(block[i]));
+    for (std::uint64_t i = 0; i < n * k; ++i) roots[i] = SignedSquareRoot(block[i]);
     block = roots.data();
   }
   // Per channel sum and sum of squares in double, one pass (the variance only scales the

@@ -9,8 +9,11 @@ namespace btf::compress {
 CompareRange AutoCompareRange(const mlvq::PipelineLayout& layout, std::uint32_t node) {
   const mlvq::NodeLayout& n = layout.nodes.at(node);
   std::uint32_t transform = BTF_TRANSFORM_IDENTITY;
+  bool hdr = false;  // the input goes through LogLuv
   for (const mlvq::NodeLayout& t : layout.nodes) {
-    if (t.type == mlvq::NodeType::kTransform && n.plane != 0 && t.outputPlane == n.plane) transform = t.transform;
+    if (t.type != mlvq::NodeType::kTransform) continue;
+    if (n.plane != 0 && t.outputPlane == n.plane) transform = t.transform;
+    hdr = hdr || t.transform == BTF_TRANSFORM_LOGLUV;
   }
   // Plane 0 of an HDR input (the levels above its LogLuv transform: linear RGB spanning decades).
   // Compared as stored, a block is judged by its peaks: texels whose darker directions differ
@@ -21,13 +24,7 @@ CompareRange AutoCompareRange(const mlvq::PipelineLayout& layout, std::uint32_t 
   // roots"): +0.45 .. +2.5 dB rendered at the same thresholds (-4 .. +21 % bytes), which turns
   // the PCA's lead at equal bytes into MLVQ's (+0.75 dB at 1:345, +2.7 dB at 1:118). On LDR
   // stone_rough it cost 48 % more bytes for +0.3 dB, so LDR inputs keep the stored values.
-  if (n.plane == 0) {
-    for (const mlvq::NodeLayout& t : layout.nodes) {
-      if (t.type == mlvq::NodeType::kTransform && t.transform == BTF_TRANSFORM_LOGLUV)
-        return {1.0, CompareDomain::kSquareRoot};
-    }
-    return {};
-  }
+  if (n.plane == 0) return hdr ? CompareRange{1.0, CompareDomain::kSquareRoot} : CompareRange{};
   // Identity and YCbCr: values of order 1, unchanged from the thesis. YCbCr's chroma compared as
   // its offset from grey (as u'v' below) was measured and does not pay: stone_rough at the
   // default, range 1: 322,692 B, 39.54 dB against 324,413 B, 39.41 dB; range 0.25: 413,952 B,

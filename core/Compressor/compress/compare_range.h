@@ -19,9 +19,12 @@ inline constexpr double kLogLuvChromaRange = 0.4;
 // float the tempBTF holds); above it SSIM is a relative measure (constants negligible).
 inline constexpr double kLinearLuminanceRange = 0x1p-24;
 
-// The value CompareDomain::kSquareRoot compares of a linear one (the compare unit and the
-// candidate index must agree on it).
-inline double SignedSquareRoot(double v) { return v < 0 ? -std::sqrt(-v) : std::sqrt(v); }
+// The value CompareDomain::kSquareRoot compares of a linear one (the compare unit's input side in
+// double, its candidates and the candidate index in float: one definition so that they agree).
+template <typename T>
+T SignedSquareRoot(T v) {
+  return std::copysign(std::sqrt(std::abs(v)), v);
+}
 
 struct CompareRange {
   double range = 1.0;

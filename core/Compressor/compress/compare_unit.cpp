@@ -227,8 +227,8 @@ void SsimCompareUnit::CompareCandidates(const PreparedBlocks& preparedBlocks, st
   const std::uint32_t e = prepared.elements;
   if (domain_ != CompareDomain::kStored) {
     // The candidates in the domain Prepare put the input in (channel fastest), read from where
-    // they lie. Square roots in float: the same values as SignedSquareRoot (a square root rounded
-    // once to float), without the per-value domain dispatch of Compared (P4 converts 16 rows of
+    // they lie. Square roots in float (a square root rounded once, as the index takes them),
+    // without the per-value domain dispatch of Compared (P4 converts 16 rows of
     // 40,656 values per task). Rows given in place stay rows (pointers into the converted copy), so
     // the index's few nearest rows keep the C++ path, as in the stored domain (opencl_backend.cpp).
     domainCandidates_.resize(std::size_t{count} * e);
@@ -236,7 +236,7 @@ void SsimCompareUnit::CompareCandidates(const PreparedBlocks& preparedBlocks, st
       const float* y = rows.empty() ? candidates.data() + std::size_t{m} * e : rows[m];
       float* out = domainCandidates_.data() + std::size_t{m} * e;
       if (domain_ == CompareDomain::kSquareRoot) {
-        for (std::uint32_t i = 0; i < e; ++i) out[i] = std::copysign(std::sqrt(std::abs(y[i])), y[i]);
+        for (std::uint32_t i = 0; i < e; ++i) out[i] = SignedSquareRoot(y[i]);
       } else {
         for (std::uint32_t i = 0; i < e; ++i)
           out[i] = static_cast<float>(Compared(y[i], domain_, prepared.channelFirst + i % prepared.channelCount));
