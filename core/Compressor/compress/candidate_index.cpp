@@ -3,6 +3,7 @@
 #include "compress/candidate_index.h"
 
 #include "compress/compare_range.h"
+#include "compress/vector_types.h"
 
 #include "btfcut/errors.h"
 #include "btfcut/util/thread_pool.h"
@@ -34,6 +35,33 @@ unsigned int RebuildSeed(std::uint64_t seed, std::uint64_t row) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return static_cast<unsigned int>((z ^ (z >> 31)) & 0x7fffffffu);
+}
+
+// out[d] += p_i[d] u_i over elements [begin, end) in element order, u_i = a[c] x_i + b[c] (c the
+// element's channel), p_i the element's row of the projection. The default 32 dimensions stay in
+// four vector registers for the whole chunk (the general loop stored them back per element,
+// unsure whether `out` aliases the projection); the same products and sums in the same order, so
+// the descriptor is the same bits either way (vector_types.h).
+BTFCUT_AVX2_CLONES void ProjectChunk(const float* block, const float* projection, const float* a, const float* b,
+                                     std::uint32_t channels, std::uint64_t begin, std::uint64_t end, std::uint32_t dims,
+                                     float* out) {
+  auto c = static_cast<std::uint32_t>(begin % channels);
+  if (dims == 32) {
+    Float8 sum[4];
+    for (std::uint32_t q = 0; q < 4; ++q) sum[q] = LoadFloat8(out + 8 * q);
+    for (std::uint64_t i = begin; i < end; ++i, c = c + 1 == channels ? 0 : c + 1) {
+      const float u = a[c] * block[i] + b[c];
+      const float* p = projection + i * 32;
+      for (std::uint32_t q = 0; q < 4; ++q) sum[q] += LoadFloat8(p + 8 * q) * u;
+    }
+    for (std::uint32_t q = 0; q < 4; ++q) StoreFloat8(sum[q], out + 8 * q);
+    return;
+  }
+  for (std::uint64_t i = begin; i < end; ++i, c = c + 1 == channels ? 0 : c + 1) {
+    const float u = a[c] * block[i] + b[c];
+    const float* p = projection + i * dims;
+    for (std::uint32_t d = 0; d < dims; ++d) out[d] += p[d] * u;
+  }
 }
 
 }  // namespace
@@ -129,14 +157,9 @@ void CandidateIndex::Describe(const float* block, float* descriptor) const {
   std::vector<float> partial(chunks * structureDims, 0.0f);
   const auto project = [&](std::size_t first, std::size_t last) {
     for (std::size_t chunk = first; chunk < last; ++chunk) {
-      float* out = &partial[chunk * structureDims];
-      const std::uint64_t end = std::min(elements, (chunk + 1) * kProjectionChunk);
-      std::uint32_t c = static_cast<std::uint32_t>((chunk * kProjectionChunk) % k);
-      for (std::uint64_t i = chunk * kProjectionChunk; i < end; ++i, c = c + 1 == k ? 0 : c + 1) {
-        const float u = a[c] * block[i] + b[c];
-        const float* p = &projection_[i * structureDims];
-        for (std::uint32_t d = 0; d < structureDims; ++d) out[d] += p[d] * u;
-      }
+      const std::uint64_t begin = chunk * kProjectionChunk, end = std::min(elements, begin + kProjectionChunk);
+      ProjectChunk(block, projection_.data(), a.data(), b.data(), k, begin, end, structureDims,
+                   &partial[chunk * structureDims]);
     }
   };
   if (chunks >= 4) {

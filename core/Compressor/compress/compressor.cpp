@@ -12,6 +12,7 @@
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/log.h"
 #include "btfcut/mlvq/reference_decoder.h"
+#include "btfcut/util/memory.h"
 #include "compress/cells.h"
 #include "compress/comparison_images.h"
 #include "compress/leaf_refinement.h"
@@ -52,8 +53,9 @@ struct QualitySums {
 
 // `code` is the material's view (format::SelectMaterial) of the file at `codePath`. The texels in
 // kTexelGroups groups on the process's threads, the groups' sums added in order.
-QualitySums MeasureQuality(const format::CodeBtf& code, const std::string& codePath, format::OnionBtfReader& onion) {
-  SharedTexelReader reader(onion);
+QualitySums MeasureQuality(const format::CodeBtf& code, const std::string& codePath, format::OnionBtfReader& onion,
+                           HeldTexels* held) {
+  SharedTexelReader reader(onion, held);
   const auto& header = reader.Header();
   const std::uint64_t perTexel = header.ValuesPerTexel();
   const std::uint32_t channels = header.material.Channels();
@@ -120,7 +122,8 @@ RefinementResult Refine(const Pipeline& pipeline, std::vector<MaterialInput>& in
   std::vector<mlvq::Codebook> roots;
   for (std::size_t m = 0; m < inputs.size(); ++m) roots.push_back(root.MaterialCodebook(m));
   std::vector<RefinementInput> sources;
-  for (std::size_t m = 0; m < inputs.size(); ++m) sources.push_back({&roots[m], inputs[m].reader.get()});
+  for (std::size_t m = 0; m < inputs.size(); ++m)
+    sources.push_back({&roots[m], inputs[m].reader.get(), inputs[m].held.get()});
   std::vector<const mlvq::Codebook*> books;
   for (std::uint32_t i = 0; i < pipeline.NodeCount(); ++i) books.push_back(pipeline.GetNode(i).GetCodebook());
   RefinementResult r = RefineCodebooks(pipeline.Layout(), pipeline.Counts(), sources, books, mode);
@@ -192,6 +195,28 @@ void ReportStages(cli::Report* report, const CompressionResult& result, const Pi
   report->Set("modifiers", ModifierUseJson(pipeline));
 }
 
+// The passes after the search read the decoded inputs from memory when they fit in half the memory
+// budget beside what is resident now (reading the file again is the fallback, e.g. 256 x 256 under
+// 8 GiB); the values are the same either way, so is the codeBTF.
+void HoldInputs(const CompressorConfig& config, std::vector<MaterialInput>& inputs, cli::Report* report) {
+  const std::uint64_t budget = config.memoryBudget.value_or(DefaultMemoryBudget());
+  std::uint64_t bytes = 0;
+  for (const MaterialInput& in : inputs) bytes += in.Header().material.TexelCount() * in.Header().ValuesPerTexel() * 4;
+  const std::uint64_t resident = util::CurrentRssBytes();
+  const bool fits = config.holdInput && (budget == 0 || (bytes <= budget / 2 && resident + bytes <= budget / 20 * 17));
+  if (fits) {
+    for (MaterialInput& in : inputs)
+      in.held = std::make_unique<HeldTexels>(in.Header().material.TexelCount(), in.Header().ValuesPerTexel());
+  }
+  log::Info("the passes after the search {} ({:.2f} GiB decoded; budget {:.2f} GiB, {:.2f} GiB resident)",
+            fits               ? "keep the decoded input in memory"
+            : config.holdInput ? "read the input file each time"
+                               : "read the input file each time (<Memory holdInput=\"off\">)",
+            static_cast<double>(bytes) / (1ull << 30), static_cast<double>(budget) / (1ull << 30),
+            static_cast<double>(resident) / (1ull << 30));
+  if (report) report->Set("memory.input_held_bytes", fits ? bytes : 0);
+}
+
 // From the compressed codebooks to the written codeBTF (a whole run, or merged shards): the
 // refinement, postprocessing, the file, its decoded quality and the report.
 void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vector<MaterialInput>& inputs,
@@ -206,8 +231,9 @@ void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vecto
   result.rawBasis =
       raws[0].basis +
       (inputs.size() > 1 ? fmt::format(" (material 0; summed over the {} materials)", inputs.size()) : "");
-  const auto refineStart = std::chrono::steady_clock::now();
   const bool refining = config.codeBtf.refine != RefineMode::kOff;
+  if (refining || config.measureQuality) HoldInputs(config, inputs, report);
+  const auto refineStart = std::chrono::steady_clock::now();
   RefinementResult refined = refining ? Refine(pipeline, inputs, config.codeBtf.refine) : RefinementResult{};
   if (report && refining) {
     report->AddPhaseSeconds("refinement",
@@ -236,7 +262,8 @@ void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vecto
     const auto qualityStart = std::chrono::steady_clock::now();
     QualitySums all;
     for (std::size_t m = 0; m < inputs.size(); ++m) {
-      const QualitySums q = MeasureQuality(format::SelectMaterial(code, m), config.output, *inputs[m].reader);
+      const QualitySums q =
+          MeasureQuality(format::SelectMaterial(code, m), config.output, *inputs[m].reader, inputs[m].held.get());
       MaterialResult& r = result.materials[m];
       q.Into(r.rmse, r.relativeRmse, r.meanSsim);
       if (inputs.size() > 1) {
@@ -253,6 +280,7 @@ void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vecto
         std::chrono::duration<double>(std::chrono::steady_clock::now() - qualityStart).count(), result.meanSsim,
         result.rmse, result.relativeRmse);
   }
+  for (MaterialInput& in : inputs) in.held.reset();
   // Written last: the quality pass reads the input once more, and an input that fails it (cut short
   // by another program meanwhile) must not leave a codeBTF behind an error.
   const auto writeStart = std::chrono::steady_clock::now();

@@ -260,7 +260,9 @@ CompressorConfig ReadCompressorConfig(const config::Node& element, const std::ve
   c.pipeline = ReadPipelineConfig(element.RequiredChild("Pipeline"));
   c.stages = ReadStagesConfig(element.RequiredChild("Stages"));
   if (const config::Node memory = element.Child("Memory")) {
-    c.memoryBudget = memory.GetInRange<config::ByteSize>("budget", {0}, {1ull << 50}, {0}).bytes;
+    if (memory.Has("budget"))
+      c.memoryBudget = memory.GetInRange<config::ByteSize>("budget", {0}, {1ull << 50}, {0}).bytes;
+    c.holdInput = memory.GetEnum<bool>("holdInput", {{"auto", true}, {"off", false}}, true);
   }
   if (const config::Node wm = element.Child("WindowManager")) {
     if (const config::Node w = wm.Child("Window")) {

@@ -4,6 +4,8 @@
 // in double on the process's threads); the kernel keeps two float passes, agreeing to rounding.
 #include "compress/backend.h"
 
+#include "compress/vector_types.h"
+
 #include "btfcut/errors.h"
 #include "btfcut/util/thread_pool.h"
 #include "common/color_transforms.h"
@@ -15,6 +17,69 @@
 
 namespace btf::compress {
 namespace {
+
+// The per-channel sums of y, y^2 and x y over `elements` values (channel fastest, k channels) in
+// double, into sums[0..3k). With kChannels known, each channel's sums run in four partial sums
+// (element i into lane i mod 4k, kChannels vectors of four), folded in lane order: independent
+// chains in vector registers, where one sum per channel waited on each add's latency (a third of
+// the search's time). The order is fixed, so the result depends on neither threads nor target.
+template <std::uint32_t kChannels>
+[[gnu::always_inline]] inline void ChannelMoments(const float* y, const float* x, std::uint32_t elements,
+                                                  std::uint32_t channels, double* sums) {
+  const std::uint32_t k = kChannels ? kChannels : channels;
+  double* sy = sums;
+  double* syy = sums + k;
+  double* sxy = sums + 2 * k;
+  std::fill_n(sums, 3 * k, 0.0);
+  if constexpr (kChannels == 0) {
+    for (std::uint32_t i = 0; i < elements; i += k) {
+      for (std::uint32_t c = 0; c < k; ++c) {
+        const double v = y[i + c];
+        sy[c] += v;
+        syy[c] += v * v;
+        sxy[c] += static_cast<double>(x[i + c]) * v;
+      }
+    }
+  } else {
+    constexpr std::uint32_t kPeriod = 4 * kChannels;
+    Double4 ay[kChannels] = {}, ayy[kChannels] = {}, axy[kChannels] = {};
+    const std::uint32_t whole = elements - elements % kPeriod;
+    for (std::uint32_t i = 0; i < whole; i += kPeriod) {
+      for (std::uint32_t q = 0; q < kChannels; ++q) {
+        const Double4 v = LoadDouble4(y + i + 4 * q);
+        ay[q] += v;
+        ayy[q] += v * v;
+        axy[q] += LoadDouble4(x + i + 4 * q) * v;
+      }
+    }
+    double lane[3][kPeriod];
+    for (std::uint32_t q = 0; q < kChannels; ++q) {
+      for (std::uint32_t j = 0; j < 4; ++j) {
+        lane[0][4 * q + j] = ay[q][j];
+        lane[1][4 * q + j] = ayy[q][j];
+        lane[2][4 * q + j] = axy[q][j];
+      }
+    }
+    for (std::uint32_t i = whole, j = 0; i < elements; ++i, ++j) {  // the last samples (whole ones)
+      const double v = y[i];
+      lane[0][j] += v;
+      lane[1][j] += v * v;
+      lane[2][j] += static_cast<double>(x[i]) * v;
+    }
+    for (std::uint32_t j = 0; j < kPeriod; ++j) {
+      sy[j % kChannels] += lane[0][j];
+      syy[j % kChannels] += lane[1][j];
+      sxy[j % kChannels] += lane[2][j];
+    }
+  }
+}
+
+// ChannelMoments with the channel count fixed, built for AVX2 too (vector_types.h: the same bits).
+template <std::uint32_t kChannels>
+BTFCUT_AVX2_CLONES void ChannelMomentsOf(const float* y, const float* x, std::uint32_t elements, std::uint32_t channels,
+                                         double* sums) {
+  ChannelMoments<kChannels>(y, x, elements, channels, sums);
+}
 
 // Block SSIM of one pair (task, candidate m) in one pass over the candidate: per channel the sums
 // of y, y^2 and x_c y in double (the kernel's float needs two passes: one-pass float moments
@@ -32,19 +97,10 @@ void ComparePair(const CompareInput& in, std::uint32_t task, std::uint32_t m, st
   const std::uint32_t e = in.elements, samples = e / k;
   const float* xc = in.centre.data() + std::uint64_t{task} * e;
   const float* bs = in.blockStats.data() + std::uint64_t{task} * k * 2;
-  const float* y = in.Candidate(m);
-  std::fill_n(sums, 3 * k, 0.0);
-  double* sy = sums;
-  double* syy = sums + k;
-  double* sxy = sums + 2 * k;
-  for (std::uint32_t s = 0; s < samples; ++s) {
-    for (std::uint32_t c = 0; c < k; ++c) {
-      const double v = y[s * k + c], x = xc[s * k + c];
-      sy[c] += v;
-      syy[c] += v * v;
-      sxy[c] += x * v;
-    }
-  }
+  ChannelMomentsOf<kChannels>(in.Candidate(m), xc, e, k, sums);
+  const double* sy = sums;
+  const double* syy = sums + k;
+  const double* sxy = sums + 2 * k;
   float f = 1.0f;
   if (in.scaling) {
     double all = 0;
@@ -74,7 +130,7 @@ std::vector<double> CentreSums(const CompareInput& in) {
     const float* xc = in.centre.data() + std::uint64_t{task} * in.elements;
     double* sx = &sums[std::size_t{task} * k];
     for (std::uint32_t s = 0; s < samples; ++s) {
-      for (std::uint32_t c = 0; c < k; ++c) sx[c] += xc[s * k + c];
+      for (std::uint32_t c = 0; c < k; ++c) sx[c] += static_cast<double>(xc[s * k + c]);
     }
   }
   return sums;

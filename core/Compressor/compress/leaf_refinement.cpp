@@ -43,6 +43,13 @@ class Walker {
       targets_[n.plane].resize(samples * n.planeChannels);
       decoded_[n.plane].resize(samples * n.planeChannels);
     }
+    // Targets are read by the leaves in the leaf step and by the scaled node in a scale step, so a
+    // transform above neither need not carry them down (e.g. YCbCr below M in M's, P3's and P4's
+    // steps); decoded blocks only by the scaled node, so nothing outside its subtree is decoded
+    // (nothing at all in the leaf step). Together about half of the refinement's work.
+    wantsTargets_.assign(layout.nodes.size(), leaves_);
+    wantsDecoded_.assign(layout.nodes.size(), 0);
+    if (!leaves_) Mark(0, false);
   }
 
   // The input texel ([sample][channel] of plane 0) and its root token (row `texel` of root `book`).
@@ -54,8 +61,19 @@ class Walker {
   double objective = 0;  // sum of w (t - g v)^2 over the leaves (leaf step)
 
  private:
+  // Marks the scaled node and its ancestors as wanting targets, it and its descendants as wanting
+  // decoded blocks; returns whether `index` is the scaled node or an ancestor of it.
+  bool Mark(std::uint32_t index, bool belowScaled) {
+    const bool scaled = index == scaled_;
+    wantsDecoded_[index] = belowScaled || scaled;
+    bool wants = scaled;
+    for (const std::uint32_t child : layout_.nodes[index].children) wants = Mark(child, belowScaled || scaled) || wants;
+    wantsTargets_[index] = wants;
+    return wants;
+  }
   void Walk(std::uint32_t index, std::span<const std::uint32_t> token, Holder holder, std::uint64_t offset, double gain,
             double weight) {
+    if (!wantsTargets_[index] && !wantsDecoded_[index]) return;  // a branch this step does not read
     const mlvq::NodeLayout& node = layout_.nodes[index];
     const double scale = node.scaling ? static_cast<double>(mlvq::WordToFloat(token[1])) : 1.0;
     switch (node.type) {
@@ -93,11 +111,12 @@ class Walker {
         return;
       }
       case mlvq::NodeType::kTransform:
-        TransformBlock(node, token, holder, offset, gain, weight);
+        TransformBlock(index, node, token, holder, offset, gain, weight);
         return;
     }
     // The node's block is decoded (its own scale not yet applied): the scale step's sums, then
     // the scale as the decoder applies it.
+    if (!wantsDecoded_[index]) return;
     const std::uint64_t block = mlvq::BlockSamples(counts_, node.depth);
     std::vector<float>& plane = decoded_[node.plane];
     if (!leaves_ && index == scaled_ && node.scaling && weight != 0.0 && gain != 0.0) {
@@ -114,23 +133,30 @@ class Walker {
       sums.numerator[holder.at + 1] += weight * gain * td;
       sums.denominator[holder.at + 1] += weight * gain * gain * dd;
     }
-    if (node.scaling) {
-      for (std::uint64_t s = offset; s < offset + block; ++s) {
-        for (std::uint32_t c = 0; c < node.channelCount; ++c)
-          plane[s * node.planeChannels + node.channelFirst + c] *= static_cast<float>(scale);
-      }
+    if (!node.scaling) return;
+    const auto factor = static_cast<float>(scale);
+    if (node.channelFirst == 0 && node.channelCount == node.planeChannels) {
+      // The whole plane's samples back to back: one loop the compiler vectorises (a loop per
+      // sample over three channels was a fifth of the refinement).
+      float* from = plane.data() + offset * node.planeChannels;
+      for (float* v = from; v != from + block * node.planeChannels; ++v) *v *= factor;
+      return;
+    }
+    for (std::uint64_t s = offset; s < offset + block; ++s) {
+      for (std::uint32_t c = 0; c < node.channelCount; ++c)
+        plane[s * node.planeChannels + node.channelFirst + c] *= factor;
     }
   }
 
-  void TransformBlock(const mlvq::NodeLayout& node, std::span<const std::uint32_t> token, Holder holder,
-                      std::uint64_t offset, double gain, double weight) {
+  void TransformBlock(std::uint32_t index, const mlvq::NodeLayout& node, std::span<const std::uint32_t> token,
+                      Holder holder, std::uint64_t offset, double gain, double weight) {
     // The child's target: the forward transform of what this block must decode to before the
     // gain above is applied. A zero gain decodes to black whatever the child holds: weight 0.
     const std::uint64_t block = mlvq::BlockSamples(counts_, node.depth);
     const bool linear = node.transform != BTF_TRANSFORM_LOGLUV;
     if (!linear && leaves_) return;  // nothing below LogLuv is refined (see below)
     const double inverseGain = gain != 0.0 ? 1.0 / gain : 0.0;
-    for (std::uint64_t s = offset; s < offset + block; ++s) {
+    for (std::uint64_t s = offset; wantsTargets_[node.children[0]] && s < offset + block; ++s) {
       const float* in = &targets_[node.plane][s * node.planeChannels + node.channelFirst];
       float* out = &targets_[node.outputPlane][s * node.outputChannels];
       Forward(node, in, inverseGain, out);
@@ -142,7 +168,7 @@ class Walker {
     // them: weight 0.
     const double below = gain == 0.0 || !linear ? 0.0 : weight * gain * gain;
     Walk(node.children[0], token, holder, offset, 1.0, below);
-    if (leaves_) return;  // nothing above a leaf step reads decoded blocks
+    if (!wantsDecoded_[index]) return;  // nothing above reads this block (always so in the leaf step)
     for (std::uint64_t s = offset; s < offset + block; ++s) {
       float* target = &decoded_[node.plane][s * node.planeChannels + node.channelFirst];
       const float* in = &decoded_[node.outputPlane][s * node.outputChannels];
@@ -179,7 +205,7 @@ class Walker {
     const mlvq::Codebook& book = *books_[index];
     const auto values = book.Row(row);
     std::vector<float>& plane = decoded_[node.plane];
-    for (std::uint64_t s = 0; s < block; ++s) {
+    for (std::uint64_t s = 0; wantsDecoded_[index] && s < block; ++s) {
       for (std::uint32_t c = 0; c < node.channelCount; ++c)
         plane[(offset + s) * node.planeChannels + node.channelFirst + c] =
             mlvq::WordToFloat(values[s * node.channelCount + c]);
@@ -207,6 +233,8 @@ class Walker {
   std::vector<Sums>& sums_;
   std::vector<std::vector<float>> targets_;  // per plane: what the texel must decode to there
   std::vector<std::vector<float>> decoded_;  // per plane: what it decodes to
+  std::vector<char> wantsTargets_;           // per node: whether it or a node below it reads targets
+  std::vector<char> wantsDecoded_;           // per node: whether its decoded block is read
 };
 
 // The fields of a holder's rows: a node's entry, or for a root the token of the root's child.
@@ -249,7 +277,7 @@ std::vector<Sums> Accumulate(const mlvq::PipelineLayout& layout, const std::uint
   std::vector<double> groupObjective(kTexelGroups, 0.0);
   for (std::size_t m = 0; m < inputs.size(); ++m) {
     const RefinementInput& in = inputs[m];
-    SharedTexelReader reader(*in.reader);
+    SharedTexelReader reader(*in.reader, in.held);
     const std::uint64_t texels = reader.Header().material.TexelCount();
     if (in.root->Rows() != texels) throw InternalError("RefineCodebooks: one root token per texel");
     const auto root = static_cast<std::uint32_t>(layout.nodes.size() + m);

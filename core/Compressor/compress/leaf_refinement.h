@@ -16,10 +16,13 @@
 
 namespace btf::compress {
 
+class HeldTexels;
+
 // One material of the set: its root codebook (one token per texel) and its input.
 struct RefinementInput {
   const mlvq::Codebook* root = nullptr;
   format::OnionBtfReader* reader = nullptr;
+  HeldTexels* held = nullptr;  // the decoded texels in memory (texel_groups.h), or null: the file
 };
 
 struct RefinementStep {

@@ -4,6 +4,7 @@
 
 #include "btfcut/formats/onion_btf.h"
 #include "compress/compressor_config.h"
+#include "compress/texel_groups.h"
 
 #include <memory>
 #include <string>
@@ -15,6 +16,8 @@ struct MaterialInput {
   std::string path;
   std::string name;  // in the codeBTF: the config's name, else the onionBTF's material name
   std::unique_ptr<format::OnionBtfReader> reader;
+  // The decoded texels for the passes after the search, when they fit the memory budget (Finish).
+  std::unique_ptr<HeldTexels> held;
   const format::OnionBtfHeader& Header() const { return reader->Header(); }
 };
 

@@ -96,7 +96,8 @@ const std::vector<std::string_view>& ResumeFreeSettings() {
                                                       "Compressor/Materials/Material@file",
                                                       "Compressor/ComparisonImages@directory",
                                                       "Compressor/WindowManager/Cache@size",
-                                                      "Compressor/Memory@budget"};
+                                                      "Compressor/Memory@budget",
+                                                      "Compressor/Memory@holdInput"};
   return kFree;
 }
 

@@ -10,6 +10,7 @@
 #include <functional>
 #include <mutex>
 #include <span>
+#include <vector>
 
 namespace btf::compress {
 
@@ -27,17 +28,40 @@ TexelRange TexelGroup(std::uint64_t texels, std::size_t group);
 // a body sets up its scratch (decoders, walkers) once for its groups.
 void ForTexelGroups(const std::function<void(std::size_t firstGroup, std::size_t lastGroup)>& body);
 
+// The decoded input held in memory for the passes after the search (five refinement steps and
+// the two quality passes each read, verified, decoded and checked the whole file: a fifth of a
+// 64 x 64 run). The first pass fills it as it reads; later passes read it instead of the file.
+// Each texel is written by the one group that owns it, so the groups need no lock.
+class HeldTexels {
+ public:
+  HeldTexels(std::uint64_t texels, std::uint64_t perTexel);
+  std::uint64_t Bytes() const { return values_.size() * sizeof(float); }
+  // Whether texels [first, last) are all held.
+  bool Holds(std::uint64_t first, std::uint64_t last) const;
+  std::span<const float> Texels(std::uint64_t first, std::uint64_t last) const;
+  // Keeps texels first.. (values: whole texels).
+  void Keep(std::uint64_t first, std::span<const float> values);
+
+ private:
+  std::uint64_t perTexel_;
+  std::vector<float> values_;
+  std::vector<std::uint8_t> held_;  // per texel
+};
+
 // An onionBTF reader the groups share. Visit reads a whole checksummed block (texel_file.h) per
 // turn, one group at a time; its checksum, decoding and finite check run on the group's thread.
+// With `held`, texels held there are not read again and texels read are kept there.
 class SharedTexelReader {
  public:
-  explicit SharedTexelReader(format::OnionBtfReader& reader) : reader_(reader) {}
+  explicit SharedTexelReader(format::OnionBtfReader& reader, HeldTexels* held = nullptr)
+      : reader_(reader), held_(held) {}
   const format::OnionBtfHeader& Header() const { return reader_.Header(); }
   // visit(texel, values) for every texel of `range` in order.
   void Visit(TexelRange range, const std::function<void(std::uint64_t texel, std::span<const float> values)>& visit);
 
  private:
   format::OnionBtfReader& reader_;
+  HeldTexels* held_;
   std::mutex mutex_;
 };
 

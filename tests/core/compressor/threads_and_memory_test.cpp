@@ -11,11 +11,13 @@
 #include "support/temp_dir.h"
 #include "test_data.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <numeric>
 #include <stdexcept>
 #include <thread>
@@ -112,6 +114,39 @@ TEST(MemoryBudget, BelowWhatMustStayResidentTheRunStopsNamingTheBudget) {
                     dir.Path().string());
   EXPECT_NE(bad.exitCode, 0);
   EXPECT_NE(bad.err.find("--memory-budget"), std::string::npos) << bad.err;
+}
+
+TEST(MemoryBudget, TheInputHeldInMemoryGivesTheSameCodeBtfAsReadFromTheFile) {
+  // The refinement's five passes and the quality pass read the decoded input from memory when it
+  // fits the budget (<Memory holdInput="auto">, the default), or the file each time ("off"): the
+  // same values, so the same bytes and figures; the report says which happened.
+  test::TempDir dir;
+  const std::string input = dir.File("in.onionBTF");
+  test::WriteSyntheticOnion(input, 12, 12, kCounts);
+  struct Run {
+    std::string bytes;
+    nlohmann::json report;
+  };
+  const auto run = [&](const std::string& name, const std::string& memory) {
+    const std::string config = dir.File(name + ".xml"), output = dir.File(name + ".codeBTF");
+    std::ofstream(config) << "<BTFCut version=\"1.0\"><Compressor><OnionBTF><Source>BTFCUT_ARG1</Source></OnionBTF>"
+                          << "<Compute backend=\"cpu\"/>" << memory << IndexedBody() << "</Compressor></BTFCut>\n";
+    const test::ToolResult r = test::RunTool(
+        "compressor",
+        fmt::format("'{}' '{}' '{}' --quiet --report '{}'", config, input, output, dir.File(name + ".json")),
+        dir.Path().string());
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return Run{test::Slurp(output), nlohmann::json::parse(test::Slurp(dir.File(name + ".json")))};
+  };
+  const Run held = run("held", "");
+  const Run file = run("file", "<Memory holdInput=\"off\"/>");
+  const std::uint64_t inputBytes = 12ull * 12 * 6 * 8 * 9 * 9 * 3 * sizeof(float);
+  EXPECT_EQ(held.report["memory"]["input_held_bytes"].get<std::uint64_t>(), inputBytes);
+  EXPECT_EQ(file.report["memory"]["input_held_bytes"].get<std::uint64_t>(), 0u);
+  ASSERT_GT(held.bytes.size(), 1000u);
+  EXPECT_TRUE(held.bytes == file.bytes);
+  EXPECT_EQ(held.report["quality"]["mean_ssim"], file.report["quality"]["mean_ssim"]);
+  EXPECT_EQ(held.report["quality"]["relative_rmse"], file.report["quality"]["relative_rmse"]);
 }
 
 TEST(ThreadPool, EveryIndexOnceAndTheFirstExceptionRethrown) {
