@@ -8,3 +8,6 @@ set(BTFCUT_INSTALL_DATADIR share/btfcut)
 set(BTFCUT_INSTALL_CMAKEDIR ${BTFCUT_INSTALL_LIBDIR}/cmake/btfcut)
 file(RELATIVE_PATH BTFCUT_DATA_DIR_FROM_BIN /prefix/${BTFCUT_INSTALL_BINDIR} /prefix/${BTFCUT_INSTALL_DATADIR})
 file(RELATIVE_PATH BTFCUT_LIB_DIR_FROM_BIN /prefix/${BTFCUT_INSTALL_BINDIR} /prefix/${BTFCUT_INSTALL_LIBDIR})
+# Modules loaded at run time (libbtfcut_images.so): lib/btfcut, the same relative to bin/ as
+# build/lib/btfcut is to build/bin.
+file(RELATIVE_PATH BTFCUT_MODULE_DIR_FROM_BIN /prefix/${BTFCUT_INSTALL_BINDIR} /prefix/${BTFCUT_INSTALL_LIBDIR}/btfcut)

@@ -39,13 +39,15 @@ target_include_directories(btfcut_common PUBLIC
   $<BUILD_INTERFACE:${BTFCUT_DATA_DIR}/OpenCL>)
 target_compile_definitions(btfcut_common PUBLIC
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS
-  PRIVATE BTFCUT_SOURCE_DATA_DIR="${BTFCUT_DATA_DIR}" BTFCUT_DATA_DIR_FROM_BIN="${BTFCUT_DATA_DIR_FROM_BIN}")
+  PRIVATE BTFCUT_SOURCE_DATA_DIR="${BTFCUT_DATA_DIR}" BTFCUT_DATA_DIR_FROM_BIN="${BTFCUT_DATA_DIR_FROM_BIN}"
+          BTFCUT_MODULE_DIR_FROM_BIN="${BTFCUT_MODULE_DIR_FROM_BIN}"
+          BTFCUT_BUILD_MODULE_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/btfcut")
 # opencl/source_loader.cpp needs btf::embedded::OpenclSources() from one of the two kernel sets,
 # chosen by the binary being linked (the head target): the Evaluator sets BTFCUT_EVALUATOR_KERNELS.
 # Listed as common's dependency so the linker sees the set after common's archive.
 target_link_libraries(btfcut_common
   PUBLIC fmt::fmt OpenCL::OpenCL pugixml::pugixml nlohmann_json::nlohmann_json CLI11::CLI11
-         ZLIB::ZLIB Threads::Threads glm::glm
+         ZLIB::ZLIB Threads::Threads glm::glm ${CMAKE_DL_LIBS}
          $<IF:$<BOOL:$<TARGET_PROPERTY:BTFCUT_EVALUATOR_KERNELS>>,btfcut_evaluator_kernels,btfcut_kernels>
   PRIVATE Imath::Imath btfcut_warnings)
 btfcut_add_revision(TARGET btfcut_common)  # btf::Version(), btf::GitRevision() (btfcut/version.h)
@@ -80,6 +82,15 @@ file(GLOB_RECURSE imageio_sources CONFIGURE_DEPENDS ${src}/image/*.cpp)
 add_library(btfcut_imageio STATIC ${imageio_sources})
 add_library(btfcut::imageio ALIAS btfcut_imageio)
 target_link_libraries(btfcut_imageio PUBLIC btfcut_common PkgConfig::OpenImageIO PRIVATE btfcut_warnings)
+
+# libbtfcut_images.so (btfcut/io/image_module.h): image::Write for the tools that load OpenImageIO
+# only when they write an image. In lib/btfcut of the build tree and of the install prefix, so
+# <exe dir>/../lib/btfcut finds it from build/bin, build/tests and an installed bin/ alike.
+add_library(btfcut_images MODULE ${CMAKE_CURRENT_SOURCE_DIR}/image_module/image_module.cpp)
+target_link_libraries(btfcut_images PRIVATE btfcut_imageio btfcut_warnings)
+set_target_properties(btfcut_images PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/btfcut
+                                               CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+install(TARGETS btfcut_images LIBRARY DESTINATION ${BTFCUT_INSTALL_LIBDIR}/btfcut COMPONENT tools)
 
 add_library(btfcut_tools INTERFACE)
 add_library(btfcut::tools ALIAS btfcut_tools)

@@ -9,7 +9,10 @@ target_compile_definitions(btfcut_compressor PRIVATE BTFCUT_VERSION="${PROJECT_V
 find_package(flann REQUIRED)  # libflann-dev: the candidate index (compress/candidate_index.h)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)  # FLANN's C++ headers include lz4.h
-target_link_libraries(btfcut_compressor PUBLIC btfcut::tools PRIVATE btfcut::imageio flann::flann_cpp PkgConfig::LZ4 btfcut_warnings)
+# Comparison images go through libbtfcut_images.so (btfcut/io/image_module.h): OpenImageIO is
+# loaded only by runs that write them, not at every start (a quarter of a second).
+target_link_libraries(btfcut_compressor PUBLIC btfcut::tools PRIVATE flann::flann_cpp PkgConfig::LZ4 btfcut_warnings)
+add_dependencies(btfcut_compressor btfcut_images)
 
 add_executable(compressor main.cpp)
 target_link_libraries(compressor PRIVATE btfcut::compressor btfcut_warnings)

@@ -8,7 +8,8 @@ file(MAKE_DIRECTORY ${work})
 set(data ${prefix}/${DATA_DIR})
 set(bin ${prefix}/${BIN_DIR})
 
-# run(<what> COMMAND ...): fails the test with the command's output; leaves stdout in `out`.
+# run(<what> COMMAND ...): fails the test with the command's output; leaves stdout in `out`, stderr
+# in `err`.
 function(run what)
   execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=BTFCUT_DATA_DIR BTFCUT_TEMP_DIR=${work}/temp
                           POCL_CACHE_DIR=${BUILD_DIR}/pocl-cache ${ARGN}
@@ -17,6 +18,7 @@ function(run what)
     message(FATAL_ERROR "${what} failed (${rc}): ${ARGN}\n${stdout}\n${stderr}")
   endif()
   set(out "${stdout}" PARENT_SCOPE)
+  set(err "${stderr}" PARENT_SCOPE)
 endfunction()
 function(expect_exists path)
   if(NOT EXISTS ${path})
@@ -76,6 +78,19 @@ run("synthesizer" ${bin}/synthesizer default_4x4.xml raw ${common})
 run("preprocessor" ${bin}/preprocessor ${data}/configs/preprocess_ubo2003.xml raw default.tempBTF ${common})
 run("resampler" ${bin}/resampler ${data}/configs/resample.xml default.tempBTF default.onionBTF ${common})
 run("compressor" ${bin}/compressor compress.xml default.onionBTF default.codeBTF ${common})
+# Comparison images load the image module from the prefix's lib/btfcut (not the build tree's).
+file(READ ${data}/configs/compress.xml images)
+string(REPLACE "src=\"" "src=\"${data}/configs/" images "${images}")
+string(REPLACE "</Compressor>" "<ComparisonImages directory=\"${work}/images\" texels=\"0\"/></Compressor>" images
+       "${images}")
+file(WRITE ${work}/images.xml "${images}")
+run("compressor, comparison images" ${bin}/compressor images.xml default.onionBTF images.codeBTF ${common}
+    --log-level debug)
+string(REGEX MATCH "image module: [^\n]*" module "${out}${err}")
+if(NOT module STREQUAL "image module: ${prefix}/lib/btfcut/libbtfcut_images.so" OR NOT EXISTS
+   ${work}/images/raw_texel0_original.png)
+  message(FATAL_ERROR "the installed compressor did not write its images through ${prefix}/lib/btfcut:\n${out}${err}")
+endif()
 run("btfinfo" ${bin}/btfinfo default.codeBTF --verify ${common})
 if(NOT out MATCHES "4 x 4|4x4")
   message(FATAL_ERROR "btfinfo does not show a 4x4 codeBTF:\n${out}")

@@ -1,8 +1,10 @@
-// Writing the comparison images through image/image_file.h (atomic, format by extension).
+// Writing the comparison images through the image module (io/image_module.h: OpenImageIO loaded
+// only by runs that write them; atomic, format by extension).
 #include "compress/comparison_images.h"
 
 #include "btfcut/errors.h"
 #include "btfcut/image/image_file.h"
+#include "btfcut/io/image_module.h"
 
 #include <algorithm>
 #include <cctype>
@@ -76,8 +78,8 @@ void ComparisonImages::WriteImage(const std::string& stem, std::span<const float
       for (std::uint64_t p = 0; p < pixels; ++p) {
         for (std::uint32_t c = 0; c < perImage; ++c) out[p * perImage + c] = values[p * channels_ + first + c];
       }
-      image::Write(path, int(width_), int(height_), int(perImage), image::PixelType::kF32,
-                   std::as_bytes(std::span(out)));
+      io::WriteImageThroughModule(path, int(width_), int(height_), int(perImage),
+                                  static_cast<int>(image::PixelType::kF32), std::as_bytes(std::span(out)));
     } else {
       std::vector<std::uint8_t> out(pixels * perImage);
       for (std::uint64_t p = 0; p < pixels; ++p) {
@@ -86,8 +88,8 @@ void ComparisonImages::WriteImage(const std::string& stem, std::span<const float
           out[p * perImage + c] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
         }
       }
-      image::Write(path, int(width_), int(height_), int(perImage), image::PixelType::kU8,
-                   std::as_bytes(std::span(out)));
+      io::WriteImageThroughModule(path, int(width_), int(height_), int(perImage),
+                                  static_cast<int>(image::PixelType::kU8), std::as_bytes(std::span(out)));
     }
   }
 }

@@ -7,7 +7,7 @@ btfcut_add_gtest(test_compressor
           default_quality_test.cpp pruning_test.cpp candidate_index_test.cpp rotated_onion.cpp modifiers_test.cpp material_set_test.cpp comparison_images_test.cpp
           resume_fingerprint_test.cpp leaf_refinement_test.cpp non_periodic_quality_test.cpp faults_test.cpp
           shards_test.cpp threads_and_memory_test.cpp
-  LIBS btfcut::compressor)
+  LIBS btfcut::compressor btfcut::imageio)  # imageio: the tests read the comparison images back
 
 # range="auto" on HDR and LDR data through the compressor executable (docs/compressor.md, "HDR").
 btfcut_add_gtest(test_hdr_range
