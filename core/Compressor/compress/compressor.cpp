@@ -195,15 +195,18 @@ void ReportStages(cli::Report* report, const CompressionResult& result, const Pi
   report->Set("modifiers", ModifierUseJson(pipeline));
 }
 
-// The passes after the search read the decoded inputs from memory when they fit in half the memory
-// budget beside what is resident now (reading the file again is the fallback, e.g. 256 x 256 under
-// 8 GiB); the values are the same either way, so is the codeBTF.
+// The passes after the search read the decoded inputs from memory when they fit an eighth of the
+// memory budget beside what is resident now, else the file each time; the values are the same
+// either way, so is the codeBTF. An eighth: holding saved up to 8 % of a 32 x 32 run and nothing
+// measurable at 64 x 64 (the page cache holds the file; checksums and decoding run on the group
+// threads), while it adds the input to the peak (+0.6 GiB at 64 x 64), so larger inputs
+// (128 x 128 with the default budget on a 24 GiB machine, anything under an 8 GiB budget) are read.
 void HoldInputs(const CompressorConfig& config, std::vector<MaterialInput>& inputs, cli::Report* report) {
   const std::uint64_t budget = config.memoryBudget.value_or(DefaultMemoryBudget());
   std::uint64_t bytes = 0;
   for (const MaterialInput& in : inputs) bytes += in.Header().material.TexelCount() * in.Header().ValuesPerTexel() * 4;
   const std::uint64_t resident = util::CurrentRssBytes();
-  const bool fits = config.holdInput && (budget == 0 || (bytes <= budget / 2 && resident + bytes <= budget / 20 * 17));
+  const bool fits = config.holdInput && (budget == 0 || (bytes <= budget / 8 && resident + bytes <= budget / 20 * 17));
   if (fits) {
     for (MaterialInput& in : inputs)
       in.held = std::make_unique<HeldTexels>(in.Header().material.TexelCount(), in.Header().ValuesPerTexel());

@@ -193,7 +193,7 @@ struct CompressorConfig {
   // <Memory budget="8GiB"/> or --memory-budget (0: none); unset: compress/memory_budget.h's default.
   std::optional<std::uint64_t> memoryBudget;
   // <Memory holdInput="auto|off">: the passes after the search read the decoded input from memory
-  // when it fits half the budget (auto), or the file each time (off: a smaller resident set).
+  // when it fits an eighth of the budget (auto), or the file each time (off: a smaller resident set).
   bool holdInput = true;
   std::uint64_t sourceViews = 0;  // override of the raw-size convention (0: unknown)
   std::uint64_t sourceLights = 0;

@@ -28,9 +28,9 @@ TexelRange TexelGroup(std::uint64_t texels, std::size_t group);
 // a body sets up its scratch (decoders, walkers) once for its groups.
 void ForTexelGroups(const std::function<void(std::size_t firstGroup, std::size_t lastGroup)>& body);
 
-// The decoded input held in memory for the passes after the search (five refinement steps and
-// the two quality passes each read, verified, decoded and checked the whole file: a fifth of a
-// 64 x 64 run). The first pass fills it as it reads; later passes read it instead of the file.
+// The decoded input held in memory for the passes after the search (the five refinement steps and
+// the two quality passes each read, verify, decode and check the whole file; when it is held, only
+// the first does). The first pass fills it as it reads; later passes read it instead of the file.
 // Each texel is written by the one group that owns it, so the groups need no lock.
 class HeldTexels {
  public:
