@@ -88,9 +88,9 @@ nlohmann::json RunBench(const PcaDecoder& decoder, const opencl::Context* contex
     std::function<void()> cpp, opencl;
   };
   std::vector<Case> cases = {{"samples", cppLookups, [&] { gpu->DecodeSamples(texels, samples, out); }}};
-  for (const auto& [name, interpolation] : {std::pair{"nearest", Interpolation::kNearest},
-                                            std::pair{"4d", Interpolation::kAngular4D},
-                                            std::pair{"6d", Interpolation::kFull6D}}) {
+  for (const auto& [name, interpolation] :
+       {std::pair{"nearest", Interpolation::kNearest}, std::pair{"4d", Interpolation::kAngular4D},
+        std::pair{"6d", Interpolation::kFull6D}}) {
     const Interpolation mode = interpolation;  // a copy: Clang 14 cannot capture a structured binding
     cases.push_back({name, [&, mode] { decoder.Evaluate(queries, mode, Wrap::kTile, out, threads); },
                      [&, mode] { gpu->Evaluate(queries, mode, Wrap::kTile, out); }});
