@@ -40,6 +40,7 @@ find_package(Imath REQUIRED)
 # include directories, which makes CMake reject the target; its pkg-config file is correct.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)  # CRC-32 (library/btfcut/io/checksum.cpp)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # header-only; the PCA baseline's SVD (utils/PcaBaseline)
 

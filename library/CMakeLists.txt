@@ -49,7 +49,7 @@ target_link_libraries(btfcut_common
   PUBLIC fmt::fmt OpenCL::OpenCL pugixml::pugixml nlohmann_json::nlohmann_json CLI11::CLI11
          ZLIB::ZLIB Threads::Threads glm::glm ${CMAKE_DL_LIBS}
          $<IF:$<BOOL:$<TARGET_PROPERTY:BTFCUT_EVALUATOR_KERNELS>>,btfcut_evaluator_kernels,btfcut_kernels>
-  PRIVATE Imath::Imath btfcut_warnings)
+  PRIVATE Imath::Imath PkgConfig::ISAL btfcut_warnings)
 btfcut_add_revision(TARGET btfcut_common)  # btf::Version(), btf::GitRevision() (btfcut/version.h)
 
 add_library(btfcut_decode STATIC ${decode_sources})

@@ -1,4 +1,5 @@
-// CRC-32 (zlib's) of byte ranges, the checksum of every header and data block in our formats.
+// CRC-32 (zlib's: polynomial 0xEDB88320 reflected, seed-chained) of byte ranges, the checksum of
+// every header and data block in our formats.
 #pragma once
 
 #include <cstddef>
