@@ -8,6 +8,8 @@ btfcut_add_gtest(test_compressor
           resume_fingerprint_test.cpp leaf_refinement_test.cpp non_periodic_quality_test.cpp faults_test.cpp
           shards_test.cpp threads_and_memory_test.cpp
   LIBS btfcut::compressor btfcut::imageio)  # imageio: the tests read the comparison images back
+# Several tests run the executable (faults, memory budget, executable tests): build it with them.
+add_dependencies(test_compressor compressor)
 
 # range="auto" on HDR and LDR data through the compressor executable (docs/compressor.md, "HDR").
 btfcut_add_gtest(test_hdr_range
