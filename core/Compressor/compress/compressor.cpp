@@ -204,7 +204,8 @@ void ReportStages(cli::Report* report, const CompressionResult& result, const Pi
 void HoldInputs(const CompressorConfig& config, std::vector<MaterialInput>& inputs, cli::Report* report) {
   const std::uint64_t budget = config.memoryBudget.value_or(DefaultMemoryBudget());
   std::uint64_t bytes = 0;
-  for (const MaterialInput& in : inputs) bytes += in.Header().material.TexelCount() * in.Header().ValuesPerTexel() * 4;
+  for (const MaterialInput& in : inputs)
+    bytes += in.Header().material.TexelCount() * in.Header().ValuesPerTexel() * sizeof(float);
   const std::uint64_t resident = util::CurrentRssBytes();
   const bool fits = config.holdInput && (budget == 0 || (bytes <= budget / 8 && resident + bytes <= budget / 20 * 17));
   if (fits) {

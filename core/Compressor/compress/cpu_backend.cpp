@@ -22,10 +22,11 @@ namespace {
 // double, into sums[0..3k). With kChannels known, each channel's sums run in four partial sums
 // (element i into lane i mod 4k, kChannels vectors of four), folded in lane order: independent
 // chains in vector registers, where one sum per channel waited on each add's latency (a third of
-// the search's time). The order is fixed, so the result depends on neither threads nor target.
+// the search's time). The order is fixed, so the result depends on neither threads nor target
+// (built for AVX2 too: vector_types.h).
 template <std::uint32_t kChannels>
-[[gnu::always_inline]] inline void ChannelMoments(const float* y, const float* x, std::uint32_t elements,
-                                                  std::uint32_t channels, double* sums) {
+BTFCUT_AVX2_CLONES void ChannelMoments(const float* y, const float* x, std::uint32_t elements, std::uint32_t channels,
+                                       double* sums) {
   const std::uint32_t k = kChannels ? kChannels : channels;
   double* sy = sums;
   double* syy = sums + k;
@@ -74,13 +75,6 @@ template <std::uint32_t kChannels>
   }
 }
 
-// ChannelMoments with the channel count fixed, built for AVX2 too (vector_types.h: the same bits).
-template <std::uint32_t kChannels>
-BTFCUT_AVX2_CLONES void ChannelMomentsOf(const float* y, const float* x, std::uint32_t elements, std::uint32_t channels,
-                                         double* sums) {
-  ChannelMoments<kChannels>(y, x, elements, channels, sums);
-}
-
 // Block SSIM of one pair (task, candidate m) in one pass over the candidate: per channel the sums
 // of y, y^2 and x_c y in double (the kernel's float needs two passes: one-pass float moments
 // cancel on bright, flat blocks; double does not at these block sizes, <= 10^6 values of <= 10^6).
@@ -97,7 +91,7 @@ void ComparePair(const CompareInput& in, std::uint32_t task, std::uint32_t m, st
   const std::uint32_t e = in.elements, samples = e / k;
   const float* xc = in.centre.data() + std::uint64_t{task} * e;
   const float* bs = in.blockStats.data() + std::uint64_t{task} * k * 2;
-  ChannelMomentsOf<kChannels>(in.Candidate(m), xc, e, k, sums);
+  ChannelMoments<kChannels>(in.Candidate(m), xc, e, k, sums);
   const double* sy = sums;
   const double* syy = sums + k;
   const double* sxy = sums + 2 * k;

@@ -156,10 +156,12 @@ class Walker {
     const bool linear = node.transform != BTF_TRANSFORM_LOGLUV;
     if (!linear && leaves_) return;  // nothing below LogLuv is refined (see below)
     const double inverseGain = gain != 0.0 ? 1.0 / gain : 0.0;
-    for (std::uint64_t s = offset; wantsTargets_[node.children[0]] && s < offset + block; ++s) {
-      const float* in = &targets_[node.plane][s * node.planeChannels + node.channelFirst];
-      float* out = &targets_[node.outputPlane][s * node.outputChannels];
-      Forward(node, in, inverseGain, out);
+    if (wantsTargets_[node.children[0]]) {
+      for (std::uint64_t s = offset; s < offset + block; ++s) {
+        const float* in = &targets_[node.plane][s * node.planeChannels + node.channelFirst];
+        float* out = &targets_[node.outputPlane][s * node.outputChannels];
+        Forward(node, in, inverseGain, out);
+      }
     }
     // After LogLuv the stored values are log luminance and chromaticity: a least-squares mean of L
     // over blocks with shadows (L = 0 is 64 stops below the rest) is far from every one of them in
@@ -205,10 +207,12 @@ class Walker {
     const mlvq::Codebook& book = *books_[index];
     const auto values = book.Row(row);
     std::vector<float>& plane = decoded_[node.plane];
-    for (std::uint64_t s = 0; wantsDecoded_[index] && s < block; ++s) {
-      for (std::uint32_t c = 0; c < node.channelCount; ++c)
-        plane[(offset + s) * node.planeChannels + node.channelFirst + c] =
-            mlvq::WordToFloat(values[s * node.channelCount + c]);
+    if (wantsDecoded_[index]) {
+      for (std::uint64_t s = 0; s < block; ++s) {
+        for (std::uint32_t c = 0; c < node.channelCount; ++c)
+          plane[(offset + s) * node.planeChannels + node.channelFirst + c] =
+              mlvq::WordToFloat(values[s * node.channelCount + c]);
+      }
     }
     if (!leaves_ || weight == 0.0 || gain == 0.0) return;
     Sums& sums = sums_[index];

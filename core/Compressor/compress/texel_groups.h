@@ -35,7 +35,6 @@ void ForTexelGroups(const std::function<void(std::size_t firstGroup, std::size_t
 class HeldTexels {
  public:
   HeldTexels(std::uint64_t texels, std::uint64_t perTexel);
-  std::uint64_t Bytes() const { return values_.size() * sizeof(float); }
   // Whether texels [first, last) are all held.
   bool Holds(std::uint64_t first, std::uint64_t last) const;
   std::span<const float> Texels(std::uint64_t first, std::uint64_t last) const;

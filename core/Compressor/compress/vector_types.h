@@ -1,5 +1,5 @@
 // Short vectors for the search's hot loops (GCC/Clang vector extensions): SSE2 pairs in a plain
-// x86-64 build, whole AVX registers in the functions built with kAvx2Clones as well. The loops
+// x86-64 build, whole AVX registers in the functions built with BTFCUT_AVX2_CLONES as well. The loops
 // that use them fix the order of every operation and use no fused multiply-add (AVX2 here does
 // not imply FMA), so both builds of a function give the same bits: the codeBTF does not depend
 // on the machine that compressed it.

@@ -2,6 +2,8 @@
 // The data folder search order lets the same binary run from the build tree and once installed.
 #include "btfcut/config/config.h"
 
+#include "btfcut/util/executable.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
@@ -19,10 +21,9 @@ std::string EnvironmentOrEmpty(const char* name) {
 // <exe dir>/../share/btfcut: where `cmake --install` and the btfcut package put data/ relative to
 // the tools (BTFCUT_DATA_DIR_FROM_BIN comes from the install layout, cmake/BtfcutInstallLayout.cmake).
 std::string InstalledDataDir() {
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (error) return "";  // no /proc: only $BTFCUT_DATA_DIR or the source tree can say
-  return (exe.parent_path() / BTFCUT_DATA_DIR_FROM_BIN).lexically_normal().string();
+  const fs::path bin = util::ExecutableDir();
+  if (bin.empty()) return "";  // no /proc: only $BTFCUT_DATA_DIR or the source tree can say
+  return (bin / BTFCUT_DATA_DIR_FROM_BIN).lexically_normal().string();
 }
 
 }  // namespace

@@ -2,13 +2,13 @@
 
 #include "btfcut/errors.h"
 #include "btfcut/log.h"
+#include "btfcut/util/executable.h"
 
 #include <dlfcn.h>
 #include <fmt/format.h>
 
 #include <filesystem>
 #include <mutex>
-#include <system_error>
 #include <vector>
 
 namespace btf::io {
@@ -20,10 +20,8 @@ namespace fs = std::filesystem;
 // build/tests have build/lib beside them), then the build tree this binary came from.
 std::vector<std::string> ModuleCandidates() {
   std::vector<std::string> candidates;
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (!error)
-    candidates.push_back((exe.parent_path() / BTFCUT_MODULE_DIR_FROM_BIN / kImageModuleFile).lexically_normal());
+  if (const fs::path bin = util::ExecutableDir(); !bin.empty())
+    candidates.push_back((bin / BTFCUT_MODULE_DIR_FROM_BIN / kImageModuleFile).lexically_normal());
   candidates.push_back((fs::path(BTFCUT_BUILD_MODULE_DIR) / kImageModuleFile).string());
   return candidates;
 }
