@@ -9,6 +9,9 @@ target_include_directories(btfcut_evaluator
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(btfcut_evaluator PRIVATE btfcut::decode btfcut::common btfcut_warnings)
+# The batched coordinates' loops vectorise only when a select may evaluate both arms (a division,
+# sqrt without errno): these change no value, only what a trap or errno would report.
+set_source_files_properties(src/query_coords.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 set_target_properties(btfcut_evaluator PROPERTIES BTFCUT_EVALUATOR_KERNELS ON)  # its own kernels only
 set_target_properties(btfcut_evaluator PROPERTIES
   OUTPUT_NAME btfcut_evaluator

@@ -5,6 +5,7 @@
 #include "batch_decoder.h"
 #include "model.h"
 #include "opencl_path.h"
+#include "query_coords.h"
 
 #include "btfcut/errors.h"
 #include "btfcut/log.h"
@@ -95,33 +96,23 @@ struct Material::Impl {
   // records: 6 (spherical) or 8 (Cartesian) floats per query.
   void RunCpu(const float* records, std::size_t count, bool cartesian, int mode, int wrap, float* out) const {
     const std::uint32_t channels = model.channels;
-    const auto coordsOf = [&](std::size_t i) {
-      const float* q = records + i * (cartesian ? 8 : 6);
-      float viewAzimuth, viewElevation;
-      shared::BtfOnionSlicesF light;
-      if (cartesian) {
-        viewAzimuth = shared::BtfVectorAzimuth(q[2], q[3]);
-        viewElevation = shared::BtfVectorElevation(q[2], q[3], q[4]);
-        light = shared::BtfLightToOnionSlicesF(viewAzimuth, shared::BtfDirectionF{q[5], q[6], q[7]});
-      } else {
-        viewAzimuth = q[2];
-        viewElevation = q[3];
-        light = shared::BtfSphericalToOnionSlicesF(q[2], q[5], q[4]);
-      }
-      return MakeCoords(model, q[0], q[1], viewAzimuth, viewElevation, light.alpha, light.beta, mode, wrap);
-    };
+    const std::size_t stride = cartesian ? 8 : 6;
     const auto work = [&](std::size_t begin, std::size_t end) {
       if (options.cpuReferencePath) {
         std::vector<float> scratch(cpu->ScratchSize());
-        for (std::size_t i = begin; i < end; ++i) cpu->Evaluate(coordsOf(i), mode, out + i * channels, scratch.data());
+        for (std::size_t i = begin; i < end; ++i) {
+          cpu->Evaluate(QueryCoords(model, records + i * stride, cartesian, mode, wrap), mode, out + i * channels,
+                        scratch.data());
+        }
         return;
       }
+      static_assert(kQueryBatch == BatchDecoder::kBatch);
       const BatchDecoder& batch = *batches[static_cast<std::size_t>(mode)];
       BatchDecoder::Scratch scratch = batch.MakeScratch();
       Coords* coords = BatchDecoder::Queries(scratch);
       for (std::size_t i = begin; i < end; i += BatchDecoder::kBatch) {
         const std::size_t n = std::min(BatchDecoder::kBatch, end - i);
-        for (std::size_t k = 0; k < n; ++k) coords[k] = coordsOf(i + k);
+        QueryCoordsBatch(model, records + i * stride, n, cartesian, mode, wrap, coords);
         batch.Evaluate(n, out + i * channels, scratch);
       }
     };

@@ -5,6 +5,8 @@
 // on the machine that compressed it.
 #pragma once
 
+#include "btfcut/util/target_clones.h"
+
 #include <cstring>
 
 // Values of these types cross no ABI boundary (inline helpers, locals of the files that include
@@ -32,10 +34,3 @@ inline Float8 LoadFloat8(const float* from) {
 inline void StoreFloat8(const Float8& f, float* to) { std::memcpy(to, &f, sizeof f); }
 
 }  // namespace btf::compress
-
-// A function built twice, for AVX2 and for any x86-64, chosen at load time (GNU ifunc).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define BTFCUT_AVX2_CLONES [[gnu::target_clones("avx2", "default")]]
-#else
-#define BTFCUT_AVX2_CLONES
-#endif

@@ -29,7 +29,6 @@
   using std::atan2;       \
   using std::cos;         \
   using std::floor;       \
-  using std::fmax;        \
   using std::hypot;       \
   using std::sin;         \
   using std::sqrt;
@@ -39,6 +38,19 @@
 #define BTF_PI_F 3.14159265358979323846f
 
 BTF_SHARED_BEGIN
+
+/* fmax and fmin of floats. OpenCL C: the built-ins. C++: the selects of glibc's generic fmaxf and
+   fminf (x where it is at least y or y is NaN, else y), so the values are the library's bit for
+   bit (tests/components/evaluator/fast_math_test.cpp), but inline: loops over them vectorise (GCC
+   keeps IEEE fmax a call). Other C libraries may give the other zero for fmax(+0, -0): no caller
+   here depends on the sign of a zero. */
+#ifdef __OPENCL_C_VERSION__
+BTF_SHARED_FAST_FUNCTION float BtfMaxF(float x, float y) { return fmax(x, y); }
+BTF_SHARED_FAST_FUNCTION float BtfMinF(float x, float y) { return fmin(x, y); }
+#else
+BTF_SHARED_FAST_FUNCTION float BtfMaxF(float x, float y) { return (x >= y || y != y) ? x : y; }
+BTF_SHARED_FAST_FUNCTION float BtfMinF(float x, float y) { return (x <= y || y != y) ? x : y; }
+#endif
 
 typedef struct BtfOnionSlicesF {
   float alpha; /* radians, (-pi, pi]; [-pi/2, pi/2] above the horizon */
@@ -154,7 +166,12 @@ BTF_SHARED_FAST_FUNCTION float BtfFastAbsF(float x) { return x < 0.0f ? -x : x; 
    |t| <= 0.4143 (truncation 1.8e-8); one division either way. */
 BTF_SHARED_FAST_FUNCTION float BtfFastAtan2F(float y, float x) {
   const float ay = BtfFastAbsF(y);
-  const float ax = BtfFastAbsF(x);
+  /* |x| by a subtraction, not BtfFastAbsF's negation (the same value: x < 0 here): two identical
+     compare-negate-selects side by side were packed into one <2 x float> by the SLP pass that
+     runs before PoCL builds its work-item loop (LLVM 15, target haswell), and a vector-typed
+     instruction in that loop makes the loop vectoriser give up ("instruction return type cannot
+     be vectorized"). docs/evaluator.md, "Performance". */
+  const float ax = x < 0.0f ? 0.0f - x : x;
   const int steep = ay > ax;
   const float lo = steep ? ax : ay;
   const float hi = steep ? ay : ax;
@@ -201,7 +218,7 @@ BTF_SHARED_FAST_FUNCTION BtfOnionSlicesF BtfSphericalToOnionSlicesFastF(float vi
    its largest component first (atan2 does not care about scale, the squares then cannot overflow). */
 BTF_SHARED_FAST_FUNCTION BtfOnionSlicesF BtfLightToOnionSlicesFastF(float viewAzimuth, BtfDirectionF light) {
   const BtfSinCosF view = BtfFastSinCosF(viewAzimuth);
-  const float m = fmax(fmax(BtfFastAbsF(light.x), BtfFastAbsF(light.y)), BtfFastAbsF(light.z));
+  const float m = BtfMaxF(BtfMaxF(BtfFastAbsF(light.x), BtfFastAbsF(light.y)), BtfFastAbsF(light.z));
   const float inv = m > 0.0f ? 1.0f / m : 1.0f;
   const float lx = light.x * inv, ly = light.y * inv;
   return BtfOnionSlicesFromViewFrameFastF(view.c * lx + view.s * ly, -view.s * lx + view.c * ly, light.z * inv);

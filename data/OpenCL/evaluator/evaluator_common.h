@@ -28,8 +28,6 @@
 #define BTF_EVAL_BEGIN    \
   namespace btf::shared { \
   using std::floor;       \
-  using std::fmin;        \
-  using std::fmax;        \
   using std::atan2;       \
   using std::sqrt;        \
   using std::hypot;
@@ -90,12 +88,14 @@ BTF_EVAL_FUNCTION unsigned int BtfAxisSearch(BTF_EVAL_CONSTANT const float* s, u
    s[0] + i h, BtfAxisInverseStep): the closed-form guess (c - s[0]) / h is then off by at most one
    and one correction each way makes it exact. inverseStep == 0: a binary search over 16 fixed
    steps (n <= 65536, which the model checks) whose untaken steps are selects. Both give exactly
-   BtfAxisSearch's answer, so the golden files do not see which one ran. */
-BTF_EVAL_FUNCTION unsigned int BtfAxisIndex(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c,
+   BtfAxisSearch's answer, so the golden files do not see which one ran. uniform: inverseStep > 0,
+   passed on its own so that a caller that knows it at compile time (the C++ batch loops) gets
+   straight-line code; the kernels' inverseStep is a constant already. */
+BTF_EVAL_FUNCTION unsigned int BtfAxisIndex(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c, int uniform,
                                             float inverseStep) {
   unsigned int i = 0u;
-  if (inverseStep > 0.0f) {
-    const float guess = fmin(fmax((c - s[0]) * inverseStep, 0.0f), (float)(n - 2u));
+  if (uniform) {
+    const float guess = BtfMinF(BtfMaxF((c - s[0]) * inverseStep, 0.0f), (float)(n - 2u));
     i = (unsigned int)guess;
     i = (i > 0u && s[i] > c) ? i - 1u : i;
     i = (i + 1u <= n - 2u && s[i + 1u] <= c) ? i + 1u : i;
@@ -110,11 +110,11 @@ BTF_EVAL_FUNCTION unsigned int BtfAxisIndex(BTF_EVAL_CONSTANT const float* s, un
   return i;
 }
 
-/* Taps of a coordinate, with BtfAxisIndex (see there for inverseStep). Every case is computed and
-   one chosen field by field: a branch, or a select of a whole BtfTaps (an aggregate), keeps LLVM's
-   loop vectoriser from running the work-item loop PoCL builds around the kernel. */
-BTF_EVAL_FUNCTION BtfTaps BtfAxisTapsFlat(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c, int periodic,
-                                          int nearest, float inverseStep) {
+/* Taps of a coordinate, with BtfAxisIndex (see there for uniform and inverseStep). Every case is
+   computed and one chosen field by field: a branch, or a select of a whole BtfTaps (an aggregate),
+   keeps LLVM's loop vectoriser from running the work-item loop PoCL builds around the kernel. */
+BTF_EVAL_FUNCTION BtfTaps BtfAxisTapsFlatWith(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c, int periodic,
+                                              int nearest, int uniform, float inverseStep) {
   if (n < 2u) return BtfMakeTaps(0u, 0u, 0.0f);
   const float first = s[0];
   const float last = s[n - 1u];
@@ -128,13 +128,13 @@ BTF_EVAL_FUNCTION BtfTaps BtfAxisTapsFlat(BTF_EVAL_CONSTANT const float* s, unsi
     c = first + r;
     wrapped = c >= last;
     const float span = first + BTF_TWO_PI_F - last;
-    wrapWeight = span > 0.0f ? fmin(fmax((c - last) / span, 0.0f), 1.0f) : 0.0f;
+    wrapWeight = span > 0.0f ? BtfMinF(BtfMaxF((c - last) / span, 0.0f), 1.0f) : 0.0f;
   }
   const int below = !(c > first); /* or NaN */
   const int above = c >= last;
   const float inside = (below || above) ? first : c;
-  const unsigned int i = BtfAxisIndex(s, n, inside, inverseStep);
-  const float w = fmin(fmax((inside - s[i]) / (s[i + 1u] - s[i]), 0.0f), 1.0f);
+  const unsigned int i = BtfAxisIndex(s, n, inside, uniform, inverseStep);
+  const float w = BtfMinF(BtfMaxF((inside - s[i]) / (s[i + 1u] - s[i]), 0.0f), 1.0f);
   unsigned int i0 = below ? 0u : i;
   unsigned int i1 = below ? 0u : i + 1u;
   float weight = below ? 0.0f : w;
@@ -147,6 +147,12 @@ BTF_EVAL_FUNCTION BtfTaps BtfAxisTapsFlat(BTF_EVAL_CONSTANT const float* s, unsi
   /* BtfNearestTaps, on the fields. */
   const unsigned int closer = weight >= 0.5f ? i1 : i0;
   return BtfMakeTaps(nearest ? closer : i0, nearest ? closer : i1, nearest ? 0.0f : weight);
+}
+
+/* BtfAxisTapsFlatWith for an inverseStep known at run time only. */
+BTF_EVAL_FUNCTION BtfTaps BtfAxisTapsFlat(BTF_EVAL_CONSTANT const float* s, unsigned int n, float c, int periodic,
+                                          int nearest, float inverseStep) {
+  return BtfAxisTapsFlatWith(s, n, c, periodic, nearest, inverseStep > 0.0f, inverseStep);
 }
 
 /* The reference form (loops and early returns); BtfAxisTapsFlat gives the same taps. */
@@ -162,7 +168,7 @@ BTF_EVAL_FUNCTION BtfTaps BtfAxisTaps(BTF_EVAL_CONSTANT const float* s, unsigned
     c = s[0] + r;
     if (c >= s[n - 1u]) {
       const float span = s[0] + BTF_TWO_PI_F - s[n - 1u];
-      const float w = span > 0.0f ? fmin(fmax((c - s[n - 1u]) / span, 0.0f), 1.0f) : 0.0f;
+      const float w = span > 0.0f ? BtfMinF(BtfMaxF((c - s[n - 1u]) / span, 0.0f), 1.0f) : 0.0f;
       t = BtfMakeTaps(n - 1u, 0u, w);
       return nearest ? BtfNearestTaps(t) : t;
     }
@@ -170,7 +176,7 @@ BTF_EVAL_FUNCTION BtfTaps BtfAxisTaps(BTF_EVAL_CONSTANT const float* s, unsigned
   if (!(c > s[0])) return t; /* below the first sample, or NaN */
   if (c >= s[n - 1u]) return BtfMakeTaps(n - 1u, n - 1u, 0.0f);
   const unsigned int i = BtfAxisSearch(s, n, c);
-  t = BtfMakeTaps(i, i + 1u, fmin(fmax((c - s[i]) / (s[i + 1u] - s[i]), 0.0f), 1.0f));
+  t = BtfMakeTaps(i, i + 1u, BtfMinF(BtfMaxF((c - s[i]) / (s[i + 1u] - s[i]), 0.0f), 1.0f));
   return nearest ? BtfNearestTaps(t) : t;
 }
 
@@ -180,7 +186,7 @@ BTF_EVAL_FUNCTION unsigned int BtfWrapTexel(float f, unsigned int size, int wrap
   if (wrap == BTF_WRAP_TILE) {
     f = f - n * floor(f / n);
   } else {
-    f = fmin(fmax(f, 0.0f), n);
+    f = BtfMinF(BtfMaxF(f, 0.0f), n);
   }
   if (!(f >= 0.0f)) f = 0.0f; /* NaN, or infinities through floor */
   const unsigned int i = f >= n ? size - 1u : (unsigned int)f;
@@ -248,7 +254,7 @@ BTF_EVAL_FUNCTION float BtfVectorAzimuthFast(float x, float y) {
 
 BTF_EVAL_FUNCTION float BtfVectorElevationFast(float x, float y, float z) {
   /* Divided by the largest component first, so that the squares cannot overflow. */
-  const float m = fmax(fmax(BtfFastAbsF(x), BtfFastAbsF(y)), BtfFastAbsF(z));
+  const float m = BtfMaxF(BtfMaxF(BtfFastAbsF(x), BtfFastAbsF(y)), BtfFastAbsF(z));
   const float inv = m > 0.0f ? 1.0f / m : 1.0f;
   const float sx = x * inv, sy = y * inv;
   return BtfFastAtan2F(sqrt(sx * sx + sy * sy), z * inv);

@@ -21,6 +21,26 @@ constexpr double kPi = std::numbers::pi;
 // Angle difference folded into [-pi, pi]: alpha = pi and -pi are the same direction.
 double AngleError(double a, double b) { return std::abs(std::remainder(a - b, 2 * kPi)); }
 
+// BtfMaxF/BtfMinF are the C++ taps' fmax/fmin (inline, so loops vectorise): the C library's values
+// bit for bit, NaN operands and the order of signed zeros included.
+TEST(FastMath, MaxAndMinAreTheCLibrarysBitForBit) {
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<float> v = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, inf, -inf, nan, -nan, 1e-45f, -1e-45f, 3.4e38f};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-2.0f, 2.0f);
+  for (int i = 0; i < 2000; ++i) v.push_back(u(rng));
+  const auto same = [](float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0 || (a != a && b != b); };
+  std::size_t differ = 0;
+  for (float a : v) {
+    for (float b : v) {
+      volatile float va = a, vb = b;  // the library's functions, not a folded builtin
+      if (!same(shared::BtfMaxF(a, b), std::fmax(float(va), float(vb)))) ++differ;
+      if (!same(shared::BtfMinF(a, b), std::fmin(float(va), float(vb)))) ++differ;
+    }
+  }
+  EXPECT_EQ(differ, 0u);
+}
+
 TEST(FastMath, SinCosWithinTheStatedError) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(static_cast<float>(-64 * kPi), static_cast<float>(64 * kPi));

@@ -136,6 +136,12 @@ std::string SplitLayoutPipeline(int splits) {
 }
 
 void ExpectBatchedPathEqualsReference(const std::string& path, std::size_t count, std::uint32_t seed) {
+  const std::vector<eval::Query> spherical = RandomQueries(count, seed, 2.0f);
+  ExpectBatchedPathEqualsReference(path, spherical, ToCartesian(spherical));
+}
+
+void ExpectBatchedPathEqualsReference(const std::string& path, const std::vector<eval::Query>& spherical,
+                                      const std::vector<eval::CartesianQuery>& cartesian) {
   eval::Options fast;
   fast.backend = eval::Backend::kCpu;
   fast.cpuThreads = 2;
@@ -143,15 +149,13 @@ void ExpectBatchedPathEqualsReference(const std::string& path, std::size_t count
   reference.cpuReferencePath = true;
   reference.cpuThreads = 1;
   const eval::Material batched = eval::Material::Load(path, fast), one = eval::Material::Load(path, reference);
-  const std::vector<eval::Query> spherical = RandomQueries(count, seed, 2.0f);
-  const std::vector<eval::CartesianQuery> cartesian = ToCartesian(spherical);
-  const std::size_t values = count * batched.Channels();
-  std::vector<float> a(values), b(values);
   for (auto mode : {eval::Interpolation::kNearest, eval::Interpolation::kAngular4D, eval::Interpolation::kFull6D}) {
     for (auto wrap : {eval::Wrap::kTile, eval::Wrap::kClamp}) {
       for (bool isCartesian : {false, true}) {
         SCOPED_TRACE(fmt::format("mode {}, wrap {}, {}", static_cast<int>(mode), static_cast<int>(wrap),
                                  isCartesian ? "Cartesian" : "spherical"));
+        const std::size_t values = (isCartesian ? cartesian.size() : spherical.size()) * batched.Channels();
+        std::vector<float> a(values), b(values);
         if (isCartesian) {
           batched.EvaluateCpu(cartesian, a, {mode, wrap});
           one.EvaluateCpu(cartesian, b, {mode, wrap});
@@ -159,15 +163,17 @@ void ExpectBatchedPathEqualsReference(const std::string& path, std::size_t count
           batched.EvaluateCpu(spherical, a, {mode, wrap});
           one.EvaluateCpu(spherical, b, {mode, wrap});
         }
-        std::size_t differ = 0, first = values;
+        std::size_t differ = 0, first = values, nan = 0;
         for (std::size_t i = 0; i < values; ++i) {
           if (std::memcmp(&a[i], &b[i], sizeof(float)) != 0) {
             ++differ;
             first = std::min(first, i);
           }
+          if (std::isnan(a[i])) ++nan;
         }
         EXPECT_EQ(differ, 0u) << "first at value " << first << ": " << (first < values ? a[first] : 0.0f) << " vs "
                               << (first < values ? b[first] : 0.0f);
+        EXPECT_EQ(nan, 0u);
       }
     }
   }

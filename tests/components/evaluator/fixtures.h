@@ -46,6 +46,9 @@ void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval
 // end short of 64 and thread chunks split them). Tolerance none: the same float operations in the
 // same order (the build enables no FMA contraction), so the floats must be equal bit for bit.
 void ExpectBatchedPathEqualsReference(const std::string& path, std::size_t count = 10007, std::uint32_t seed = 7);
+// The same for these queries (spherical, and each converted to Cartesian); also that no value is NaN.
+void ExpectBatchedPathEqualsReference(const std::string& path, const std::vector<eval::Query>& spherical,
+                                      const std::vector<eval::CartesianQuery>& cartesian);
 // The decode reference's two operations agree: mlvq::PointDecoder at the taps of every grid sample
 // of every texel (weights 0, in every interpolation mode) gives mlvq::TexelDecoder's value for it,
 // exactly. Returns the number of values compared.
