@@ -5,6 +5,7 @@
 #include "batch_decoder.h"
 
 #include "btfcut/errors.h"
+#include "btfcut/util/target_clones.h"
 #include "common/color_transforms.h"
 
 #include <algorithm>
@@ -102,6 +103,7 @@ std::uint32_t BatchDecoder::Plan(std::uint32_t node, std::int32_t parent, Source
 BatchDecoder::Scratch BatchDecoder::MakeScratch() const {
   Scratch s;
   s.tokens.resize(visits_.size() * kBatch);
+  s.rows.resize(visits_.size() * kBatch);
   s.coords.resize(std::size_t{slots_} * kBatch);
   s.values.resize(valueFloats_);
   return s;
@@ -115,6 +117,7 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
   if (v.parent >= 0) {
     const Visit& p = visits_[static_cast<std::size_t>(v.parent)];
     const std::uint32_t** parentTokens = s.tokens.data() + static_cast<std::size_t>(v.parent) * kBatch;
+    const std::uint32_t** parentRows = s.rows.data() + static_cast<std::size_t>(v.parent) * kBatch;
     const Coords* parentCoords = s.coords.data() + std::size_t{p.slot} * kBatch;
     const mlvq::Codebook& book = model_.books[p.node];
     const std::uint32_t* words = book.words.data();
@@ -130,13 +133,13 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
         }
         break;
       case Source::kRow:
-        for (std::size_t q = 0; q < n; ++q) tokens[q] = words + std::uint64_t{parentTokens[q][0]} * columns;
+        for (std::size_t q = 0; q < n; ++q) tokens[q] = parentRows[q];
         break;
       case Source::kSplit: {
         const std::uint32_t depth = nodes[p.node].depth, width = model_.steps[p.node].childWidth;
         for (std::size_t q = 0; q < n; ++q) {
           const shared::BtfTaps& t = parentCoords[q].d[depth];
-          tokens[q] = words + std::uint64_t{parentTokens[q][0]} * columns + std::uint64_t{v.tap ? t.i1 : t.i0} * width;
+          tokens[q] = parentRows[q] + std::uint64_t{v.tap ? t.i1 : t.i0} * width;
         }
         break;
       }
@@ -158,39 +161,35 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
       for (std::size_t q = 0; q < n; ++q) own[q] = MapCoords(model_, from[q], node, tokens[q]);
     }
   }
-  // The rows this node reads, requested now: its children (or its values) need them next.
+  // The rows this node reads, found once (its children and its values start from them) and
+  // requested now: they are needed next.
   const mlvq::Codebook& own = model_.books[v.node];
   const std::uint64_t columns = own.columns;
+  const std::uint32_t** rows = s.rows.data() + std::size_t{index} * kBatch;
   switch (node.type) {
     case NodeType::kFindOrPass:
     case NodeType::kLookup:
-      for (std::size_t q = 0; q < n; ++q) Prefetch(own.words.data() + std::uint64_t{tokens[q][0]} * columns);
+      for (std::size_t q = 0; q < n; ++q) {
+        rows[q] = own.words.data() + std::uint64_t{tokens[q][0]} * columns;
+        Prefetch(rows[q]);
+      }
       break;
     case NodeType::kFindOrSplit: {
       const std::uint32_t width = model_.steps[v.node].childWidth;
       for (std::size_t q = 0; q < n; ++q) {
-        const std::uint32_t* row = own.words.data() + std::uint64_t{tokens[q][0]} * columns;
+        const std::uint32_t* row = rows[q] = own.words.data() + std::uint64_t{tokens[q][0]} * columns;
         const shared::BtfTaps& t = coords[q].d[node.depth];
         Prefetch(row + std::uint64_t{t.i0} * width);
         Prefetch(row + std::uint64_t{t.i1} * width);
       }
       break;
     }
-    case NodeType::kFindOrSave: {
-      const std::uint32_t dims = 4 - node.depth;
-      for (std::size_t q = 0; q < n; ++q) {
-        const std::uint32_t* row = own.words.data() + std::uint64_t{tokens[q][0]} * columns;
-        std::uint64_t low = 0, high = 0;
-        for (std::uint32_t j = 0; j < dims; ++j) {
-          const shared::BtfTaps& t = coords[q].d[node.depth + j];
-          low += std::uint64_t{t.i0} * model_.steps[v.node].strides[node.depth + j];
-          high += std::uint64_t{t.i1} * model_.steps[v.node].strides[node.depth + j];
-        }
-        Prefetch(row + low * node.channelCount);
-        Prefetch(row + high * node.channelCount);
-      }
+    case NodeType::kFindOrSave:
+      // The leaf's rows are not prefetched: the prefetches cost more than they saved (4D on
+      // stone_rough 128^2, 19.3 MB codebooks: coherent 1.23x, random 1.05x without them, in-cache
+      // codebooks 1.15-1.18x); its values are the last thing a query reads.
+      for (std::size_t q = 0; q < n; ++q) rows[q] = own.words.data() + std::uint64_t{tokens[q][0]} * columns;
       break;
-    }
     default:
       break;
   }
@@ -232,9 +231,9 @@ void SumCorners(const std::uint32_t* row, const Coords& c, std::uint32_t depth, 
 void BatchDecoder::LeafValues(const Visit& v, std::uint32_t index, std::size_t n, Scratch& s) const {
   const mlvq::NodeLayout& node = model_.code.pipeline.nodes[v.node];
   const std::uint32_t* const* tokens = s.tokens.data() + std::size_t{index} * kBatch;
+  const std::uint32_t* const* rows = s.rows.data() + std::size_t{index} * kBatch;
   const Coords* coords = s.coords.data() + std::size_t{v.slot} * kBatch;
   float* out = s.values.data() + v.value;
-  const mlvq::Codebook& book = model_.books[v.node];
   const std::uint32_t count = node.channelCount;
   const bool interpolate = v.mode != BTF_INTERP_NEAREST;
   const auto& strides = model_.steps[v.node].strides;
@@ -243,7 +242,7 @@ void BatchDecoder::LeafValues(const Visit& v, std::uint32_t index, std::size_t n
   // inline into the loop and unroll (the bundled pipelines' leaves: 1 or 2 channels, 1 dimension).
   const auto each = [&](auto channels, auto dims, auto interpolating) {
     for (std::size_t q = 0; q < n; ++q) {
-      const std::uint32_t* row = book.words.data() + std::uint64_t{tokens[q][0]} * book.columns;
+      const std::uint32_t* row = rows[q];
       float scale = 1.0f;
       if (node.scaling) scale = mlvq::WordToFloat(tokens[q][1]);
       SumCorners<decltype(channels)::value, decltype(dims)::value, decltype(interpolating)::value>(
@@ -280,14 +279,16 @@ void BatchDecoder::LeafValues(const Visit& v, std::uint32_t index, std::size_t n
   }
 }
 
-void BatchDecoder::Combine(const Visit& v, std::uint32_t index, std::size_t n, Scratch& s) const {
+BTFCUT_AVX2_CLONES void BatchDecoder::Combine(const Visit& v, std::uint32_t index, std::size_t n, Scratch& s) const {
   const mlvq::NodeLayout& node = model_.code.pipeline.nodes[v.node];
   const std::uint32_t* const* tokens = s.tokens.data() + std::size_t{index} * kBatch;
   const Coords* coords = s.coords.data() + std::size_t{v.slot} * kBatch;
   float* out = s.values.data() + v.value;
   const std::uint32_t count = node.channelCount;
-  const auto child = [&](std::size_t k) { return s.values.data() + visits_[v.children[k]].value; };
-  const auto scale = [&] {
+  const auto child = [&](std::size_t k) __attribute__((always_inline)) {
+    return s.values.data() + visits_[v.children[k]].value;
+  };
+  const auto scale = [&]() __attribute__((always_inline)) {
     if (!node.scaling) return;
     for (std::size_t q = 0; q < n; ++q) {
       const float f = mlvq::WordToFloat(tokens[q][1]);
@@ -295,7 +296,7 @@ void BatchDecoder::Combine(const Visit& v, std::uint32_t index, std::size_t n, S
     }
   };
   // a + w (b - a) into `into`, per channel, w per query.
-  const auto lerp = [&](float* into, const float* a, const float* b, auto weight) {
+  const auto lerp = [&](float* into, const float* a, const float* b, auto weight) __attribute__((always_inline)) {
     for (std::uint32_t k = 0; k < count; ++k) {
       for (std::size_t q = 0; q < n; ++q) {
         const float x = a[k * kBatch + q];
@@ -308,9 +309,12 @@ void BatchDecoder::Combine(const Visit& v, std::uint32_t index, std::size_t n, S
     case NodeType::kMaterials:
       if (v.children.size() == 4) {
         // Reference: out = c0; lerp(out, c1, x.w); lerp(c2, c3, x.w); lerp(out, c2, y.w).
-        lerp(out, out, child(1), [&](std::size_t q) { return coords[q].x.w; });
-        lerp(child(2), child(2), child(3), [&](std::size_t q) { return coords[q].x.w; });
-        lerp(out, out, child(2), [&](std::size_t q) { return coords[q].y.w; });
+        lerp(
+            out, out, child(1), [&](std::size_t q) __attribute__((always_inline)) { return coords[q].x.w; });
+        lerp(
+            child(2), child(2), child(3), [&](std::size_t q) __attribute__((always_inline)) { return coords[q].x.w; });
+        lerp(
+            out, out, child(2), [&](std::size_t q) __attribute__((always_inline)) { return coords[q].y.w; });
       }
       break;
     case NodeType::kFindOrPass:
@@ -318,7 +322,10 @@ void BatchDecoder::Combine(const Visit& v, std::uint32_t index, std::size_t n, S
       scale();
       break;
     case NodeType::kFindOrSplit:
-      if (v.children.size() == 2) lerp(out, out, child(1), [&](std::size_t q) { return coords[q].d[node.depth].w; });
+      if (v.children.size() == 2)
+        lerp(
+            out, out,
+            child(1), [&](std::size_t q) __attribute__((always_inline)) { return coords[q].d[node.depth].w; });
       scale();
       break;
     case NodeType::kFindOrSave:

@@ -26,6 +26,7 @@ class BatchDecoder {
   // Per-thread working memory of Evaluate (allocate once, reuse for every batch).
   struct Scratch {
     std::vector<const std::uint32_t*> tokens;  // visit-major: kBatch token pointers per visit
+    std::vector<const std::uint32_t*> rows;    // visit-major: the row of its codebook each token selects
     std::vector<Coords> coords;                // slot-major: kBatch coordinates per slot
     std::vector<float> values;                 // per visit: its channels x kBatch, channel-major
   };

@@ -20,7 +20,8 @@ struct Angles {
 
 // The kernels' conversions (evaluate_btf.cl: BTF_SPHERICAL_TO_SLICES, BTF_VIEW_AZIMUTH, ...).
 inline Angles SphericalAngles(float viewAzimuth, float viewElevation, float lightAzimuth, float lightElevation) {
-  const shared::BtfOnionSlicesF light = shared::BtfSphericalToOnionSlicesFastF(viewAzimuth, lightElevation, lightAzimuth);
+  const shared::BtfOnionSlicesF light =
+      shared::BtfSphericalToOnionSlicesFastF(viewAzimuth, lightElevation, lightAzimuth);
   return {viewAzimuth, viewElevation, light.alpha, light.beta};
 }
 
@@ -68,8 +69,8 @@ BTFCUT_AVX2_CLONES void CartesianBatch(AngleArrays& a) {
     a.viewElevation[q] = shared::BtfVectorElevationFast(a.in[0][q], a.in[1][q], a.in[2][q]);
   }
   for (std::size_t q = 0; q < kQueryBatch; ++q) {
-    const shared::BtfOnionSlicesF slices = shared::BtfLightToOnionSlicesFastF(
-        a.viewAzimuth[q], shared::BtfDirectionF{a.in[3][q], a.in[4][q], a.in[5][q]});
+    const shared::BtfOnionSlicesF slices =
+        shared::BtfLightToOnionSlicesFastF(a.viewAzimuth[q], shared::BtfDirectionF{a.in[3][q], a.in[4][q], a.in[5][q]});
     a.alpha[q] = slices.alpha;
     a.beta[q] = slices.beta;
   }
@@ -99,7 +100,8 @@ BTFCUT_INLINE inline void EachQuery(TapArrays& t, int at, Tap tap) {
 BTFCUT_AVX2_CLONES void TexelTapsBatch(const float* u, std::uint32_t size, int wrap, int bilinear, TapArrays& t,
                                        int at) {
   const auto with = [&](int wrapMode, int interpolate) BTFCUT_INLINE {
-    EachQuery(t, at, [&](std::size_t q) BTFCUT_INLINE { return shared::BtfTexelTapsFlat(u[q], size, wrapMode, interpolate); });
+    EachQuery(t, at,
+              [&](std::size_t q) BTFCUT_INLINE { return shared::BtfTexelTapsFlat(u[q], size, wrapMode, interpolate); });
   };
   if (wrap == BTF_WRAP_TILE) {
     bilinear ? with(BTF_WRAP_TILE, 1) : with(BTF_WRAP_TILE, 0);
@@ -130,7 +132,8 @@ BTFCUT_AVX2_CLONES void AxisTapsBatch(const float* axis, std::uint32_t count, co
 }  // namespace
 
 Coords QueryCoords(const Model& m, const float* q, bool cartesian, int interpolation, int wrap) {
-  const Angles a = cartesian ? CartesianAngles(q[2], q[3], q[4], q[5], q[6], q[7]) : SphericalAngles(q[2], q[3], q[4], q[5]);
+  const Angles a =
+      cartesian ? CartesianAngles(q[2], q[3], q[4], q[5], q[6], q[7]) : SphericalAngles(q[2], q[3], q[4], q[5]);
   return Taps(m, q[0], q[1], a, interpolation, wrap);
 }
 
