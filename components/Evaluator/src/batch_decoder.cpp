@@ -163,21 +163,22 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
   }
   // The rows this node reads, found once (its children and its values start from them) and
   // requested now: they are needed next.
-  const mlvq::Codebook& own = model_.books[v.node];
-  const std::uint64_t columns = own.columns;
+  // Locals, not members read in the loops: a pointer stored into `rows` might alias them.
+  const std::uint32_t* const words = model_.books[v.node].words.data();
+  const std::uint64_t columns = model_.books[v.node].columns;
   const std::uint32_t** rows = s.rows.data() + std::size_t{index} * kBatch;
   switch (node.type) {
     case NodeType::kFindOrPass:
     case NodeType::kLookup:
       for (std::size_t q = 0; q < n; ++q) {
-        rows[q] = own.words.data() + std::uint64_t{tokens[q][0]} * columns;
+        rows[q] = words + std::uint64_t{tokens[q][0]} * columns;
         Prefetch(rows[q]);
       }
       break;
     case NodeType::kFindOrSplit: {
       const std::uint32_t width = model_.steps[v.node].childWidth;
       for (std::size_t q = 0; q < n; ++q) {
-        const std::uint32_t* row = rows[q] = own.words.data() + std::uint64_t{tokens[q][0]} * columns;
+        const std::uint32_t* row = rows[q] = words + std::uint64_t{tokens[q][0]} * columns;
         const shared::BtfTaps& t = coords[q].d[node.depth];
         Prefetch(row + std::uint64_t{t.i0} * width);
         Prefetch(row + std::uint64_t{t.i1} * width);
@@ -185,10 +186,14 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
       break;
     }
     case NodeType::kFindOrSave:
-      // The leaf's rows are not prefetched: the prefetches cost more than they saved (4D on
-      // stone_rough 128^2, 19.3 MB codebooks: coherent 1.23x, random 1.05x without them, in-cache
-      // codebooks 1.15-1.18x); its values are the last thing a query reads.
-      for (std::size_t q = 0; q < n; ++q) rows[q] = own.words.data() + std::uint64_t{tokens[q][0]} * columns;
+      // The leaf's row start only: prefetching the corners' samples (the taps' offsets computed
+      // here a second time) cost more than it saved (4D on stone_rough 128^2, 19.3 MB codebooks:
+      // coherent 1.23x, random 1.05x without it, in-cache codebooks 1.15-1.18x); the row start
+      // alone, one line of the bundled leaves' 1-2, gains 1.14-1.17x per CPU-second there.
+      for (std::size_t q = 0; q < n; ++q) {
+        rows[q] = words + std::uint64_t{tokens[q][0]} * columns;
+        Prefetch(rows[q]);
+      }
       break;
     default:
       break;
