@@ -110,6 +110,10 @@ BTFCUT_AVX2_CLONES void TexelTapsBatch(const float* u, std::uint32_t size, int w
   }
 }
 
+// Still scalar (about 490 of a 4D query's 4,000 instructions): GCC finds the axis loads masked
+// (conditional after PRE) and cannot rule out that the tap stores alias the axis; local arrays,
+// `#pragma GCC ivdep`, unconditional loads and a stated count >= 2 did not change that
+// (docs/evaluator.md, session 11).
 BTFCUT_AVX2_CLONES void AxisTapsBatch(const float* axis, std::uint32_t count, const float* c, int periodic, int nearest,
                                       float inverseStep, TapArrays& t, int at) {
   const auto with = [&](int isPeriodic, int isNearest, int uniform) BTFCUT_INLINE {

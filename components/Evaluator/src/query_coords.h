@@ -3,7 +3,8 @@
 // paths and the generated OpenCL kernels use the same straight-line conversions (the fast
 // Onion-Slices functions of common/onion_slices.h, whose error against the exact float forms is
 // 3e-7 rad, and the flat taps), so the C++ and the OpenCL path index with the same taps and
-// weights, bit for bit. The batch form runs each step as a loop over arrays, which GCC vectorises.
+// weights, bit for bit. The batch form runs each step as a loop over arrays, which GCC vectorises
+// (all but the angular taps: see AxisTapsBatch).
 #pragma once
 
 #include "model.h"
