@@ -363,12 +363,20 @@ BTFCUT_AVX2_CLONES void BatchDecoder::Combine(const Visit& v, std::uint32_t inde
         }
         break;
       }
-      for (std::size_t q = 0; q < n; ++q) {
-        const shared::BtfColor3 c = shared::BtfApplyTransform(
-            node.transform, 1, shared::BtfMakeColor3(in[q], in[kBatch + q], in[2 * kBatch + q]));
-        out[q] = c.c0;
-        out[kBatch + q] = c.c1;
-        out[2 * kBatch + q] = c.c2;
+      // The kind a constant in each loop, so that the YCbCr matrix loop has no branch and vectorises.
+      const auto inverse = [&](auto kind) __attribute__((always_inline)) {
+        for (std::size_t q = 0; q < n; ++q) {
+          const shared::BtfColor3 c =
+              shared::BtfApplyTransform(kind, 1, shared::BtfMakeColor3(in[q], in[kBatch + q], in[2 * kBatch + q]));
+          out[q] = c.c0;
+          out[kBatch + q] = c.c1;
+          out[2 * kBatch + q] = c.c2;
+        }
+      };
+      if (node.transform == BTF_TRANSFORM_YCBCR) {
+        inverse(std::integral_constant<unsigned, BTF_TRANSFORM_YCBCR>{});
+      } else {
+        inverse(node.transform);
       }
       break;
     }
