@@ -22,7 +22,7 @@ void Prefetch(const void* address) { __builtin_prefetch(address, 0, 3); }
 
 }  // namespace
 
-BatchDecoder::BatchDecoder(const Model& model, int interpolation) : model_(model), interpolation_(interpolation) {
+BatchDecoder::BatchDecoder(const Model& model, int interpolation) : model_(model) {
   const auto& nodes = model.code.pipeline.nodes;
   if (nodes.empty() || nodes[0].type != NodeType::kMaterials || nodes[0].channelFirst != 0 ||
       nodes[0].channelCount != model.channels) {

@@ -70,7 +70,6 @@ class BatchDecoder {
   void LeafValues(const Visit& v, std::uint32_t index, std::size_t n, Scratch& s) const;
 
   const Model& model_;
-  int interpolation_;
   std::vector<Visit> visits_;  // pre-order: every parent before its children
   std::uint32_t slots_ = 1;
   std::uint32_t valueFloats_ = 0;
