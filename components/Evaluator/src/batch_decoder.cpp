@@ -119,19 +119,20 @@ void BatchDecoder::FindTokens(const Visit& v, std::uint32_t index, std::size_t n
     const std::uint32_t** parentTokens = s.tokens.data() + static_cast<std::size_t>(v.parent) * kBatch;
     const std::uint32_t** parentRows = s.rows.data() + static_cast<std::size_t>(v.parent) * kBatch;
     const Coords* parentCoords = s.coords.data() + std::size_t{p.slot} * kBatch;
-    const mlvq::Codebook& book = model_.books[p.node];
-    const std::uint32_t* words = book.words.data();
-    const std::uint64_t columns = book.columns;
     switch (v.source) {
       case Source::kNone:
         break;
-      case Source::kTexel:
+      case Source::kTexel: {
+        // Materials' rows, one per texel: the only source that reads the parent's codebook itself.
+        const std::uint32_t* words = model_.books[p.node].words.data();
+        const std::uint64_t columns = model_.books[p.node].columns;
         for (std::size_t q = 0; q < n; ++q) {
           const Coords& c = parentCoords[q];
           const std::uint32_t tx = (v.tap & 1u) ? c.x.i1 : c.x.i0, ty = (v.tap & 2u) ? c.y.i1 : c.y.i0;
           tokens[q] = words + (std::uint64_t{ty} * model_.width + tx) * columns;
         }
         break;
+      }
       case Source::kRow:
         for (std::size_t q = 0; q < n; ++q) tokens[q] = parentRows[q];
         break;

@@ -96,7 +96,7 @@ struct Material::Impl {
   // records: 6 (spherical) or 8 (Cartesian) floats per query.
   void RunCpu(const float* records, std::size_t count, bool cartesian, int mode, int wrap, float* out) const {
     const std::uint32_t channels = model.channels;
-    const std::size_t stride = cartesian ? 8 : 6;
+    const std::size_t stride = RecordFloats(cartesian);
     const auto work = [&](std::size_t begin, std::size_t end) {
       if (options.cpuReferencePath) {
         std::vector<float> scratch(cpu->ScratchSize());
@@ -198,7 +198,7 @@ void Material::Evaluate(std::span<const Query> queries, std::span<float> out, co
   Translate([&] {
     CheckSizes(queries.size(), out.size(), Channels());
     const int mode = Mode(s.interpolation), wrap = WrapMode(s.wrap);
-    static_assert(sizeof(Query) == 6 * sizeof(float));
+    static_assert(sizeof(Query) == RecordFloats(false) * sizeof(float));
     const float* records = reinterpret_cast<const float*>(queries.data());
     if (impl_->cl) return impl_->cl->Evaluate(records, queries.size(), false, mode, wrap, out.data());
     impl_->RunCpu(records, queries.size(), false, mode, wrap, out.data());
@@ -209,7 +209,7 @@ void Material::Evaluate(std::span<const CartesianQuery> queries, std::span<float
   Translate([&] {
     CheckSizes(queries.size(), out.size(), Channels());
     const int mode = Mode(s.interpolation), wrap = WrapMode(s.wrap);
-    static_assert(sizeof(CartesianQuery) == 8 * sizeof(float));
+    static_assert(sizeof(CartesianQuery) == RecordFloats(true) * sizeof(float));
     const float* records = reinterpret_cast<const float*>(queries.data());
     if (impl_->cl) return impl_->cl->Evaluate(records, queries.size(), true, mode, wrap, out.data());
     impl_->RunCpu(records, queries.size(), true, mode, wrap, out.data());

@@ -2,6 +2,8 @@
 // mode so that a failed build says which generated program it was (and where it was written).
 #include "opencl_path.h"
 
+#include "query_coords.h"
+
 #include "btfcut/errors.h"
 #include "btfcut/log.h"
 #include "btfcut/opencl/cl_error.h"
@@ -116,7 +118,7 @@ void OpenClPath::Evaluate(const float* records, std::size_t count, bool cartesia
   std::lock_guard lock(mutex_);
   if (count == 0) return;
   Variant& v = Get(interpolation);
-  const std::size_t stride = cartesian ? 8 : 6;
+  const std::size_t stride = RecordFloats(cartesian);
   const std::size_t inBytes = count * stride * sizeof(float);
   const std::size_t outBytes = count * model_.channels * sizeof(float);
   try {

@@ -1,5 +1,7 @@
-// Both forms call the same shared functions in the same order, so they give the same bits (GCC
-// contracts nothing into FMA: the clones target AVX2 only). The batch form pads its arrays with
+// Both forms convert with the same shared functions in the same order, so they give the same
+// angles bit for bit (GCC contracts nothing into FMA: the clones target AVX2 only); the one-query
+// form then takes MakeCoords's branchy taps, which equal the batch's flat ones bit for bit
+// (fast_math_test.cpp). The batch form pads its arrays with
 // the last query so that every loop runs the whole fixed batch (no remainder loop to vectorise).
 #include "query_coords.h"
 
@@ -31,18 +33,6 @@ inline Angles CartesianAngles(float viewX, float viewY, float viewZ, float light
   const shared::BtfOnionSlicesF slices =
       shared::BtfLightToOnionSlicesFastF(viewAzimuth, shared::BtfDirectionF{lightX, lightY, lightZ});
   return {viewAzimuth, viewElevation, slices.alpha, slices.beta};
-}
-
-inline Coords Taps(const Model& m, float x, float y, const Angles& a, int interpolation, int wrap) {
-  const int nearest = interpolation == BTF_INTERP_NEAREST, bilinear = interpolation == BTF_INTERP_FULL;
-  Coords c;
-  c.x = shared::BtfTexelTapsFlat(x, m.width, wrap, bilinear);
-  c.y = shared::BtfTexelTapsFlat(y, m.height, wrap, bilinear);
-  const float values[4] = {a.viewAzimuth, a.viewElevation, a.alpha, a.beta};
-  for (int k = 0; k < 4; ++k) {
-    c.d[k] = shared::BtfAxisTapsFlat(m.axes[k].data(), m.counts[k], values[k], k == 0, nearest, m.inverseSteps[k]);
-  }
-  return c;
 }
 
 // Records to angles, the whole batch: structure of arrays, one loop per step.
@@ -138,14 +128,14 @@ BTFCUT_AVX2_CLONES void AxisTapsBatch(const float* axis, std::uint32_t count, co
 Coords QueryCoords(const Model& m, const float* q, bool cartesian, int interpolation, int wrap) {
   const Angles a =
       cartesian ? CartesianAngles(q[2], q[3], q[4], q[5], q[6], q[7]) : SphericalAngles(q[2], q[3], q[4], q[5]);
-  return Taps(m, q[0], q[1], a, interpolation, wrap);
+  return MakeCoords(m, q[0], q[1], a.viewAzimuth, a.viewElevation, a.alpha, a.beta, interpolation, wrap);
 }
 
 void QueryCoordsBatch(const Model& m, const float* records, std::size_t n, bool cartesian, int interpolation, int wrap,
                       Coords* out) {
   if (n == 0) return;
   if (n > kQueryBatch) throw InternalError("QueryCoordsBatch: more queries than a batch");
-  const std::size_t stride = cartesian ? 8 : 6;
+  const std::size_t stride = RecordFloats(cartesian);
   AngleArrays a;
   for (std::size_t q = 0; q < kQueryBatch; ++q) {
     const float* r = records + std::min(q, n - 1) * stride;

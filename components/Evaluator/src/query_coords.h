@@ -2,7 +2,7 @@
 // azimuth and elevation, light azimuth and elevation; or 8: x, y, view xyz, light xyz). Both C++
 // paths and the generated OpenCL kernels use the same straight-line conversions (the fast
 // Onion-Slices functions of common/onion_slices.h, whose error against the exact float forms is
-// 3e-7 rad, and the flat taps), so the C++ and the OpenCL path index with the same taps and
+// 3e-7 rad, and taps equal to the flat ones), so the C++ and the OpenCL path index with the same taps and
 // weights, bit for bit. The batch form runs each step as a loop over arrays, which GCC vectorises
 // (all but the angular taps: see AxisTapsBatch).
 #pragma once
@@ -12,6 +12,9 @@
 #include <cstddef>
 
 namespace btf::eval {
+
+// Floats per query record: x, y, then view and light as two angles each, or as two vectors.
+constexpr std::size_t RecordFloats(bool cartesian) { return cartesian ? 8 : 6; }
 
 // One query (the decode reference's path, Options::cpuReferencePath).
 Coords QueryCoords(const Model& m, const float* record, bool cartesian, int interpolation, int wrap);
