@@ -112,6 +112,20 @@ int main(int argc, char** argv) {
   app.add_option("--set", setFilter, "query sets to run (repeatable; e.g. one set alone under a profiler)")
       ->check(CLI::IsMember({"random", "coherent"}))
       ->capture_default_str();
+  unsigned queriesPerItem = 0;
+  std::vector<unsigned> compareQueriesPerItem;
+  app.add_option("--opencl-queries-per-item", queriesPerItem,
+                 "queries each OpenCL work-item evaluates side by side (0: by device type)")
+      ->check(CLI::Range(0u, 64u))
+      ->capture_default_str();
+  app.add_option("--compare-queries-per-item", compareQueriesPerItem,
+                 "also run the OpenCL kernels built for this many queries per work-item, alternately with the others "
+                 "(repeatable; JSON key opencl_qN)")
+      ->check(CLI::Range(1u, 64u));
+  std::vector<std::string> compareBuildOptions;
+  app.add_option("--compare-build-options", compareBuildOptions,
+                 "also run the OpenCL kernels built with these extra options (e.g. -DNAME), alternately with the "
+                 "others (repeatable; JSON key opencl_optionsN, N from 1 in the order given)");
   return tool.Run(argc, argv, [&](btf::cli::RunContext& run) {
     nlohmann::json out;
     out["file"] = path;
@@ -126,6 +140,7 @@ int main(int argc, char** argv) {
     options.backend = wantOpencl ? btf::eval::Backend::kAuto : btf::eval::Backend::kCpu;
     if (run.Options().platform) options.platform = *run.Options().platform;
     if (run.Options().device) options.device = *run.Options().device;
+    options.openclQueriesPerWorkItem = queriesPerItem;
     auto start = std::chrono::steady_clock::now();
     btf::eval::Material material = [&] {
       try {
@@ -145,6 +160,7 @@ int main(int argc, char** argv) {
                    {"codebook_bytes", info.codebookBytes},
                    {"resident_mib_added", ResidentMiB() - before}};
     out["opencl_device"] = material.DeviceName();
+    out["opencl_queries_per_item"] = material.OpenClQueriesPerWorkItem();
     // The precise-math build of the same kernels (built-in trigonometry), run side by side with
     // the default one: the machine is shared and noisy, so the two alternate repetition by
     // repetition and the ratio of their medians is what to quote.
@@ -154,6 +170,21 @@ int main(int argc, char** argv) {
       p.backend = btf::eval::Backend::kOpenCL;
       p.extraBuildOptions = (p.extraBuildOptions.empty() ? "" : p.extraBuildOptions + " ") + "-DBTF_EVAL_PRECISE_MATH";
       precise = btf::eval::Material::Load(path, p);
+    }
+    std::vector<std::pair<std::string, btf::eval::Material>> compared;
+    if (wantOpencl && material.UsesOpenCL()) {
+      for (unsigned q : compareQueriesPerItem) {
+        btf::eval::Options c = options;
+        c.backend = btf::eval::Backend::kOpenCL;
+        c.openclQueriesPerWorkItem = q;
+        compared.emplace_back("opencl_q" + std::to_string(q), btf::eval::Material::Load(path, c));
+      }
+      for (std::size_t i = 0; i < compareBuildOptions.size(); ++i) {
+        btf::eval::Options c = options;
+        c.backend = btf::eval::Backend::kOpenCL;
+        c.extraBuildOptions = (c.extraBuildOptions.empty() ? "" : c.extraBuildOptions + " ") + compareBuildOptions[i];
+        compared.emplace_back("opencl_options" + std::to_string(i + 1), btf::eval::Material::Load(path, c));
+      }
     }
     std::optional<btf::eval::Material> reference;
     if (wantReference) {
@@ -170,7 +201,7 @@ int main(int argc, char** argv) {
       return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
     };
     struct Contender {
-      const char* name;
+      std::string name;
       btf::eval::Material* m;
       bool opencl;
       std::size_t n;
@@ -178,6 +209,7 @@ int main(int argc, char** argv) {
     std::vector<Contender> contenders;
     if (wantOpencl && material.UsesOpenCL()) contenders.push_back({"opencl", &material, true, clQueries});
     if (precise) contenders.push_back({"opencl_precise_math", &*precise, true, clQueries});
+    for (auto& [name, m] : compared) contenders.push_back({name, &m, true, clQueries});
     if (wantCpu) contenders.push_back({"cpu", &material, false, cpuQueries});
     if (reference) contenders.push_back({"cpu_reference", &*reference, false, cpuQueries});
     std::map<std::size_t, std::pair<std::vector<Query>, std::vector<Query>>> sets;

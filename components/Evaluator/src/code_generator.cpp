@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <set>
 
@@ -19,7 +20,14 @@ using mlvq::NodeType;
 
 namespace {
 
-constexpr const char* kSignature = "(const BtfCoords* c, const BtfGlobals* g, __global const uint* token, float* out)";
+// Every node function handles the work-item's BTF_QUERIES queries together: c[q], token[q] and
+// out[q][channel] for q < BTF_QUERIES, each step a loop over the queries. On a CPU, where PoCL runs
+// the work-items of a group one after another and (on hosts whose cost model says so) does not
+// vectorise them, that is what keeps several codebook misses in flight: the iterations of one
+// step are independent, and the core runs ahead into the next query's loads. On a GPU one query
+// per work-item is best (BTF_QUERIES 1: the loops vanish at compile time).
+constexpr const char* kSignature =
+    "(const BtfCoords* c, const BtfGlobals* g, __global const uint* const* token, float (*out)[BTF_SLOT])";
 
 std::string Identifier(const std::string& id) {
   std::string name;
@@ -39,50 +47,21 @@ std::string PerChannel(std::uint32_t first, std::uint32_t count, F&& statement) 
   return code;
 }
 
-std::string Lerp(const char* a, const char* b, const std::string& w, std::uint32_t first, std::uint32_t count) {
-  return PerChannel(first, count, [&](std::uint32_t k) {
-    return fmt::format("  {0}[{3}] = {0}[{3}] + {2} * ({1}[{3}] - {0}[{3}]);\n", a, b, w, k);
-  });
-}
-
-// mlvq::CornerWeight as an expression: 1 times each dimension's factor from `depth` on, in order.
-std::string CornerWeight(std::uint32_t depth, std::uint32_t corner) {
+// mlvq::CornerWeight of query q as an expression: 1 times each dimension's factor from `depth` on.
+std::string CornerWeight(std::uint32_t depth, std::uint32_t corner, const char* q) {
   std::string weight = "1.0f";
   for (std::uint32_t dim = depth; dim < 4; ++dim) {
     const bool upper = (corner >> (dim - depth)) & 1u;
     weight = fmt::format("({} * {})", weight,
-                         upper ? fmt::format("c->d[{}].w", dim) : fmt::format("(1.0f - c->d[{}].w)", dim));
+                         upper ? fmt::format("c[{}].d[{}].w", q, dim) : fmt::format("(1.0f - c[{}].d[{}].w)", q, dim));
   }
   return weight;
 }
 
-std::string Scale(const mlvq::NodeLayout& n) {
-  if (!n.scaling) return {};
-  return "  const float s = as_float(token[1]);\n" + PerChannel(n.channelFirst, n.channelCount, [](std::uint32_t k) {
-           return fmt::format("  out[{0}] = out[{0}] * s;\n", k);
-         });
-}
-
-// The rotating and mirroring modifiers (mlvq::MapTaps): the node and its subtree read the
-// stored block at the mapped taps.
-std::string MapCoords(const mlvq::NodeLayout& n) {
-  if (!n.HasSymmetry()) return {};
-  std::string code = "  BtfCoords mapped = *c;\n";
-  code += fmt::format("  const uint rotation = {};\n  const uint mirror = {};\n",
-                      n.rotate ? fmt::format("token[{}]", n.RotationWord()) : "0u",
-                      n.mirror ? fmt::format("token[{}]", n.MirrorWord()) : "0u");
-  for (const char* tap : {"i0", "i1"}) {
-    if (n.depth == 0) {
-      code += fmt::format("  mapped.d[0].{0} = BtfAzimuthSource(c->d[0].{0}, BTF_COUNT_0, rotation, mirror);\n", tap);
-    }
-    code += fmt::format("  mapped.d[2].{0} = BtfAlphaSource(c->d[2].{0}, BTF_COUNT_2, mirror);\n", tap);
-  }
-  return code + "  c = &mapped;\n";
-}
-
 class Generator {
  public:
-  Generator(const Model& m, int interpolation) : m_(m), interpolation_(interpolation) {
+  Generator(const Model& m, int interpolation, std::uint32_t queries)
+      : m_(m), interpolation_(interpolation), queries_(queries) {
     const auto& nodes = m.code.pipeline.nodes;
     std::set<std::string> used;
     for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -99,6 +78,7 @@ class Generator {
   GeneratedProgram Run() {
     const auto& nodes = m_.code.pipeline.nodes;
     GeneratedProgram program;
+    program.queriesPerItem = queries_;
     std::string declarations, members, parameters, init, functions;
     // The subtrees below a LogLuv blend also get a nearest copy ("_N"), which the blend calls at
     // each corner: a quarter of the interpolating subtree's work there.
@@ -117,6 +97,9 @@ class Generator {
         todo.insert(todo.end(), nodes[i].children.begin(), nodes[i].children.end());
       }
     }
+    // The per-query result arrays are all this wide (the widest plane any node writes).
+    std::uint32_t slot = m_.channels;
+    for (const auto& n : nodes) slot = std::max({slot, n.planeChannels, n.outputChannels});
     for (std::uint32_t i = 0; i < nodes.size(); ++i) {
       const NodeCode code = Node(i, interpolation_, "");
       declarations += code.declarations;
@@ -153,10 +136,11 @@ class Generator {
         "#define BTF_HEIGHT {}u\n#define BTF_COUNT_0 {}u\n#define BTF_COUNT_1 {}u\n"
         "#define BTF_COUNT_2 {}u\n#define BTF_COUNT_3 {}u\n#define BTF_ROOT {}\n"
         "#define BTF_INVERSE_STEP_0 {:.9e}f\n#define BTF_INVERSE_STEP_1 {:.9e}f\n"
-        "#define BTF_INVERSE_STEP_2 {:.9e}f\n#define BTF_INVERSE_STEP_3 {:.9e}f\n",
+        "#define BTF_INVERSE_STEP_2 {:.9e}f\n#define BTF_INVERSE_STEP_3 {:.9e}f\n"
+        "#define BTF_QUERIES {}u\n#define BTF_SLOT {}\n",
         m_.code.material.name, nodes.size(), interpolation_, m_.channels, m_.width, m_.height, m_.counts[0],
         m_.counts[1], m_.counts[2], m_.counts[3], names_[0], m_.inverseSteps[0], m_.inverseSteps[1], m_.inverseSteps[2],
-        m_.inverseSteps[3]);
+        m_.inverseSteps[3], queries_, slot);
     program.source = prelude + source;
     program.functionNames = names_;
     return program;
@@ -180,6 +164,68 @@ class Generator {
     if (!found) throw InternalError("evaluator template lacks marker " + marker);
   }
 
+  // The statement of every query, in a loop over the queries: its iterations are independent, so
+  // a CPU core overlaps their codebook misses (as the C++ path's batch loops do).
+  template <typename F>
+  std::string Each(F&& statement) const {
+    return "  BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES; ++q) {\n" + statement("q") + "  }\n";
+  }
+
+  // a[q] += w(q) * (b[q] - a[q]) over the channels, for every query.
+  template <typename W>
+  std::string Lerp(const char* a, const char* b, W&& weight, std::uint32_t first, std::uint32_t count) const {
+    return Each([&](const char* q) {
+      return PerChannel(first, count, [&](std::uint32_t k) {
+        return fmt::format("  {0}[{3}][{4}] = {0}[{3}][{4}] + {2} * ({1}[{3}][{4}] - {0}[{3}][{4}]);\n", a, b,
+                           weight(q), q, k);
+      });
+    });
+  }
+
+  // Pointer arrays handed to a child: name[q] = expression(q).
+  template <typename F>
+  std::string Pointers(const std::string& name, F&& expression) const {
+    return fmt::format("  __global const uint* {}[BTF_QUERIES];\n", name) +
+           Each([&](const char* q) { return fmt::format("  {}[{}] = {};\n", name, q, expression(q)); });
+  }
+
+  std::string Scale(const mlvq::NodeLayout& n) const {
+    if (!n.scaling) return {};
+    return Each([&](const char* q) {
+      return fmt::format("  {{\n    const float s = as_float(token[{}][1]);\n", q) +
+             PerChannel(
+                 n.channelFirst, n.channelCount,
+                 [&](std::uint32_t k) { return fmt::format("    out[{0}][{1}] = out[{0}][{1}] * s;\n", q, k); }) +
+             "  }\n";
+    });
+  }
+
+  // The rotating and mirroring modifiers (mlvq::MapTaps): the node and its subtree read the
+  // stored block at the mapped taps.
+  std::string MapCoords(const mlvq::NodeLayout& n) const {
+    if (!n.HasSymmetry()) return {};
+    std::string code = "  BtfCoords mapped[BTF_QUERIES];\n";
+    code += Each([&](const char* q) {
+      std::string step = fmt::format(
+          "  mapped[{0}] = c[{0}];\n  {{\n    const uint rotation = {1};\n"
+          "    const uint mirror = {2};\n",
+          q, n.rotate ? fmt::format("token[{}][{}]", q, n.RotationWord()) : "0u",
+          n.mirror ? fmt::format("token[{}][{}]", q, n.MirrorWord()) : "0u");
+      for (const char* tap : {"i0", "i1"}) {
+        if (n.depth == 0) {
+          step += fmt::format(
+              "    mapped[{0}].d[0].{1} = BtfAzimuthSource(c[{0}].d[0].{1}, BTF_COUNT_0, rotation, "
+              "mirror);\n",
+              q, tap);
+        }
+        step +=
+            fmt::format("    mapped[{0}].d[2].{1} = BtfAlphaSource(c[{0}].d[2].{1}, BTF_COUNT_2, mirror);\n", q, tap);
+      }
+      return step + "  }\n";
+    });
+    return code + "  c = mapped;\n";
+  }
+
   // mode: the interpolation this node's function is generated for; suffix: appended to its name and
   // its children's ("_N": the nearest copy a LogLuv blend calls at each corner).
   NodeCode Node(std::uint32_t index, int mode, const std::string& suffix) {
@@ -197,51 +243,73 @@ class Generator {
       code.initialization = fmt::format("  g.book_{0} = book_{0};\n", index);
     }
     const bool interpolate = mode != BTF_INTERP_NEAREST;
-    const std::uint32_t first = n.channelFirst, count = n.channelCount, pc = n.planeChannels;
+    const std::uint32_t first = n.channelFirst, count = n.channelCount;
+    const auto temporary = [](const char* var) { return fmt::format("  float {}[BTF_QUERIES][BTF_SLOT];\n", var); };
+    const auto zero = [&](std::uint32_t from, std::uint32_t channels) {
+      return Each([&](const char* q) {
+        return PerChannel(from, channels,
+                          [&](std::uint32_t k) { return fmt::format("  out[{}][{}] = 0.0f;\n", q, k); });
+      });
+    };
     std::string body = MapCoords(n);
     const auto child = [&](std::size_t k) { return names_[n.children[k]] + suffix; };
     switch (n.type) {
       case NodeType::kMaterials: {
-        const auto row = [&](const char* tx, const char* ty) {
-          return fmt::format("g->book_{} + (c->{}.i0 * {}u + c->{}.i0) * {}u", index, ty, m_.width, tx, columns);
+        const auto texel = [&](const char* ix, const char* iy) {
+          return [&, ix, iy](const char* q) {
+            return fmt::format("g->book_{} + (c[{}].y.{} * {}u + c[{}].x.{}) * {}u", index, q, iy, m_.width, q, ix,
+                               columns);
+          };
         };
         if (mode != BTF_INTERP_FULL) {
-          body += fmt::format("  {}(c, g, {}, out);\n", child(0), row("x", "y"));
+          body += Pointers("at", texel("i0", "i0"));
+          body += fmt::format("  {}(c, g, at, out);\n", child(0));
         } else {
-          const auto at = [&](const char* ix, const char* iy) {
-            return fmt::format("g->book_{} + (c->y.{} * {}u + c->x.{}) * {}u", index, iy, m_.width, ix, columns);
-          };
-          body += fmt::format("  float b[{0}], cc[{0}], d[{0}];\n", pc);
-          body += fmt::format("  {}(c, g, {}, out);\n", child(0), at("i0", "i0"));
-          body += fmt::format("  {}(c, g, {}, b);\n", child(0), at("i1", "i0"));
-          body += fmt::format("  {}(c, g, {}, cc);\n", child(0), at("i0", "i1"));
-          body += fmt::format("  {}(c, g, {}, d);\n", child(0), at("i1", "i1"));
-          body += Lerp("out", "b", "c->x.w", first, count);
-          body += Lerp("cc", "d", "c->x.w", first, count);
-          body += Lerp("out", "cc", "c->y.w", first, count);
+          body += Pointers("a", texel("i0", "i0")) + Pointers("b", texel("i1", "i0")) +
+                  Pointers("cc", texel("i0", "i1")) + Pointers("d", texel("i1", "i1"));
+          body += temporary("tb") + temporary("tc") + temporary("td");
+          body += fmt::format("  {0}(c, g, a, out);\n  {0}(c, g, b, tb);\n  {0}(c, g, cc, tc);\n  {0}(c, g, d, td);\n",
+                              child(0));
+          const auto x = [](const char* q) { return fmt::format("c[{}].x.w", q); };
+          const auto y = [](const char* q) { return fmt::format("c[{}].y.w", q); };
+          body += Lerp("out", "tb", x, first, count);
+          body += Lerp("tc", "td", x, first, count);
+          body += Lerp("out", "tc", y, first, count);
         }
         break;
       }
       case NodeType::kFindOrPass:
       case NodeType::kLookup:
-        body += fmt::format("  {}(c, g, g->book_{} + token[0] * {}u, out);\n", child(0), index, columns);
+        body += Pointers(
+            "at", [&](const char* q) { return fmt::format("g->book_{} + token[{}][0] * {}u", index, q, columns); });
+        body += fmt::format("  {}(c, g, at, out);\n", child(0));
         body += Scale(n);
         break;
       case NodeType::kFindOrSplit: {
         const std::size_t width = nodes[n.children[0]].token.size();
-        body += fmt::format("  __global const uint* row = g->book_{} + token[0] * {}u;\n", index, columns);
-        body += fmt::format("  {}(c, g, row + c->d[{}].i0 * {}u, out);\n", child(0), n.depth, width);
+        body += Pointers(
+            "row", [&](const char* q) { return fmt::format("g->book_{} + token[{}][0] * {}u", index, q, columns); });
+        const auto tap = [&](const char* which) {
+          return [&, which](const char* q) {
+            return fmt::format("row[{}] + c[{}].d[{}].{} * {}u", q, q, n.depth, which, width);
+          };
+        };
+        body += Pointers("lower", tap("i0"));
+        body += fmt::format("  {}(c, g, lower, out);\n", child(0));
         if (interpolate) {
-          body += fmt::format("  float t[{}];\n", pc);
-          body += fmt::format("  {}(c, g, row + c->d[{}].i1 * {}u, t);\n", child(0), n.depth, width);
-          body += Lerp("out", "t", fmt::format("c->d[{}].w", n.depth), first, count);
+          body += Pointers("upper", tap("i1"));
+          body += temporary("t");
+          body += fmt::format("  {}(c, g, upper, t);\n", child(0));
+          body += Lerp(
+              "out", "t", [&](const char* q) { return fmt::format("c[{}].d[{}].w", q, n.depth); }, first, count);
         }
         body += Scale(n);
         break;
       }
       case NodeType::kFindOrSave: {
-        body += fmt::format("  __global const uint* row = g->book_{} + token[0] * {}u;\n", index, columns);
-        body += PerChannel(first, count, [](std::uint32_t k) { return fmt::format("  out[{}] = 0.0f;\n", k); });
+        body += Pointers(
+            "row", [&](const char* q) { return fmt::format("g->book_{} + token[{}][0] * {}u", index, q, columns); });
+        body += zero(first, count);
         const std::uint32_t dims = 4 - n.depth;
         std::uint64_t strides[4] = {};
         std::uint64_t stride = 1;
@@ -251,17 +319,22 @@ class Generator {
         }
         const std::uint32_t corners = interpolate ? 1u << dims : 1u;
         for (std::uint32_t corner = 0; corner < corners; ++corner) {
-          std::string sample = "0u";
-          for (std::uint32_t j = 0; j < dims; ++j) {
-            const std::uint32_t dim = n.depth + j;
-            sample = fmt::format("{} + c->d[{}].{} * {}u", sample, dim, (corner >> j) & 1u ? "i1" : "i0", strides[dim]);
-          }
-          const std::string weight = interpolate ? CornerWeight(n.depth, corner) : "1.0f";
-          body += fmt::format("  {{\n    const uint s = ({}) * {}u;\n    const float w = {};\n", sample, count, weight);
-          body += PerChannel(0, count, [&](std::uint32_t k) {
-            return fmt::format("    out[{0}] = out[{0}] + w * as_float(row[s + {1}u]);\n", first + k, k);
+          body += Each([&](const char* q) {
+            std::string sample = "0u";
+            for (std::uint32_t j = 0; j < dims; ++j) {
+              const std::uint32_t dim = n.depth + j;
+              sample = fmt::format("{} + c[{}].d[{}].{} * {}u", sample, q, dim, (corner >> j) & 1u ? "i1" : "i0",
+                                   strides[dim]);
+            }
+            const std::string weight = interpolate ? CornerWeight(n.depth, corner, q) : "1.0f";
+            std::string step =
+                fmt::format("  {{\n    const uint s = ({}) * {}u;\n    const float w = {};\n", sample, count, weight);
+            step += PerChannel(0, count, [&](std::uint32_t k) {
+              return fmt::format("    out[{0}][{1}] = out[{0}][{1}] + w * as_float(row[{0}][s + {2}u]);\n", q,
+                                 first + k, k);
+            });
+            return step + "  }\n";
           });
-          body += "  }\n";
         }
         body += Scale(n);
         break;
@@ -269,44 +342,66 @@ class Generator {
       case NodeType::kSplitChannels: {
         std::size_t at = 0;
         for (std::size_t k = 0; k < n.children.size(); ++k) {
-          body += fmt::format("  {}(c, g, token + {}, out);\n", child(k), at);
+          const std::string part = fmt::format("part{}", k);
+          body += Pointers(part, [&](const char* q) { return fmt::format("token[{}] + {}", q, at); });
+          body += fmt::format("  {}(c, g, {}, out);\n", child(k), part);
           at += nodes[n.children[k]].token.size();
         }
         break;
       }
       case NodeType::kTransform: {
+        const auto inverse = [&](const char* q, const std::string& store) {
+          return fmt::format(
+              "    const BtfColor3 v = BtfApplyTransform({}u, 1, BtfMakeColor3(t[{}][0], t[{}][1], "
+              "t[{}][2]));\n{}",
+              n.transform, q, q, q, store);
+        };
         if (interpolate && mlvq::BlendsAfterInverse(n)) {
           // The LogLuv blend (mlvq::BlendsAfterInverse): the subtree's nearest copy at every corner
           // of the dimensions below, its taps collapsed there, inverted, summed in linear RGB.
-          body += PerChannel(first, count, [](std::uint32_t k) { return fmt::format("  out[{}] = 0.0f;\n", k); });
+          body += zero(first, count);
           for (std::uint32_t corner = 0; corner < 1u << (4 - n.depth); ++corner) {
-            std::string collapse;
-            for (std::uint32_t dim = n.depth; dim < 4; ++dim) {
-              collapse += fmt::format("    at.d[{0}].i0 = at.d[{0}].i1 = c->d[{0}].{1};\n    at.d[{0}].w = 0.0f;\n",
-                                      dim, (corner >> (dim - n.depth)) & 1u ? "i1" : "i0");
-            }
-            const std::string weight = CornerWeight(n.depth, corner);
-            body += fmt::format(
-                "  {{\n    BtfCoords at = *c;\n{}    float t[{}];\n    {}(&at, g, token, t);\n"
-                "    const BtfColor3 v = BtfApplyTransform({}u, 1, BtfMakeColor3(t[0], t[1], t[2]));\n"
-                "    const float w = {};\n"
-                "    out[{}] = out[{}] + w * v.c0;\n    out[{}] = out[{}] + w * v.c1;\n    out[{}] = out[{}] + w * "
-                "v.c2;\n"
-                "  }}\n",
-                collapse, n.outputChannels, names_[n.children[0]] + "_N", n.transform, weight, first, first, first + 1,
-                first + 1, first + 2, first + 2);
+            body += "  {\n    BtfCoords at[BTF_QUERIES];\n";
+            body += Each([&](const char* q) {
+              std::string collapse = fmt::format("    at[{0}] = c[{0}];\n", q);
+              for (std::uint32_t dim = n.depth; dim < 4; ++dim) {
+                collapse += fmt::format(
+                    "    at[{0}].d[{1}].i0 = at[{0}].d[{1}].i1 = c[{0}].d[{1}].{2};\n"
+                    "    at[{0}].d[{1}].w = 0.0f;\n",
+                    q, dim, (corner >> (dim - n.depth)) & 1u ? "i1" : "i0");
+              }
+              return collapse;
+            });
+            body += "  " + temporary("t");
+            body += fmt::format("    {}(at, g, token, t);\n", names_[n.children[0]] + "_N");
+            body += Each([&](const char* q) {
+              return "    {\n" +
+                     inverse(q, fmt::format("    const float w = {0};\n"
+                                            "    out[{1}][{2}] = out[{1}][{2}] + w * v.c0;\n"
+                                            "    out[{1}][{3}] = out[{1}][{3}] + w * v.c1;\n"
+                                            "    out[{1}][{4}] = out[{1}][{4}] + w * v.c2;\n",
+                                            CornerWeight(n.depth, corner, q), q, first, first + 1, first + 2)) +
+                     "    }\n";
+            });
+            body += "  }\n";
           }
           break;
         }
-        body += fmt::format("  float t[{}];\n  {}(c, g, token, t);\n", n.outputChannels, child(0));
+        body += temporary("t") + fmt::format("  {}(c, g, token, t);\n", child(0));
         if (n.transform == BTF_TRANSFORM_IDENTITY) {
-          body +=
-              PerChannel(0, count, [&](std::uint32_t k) { return fmt::format("  out[{}] = t[{}];\n", first + k, k); });
+          body += Each([&](const char* q) {
+            return PerChannel(0, count, [&](std::uint32_t k) {
+              return fmt::format("  out[{0}][{1}] = t[{0}][{2}];\n", q, first + k, k);
+            });
+          });
         } else {
-          body += fmt::format(
-              "  const BtfColor3 v = BtfApplyTransform({}u, 1, BtfMakeColor3(t[0], t[1], t[2]));\n"
-              "  out[{}] = v.c0;\n  out[{}] = v.c1;\n  out[{}] = v.c2;\n",
-              n.transform, first, first + 1, first + 2);
+          body += Each([&](const char* q) {
+            return "  {\n" +
+                   inverse(q, fmt::format("    out[{0}][{1}] = v.c0;\n    out[{0}][{2}] = v.c1;\n"
+                                          "    out[{0}][{3}] = v.c2;\n",
+                                          q, first, first + 1, first + 2)) +
+                   "  }\n";
+          });
         }
         break;
       }
@@ -317,13 +412,18 @@ class Generator {
 
   const Model& m_;
   int interpolation_;
+  std::uint32_t queries_;
   std::vector<std::string> names_;
 };
 
 }  // namespace
 
-GeneratedProgram GenerateProgram(const Model& model, int interpolation) {
-  return Generator(model, interpolation).Run();
+GeneratedProgram GenerateProgram(const Model& model, int interpolation, std::uint32_t queriesPerItem) {
+  if (queriesPerItem < 1 || queriesPerItem > kMaxQueriesPerItem) {
+    throw InternalError(
+        fmt::format("queries per OpenCL work-item: {} (expected 1 to {})", queriesPerItem, kMaxQueriesPerItem));
+  }
+  return Generator(model, interpolation, queriesPerItem).Run();
 }
 
 }  // namespace btf::eval

@@ -19,14 +19,18 @@ struct NodeCode {
   std::string functions;       // Evaluate_<NodeID> and helpers
 };
 
+// How many queries one work-item evaluates at most (its private arrays grow with it).
+constexpr std::uint32_t kMaxQueriesPerItem = 64;
+
 struct GeneratedProgram {
   std::string source;
+  std::uint32_t queriesPerItem = 1;  // queries each work-item evaluates, side by side
   // Nodes whose codebook is a kernel parameter, in parameter order (before the fixed ones).
   std::vector<std::uint32_t> bufferNodes;
   std::vector<std::string> functionNames;  // per node
 };
 
-// interpolation: BTF_INTERP_*.
-GeneratedProgram GenerateProgram(const Model& model, int interpolation);
+// interpolation: BTF_INTERP_*; queriesPerItem: 1 to kMaxQueriesPerItem.
+GeneratedProgram GenerateProgram(const Model& model, int interpolation, std::uint32_t queriesPerItem = 1);
 
 }  // namespace btf::eval

@@ -140,6 +140,11 @@ Material Material::Load(const std::string& path, const Options& options) {
     if (backend < 0 || backend > 2) {
       throw eval::Error(ErrorCode::kInvalidArgument, fmt::format("unknown backend {}", backend));
     }
+    if (options.openclQueriesPerWorkItem > kMaxQueriesPerItem) {
+      throw eval::Error(ErrorCode::kInvalidArgument,
+                        fmt::format("openclQueriesPerWorkItem {}: expected 0 (by device type) to {}",
+                                    options.openclQueriesPerWorkItem, kMaxQueriesPerItem));
+    }
     auto impl = std::make_unique<Impl>();
     impl->options = options;
     const auto start = std::chrono::steady_clock::now();
@@ -190,6 +195,7 @@ const MaterialInfo& Material::Info() const { return impl_->info; }
 std::uint32_t Material::Channels() const { return impl_->model.channels; }
 bool Material::UsesOpenCL() const { return impl_->cl != nullptr; }
 std::string Material::DeviceName() const { return impl_->cl ? impl_->cl->DeviceName() : ""; }
+unsigned Material::OpenClQueriesPerWorkItem() const { return impl_->cl ? impl_->cl->QueriesPerItem() : 0; }
 double Material::LoadSeconds() const { return impl_->loadSeconds; }
 double Material::BuildSeconds() const { return impl_->cl ? impl_->cl->BuildSeconds() : 0.0; }
 double Material::LastKernelSeconds() const { return impl_->cl ? impl_->cl->LastKernelSeconds() : 0.0; }

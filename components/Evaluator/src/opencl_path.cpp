@@ -76,7 +76,7 @@ OpenClPath::Variant& OpenClPath::Get(int interpolation) {
   auto found = variants_.find(interpolation);
   if (found != variants_.end()) return found->second;
   Variant v;
-  v.generated = GenerateProgram(model_, interpolation);
+  v.generated = GenerateProgram(model_, interpolation, QueriesPerItem());
   const std::string name = SafeName(model_.code.material.name.empty() ? "material" : model_.code.material.name) + "-" +
                            ModeName(interpolation);
   if (!options_.dumpDirectory.empty()) {
@@ -106,6 +106,14 @@ OpenClPath::Variant& OpenClPath::Get(int interpolation) {
   v.cartesian = opencl::MakeKernel(v.program, "EvaluateBufferCartesian");
   v.image = opencl::MakeKernel(v.program, "EvaluateImage");
   return variants_.emplace(interpolation, std::move(v)).first->second;
+}
+
+std::uint32_t OpenClPath::QueriesPerItem() const {
+  if (options_.openclQueriesPerWorkItem != 0) return options_.openclQueriesPerWorkItem;
+  const bool cpu = (context_.Device().getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0;
+  std::size_t bytes = 0;
+  for (const auto& book : model_.books) bytes += book.words.size() * sizeof(std::uint32_t);
+  return cpu && bytes >= kCpuManyQueriesCodebookBytes ? kCpuQueriesPerWorkItem : 1u;
 }
 
 void OpenClPath::SetCodebookArgs(const Variant& v, cl::Kernel& kernel) {
@@ -139,7 +147,8 @@ void OpenClPath::Evaluate(const float* records, std::size_t count, bool cartesia
     kernel.setArg(arg++, static_cast<cl_uint>(count));
     kernel.setArg(arg++, static_cast<cl_int>(wrap));
     kernel.setArg(arg++, results_);
-    cl::Event done = opencl::Launch1D(queue, kernel, count);
+    const std::size_t perItem = v.generated.queriesPerItem;
+    cl::Event done = opencl::Launch1D(queue, kernel, (count + perItem - 1) / perItem);
     // The kernels write channel-major (see evaluate_btf.cl): interleave on the host, a few
     // percent of the kernel time, against a kernel that vectorises only with that layout.
     planar_.resize(count * model_.channels);
@@ -178,7 +187,9 @@ void OpenClPath::EvaluateImage(std::uint32_t width, std::uint32_t height, const 
     const auto& queue = context_.Queue();
     queue.enqueueNDRangeKernel(
         v.image, cl::NullRange,
-        cl::NDRange(opencl::RoundUpToMultiple(width, local), opencl::RoundUpToMultiple(height, local)),
+        cl::NDRange(
+            opencl::RoundUpToMultiple((width + v.generated.queriesPerItem - 1) / v.generated.queriesPerItem, local),
+            opencl::RoundUpToMultiple(height, local)),
         cl::NDRange(local, local));
     cl::array<cl::size_type, 3> origin = {0, 0, 0};
     cl::array<cl::size_type, 3> region = {width, height, 1};

@@ -22,6 +22,8 @@ class OpenClPath {
  public:
   OpenClPath(const Model& model, const Options& options);
   std::string DeviceName() const { return context_.Info().deviceName; }
+  // Queries per work-item of every program built (Options, else by device type and codebook size).
+  std::uint32_t QueriesPerItem() const;
   // records: count x (6 or 8) floats; out: count x channels.
   void Evaluate(const float* records, std::size_t count, bool cartesian, int interpolation, int wrap, float* out);
   void EvaluateImage(std::uint32_t width, std::uint32_t height, const float* a, const float* b, int interpolation,

@@ -2,7 +2,8 @@
 // declarations, globals and functions at the markers below and adds the codebook parameters.
 //
 // The generator's prelude defines BTF_INTERPOLATION (BTF_INTERP_*), BTF_CHANNELS, BTF_WIDTH,
-// BTF_HEIGHT, BTF_COUNT_0..3, BTF_INVERSE_STEP_0..3 and BTF_ROOT (the root's Evaluate_ function); it puts the axis
+// BTF_HEIGHT, BTF_COUNT_0..3, BTF_INVERSE_STEP_0..3, BTF_ROOT (the root's Evaluate_ function),
+// BTF_QUERIES (queries per work-item) and BTF_SLOT (the width of a per-query result array); it puts the axis
 // tables kBtfAxis0..3 first among the globals. Contraction stays off so that the C++ path (cpu_decoder.cpp), which
 // performs the same operations in the same order, agrees to rounding of the built-in functions.
 #pragma OPENCL FP_CONTRACT OFF
@@ -21,9 +22,31 @@ typedef struct BtfCoords {
 
 typedef struct BtfGlobals BtfGlobals;
 
-/* Every node function is inlined into the kernel: PoCL only vectorises across work-items (and
-   keeps the private result arrays in registers) when no call is left; measured 2-3x. */
+/* One query per work-item: every node function is inlined into the kernel: PoCL only vectorises
+   across work-items (and keeps the private result arrays in registers) when no call is left;
+   measured 2-3x. Several: each node function is compiled once and called (inlined, the 6D tree's
+   64 leaf visits would be 64 copies of the loops: 13.6 s to compile instead of 1.4 s). */
+#if BTF_QUERIES > 1
+#define BTF_NODE_FUNCTION static __attribute__((noinline))
+#else
 #define BTF_NODE_FUNCTION static inline __attribute__((always_inline))
+#endif
+
+/* The loops over a work-item's queries stay loops: unrolled, the code (and its compile time) would
+   grow with BTF_QUERIES, and the core overlaps the iterations' misses either way. The vectoriser
+   may still take them (it does some on AVX2: about 1.15-1.2x over forbidding it, each against the
+   one-query form in the same runs). */
+#ifdef __clang__
+#define BTF_QUERY_LOOP _Pragma("clang loop unroll(disable)")
+#else
+#define BTF_QUERY_LOOP
+#endif
+
+/* The buffer kernels' stores: query first + q's channels, for the queries below `count`. */
+#define BTF_STORE_RESULTS(result)                                                                               \
+  BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES && first + q < count; ++q) {                                 \
+    _Pragma("unroll") for (int k = 0; k < BTF_CHANNELS; ++k) out[(size_t)k * count + first + q] = result[q][k]; \
+  }
 
 //@DECLARATIONS
 
@@ -46,12 +69,12 @@ typedef struct BtfGlobals BtfGlobals;
 #define BTF_VIEW_ELEVATION BtfVectorElevationFast
 #endif
 
-/* The entry point: one BTF value (BTF_CHANNELS floats) at texture coordinates (x, y), view
-   (azimuth, elevation) and a light given in Onion-Slices coordinates. BTF_INVERSE_STEP_k > 0 marks
-   a uniform axis (closed-form taps); every step is straight-line code, so that PoCL can run the
-   kernel across work-items in vector lanes. */
-BTF_NODE_FUNCTION void EvaluateBTF(const BtfGlobals* g, float x, float y, float viewAzimuth, float viewElevation,
-                                   BtfOnionSlicesF light, int wrap, float* result) {
+/* The taps of one query at texture coordinates (x, y), view (azimuth, elevation) and a light
+   given in Onion-Slices coordinates. BTF_INVERSE_STEP_k > 0 marks a uniform axis (closed-form
+   taps); every step is straight-line code, so that PoCL can run the kernel across work-items in
+   vector lanes. */
+BTF_NODE_FUNCTION BtfCoords BtfQueryCoords(float x, float y, float viewAzimuth, float viewElevation,
+                                           BtfOnionSlicesF light, int wrap) {
   const int nearest = BTF_INTERPOLATION == BTF_INTERP_NEAREST;
   BtfCoords c;
   c.x = BtfTexelTapsFlat(x, BTF_WIDTH, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL);
@@ -60,75 +83,96 @@ BTF_NODE_FUNCTION void EvaluateBTF(const BtfGlobals* g, float x, float y, float 
   c.d[1] = BtfAxisTapsFlat(kBtfAxis1, BTF_COUNT_1, viewElevation, 0, nearest, BTF_INVERSE_STEP_1);
   c.d[2] = BtfAxisTapsFlat(kBtfAxis2, BTF_COUNT_2, light.alpha, 0, nearest, BTF_INVERSE_STEP_2);
   c.d[3] = BtfAxisTapsFlat(kBtfAxis3, BTF_COUNT_3, light.beta, 0, nearest, BTF_INVERSE_STEP_3);
-  /* Unrolled here and by the generator: PoCL does not unroll at program build, and an array
-     indexed in a loop stays in memory (no vectorisation). */
-  _Pragma("unroll") for (int k = 0; k < BTF_CHANNELS; ++k) result[k] = 0.0f;
-  BTF_ROOT(&c, g, (__global const uint*)0, result);
+  return c;
+}
+
+/* The entry point: the BTF values (BTF_CHANNELS floats each, in result[q]) of the work-item's
+   BTF_QUERIES queries c[q], evaluated side by side (see the generator). */
+BTF_NODE_FUNCTION void EvaluateBTF(const BtfGlobals* g, const BtfCoords* c, float (*result)[BTF_SLOT]) {
+  BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES; ++q) {
+    /* Unrolled here and by the generator: PoCL does not unroll at program build, and an array
+       indexed in a loop stays in memory (no vectorisation where one query per work-item). */
+    _Pragma("unroll") for (int k = 0; k < BTF_CHANNELS; ++k) result[q][k] = 0.0f;
+  }
+  BTF_ROOT(c, g, (__global const uint* const*)0, result);
 }
 
 /* Buffer kernels, one per input form (a runtime branch between them kept PoCL from vectorising).
-   The global size is rounded up: the work-items past `count` evaluate the last query again (no
-   branch around the body) and only the store is guarded. out: BTF_CHANNELS planes of `count`
-   floats (channel-major: one work-item's channels side by side are merged into a <2 x float>
-   store by PoCL before its work-item loop is built, and a vector-typed store stops the loop
-   vectoriser; the host interleaves). No
-   `restrict`: inlined into PoCL's work-item loop it leaves llvm.experimental.noalias.scope.decl
-   calls there, which void the loop's parallel annotation and with it the vectorisation. */
+   A work-item evaluates the queries first .. first + BTF_QUERIES - 1; those past `count` evaluate
+   the last query again (no branch around the body) and only the store is guarded. out: BTF_CHANNELS
+   planes of `count` floats (channel-major: one work-item's channels side by side are merged into a
+   <2 x float> store by PoCL before its work-item loop is built, and a vector-typed store stops the
+   loop vectoriser; the host interleaves). No `restrict`: inlined into PoCL's work-item loop it
+   leaves llvm.experimental.noalias.scope.decl calls there, which void the loop's parallel
+   annotation and with it the vectorisation. */
 
 /* queries: `count` records of 6 floats (x, y, viewAzimuth, viewElevation, lightAzimuth,
    lightElevation). */
 __kernel void EvaluateBuffer(/*@KERNEL_PARAMS@*/ __global const float* queries, uint count, int wrap,
                              __global float* out) {
-  const uint id = (uint)get_global_id(0);
-  const uint gid = id < count ? id : count - 1u;
+  const uint first = (uint)get_global_id(0) * BTF_QUERIES;
   BtfGlobals g;
   //@GLOBALS_INIT
-  float result[BTF_CHANNELS];
-  __global const float* q = queries + (size_t)gid * 6u;
-  EvaluateBTF(&g, q[0], q[1], q[2], q[3], BTF_SPHERICAL_TO_SLICES(q[2], q[5], q[4]), wrap, result);
-  if (id < count) {
-    _Pragma("unroll") for (int k = 0; k < BTF_CHANNELS; ++k) out[(size_t)k * count + gid] = result[k];
+  BtfCoords c[BTF_QUERIES];
+  BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES; ++q) {
+    __global const float* r = queries + (size_t)min(first + q, count - 1u) * 6u;
+    c[q] = BtfQueryCoords(r[0], r[1], r[2], r[3], BTF_SPHERICAL_TO_SLICES(r[2], r[5], r[4]), wrap);
   }
+  float result[BTF_QUERIES][BTF_SLOT];
+  EvaluateBTF(&g, c, result);
+  BTF_STORE_RESULTS(result);
 }
 
 /* queries: `count` records of 8 floats (x, y, view xyz, light xyz). */
 __kernel void EvaluateBufferCartesian(/*@KERNEL_PARAMS@*/ __global const float* queries, uint count, int wrap,
                                       __global float* out) {
-  const uint id = (uint)get_global_id(0);
-  const uint gid = id < count ? id : count - 1u;
+  const uint first = (uint)get_global_id(0) * BTF_QUERIES;
   BtfGlobals g;
   //@GLOBALS_INIT
-  float result[BTF_CHANNELS];
-  __global const float* q = queries + (size_t)gid * 8u;
-  const float viewAzimuth = BTF_VIEW_AZIMUTH(q[2], q[3]);
-  const float viewElevation = BTF_VIEW_ELEVATION(q[2], q[3], q[4]);
-  BtfDirectionF light;
-  light.x = q[5];
-  light.y = q[6];
-  light.z = q[7];
-  EvaluateBTF(&g, q[0], q[1], viewAzimuth, viewElevation, BTF_LIGHT_TO_SLICES(viewAzimuth, light), wrap, result);
-  if (id < count) {
-    _Pragma("unroll") for (int k = 0; k < BTF_CHANNELS; ++k) out[(size_t)k * count + gid] = result[k];
+  BtfCoords c[BTF_QUERIES];
+  BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES; ++q) {
+    __global const float* r = queries + (size_t)min(first + q, count - 1u) * 8u;
+    const float viewAzimuth = BTF_VIEW_AZIMUTH(r[2], r[3]);
+    const float viewElevation = BTF_VIEW_ELEVATION(r[2], r[3], r[4]);
+    BtfDirectionF light;
+    light.x = r[5];
+    light.y = r[6];
+    light.z = r[7];
+    c[q] = BtfQueryCoords(r[0], r[1], viewAzimuth, viewElevation, BTF_LIGHT_TO_SLICES(viewAzimuth, light), wrap);
   }
+  float result[BTF_QUERIES][BTF_SLOT];
+  EvaluateBTF(&g, c, result);
+  BTF_STORE_RESULTS(result);
 }
 
 /* Image variant (for sharing with graphics APIs): coordsA texels (x, y, viewAzimuth,
-   viewElevation), coordsB (lightAzimuth, lightElevation, -, -); out gets up to four channels. */
+   viewElevation), coordsB (lightAzimuth, lightElevation, -, -); out gets up to four channels. A
+   work-item evaluates the pixels (x * BTF_QUERIES + q, y) of one row; those past its end repeat
+   the row's last pixel and are not written. */
 __kernel void EvaluateImage(/*@KERNEL_PARAMS@*/ __read_only image2d_t coordsA, __read_only image2d_t coordsB,
                             __write_only image2d_t out, int wrap) {
-  const int2 pixel = (int2)((int)get_global_id(0), (int)get_global_id(1));
-  if (pixel.x >= get_image_width(out) || pixel.y >= get_image_height(out)) return;
+  const int width = get_image_width(out);
+  const int first = (int)get_global_id(0) * (int)BTF_QUERIES;
+  const int row = (int)get_global_id(1);
+  if (first >= width || row >= get_image_height(out)) return;
   const sampler_t s = CLK_NORMALIZED_COORDS_FALSE | CLK_ADDRESS_CLAMP_TO_EDGE | CLK_FILTER_NEAREST;
-  const float4 a = read_imagef(coordsA, s, pixel);
-  const float4 b = read_imagef(coordsB, s, pixel);
   BtfGlobals g;
   //@GLOBALS_INIT
-  float result[BTF_CHANNELS];
-  EvaluateBTF(&g, a.x, a.y, a.z, a.w, BTF_SPHERICAL_TO_SLICES(a.z, b.y, b.x), wrap, result);
-  float4 v = (float4)(0.0f, 0.0f, 0.0f, 1.0f);
-  v.x = result[0];
-  if (BTF_CHANNELS > 1) v.y = result[BTF_CHANNELS > 1 ? 1 : 0];
-  if (BTF_CHANNELS > 2) v.z = result[BTF_CHANNELS > 2 ? 2 : 0];
-  if (BTF_CHANNELS > 3) v.w = result[BTF_CHANNELS > 3 ? 3 : 0];
-  write_imagef(out, pixel, v);
+  BtfCoords c[BTF_QUERIES];
+  BTF_QUERY_LOOP for (int q = 0; q < (int)BTF_QUERIES; ++q) {
+    const int2 at = (int2)(min(first + q, width - 1), row);
+    const float4 a = read_imagef(coordsA, s, at);
+    const float4 b = read_imagef(coordsB, s, at);
+    c[q] = BtfQueryCoords(a.x, a.y, a.z, a.w, BTF_SPHERICAL_TO_SLICES(a.z, b.y, b.x), wrap);
+  }
+  float result[BTF_QUERIES][BTF_SLOT];
+  EvaluateBTF(&g, c, result);
+  BTF_QUERY_LOOP for (int q = 0; q < (int)BTF_QUERIES && first + q < width; ++q) {
+    float4 v = (float4)(0.0f, 0.0f, 0.0f, 1.0f);
+    v.x = result[q][0];
+    if (BTF_CHANNELS > 1) v.y = result[q][BTF_CHANNELS > 1 ? 1 : 0];
+    if (BTF_CHANNELS > 2) v.z = result[q][BTF_CHANNELS > 2 ? 2 : 0];
+    if (BTF_CHANNELS > 3) v.w = result[q][BTF_CHANNELS > 3 ? 3 : 0];
+    write_imagef(out, (int2)(first + q, row), v);
+  }
 }

@@ -114,6 +114,39 @@ TEST(Evaluator, ImageKernelEqualsBufferKernel) {
   }
 }
 
+// The CPU default evaluates many queries per work-item, a GPU one: both forms run here.
+TEST(Evaluator, OpenClQueriesPerWorkItemGiveTheSameBits) {
+  test::ExpectQueriesPerWorkItemGiveTheSameBits(std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF");
+  // HDR: the LogLuv blend's corners call the nearest copies of the subtree.
+  test::ExpectQueriesPerWorkItemGiveTheSameBits(std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/hdr_hfm10.codeBTF");
+}
+
+// By default a CPU device takes many queries per work-item only for large codebooks (the golden
+// files' are kilobytes); an explicit setting is used as given; the C++ path has none.
+TEST(Evaluator, QueriesPerWorkItemFollowTheDeviceAndTheCodebookSize) {
+  const std::string path = std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF";
+  eval::Options o;
+  o.backend = eval::Backend::kOpenCL;
+  EXPECT_EQ(eval::Material::Load(path, o).OpenClQueriesPerWorkItem(), 1u);
+  o.openclQueriesPerWorkItem = 5;
+  EXPECT_EQ(eval::Material::Load(path, o).OpenClQueriesPerWorkItem(), 5u);
+  o.backend = eval::Backend::kCpu;
+  EXPECT_EQ(eval::Material::Load(path, o).OpenClQueriesPerWorkItem(), 0u);
+}
+
+TEST(Evaluator, QueriesPerWorkItemOutsideItsRangeIsAnInvalidArgument) {
+  eval::Options o;
+  o.backend = eval::Backend::kCpu;
+  o.openclQueriesPerWorkItem = 65;
+  try {
+    eval::Material::Load(Hfm10().codePath, o);
+    FAIL() << "65 queries per work-item were accepted";
+  } catch (const eval::Error& e) {
+    EXPECT_EQ(e.Code(), eval::ErrorCode::kInvalidArgument);
+    EXPECT_NE(std::string(e.what()).find("openclQueriesPerWorkItem"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Evaluator, EveryPipelineLayoutCompilesAndAgreesOnPoCL) {
   std::vector<std::pair<std::string, std::string>> files = {
       {"validation", Hfm10().codePath},

@@ -104,6 +104,60 @@ void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval
                                  << " worst error relative to the pixel " << worst;
 }
 
+void ExpectQueriesPerWorkItemGiveTheSameBits(const std::string& path) {
+  const auto load = [&](unsigned perItem) {
+    eval::Options o;
+    o.backend = eval::Backend::kOpenCL;
+    o.openclQueriesPerWorkItem = perItem;
+    return eval::Material::Load(path, o);
+  };
+  eval::Material one = load(1), many = load(eval::kCpuQueriesPerWorkItem);
+  ASSERT_EQ(many.OpenClQueriesPerWorkItem(), eval::kCpuQueriesPerWorkItem);
+  // The number of values whose bits differ, and the first of them in the message.
+  const auto expectSameBits = [](const std::vector<float>& other, const std::vector<float>& reference,
+                                 const std::string& what) {
+    ASSERT_EQ(other.size(), reference.size());
+    std::size_t differ = 0, first = 0;
+    for (std::size_t i = 0; i < other.size(); ++i) {
+      if (std::memcmp(&other[i], &reference[i], sizeof(float)) != 0 && differ++ == 0) first = i;
+    }
+    EXPECT_EQ(differ, 0u) << what << ": first at value " << first << " (" << other[first] << " against "
+                          << reference[first] << ")";
+  };
+  const std::uint32_t channels = one.Channels();
+  std::vector<eval::Query> queries = RandomQueries(1000, 21, 3.0f);  // inside and outside [0, 1)
+  const std::uint32_t w = 37, h = 5;                                 // rows of 37 pixels
+  std::vector<float> a, b;
+  for (std::size_t i = 0; i < std::size_t{w} * h; ++i) {
+    const auto& e = queries[i];
+    a.insert(a.end(), {e.x, e.y, e.viewAzimuth, e.viewElevation});
+    b.insert(b.end(), {e.lightAzimuth, e.lightElevation, 0.0f, 0.0f});
+  }
+  for (const auto mode :
+       {eval::Interpolation::kNearest, eval::Interpolation::kAngular4D, eval::Interpolation::kFull6D}) {
+    for (const std::size_t count : {std::size_t{3}, queries.size()}) {
+      const std::vector<eval::Query> q(queries.begin(), queries.begin() + static_cast<std::ptrdiff_t>(count));
+      const auto cartesian = ToCartesian(q);
+      for (const auto wrap : {eval::Wrap::kTile, eval::Wrap::kClamp}) {
+        const eval::EvalSettings s{mode, wrap};
+        std::vector<float> reference(count * channels), other(reference.size());
+        one.Evaluate(q, reference, s);
+        many.Evaluate(q, other, s);
+        expectSameBits(other, reference, fmt::format("spherical, mode {}, {} queries", int(mode), count));
+        one.Evaluate(cartesian, reference, s);
+        many.Evaluate(cartesian, other, s);
+        expectSameBits(other, reference, fmt::format("Cartesian, mode {}, {} queries", int(mode), count));
+      }
+    }
+    if (channels <= 4) {
+      std::vector<float> reference(std::size_t{w} * h * 4), other(reference.size());
+      one.EvaluateImage(w, h, a, b, reference, {mode, eval::Wrap::kTile});
+      many.EvaluateImage(w, h, a, b, other, {mode, eval::Wrap::kTile});
+      expectSameBits(other, reference, fmt::format("image, mode {}", int(mode)));
+    }
+  }
+}
+
 std::string SplitLayoutPipeline(int splits) {
   // Levels above the separation split thetaV, phiV, alpha in turn (scaled); below it both
   // branches split the remaining dimensions and store the rest.

@@ -41,6 +41,13 @@ eval::Query SampleQuery(const format::CodeBtf& code, std::uint32_t tx, std::uint
 void ExpectPathsAgree(eval::Material& m, const std::vector<eval::Query>& q, eval::Interpolation mode, eval::Wrap wrap,
                       bool cartesian);
 
+// The OpenCL kernels built for 1 query per work-item (the GPU form, every node function inlined),
+// and for kCpuQueriesPerWorkItem (calls and loops over the queries) on `path`: every mode, the
+// spherical, Cartesian and image kernels, at counts that are not a multiple of it and below it. Tolerance none: the
+// same float operations on each query in the same order (no contraction), only their grouping differs, so the floats
+// must be equal bit for bit.
+void ExpectQueriesPerWorkItemGiveTheSameBits(const std::string& path);
+
 // The batched C++ path against the one-query reference (Options::cpuReferencePath) on `path`:
 // every mode, wrap and input form, `count` random queries on 2 threads against 1 (so that batches
 // end short of 64 and thread chunks split them). Tolerance none: the same float operations in the

@@ -106,6 +106,11 @@ TEST(EvaluatorModifiers, OpenCLEqualsCppInEveryModeWrapAndInputForm) {
   }
 }
 
+// The rotation and mirror words read per query in the loops of the many-queries form.
+TEST(EvaluatorModifiers, OpenClQueriesPerWorkItemGiveTheSameBits) {
+  test::ExpectQueriesPerWorkItemGiveTheSameBits(Shared().codePath);
+}
+
 TEST(EvaluatorModifiers, TheBatchedCppPathEqualsTheReferenceWithRotationsAndMirrors) {
   test::ExpectBatchedPathEqualsReference(Shared().codePath);
 }

@@ -53,6 +53,12 @@ enum class Backend : int {
   kCpu = 2,     // the C++ path only (no OpenCL device touched)
 };
 
+// A CPU device evaluates kCpuQueriesPerWorkItem queries per work-item once the codebooks reach
+// kCpuManyQueriesCodebookBytes (docs/evaluator.md, session 12: 1.9-2.3x on random queries at
+// 19 MB, where misses dominate; below, where the rows stay in cache, the one-query form is faster).
+inline constexpr unsigned kCpuQueriesPerWorkItem = 64;
+inline constexpr std::size_t kCpuManyQueriesCodebookBytes = std::size_t{8} << 20;
+
 struct Options {
   Backend backend = Backend::kAuto;
   std::string platform;  // OpenCL platform: index or name substring; empty: any
@@ -62,6 +68,10 @@ struct Options {
   std::string dumpDirectory;
   std::string extraBuildOptions;  // appended to the OpenCL build options (e.g. "-cl-mad-enable")
   unsigned cpuThreads = 0;        // C++ path threads; 0: hardware concurrency
+  // Queries each OpenCL work-item evaluates side by side (1 to 64): many on a CPU device with
+  // large codebooks, whose cores then keep several codebook misses in flight; 0: chosen by the
+  // device type and the codebooks' size (see kCpuQueriesPerWorkItem; a GPU gets 1).
+  unsigned openclQueriesPerWorkItem = 0;
   // The C++ path one query at a time: the reference the batched path is tested against (same
   // results, several times slower); for checks and debugging, never needed for correctness.
   bool cpuReferencePath = false;
@@ -148,6 +158,9 @@ class BTFCUT_EVAL_API Material {
   std::uint32_t Channels() const;
   bool UsesOpenCL() const;
   std::string DeviceName() const;  // "" on the C++ path
+  // Queries each OpenCL work-item evaluates (Options::openclQueriesPerWorkItem as resolved for
+  // this device and file); 0 on the C++ path.
+  unsigned OpenClQueriesPerWorkItem() const;
 
   // out: queries.size() x Channels() floats (linear, the material's channels).
   void Evaluate(std::span<const Query> queries, std::span<float> out, const EvalSettings& s = {});
