@@ -5,6 +5,8 @@
 // the last query so that every loop runs the whole fixed batch (no remainder loop to vectorise).
 #include "query_coords.h"
 
+#include "axis_taps_batch.h"
+
 #include "btfcut/errors.h"
 #include "btfcut/util/target_clones.h"
 #include "common/onion_slices.h"
@@ -13,6 +15,8 @@
 #include <cstdint>
 
 namespace btf::eval {
+
+static_assert(kQueryBatch % kAxisTapLanes == 0, "the batch is a whole number of vectors of taps");
 
 namespace {
 
@@ -100,29 +104,6 @@ BTFCUT_AVX2_CLONES void TexelTapsBatch(const float* u, std::uint32_t size, int w
   }
 }
 
-// Still scalar (about 490 of a 4D query's 4,000 instructions): GCC finds the axis loads masked
-// (conditional after PRE) and cannot rule out that the tap stores alias the axis; local arrays,
-// `#pragma GCC ivdep`, unconditional loads and a stated count >= 2 did not change that
-// (docs/evaluator.md, session 11).
-BTFCUT_AVX2_CLONES void AxisTapsBatch(const float* axis, std::uint32_t count, const float* c, int periodic, int nearest,
-                                      float inverseStep, TapArrays& t, int at) {
-  const auto with = [&](int isPeriodic, int isNearest, int uniform) BTFCUT_INLINE {
-    EachQuery(t, at, [&](std::size_t q) BTFCUT_INLINE {
-      return shared::BtfAxisTapsFlatWith(axis, count, c[q], isPeriodic, isNearest, uniform, inverseStep);
-    });
-  };
-  const auto uniformOrNot = [&](int isPeriodic, int isNearest) BTFCUT_INLINE {
-    inverseStep > 0.0f ? with(isPeriodic, isNearest, 1) : with(isPeriodic, isNearest, 0);
-  };
-  if (count < 2) {
-    EachQuery(t, at, [](std::size_t) BTFCUT_INLINE { return shared::BtfMakeTaps(0, 0, 0.0f); });
-  } else if (periodic) {
-    nearest ? uniformOrNot(1, 1) : uniformOrNot(1, 0);
-  } else {
-    nearest ? uniformOrNot(0, 1) : uniformOrNot(0, 0);
-  }
-}
-
 }  // namespace
 
 Coords QueryCoords(const Model& m, const float* q, bool cartesian, int interpolation, int wrap) {
@@ -154,7 +135,8 @@ void QueryCoordsBatch(const Model& m, const float* records, std::size_t n, bool 
   TexelTapsBatch(a.y, m.height, wrap, bilinear, t, 1);
   const float* values[4] = {a.viewAzimuth, a.viewElevation, a.alpha, a.beta};
   for (int k = 0; k < 4; ++k) {
-    AxisTapsBatch(m.axes[k].data(), m.counts[k], values[k], k == 0, nearest, m.inverseSteps[k], t, 2 + k);
+    AxisTapsBatch(m.axes[k].data(), m.counts[k], values[k], kQueryBatch, k == 0, nearest, m.inverseSteps[k],
+                  t.i0[2 + k], t.i1[2 + k], t.w[2 + k]);
   }
   for (std::size_t q = 0; q < n; ++q) {
     Coords& c = out[q];

@@ -4,7 +4,7 @@
 // Onion-Slices functions of common/onion_slices.h, whose error against the exact float forms is
 // 3e-7 rad, and taps equal to the flat ones), so the C++ and the OpenCL path index with the same taps and
 // weights, bit for bit. The batch form runs each step as a loop over arrays, which GCC vectorises
-// (all but the angular taps: see AxisTapsBatch).
+// (the angular taps written as vector code: axis_taps_batch.h).
 #pragma once
 
 #include "model.h"

@@ -2,7 +2,9 @@
 # link btfcut::compressor; the library may not), frozen golden files, truncation/corruption loops,
 # importance sampling, and an outside project built against an install of the package.
 btfcut_add_gtest(test_evaluator
-  SOURCES fixtures.cpp ${CMAKE_SOURCE_DIR}/tests/core/compressor/test_data.cpp ${CMAKE_SOURCE_DIR}/tests/core/compressor/rotated_onion.cpp
+  # axis_taps_batch.cpp: an internal of the library (hidden there), compiled in to be tested alone
+  SOURCES fixtures.cpp ${CMAKE_SOURCE_DIR}/components/Evaluator/src/axis_taps_batch.cpp
+          ${CMAKE_SOURCE_DIR}/tests/core/compressor/test_data.cpp ${CMAKE_SOURCE_DIR}/tests/core/compressor/rotated_onion.cpp
           modifiers_test.cpp evaluator_test.cpp
           golden_test.cpp sampling_test.cpp fast_math_test.cpp batch_decoder_test.cpp reference_decoder_test.cpp materials_test.cpp concurrent_load_test.cpp
   LIBS btfcut::Evaluator btfcut::compressor
@@ -10,7 +12,8 @@ btfcut_add_gtest(test_evaluator
   FILTER "-Golden.Regenerate")
 target_compile_definitions(test_evaluator PRIVATE
   BTFCUT_EVALUATOR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-target_include_directories(test_evaluator PRIVATE ${CMAKE_SOURCE_DIR}/tests/core/compressor)
+target_include_directories(test_evaluator PRIVATE ${CMAKE_SOURCE_DIR}/tests/core/compressor
+                                                  ${CMAKE_SOURCE_DIR}/components/Evaluator/src)
 
 # find_package(btfcut) from outside: install the evaluator component into the build tree, then
 # configure, build and run examples/ against that prefix.

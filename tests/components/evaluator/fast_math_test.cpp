@@ -1,5 +1,7 @@
 // The fast straight-line functions of common/onion_slices.h and evaluator_common.h against the
-// double reference (stated maximum errors), and the branch-free taps against the reference taps.
+// double reference (stated maximum errors), and the branch-free taps (and the C++ batch's vector
+// form of the angular ones) against the reference taps.
+#include "axis_taps_batch.h"
 #include "btfcut/geometry/onion_slices.h"
 #include "common/onion_slices.h"
 #include "evaluator/evaluator_common.h"
@@ -151,8 +153,24 @@ TEST(FastMath, BranchFreeTapsEqualTheReferenceTaps) {
     const std::uint32_t n = static_cast<std::uint32_t>(axis.size());
     std::vector<float> inverseSteps = {0.0f};
     if (n >= 2) inverseSteps.push_back(static_cast<float>((n - 1) / (double(axis.back()) - axis.front())));
-    std::vector<float> coords = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
-                                 -std::numeric_limits<float>::infinity()};
+    // Non-finite, zeros and denormals, and magnitudes where floor(c / 2 pi) is exact by itself
+    // (>= 2^23) or overflows an int (the vector form's floor must not take that path).
+    std::vector<float> coords = {std::numeric_limits<float>::quiet_NaN(),
+                                 std::numeric_limits<float>::infinity(),
+                                 -std::numeric_limits<float>::infinity(),
+                                 0.0f,
+                                 -0.0f,
+                                 1e-45f,
+                                 -1e-45f,
+                                 1e-39f,
+                                 3.4e38f,
+                                 -3.4e38f,
+                                 5.3e7f,
+                                 -5.3e7f,
+                                 1e9f,
+                                 -1e9f,
+                                 1.4e10f,
+                                 -1.4e10f};
     for (float s : axis) {
       for (float c : {s, std::nextafter(s, -10.0f), std::nextafter(s, 10.0f), s + 2 * pi, s - 2 * pi})
         coords.push_back(c);
@@ -164,13 +182,25 @@ TEST(FastMath, BranchFreeTapsEqualTheReferenceTaps) {
       if (inverseStep > 0 && &axis == &axes[2]) continue;
       for (int periodic = 0; periodic < 2; ++periodic) {
         for (int nearest = 0; nearest < 2; ++nearest) {
-          for (float c : coords) {
+          // The C++ batch's vector form (eight lanes), over all coordinates at once.
+          std::vector<float> padded = coords;
+          padded.resize((coords.size() + eval::kAxisTapLanes - 1) / eval::kAxisTapLanes * eval::kAxisTapLanes, 0.0f);
+          std::vector<std::uint32_t> i0(padded.size()), i1(padded.size());
+          std::vector<float> w(padded.size());
+          eval::AxisTapsBatch(axis.data(), n, padded.data(), padded.size(), periodic, nearest, inverseStep, i0.data(),
+                              i1.data(), w.data());
+          for (std::size_t q = 0; q < coords.size(); ++q) {
+            const float c = coords[q];
             const shared::BtfTaps a = shared::BtfAxisTaps(axis.data(), n, c, periodic, nearest);
             const shared::BtfTaps b = shared::BtfAxisTapsFlat(axis.data(), n, c, periodic, nearest, inverseStep);
             ASSERT_TRUE(a.i0 == b.i0 && a.i1 == b.i1 && std::memcmp(&a.w, &b.w, sizeof a.w) == 0)
                 << "n " << n << " c " << c << " periodic " << periodic << " nearest " << nearest << " inverseStep "
                 << inverseStep << ": " << a.i0 << " " << a.i1 << " " << a.w << " vs " << b.i0 << " " << b.i1 << " "
                 << b.w;
+            ASSERT_TRUE(a.i0 == i0[q] && a.i1 == i1[q] && std::memcmp(&a.w, &w[q], sizeof a.w) == 0)
+                << "vector form: n " << n << " c " << c << " periodic " << periodic << " nearest " << nearest
+                << " inverseStep " << inverseStep << ": " << a.i0 << " " << a.i1 << " " << a.w << " vs " << i0[q] << " "
+                << i1[q] << " " << w[q];
           }
         }
       }
