@@ -27,7 +27,7 @@ namespace {
 // step are independent, and the core runs ahead into the next query's loads. On a GPU one query
 // per work-item is best (BTF_QUERIES 1: the loops vanish at compile time).
 constexpr const char* kSignature =
-    "(const BtfCoords* c, const BtfGlobals* g, __global const uint* const* token, float (*out)[BTF_SLOT])";
+    "(const BtfCoordsBatch* c, const BtfGlobals* g, __global const uint* const* token, float (*out)[BTF_QUERIES])";
 
 std::string Identifier(const std::string& id) {
   std::string name;
@@ -52,8 +52,9 @@ std::string CornerWeight(std::uint32_t depth, std::uint32_t corner, const char* 
   std::string weight = "1.0f";
   for (std::uint32_t dim = depth; dim < 4; ++dim) {
     const bool upper = (corner >> (dim - depth)) & 1u;
-    weight = fmt::format("({} * {})", weight,
-                         upper ? fmt::format("c[{}].d[{}].w", q, dim) : fmt::format("(1.0f - c[{}].d[{}].w)", q, dim));
+    weight =
+        fmt::format("({} * {})", weight,
+                    upper ? fmt::format("c->d[{}].w[{}]", dim, q) : fmt::format("(1.0f - c->d[{}].w[{}])", dim, q));
   }
   return weight;
 }
@@ -176,7 +177,7 @@ class Generator {
   std::string Lerp(const char* a, const char* b, W&& weight, std::uint32_t first, std::uint32_t count) const {
     return Each([&](const char* q) {
       return PerChannel(first, count, [&](std::uint32_t k) {
-        return fmt::format("  {0}[{3}][{4}] = {0}[{3}][{4}] + {2} * ({1}[{3}][{4}] - {0}[{3}][{4}]);\n", a, b,
+        return fmt::format("  {0}[{4}][{3}] = {0}[{4}][{3}] + {2} * ({1}[{4}][{3}] - {0}[{4}][{3}]);\n", a, b,
                            weight(q), q, k);
       });
     });
@@ -195,7 +196,7 @@ class Generator {
       return fmt::format("  {{\n    const float s = as_float(token[{}][1]);\n", q) +
              PerChannel(
                  n.channelFirst, n.channelCount,
-                 [&](std::uint32_t k) { return fmt::format("    out[{0}][{1}] = out[{0}][{1}] * s;\n", q, k); }) +
+                 [&](std::uint32_t k) { return fmt::format("    out[{1}][{0}] = out[{1}][{0}] * s;\n", q, k); }) +
              "  }\n";
     });
   }
@@ -204,26 +205,26 @@ class Generator {
   // stored block at the mapped taps.
   std::string MapCoords(const mlvq::NodeLayout& n) const {
     if (!n.HasSymmetry()) return {};
-    std::string code = "  BtfCoords mapped[BTF_QUERIES];\n";
+    std::string code = "  BtfCoordsBatch mapped = *c;\n";
     code += Each([&](const char* q) {
       std::string step = fmt::format(
-          "  mapped[{0}] = c[{0}];\n  {{\n    const uint rotation = {1};\n"
+          "  {{\n    const uint rotation = {1};\n"
           "    const uint mirror = {2};\n",
           q, n.rotate ? fmt::format("token[{}][{}]", q, n.RotationWord()) : "0u",
           n.mirror ? fmt::format("token[{}][{}]", q, n.MirrorWord()) : "0u");
       for (const char* tap : {"i0", "i1"}) {
         if (n.depth == 0) {
           step += fmt::format(
-              "    mapped[{0}].d[0].{1} = BtfAzimuthSource(c[{0}].d[0].{1}, BTF_COUNT_0, rotation, "
+              "    mapped.d[0].{1}[{0}] = BtfAzimuthSource(c->d[0].{1}[{0}], BTF_COUNT_0, rotation, "
               "mirror);\n",
               q, tap);
         }
         step +=
-            fmt::format("    mapped[{0}].d[2].{1} = BtfAlphaSource(c[{0}].d[2].{1}, BTF_COUNT_2, mirror);\n", q, tap);
+            fmt::format("    mapped.d[2].{1}[{0}] = BtfAlphaSource(c->d[2].{1}[{0}], BTF_COUNT_2, mirror);\n", q, tap);
       }
       return step + "  }\n";
     });
-    return code + "  c = mapped;\n";
+    return code + "  c = &mapped;\n";
   }
 
   // mode: the interpolation this node's function is generated for; suffix: appended to its name and
@@ -244,11 +245,11 @@ class Generator {
     }
     const bool interpolate = mode != BTF_INTERP_NEAREST;
     const std::uint32_t first = n.channelFirst, count = n.channelCount;
-    const auto temporary = [](const char* var) { return fmt::format("  float {}[BTF_QUERIES][BTF_SLOT];\n", var); };
+    const auto temporary = [](const char* var) { return fmt::format("  float {}[BTF_SLOT][BTF_QUERIES];\n", var); };
     const auto zero = [&](std::uint32_t from, std::uint32_t channels) {
       return Each([&](const char* q) {
         return PerChannel(from, channels,
-                          [&](std::uint32_t k) { return fmt::format("  out[{}][{}] = 0.0f;\n", q, k); });
+                          [&](std::uint32_t k) { return fmt::format("  out[{}][{}] = 0.0f;\n", k, q); });
       });
     };
     std::string body = MapCoords(n);
@@ -257,8 +258,8 @@ class Generator {
       case NodeType::kMaterials: {
         const auto texel = [&](const char* ix, const char* iy) {
           return [&, ix, iy](const char* q) {
-            return fmt::format("g->book_{} + (c[{}].y.{} * {}u + c[{}].x.{}) * {}u", index, q, iy, m_.width, q, ix,
-                               columns);
+            return fmt::format("g->book_{0} + (c->y.{2}[{1}] * {3}u + c->x.{5}[{4}]) * {6}u", index, q, iy, m_.width, q,
+                               ix, columns);
           };
         };
         if (mode != BTF_INTERP_FULL) {
@@ -270,8 +271,8 @@ class Generator {
           body += temporary("tb") + temporary("tc") + temporary("td");
           body += fmt::format("  {0}(c, g, a, out);\n  {0}(c, g, b, tb);\n  {0}(c, g, cc, tc);\n  {0}(c, g, d, td);\n",
                               child(0));
-          const auto x = [](const char* q) { return fmt::format("c[{}].x.w", q); };
-          const auto y = [](const char* q) { return fmt::format("c[{}].y.w", q); };
+          const auto x = [](const char* q) { return fmt::format("c->x.w[{}]", q); };
+          const auto y = [](const char* q) { return fmt::format("c->y.w[{}]", q); };
           body += Lerp("out", "tb", x, first, count);
           body += Lerp("tc", "td", x, first, count);
           body += Lerp("out", "tc", y, first, count);
@@ -291,7 +292,7 @@ class Generator {
             "row", [&](const char* q) { return fmt::format("g->book_{} + token[{}][0] * {}u", index, q, columns); });
         const auto tap = [&](const char* which) {
           return [&, which](const char* q) {
-            return fmt::format("row[{}] + c[{}].d[{}].{} * {}u", q, q, n.depth, which, width);
+            return fmt::format("row[{0}] + c->d[{2}].{3}[{1}] * {4}u", q, q, n.depth, which, width);
           };
         };
         body += Pointers("lower", tap("i0"));
@@ -301,7 +302,7 @@ class Generator {
           body += temporary("t");
           body += fmt::format("  {}(c, g, upper, t);\n", child(0));
           body += Lerp(
-              "out", "t", [&](const char* q) { return fmt::format("c[{}].d[{}].w", q, n.depth); }, first, count);
+              "out", "t", [&](const char* q) { return fmt::format("c->d[{}].w[{}]", n.depth, q); }, first, count);
         }
         body += Scale(n);
         break;
@@ -323,14 +324,14 @@ class Generator {
             std::string sample = "0u";
             for (std::uint32_t j = 0; j < dims; ++j) {
               const std::uint32_t dim = n.depth + j;
-              sample = fmt::format("{} + c[{}].d[{}].{} * {}u", sample, q, dim, (corner >> j) & 1u ? "i1" : "i0",
+              sample = fmt::format("{0} + c->d[{2}].{3}[{1}] * {4}u", sample, q, dim, (corner >> j) & 1u ? "i1" : "i0",
                                    strides[dim]);
             }
             const std::string weight = interpolate ? CornerWeight(n.depth, corner, q) : "1.0f";
             std::string step =
                 fmt::format("  {{\n    const uint s = ({}) * {}u;\n    const float w = {};\n", sample, count, weight);
             step += PerChannel(0, count, [&](std::uint32_t k) {
-              return fmt::format("    out[{0}][{1}] = out[{0}][{1}] + w * as_float(row[{0}][s + {2}u]);\n", q,
+              return fmt::format("    out[{1}][{0}] = out[{1}][{0}] + w * as_float(row[{0}][s + {2}u]);\n", q,
                                  first + k, k);
             });
             return step + "  }\n";
@@ -352,8 +353,8 @@ class Generator {
       case NodeType::kTransform: {
         const auto inverse = [&](const char* q, const std::string& store) {
           return fmt::format(
-              "    const BtfColor3 v = BtfApplyTransform({}u, 1, BtfMakeColor3(t[{}][0], t[{}][1], "
-              "t[{}][2]));\n{}",
+              "    const BtfColor3 v = BtfApplyTransform({}u, 1, BtfMakeColor3(t[0][{}], t[1][{}], "
+              "t[2][{}]));\n{}",
               n.transform, q, q, q, store);
         };
         if (interpolate && mlvq::BlendsAfterInverse(n)) {
@@ -361,25 +362,25 @@ class Generator {
           // of the dimensions below, its taps collapsed there, inverted, summed in linear RGB.
           body += zero(first, count);
           for (std::uint32_t corner = 0; corner < 1u << (4 - n.depth); ++corner) {
-            body += "  {\n    BtfCoords at[BTF_QUERIES];\n";
+            body += "  {\n    BtfCoordsBatch at = *c;\n";
             body += Each([&](const char* q) {
-              std::string collapse = fmt::format("    at[{0}] = c[{0}];\n", q);
+              std::string collapse;
               for (std::uint32_t dim = n.depth; dim < 4; ++dim) {
                 collapse += fmt::format(
-                    "    at[{0}].d[{1}].i0 = at[{0}].d[{1}].i1 = c[{0}].d[{1}].{2};\n"
-                    "    at[{0}].d[{1}].w = 0.0f;\n",
+                    "    at.d[{1}].i0[{0}] = at.d[{1}].i1[{0}] = c->d[{1}].{2}[{0}];\n"
+                    "    at.d[{1}].w[{0}] = 0.0f;\n",
                     q, dim, (corner >> (dim - n.depth)) & 1u ? "i1" : "i0");
               }
               return collapse;
             });
             body += "  " + temporary("t");
-            body += fmt::format("    {}(at, g, token, t);\n", names_[n.children[0]] + "_N");
+            body += fmt::format("    {}(&at, g, token, t);\n", names_[n.children[0]] + "_N");
             body += Each([&](const char* q) {
               return "    {\n" +
                      inverse(q, fmt::format("    const float w = {0};\n"
-                                            "    out[{1}][{2}] = out[{1}][{2}] + w * v.c0;\n"
-                                            "    out[{1}][{3}] = out[{1}][{3}] + w * v.c1;\n"
-                                            "    out[{1}][{4}] = out[{1}][{4}] + w * v.c2;\n",
+                                            "    out[{2}][{1}] = out[{2}][{1}] + w * v.c0;\n"
+                                            "    out[{3}][{1}] = out[{3}][{1}] + w * v.c1;\n"
+                                            "    out[{4}][{1}] = out[{4}][{1}] + w * v.c2;\n",
                                             CornerWeight(n.depth, corner, q), q, first, first + 1, first + 2)) +
                      "    }\n";
             });
@@ -391,14 +392,14 @@ class Generator {
         if (n.transform == BTF_TRANSFORM_IDENTITY) {
           body += Each([&](const char* q) {
             return PerChannel(0, count, [&](std::uint32_t k) {
-              return fmt::format("  out[{0}][{1}] = t[{0}][{2}];\n", q, first + k, k);
+              return fmt::format("  out[{1}][{0}] = t[{2}][{0}];\n", q, first + k, k);
             });
           });
         } else {
           body += Each([&](const char* q) {
             return "  {\n" +
-                   inverse(q, fmt::format("    out[{0}][{1}] = v.c0;\n    out[{0}][{2}] = v.c1;\n"
-                                          "    out[{0}][{3}] = v.c2;\n",
+                   inverse(q, fmt::format("    out[{1}][{0}] = v.c0;\n    out[{2}][{0}] = v.c1;\n"
+                                          "    out[{3}][{0}] = v.c2;\n",
                                           q, first, first + 1, first + 2)) +
                    "  }\n";
           });

@@ -111,9 +111,7 @@ OpenClPath::Variant& OpenClPath::Get(int interpolation) {
 std::uint32_t OpenClPath::QueriesPerItem() const {
   if (options_.openclQueriesPerWorkItem != 0) return options_.openclQueriesPerWorkItem;
   const bool cpu = (context_.Device().getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_CPU) != 0;
-  std::size_t bytes = 0;
-  for (const auto& book : model_.books) bytes += book.words.size() * sizeof(std::uint32_t);
-  return cpu && bytes >= kCpuManyQueriesCodebookBytes ? kCpuQueriesPerWorkItem : 1u;
+  return cpu ? kCpuQueriesPerWorkItem : 1u;
 }
 
 void OpenClPath::SetCodebookArgs(const Variant& v, cl::Kernel& kernel) {

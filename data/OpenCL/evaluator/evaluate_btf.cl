@@ -13,12 +13,24 @@
 #include "../common/onion_slices.h"
 #include "evaluator_common.h"
 
-/* The taps of one query in the six dimensions: what every node's function indexes with. */
-typedef struct BtfCoords {
-  BtfTaps x;
-  BtfTaps y;
-  BtfTaps d[4]; /* thetaV, phiV, alpha, beta */
-} BtfCoords;
+/* The taps of a work-item's queries in the six dimensions, structure of arrays (element q of
+   each array is query q's): what every node's function indexes with. */
+typedef struct BtfTapsBatch {
+  uint i0[BTF_QUERIES];
+  uint i1[BTF_QUERIES];
+  float w[BTF_QUERIES]; /* weight of i1; i0 gets 1 - w */
+} BtfTapsBatch;
+
+typedef struct BtfCoordsBatch {
+  BtfTapsBatch x;
+  BtfTapsBatch y;
+  BtfTapsBatch d[4]; /* thetaV, phiV, alpha, beta */
+} BtfCoordsBatch;
+
+#define BTF_STORE_TAPS(batch, q, taps) \
+  (batch).i0[q] = (taps).i0;           \
+  (batch).i1[q] = (taps).i1;           \
+  (batch).w[q] = (taps).w;
 
 typedef struct BtfGlobals BtfGlobals;
 
@@ -45,7 +57,7 @@ typedef struct BtfGlobals BtfGlobals;
 /* The buffer kernels' stores: query first + q's channels, for the queries below `count`. */
 #define BTF_STORE_RESULTS(result)                                                                               \
   BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES && first + q < count; ++q) {                                 \
-    _Pragma("unroll") for (int k = 0; k < BTF_CHANNELS; ++k) out[(size_t)k * count + first + q] = result[q][k]; \
+    _Pragma("unroll") for (int k = 0; k < BTF_CHANNELS; ++k) out[(size_t)k * count + first + q] = result[k][q]; \
   }
 
 //@DECLARATIONS
@@ -69,30 +81,34 @@ typedef struct BtfGlobals BtfGlobals;
 #define BTF_VIEW_ELEVATION BtfVectorElevationFast
 #endif
 
-/* The taps of one query at texture coordinates (x, y), view (azimuth, elevation) and a light
+/* The taps of query q (into c) at texture coordinates (x, y), view (azimuth, elevation) and a light
    given in Onion-Slices coordinates. BTF_INVERSE_STEP_k > 0 marks a uniform axis (closed-form
    taps); every step is straight-line code, so that PoCL can run the kernel across work-items in
    vector lanes. */
-BTF_NODE_FUNCTION BtfCoords BtfQueryCoords(float x, float y, float viewAzimuth, float viewElevation,
-                                           BtfOnionSlicesF light, int wrap) {
+BTF_NODE_FUNCTION void BtfQueryCoords(float x, float y, float viewAzimuth, float viewElevation, BtfOnionSlicesF light,
+                                      int wrap, BtfCoordsBatch* c, uint q) {
   const int nearest = BTF_INTERPOLATION == BTF_INTERP_NEAREST;
-  BtfCoords c;
-  c.x = BtfTexelTapsFlat(x, BTF_WIDTH, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL);
-  c.y = BtfTexelTapsFlat(y, BTF_HEIGHT, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL);
-  c.d[0] = BtfAxisTapsFlat(kBtfAxis0, BTF_COUNT_0, viewAzimuth, 1, nearest, BTF_INVERSE_STEP_0);
-  c.d[1] = BtfAxisTapsFlat(kBtfAxis1, BTF_COUNT_1, viewElevation, 0, nearest, BTF_INVERSE_STEP_1);
-  c.d[2] = BtfAxisTapsFlat(kBtfAxis2, BTF_COUNT_2, light.alpha, 0, nearest, BTF_INVERSE_STEP_2);
-  c.d[3] = BtfAxisTapsFlat(kBtfAxis3, BTF_COUNT_3, light.beta, 0, nearest, BTF_INVERSE_STEP_3);
-  return c;
+  BtfTaps t = BtfTexelTapsFlat(x, BTF_WIDTH, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL);
+  BTF_STORE_TAPS(c->x, q, t);
+  t = BtfTexelTapsFlat(y, BTF_HEIGHT, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL);
+  BTF_STORE_TAPS(c->y, q, t);
+  t = BtfAxisTapsFlat(kBtfAxis0, BTF_COUNT_0, viewAzimuth, 1, nearest, BTF_INVERSE_STEP_0);
+  BTF_STORE_TAPS(c->d[0], q, t);
+  t = BtfAxisTapsFlat(kBtfAxis1, BTF_COUNT_1, viewElevation, 0, nearest, BTF_INVERSE_STEP_1);
+  BTF_STORE_TAPS(c->d[1], q, t);
+  t = BtfAxisTapsFlat(kBtfAxis2, BTF_COUNT_2, light.alpha, 0, nearest, BTF_INVERSE_STEP_2);
+  BTF_STORE_TAPS(c->d[2], q, t);
+  t = BtfAxisTapsFlat(kBtfAxis3, BTF_COUNT_3, light.beta, 0, nearest, BTF_INVERSE_STEP_3);
+  BTF_STORE_TAPS(c->d[3], q, t);
 }
 
 /* The entry point: the BTF values (BTF_CHANNELS floats each, in result[q]) of the work-item's
-   BTF_QUERIES queries c[q], evaluated side by side (see the generator). */
-BTF_NODE_FUNCTION void EvaluateBTF(const BtfGlobals* g, const BtfCoords* c, float (*result)[BTF_SLOT]) {
+   BTF_QUERIES queries, evaluated side by side (see the generator). */
+BTF_NODE_FUNCTION void EvaluateBTF(const BtfGlobals* g, const BtfCoordsBatch* c, float (*result)[BTF_QUERIES]) {
   BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES; ++q) {
     /* Unrolled here and by the generator: PoCL does not unroll at program build, and an array
        indexed in a loop stays in memory (no vectorisation where one query per work-item). */
-    _Pragma("unroll") for (int k = 0; k < BTF_CHANNELS; ++k) result[q][k] = 0.0f;
+    _Pragma("unroll") for (int k = 0; k < BTF_CHANNELS; ++k) result[k][q] = 0.0f;
   }
   BTF_ROOT(c, g, (__global const uint* const*)0, result);
 }
@@ -113,13 +129,13 @@ __kernel void EvaluateBuffer(/*@KERNEL_PARAMS@*/ __global const float* queries, 
   const uint first = (uint)get_global_id(0) * BTF_QUERIES;
   BtfGlobals g;
   //@GLOBALS_INIT
-  BtfCoords c[BTF_QUERIES];
+  BtfCoordsBatch c;
   BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES; ++q) {
     __global const float* r = queries + (size_t)min(first + q, count - 1u) * 6u;
-    c[q] = BtfQueryCoords(r[0], r[1], r[2], r[3], BTF_SPHERICAL_TO_SLICES(r[2], r[5], r[4]), wrap);
+    BtfQueryCoords(r[0], r[1], r[2], r[3], BTF_SPHERICAL_TO_SLICES(r[2], r[5], r[4]), wrap, &c, q);
   }
-  float result[BTF_QUERIES][BTF_SLOT];
-  EvaluateBTF(&g, c, result);
+  float result[BTF_SLOT][BTF_QUERIES];
+  EvaluateBTF(&g, &c, result);
   BTF_STORE_RESULTS(result);
 }
 
@@ -129,7 +145,7 @@ __kernel void EvaluateBufferCartesian(/*@KERNEL_PARAMS@*/ __global const float* 
   const uint first = (uint)get_global_id(0) * BTF_QUERIES;
   BtfGlobals g;
   //@GLOBALS_INIT
-  BtfCoords c[BTF_QUERIES];
+  BtfCoordsBatch c;
   BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES; ++q) {
     __global const float* r = queries + (size_t)min(first + q, count - 1u) * 8u;
     const float viewAzimuth = BTF_VIEW_AZIMUTH(r[2], r[3]);
@@ -138,10 +154,10 @@ __kernel void EvaluateBufferCartesian(/*@KERNEL_PARAMS@*/ __global const float* 
     light.x = r[5];
     light.y = r[6];
     light.z = r[7];
-    c[q] = BtfQueryCoords(r[0], r[1], viewAzimuth, viewElevation, BTF_LIGHT_TO_SLICES(viewAzimuth, light), wrap);
+    BtfQueryCoords(r[0], r[1], viewAzimuth, viewElevation, BTF_LIGHT_TO_SLICES(viewAzimuth, light), wrap, &c, q);
   }
-  float result[BTF_QUERIES][BTF_SLOT];
-  EvaluateBTF(&g, c, result);
+  float result[BTF_SLOT][BTF_QUERIES];
+  EvaluateBTF(&g, &c, result);
   BTF_STORE_RESULTS(result);
 }
 
@@ -158,21 +174,21 @@ __kernel void EvaluateImage(/*@KERNEL_PARAMS@*/ __read_only image2d_t coordsA, _
   const sampler_t s = CLK_NORMALIZED_COORDS_FALSE | CLK_ADDRESS_CLAMP_TO_EDGE | CLK_FILTER_NEAREST;
   BtfGlobals g;
   //@GLOBALS_INIT
-  BtfCoords c[BTF_QUERIES];
+  BtfCoordsBatch c;
   BTF_QUERY_LOOP for (int q = 0; q < (int)BTF_QUERIES; ++q) {
     const int2 at = (int2)(min(first + q, width - 1), row);
     const float4 a = read_imagef(coordsA, s, at);
     const float4 b = read_imagef(coordsB, s, at);
-    c[q] = BtfQueryCoords(a.x, a.y, a.z, a.w, BTF_SPHERICAL_TO_SLICES(a.z, b.y, b.x), wrap);
+    BtfQueryCoords(a.x, a.y, a.z, a.w, BTF_SPHERICAL_TO_SLICES(a.z, b.y, b.x), wrap, &c, (uint)q);
   }
-  float result[BTF_QUERIES][BTF_SLOT];
-  EvaluateBTF(&g, c, result);
+  float result[BTF_SLOT][BTF_QUERIES];
+  EvaluateBTF(&g, &c, result);
   BTF_QUERY_LOOP for (int q = 0; q < (int)BTF_QUERIES && first + q < width; ++q) {
     float4 v = (float4)(0.0f, 0.0f, 0.0f, 1.0f);
-    v.x = result[q][0];
-    if (BTF_CHANNELS > 1) v.y = result[q][BTF_CHANNELS > 1 ? 1 : 0];
-    if (BTF_CHANNELS > 2) v.z = result[q][BTF_CHANNELS > 2 ? 2 : 0];
-    if (BTF_CHANNELS > 3) v.w = result[q][BTF_CHANNELS > 3 ? 3 : 0];
+    v.x = result[0][q];
+    if (BTF_CHANNELS > 1) v.y = result[BTF_CHANNELS > 1 ? 1 : 0][q];
+    if (BTF_CHANNELS > 2) v.z = result[BTF_CHANNELS > 2 ? 2 : 0][q];
+    if (BTF_CHANNELS > 3) v.w = result[BTF_CHANNELS > 3 ? 3 : 0][q];
     write_imagef(out, (int2)(first + q, row), v);
   }
 }

@@ -121,13 +121,13 @@ TEST(Evaluator, OpenClQueriesPerWorkItemGiveTheSameBits) {
   test::ExpectQueriesPerWorkItemGiveTheSameBits(std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/hdr_hfm10.codeBTF");
 }
 
-// By default a CPU device takes many queries per work-item only for large codebooks (the golden
-// files' are kilobytes); an explicit setting is used as given; the C++ path has none.
-TEST(Evaluator, QueriesPerWorkItemFollowTheDeviceAndTheCodebookSize) {
+// By default PoCL's CPU device takes many queries per work-item (a GPU one); an explicit setting
+// is used as given; the C++ path has none.
+TEST(Evaluator, QueriesPerWorkItemFollowTheDeviceType) {
   const std::string path = std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF";
   eval::Options o;
   o.backend = eval::Backend::kOpenCL;
-  EXPECT_EQ(eval::Material::Load(path, o).OpenClQueriesPerWorkItem(), 1u);
+  EXPECT_EQ(eval::Material::Load(path, o).OpenClQueriesPerWorkItem(), eval::kCpuQueriesPerWorkItem);
   o.openclQueriesPerWorkItem = 5;
   EXPECT_EQ(eval::Material::Load(path, o).OpenClQueriesPerWorkItem(), 5u);
   o.backend = eval::Backend::kCpu;

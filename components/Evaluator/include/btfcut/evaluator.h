@@ -53,11 +53,9 @@ enum class Backend : int {
   kCpu = 2,     // the C++ path only (no OpenCL device touched)
 };
 
-// A CPU device evaluates kCpuQueriesPerWorkItem queries per work-item once the codebooks reach
-// kCpuManyQueriesCodebookBytes (docs/evaluator.md, session 12: 1.9-2.3x on random queries at
-// 19 MB, where misses dominate; below, where the rows stay in cache, the one-query form is faster).
+// Queries per work-item an OpenCL CPU device gets by default (docs/evaluator.md, session 12:
+// 1.0-1.4x on codebooks that stay in cache, 2-3x on random queries at 19 MB); a GPU gets 1.
 inline constexpr unsigned kCpuQueriesPerWorkItem = 64;
-inline constexpr std::size_t kCpuManyQueriesCodebookBytes = std::size_t{8} << 20;
 
 struct Options {
   Backend backend = Backend::kAuto;
@@ -68,9 +66,9 @@ struct Options {
   std::string dumpDirectory;
   std::string extraBuildOptions;  // appended to the OpenCL build options (e.g. "-cl-mad-enable")
   unsigned cpuThreads = 0;        // C++ path threads; 0: hardware concurrency
-  // Queries each OpenCL work-item evaluates side by side (1 to 64): many on a CPU device with
-  // large codebooks, whose cores then keep several codebook misses in flight; 0: chosen by the
-  // device type and the codebooks' size (see kCpuQueriesPerWorkItem; a GPU gets 1).
+  // Queries each OpenCL work-item evaluates side by side (1 to 64): many on a CPU device, whose
+  // cores then keep many codebook misses in flight and run the steps as vector loops; 0: chosen
+  // by the device type (kCpuQueriesPerWorkItem on a CPU, 1 on a GPU).
   unsigned openclQueriesPerWorkItem = 0;
   // The C++ path one query at a time: the reference the batched path is tested against (same
   // results, several times slower); for checks and debugging, never needed for correctness.
