@@ -81,25 +81,41 @@ typedef struct BtfGlobals BtfGlobals;
 #define BTF_VIEW_ELEVATION BtfVectorElevationFast
 #endif
 
-/* The taps of query q (into c) at texture coordinates (x, y), view (azimuth, elevation) and a light
-   given in Onion-Slices coordinates. BTF_INVERSE_STEP_k > 0 marks a uniform axis (closed-form
-   taps); every step is straight-line code, so that PoCL can run the kernel across work-items in
-   vector lanes. */
-BTF_NODE_FUNCTION void BtfQueryCoords(float x, float y, float viewAzimuth, float viewElevation, BtfOnionSlicesF light,
-                                      int wrap, BtfCoordsBatch* c, uint q) {
+/* A work-item's queries as texture coordinates (x, y), view (azimuth, elevation) and the light in
+   Onion-Slices coordinates (alpha, beta), structure of arrays. */
+typedef struct BtfAnglesBatch {
+  float x[BTF_QUERIES];
+  float y[BTF_QUERIES];
+  float viewAzimuth[BTF_QUERIES];
+  float viewElevation[BTF_QUERIES];
+  float alpha[BTF_QUERIES];
+  float beta[BTF_QUERIES];
+} BtfAnglesBatch;
+
+#define BTF_STORE_ANGLES(a, q, px, py, azimuth, elevation, light) \
+  (a).x[q] = (px);                                                \
+  (a).y[q] = (py);                                                \
+  (a).viewAzimuth[q] = (azimuth);                                 \
+  (a).viewElevation[q] = (elevation);                             \
+  (a).alpha[q] = (light).alpha;                                   \
+  (a).beta[q] = (light).beta;
+
+/* Their taps, one loop per dimension (each a loop the vectoriser may take on its own).
+   BTF_INVERSE_STEP_k > 0 marks a uniform axis (closed-form taps); every step is straight-line code,
+   so that PoCL can run the kernel across work-items in vector lanes. */
+#define BTF_TAPS_LOOP(field, expression)                   \
+  BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES; ++q) { \
+    const BtfTaps t = (expression);                        \
+    BTF_STORE_TAPS(c->field, q, t);                        \
+  }
+BTF_NODE_FUNCTION void BtfBatchCoords(const BtfAnglesBatch* a, int wrap, BtfCoordsBatch* c) {
   const int nearest = BTF_INTERPOLATION == BTF_INTERP_NEAREST;
-  BtfTaps t = BtfTexelTapsFlat(x, BTF_WIDTH, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL);
-  BTF_STORE_TAPS(c->x, q, t);
-  t = BtfTexelTapsFlat(y, BTF_HEIGHT, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL);
-  BTF_STORE_TAPS(c->y, q, t);
-  t = BtfAxisTapsFlat(kBtfAxis0, BTF_COUNT_0, viewAzimuth, 1, nearest, BTF_INVERSE_STEP_0);
-  BTF_STORE_TAPS(c->d[0], q, t);
-  t = BtfAxisTapsFlat(kBtfAxis1, BTF_COUNT_1, viewElevation, 0, nearest, BTF_INVERSE_STEP_1);
-  BTF_STORE_TAPS(c->d[1], q, t);
-  t = BtfAxisTapsFlat(kBtfAxis2, BTF_COUNT_2, light.alpha, 0, nearest, BTF_INVERSE_STEP_2);
-  BTF_STORE_TAPS(c->d[2], q, t);
-  t = BtfAxisTapsFlat(kBtfAxis3, BTF_COUNT_3, light.beta, 0, nearest, BTF_INVERSE_STEP_3);
-  BTF_STORE_TAPS(c->d[3], q, t);
+  BTF_TAPS_LOOP(x, BtfTexelTapsFlat(a->x[q], BTF_WIDTH, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL))
+  BTF_TAPS_LOOP(y, BtfTexelTapsFlat(a->y[q], BTF_HEIGHT, wrap, BTF_INTERPOLATION == BTF_INTERP_FULL))
+  BTF_TAPS_LOOP(d[0], BtfAxisTapsFlat(kBtfAxis0, BTF_COUNT_0, a->viewAzimuth[q], 1, nearest, BTF_INVERSE_STEP_0))
+  BTF_TAPS_LOOP(d[1], BtfAxisTapsFlat(kBtfAxis1, BTF_COUNT_1, a->viewElevation[q], 0, nearest, BTF_INVERSE_STEP_1))
+  BTF_TAPS_LOOP(d[2], BtfAxisTapsFlat(kBtfAxis2, BTF_COUNT_2, a->alpha[q], 0, nearest, BTF_INVERSE_STEP_2))
+  BTF_TAPS_LOOP(d[3], BtfAxisTapsFlat(kBtfAxis3, BTF_COUNT_3, a->beta[q], 0, nearest, BTF_INVERSE_STEP_3))
 }
 
 /* The entry point: the BTF values (BTF_CHANNELS floats each, in result[q]) of the work-item's
@@ -129,11 +145,14 @@ __kernel void EvaluateBuffer(/*@KERNEL_PARAMS@*/ __global const float* queries, 
   const uint first = (uint)get_global_id(0) * BTF_QUERIES;
   BtfGlobals g;
   //@GLOBALS_INIT
-  BtfCoordsBatch c;
+  BtfAnglesBatch a;
   BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES; ++q) {
     __global const float* r = queries + (size_t)min(first + q, count - 1u) * 6u;
-    BtfQueryCoords(r[0], r[1], r[2], r[3], BTF_SPHERICAL_TO_SLICES(r[2], r[5], r[4]), wrap, &c, q);
+    const BtfOnionSlicesF light = BTF_SPHERICAL_TO_SLICES(r[2], r[5], r[4]);
+    BTF_STORE_ANGLES(a, q, r[0], r[1], r[2], r[3], light);
   }
+  BtfCoordsBatch c;
+  BtfBatchCoords(&a, wrap, &c);
   float result[BTF_SLOT][BTF_QUERIES];
   EvaluateBTF(&g, &c, result);
   BTF_STORE_RESULTS(result);
@@ -145,7 +164,7 @@ __kernel void EvaluateBufferCartesian(/*@KERNEL_PARAMS@*/ __global const float* 
   const uint first = (uint)get_global_id(0) * BTF_QUERIES;
   BtfGlobals g;
   //@GLOBALS_INIT
-  BtfCoordsBatch c;
+  BtfAnglesBatch a;
   BTF_QUERY_LOOP for (uint q = 0u; q < BTF_QUERIES; ++q) {
     __global const float* r = queries + (size_t)min(first + q, count - 1u) * 8u;
     const float viewAzimuth = BTF_VIEW_AZIMUTH(r[2], r[3]);
@@ -154,8 +173,11 @@ __kernel void EvaluateBufferCartesian(/*@KERNEL_PARAMS@*/ __global const float* 
     light.x = r[5];
     light.y = r[6];
     light.z = r[7];
-    BtfQueryCoords(r[0], r[1], viewAzimuth, viewElevation, BTF_LIGHT_TO_SLICES(viewAzimuth, light), wrap, &c, q);
+    const BtfOnionSlicesF slices = BTF_LIGHT_TO_SLICES(viewAzimuth, light);
+    BTF_STORE_ANGLES(a, q, r[0], r[1], viewAzimuth, viewElevation, slices);
   }
+  BtfCoordsBatch c;
+  BtfBatchCoords(&a, wrap, &c);
   float result[BTF_SLOT][BTF_QUERIES];
   EvaluateBTF(&g, &c, result);
   BTF_STORE_RESULTS(result);
@@ -174,13 +196,16 @@ __kernel void EvaluateImage(/*@KERNEL_PARAMS@*/ __read_only image2d_t coordsA, _
   const sampler_t s = CLK_NORMALIZED_COORDS_FALSE | CLK_ADDRESS_CLAMP_TO_EDGE | CLK_FILTER_NEAREST;
   BtfGlobals g;
   //@GLOBALS_INIT
-  BtfCoordsBatch c;
+  BtfAnglesBatch angles;
   BTF_QUERY_LOOP for (int q = 0; q < (int)BTF_QUERIES; ++q) {
     const int2 at = (int2)(min(first + q, width - 1), row);
     const float4 a = read_imagef(coordsA, s, at);
     const float4 b = read_imagef(coordsB, s, at);
-    BtfQueryCoords(a.x, a.y, a.z, a.w, BTF_SPHERICAL_TO_SLICES(a.z, b.y, b.x), wrap, &c, (uint)q);
+    const BtfOnionSlicesF light = BTF_SPHERICAL_TO_SLICES(a.z, b.y, b.x);
+    BTF_STORE_ANGLES(angles, q, a.x, a.y, a.z, a.w, light);
   }
+  BtfCoordsBatch c;
+  BtfBatchCoords(&angles, wrap, &c);
   float result[BTF_SLOT][BTF_QUERIES];
   EvaluateBTF(&g, &c, result);
   BTF_QUERY_LOOP for (int q = 0; q < (int)BTF_QUERIES && first + q < width; ++q) {
