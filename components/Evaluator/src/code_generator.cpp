@@ -20,12 +20,13 @@ using mlvq::NodeType;
 
 namespace {
 
-// Every node function handles the work-item's BTF_QUERIES queries together: c[q], token[q] and
-// out[q][channel] for q < BTF_QUERIES, each step a loop over the queries. On a CPU, where PoCL runs
-// the work-items of a group one after another and (on hosts whose cost model says so) does not
-// vectorise them, that is what keeps several codebook misses in flight: the iterations of one
-// step are independent, and the core runs ahead into the next query's loads. On a GPU one query
-// per work-item is best (BTF_QUERIES 1: the loops vanish at compile time).
+// Every node function handles the work-item's BTF_QUERIES queries together, structure of arrays:
+// the taps c->d[k].i0[q] (BtfCoordsBatch), the token pointers token[q], the values out[channel][q];
+// each step is a loop over the queries. On a CPU, where PoCL runs the work-items of a group one
+// after another and (on hosts whose cost model says so) does not vectorise across them, that is
+// what keeps many codebook misses in flight (the iterations of one step are independent, and the
+// core runs ahead into the next queries' loads) and what LLVM's loop vectoriser takes. On a GPU one
+// query per work-item is best (BTF_QUERIES 1: the loops vanish at compile time).
 constexpr const char* kSignature =
     "(const BtfCoordsBatch* c, const BtfGlobals* g, __global const uint* const* token, float (*out)[BTF_QUERIES])";
 

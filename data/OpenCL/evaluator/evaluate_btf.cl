@@ -3,7 +3,8 @@
 //
 // The generator's prelude defines BTF_INTERPOLATION (BTF_INTERP_*), BTF_CHANNELS, BTF_WIDTH,
 // BTF_HEIGHT, BTF_COUNT_0..3, BTF_INVERSE_STEP_0..3, BTF_ROOT (the root's Evaluate_ function),
-// BTF_QUERIES (queries per work-item) and BTF_SLOT (the width of a per-query result array); it puts the axis
+// BTF_QUERIES (queries per work-item) and BTF_SLOT (the channels of a value array, each a row of
+// BTF_QUERIES floats); it puts the axis
 // tables kBtfAxis0..3 first among the globals. Contraction stays off so that the C++ path (cpu_decoder.cpp), which
 // performs the same operations in the same order, agrees to rounding of the built-in functions.
 #pragma OPENCL FP_CONTRACT OFF
@@ -46,8 +47,8 @@ typedef struct BtfGlobals BtfGlobals;
 
 /* The loops over a work-item's queries stay loops: unrolled, the code (and its compile time) would
    grow with BTF_QUERIES, and the core overlaps the iterations' misses either way. The vectoriser
-   may still take them (it does some on AVX2: about 1.15-1.2x over forbidding it, each against the
-   one-query form in the same runs). */
+   takes the contiguous ones (forbidding it cost 1.15-1.2x even before the taps, values and
+   coordinates were structure of arrays; docs/evaluator.md, session 12). */
 #ifdef __clang__
 #define BTF_QUERY_LOOP _Pragma("clang loop unroll(disable)")
 #else
