@@ -24,9 +24,12 @@ add_test(NAME evaluator_example_find_package
 set_tests_properties(evaluator_example_find_package PROPERTIES TIMEOUT 300)
 
 # The shared library holds the decoder alone (issue 16.1): symbols, exports and embedded kernels.
+# In a Sanitize tree the sanitizers' own weak symbols (UBSan's function-type descriptors, -O1's
+# uninlined library templates) are exported too: there only strong exports must be ours.
+string(COMPARE EQUAL "${CMAKE_BUILD_TYPE}" "Sanitize" evaluator_sanitized)
 add_test(NAME evaluator_library_contents
   COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:btfcut_evaluator> -DNM=${CMAKE_NM} -DSTRINGS=strings
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/library_contents.cmake)
+          -DSANITIZED=${evaluator_sanitized} -P ${CMAKE_CURRENT_SOURCE_DIR}/library_contents.cmake)
 
 # bench_evaluator's --mode/--backend filters keep the JSON keys and run only what was asked.
 if(TARGET bench_evaluator)

@@ -56,9 +56,14 @@ endif()
 string(REGEX REPLACE "\n$" "" exported "${exported}")
 string(REPLACE "\n" ";" lines "${exported}")
 foreach(line IN LISTS lines)
-  # A weak instantiation of a standard template (W/V, std::...) is the compiler's, shared by ODR
-  # with the renderer's own copy, and not ours to hide.
-  if(line MATCHES "^[0-9a-f]+ [VW] std::")
+  # A weak instantiation of a standard template (W/V, std:: or libstdc++'s __gnu_cxx::, after a plain
+  # return type such as "bool " or "double* ") is the compiler's, shared by ODR with the renderer's own
+  # copy, and not ours to hide (an unoptimised build, Sanitize at -O1, leaves many of them).
+  if(line MATCHES "^[0-9a-f]+ [VW] ([A-Za-z_ *&]+ )?(std|__gnu_cxx)::")
+    continue()
+  endif()
+  # A sanitizer build (SANITIZED) also exports the sanitizers' weak type descriptors.
+  if(SANITIZED AND line MATCHES "^[0-9a-f]+ [VW] ")
     continue()
   endif()
   if(line MATCHES "^[0-9a-f]+ [TDBRVW] (.*)$")
