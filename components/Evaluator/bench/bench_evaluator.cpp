@@ -77,6 +77,17 @@ std::vector<Query> CoherentQueries(std::size_t n) {
   return q;
 }
 
+// The contenders beside the main material: OpenCL or an error, and extra build options appended.
+btf::eval::Options OpenClOnly(btf::eval::Options o) {
+  o.backend = btf::eval::Backend::kOpenCL;
+  return o;
+}
+
+btf::eval::Options WithBuildOption(btf::eval::Options o, const std::string& option) {
+  o.extraBuildOptions = (o.extraBuildOptions.empty() ? "" : o.extraBuildOptions + " ") + option;
+  return o;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -166,24 +177,19 @@ int main(int argc, char** argv) {
     // repetition and the ratio of their medians is what to quote.
     std::optional<btf::eval::Material> precise;
     if (wantOpencl && sideBySide && material.UsesOpenCL()) {
-      btf::eval::Options p = options;
-      p.backend = btf::eval::Backend::kOpenCL;
-      p.extraBuildOptions = (p.extraBuildOptions.empty() ? "" : p.extraBuildOptions + " ") + "-DBTF_EVAL_PRECISE_MATH";
-      precise = btf::eval::Material::Load(path, p);
+      precise = btf::eval::Material::Load(path, WithBuildOption(OpenClOnly(options), "-DBTF_EVAL_PRECISE_MATH"));
     }
     std::vector<std::pair<std::string, btf::eval::Material>> compared;
     if (wantOpencl && material.UsesOpenCL()) {
       for (unsigned q : compareQueriesPerItem) {
-        btf::eval::Options c = options;
-        c.backend = btf::eval::Backend::kOpenCL;
+        btf::eval::Options c = OpenClOnly(options);
         c.openclQueriesPerWorkItem = q;
         compared.emplace_back("opencl_q" + std::to_string(q), btf::eval::Material::Load(path, c));
       }
       for (std::size_t i = 0; i < compareBuildOptions.size(); ++i) {
-        btf::eval::Options c = options;
-        c.backend = btf::eval::Backend::kOpenCL;
-        c.extraBuildOptions = (c.extraBuildOptions.empty() ? "" : c.extraBuildOptions + " ") + compareBuildOptions[i];
-        compared.emplace_back("opencl_options" + std::to_string(i + 1), btf::eval::Material::Load(path, c));
+        compared.emplace_back(
+            "opencl_options" + std::to_string(i + 1),
+            btf::eval::Material::Load(path, WithBuildOption(OpenClOnly(options), compareBuildOptions[i])));
       }
     }
     std::optional<btf::eval::Material> reference;

@@ -65,9 +65,21 @@ BTFCUT_INLINE U8 Index(const float* s, std::uint32_t n, F8 c, bool uniform, floa
   return i;
 }
 
+// One call's arguments (AxisTapsBatch's).
+struct TapJob {
+  const float* s;
+  std::uint32_t n;
+  const float* in;
+  std::size_t count;
+  float inverseStep;
+  std::uint32_t* i0Out;
+  std::uint32_t* i1Out;
+  float* wOut;
+};
+
 template <bool periodic, bool nearest, bool uniform>
-BTFCUT_INLINE void Taps(const float* s, std::uint32_t n, const float* in, std::size_t count, float inverseStep,
-                        std::uint32_t* i0Out, std::uint32_t* i1Out, float* wOut) {
+BTFCUT_INLINE void Taps(const TapJob& job) {
+  const auto [s, n, in, count, inverseStep, i0Out, i1Out, wOut] = job;
   const float first = s[0];
   const float last = s[n - 1u];
   const float twoPi = BTF_TWO_PI_F;
@@ -113,6 +125,16 @@ BTFCUT_INLINE void Taps(const float* s, std::uint32_t n, const float* in, std::s
   }
 }
 
+template <bool periodic, bool nearest>
+BTFCUT_INLINE void WithUniform(const TapJob& job) {
+  job.inverseStep > 0.0f ? Taps<periodic, nearest, true>(job) : Taps<periodic, nearest, false>(job);
+}
+
+template <bool periodic>
+BTFCUT_INLINE void WithNearest(const TapJob& job, int nearest) {
+  nearest ? WithUniform<periodic, true>(job) : WithUniform<periodic, false>(job);
+}
+
 }  // namespace
 
 BTFCUT_AVX2_CLONES void AxisTapsBatch(const float* axis, std::uint32_t count, const float* c, std::size_t n,
@@ -125,26 +147,9 @@ BTFCUT_AVX2_CLONES void AxisTapsBatch(const float* axis, std::uint32_t count, co
     }
     return;
   }
-  // Every flag combination its own straight-line loop.
-  const int flags = (periodic ? 4 : 0) | (nearest ? 2 : 0) | (inverseStep > 0.0f ? 1 : 0);
-  switch (flags) {
-    case 0:
-      return Taps<false, false, false>(axis, count, c, n, inverseStep, i0, i1, w);
-    case 1:
-      return Taps<false, false, true>(axis, count, c, n, inverseStep, i0, i1, w);
-    case 2:
-      return Taps<false, true, false>(axis, count, c, n, inverseStep, i0, i1, w);
-    case 3:
-      return Taps<false, true, true>(axis, count, c, n, inverseStep, i0, i1, w);
-    case 4:
-      return Taps<true, false, false>(axis, count, c, n, inverseStep, i0, i1, w);
-    case 5:
-      return Taps<true, false, true>(axis, count, c, n, inverseStep, i0, i1, w);
-    case 6:
-      return Taps<true, true, false>(axis, count, c, n, inverseStep, i0, i1, w);
-    default:
-      return Taps<true, true, true>(axis, count, c, n, inverseStep, i0, i1, w);
-  }
+  // Every flag combination its own straight-line loop (the flags become template arguments).
+  const TapJob job{axis, count, c, n, inverseStep, i0, i1, w};
+  periodic ? WithNearest<true>(job, nearest) : WithNearest<false>(job, nearest);
 }
 
 }  // namespace btf::eval
