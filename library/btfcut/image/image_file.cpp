@@ -7,6 +7,8 @@
 
 #include <unistd.h>
 #include <filesystem>
+#include <limits>
+#include <vector>
 
 namespace btf::image {
 namespace {
@@ -72,6 +74,24 @@ ImageSpec ReadSpec(const std::string& path) {
 
 namespace {
 
+// Decodes the whole image into `out` as `wanted`. Why not read_image(wanted) alone: OpenImageIO
+// 2.4 reads any type other than "native" through a temporary of 64 MB worth of scanlines per call
+// (ImageInput::read_scanlines), a 64 MB allocation per image even for a 4 x 4 JPEG, which the
+// sanitizers' allocator poisons page by page (a 6,561-image tempBTF took 60 s to decode under
+// ASan). So: native pixels straight into `out` when they are already the wanted type, else into a
+// buffer of the image's own size and converted by the same routine read_scanlines would use.
+bool ReadInto(OIIO::ImageInput& input, OIIO::TypeDesc wanted, std::span<std::byte> out) {
+  const OIIO::ImageSpec& spec = input.spec();
+  const std::uint64_t values = spec.image_pixels() * static_cast<std::uint64_t>(spec.nchannels);
+  if (!spec.channelformats.empty() || values > std::numeric_limits<int>::max()) {
+    return input.read_image(0, 0, 0, spec.nchannels, wanted, out.data());
+  }
+  if (spec.format == wanted) return input.read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, out.data());
+  std::vector<std::byte> native(spec.image_bytes(true));
+  if (!input.read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, native.data())) return false;
+  return OIIO::convert_pixel_values(spec.format, native.data(), wanted, out.data(), static_cast<int>(values));
+}
+
 // The body of ReadPixels and ReadPixelsStrict; returns the file's spec.
 ImageSpec ReadChecked(const std::string& path, const ImageSpec& expected, PixelType type, std::span<std::byte> out,
                       bool strict) {
@@ -88,9 +108,7 @@ ImageSpec ReadChecked(const std::string& path, const ImageSpec& expected, PixelT
   }
   const std::size_t needed = static_cast<std::size_t>(spec.width) * spec.height * spec.channels * BytesPerValue(type);
   if (out.size() != needed) throw InternalError("ReadPixels: output span has the wrong size");
-  if (!input->read_image(0, 0, 0, spec.channels, ToOiio(type), out.data())) {
-    throw DataError(path, "", "cannot decode image: " + input->geterror());
-  }
+  if (!ReadInto(*input, ToOiio(type), out)) throw DataError(path, "", "cannot decode image: " + input->geterror());
   if (strict && input->has_error()) {
     throw DataError(path, "", "damaged image: " + input->geterror());
   }
