@@ -72,3 +72,6 @@ if(BTFCUT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# A Sanitize tree: the sanitizer runtimes' defaults in every executable (cmake/BtfcutSanitize.cmake).
+btfcut_link_sanitizer_defaults(${CMAKE_SOURCE_DIR})

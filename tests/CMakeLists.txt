@@ -13,13 +13,6 @@ target_compile_definitions(btfcut_test_main PRIVATE
   BTFCUT_TEST_DATA_DIR="${BTFCUT_DATA_DIR}"
   BTFCUT_TEST_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 
-# Sanitize builds: LeakSanitizer ignores what PoCL and LLVM keep until exit (tests/sanitize/lsan.supp);
-# the tools the tests start inherit it. Measured: without it every test that builds a kernel fails.
-set(btfcut_test_environment)
-if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
-  set(btfcut_test_environment ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitize/lsan.supp")
-endif()
-
 # btfcut_add_gtest(<name> SOURCES <files...> LIBS <targets...> [FILTER <gtest filter>])
 # FILTER keeps tests out of ctest that only make sense when run on purpose (e.g. "-Golden.Regenerate"),
 # so that the suite never reports a skipped test.
@@ -33,8 +26,7 @@ function(btfcut_add_gtest name)
   if(ARG_FILTER)
     set(filter TEST_FILTER ${ARG_FILTER})
   endif()
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 ${filter} PROPERTIES TIMEOUT 600
-                       ${btfcut_test_environment})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 ${filter} PROPERTIES TIMEOUT 600)
 endfunction()
 
 btfcut_add_subdirectories()

@@ -23,7 +23,11 @@ if(BTFCUT_DPKG_DEB AND BTFCUT_DPKG_SHLIBDEPS)
   set_tests_properties(debian_packages PROPERTIES TIMEOUT 900 FIXTURES_SETUP btfcut_debs LABELS packages)
   find_program(BTFCUT_DEBOOTSTRAP debootstrap)
   execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
-  if(BTFCUT_DEBOOTSTRAP AND uid STREQUAL "0")
+  if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+    # What users install are Release packages; sanitized ones need the sanitizer runtime in the
+    # fresh root and say nothing about the packages shipped (the package contents test above runs).
+    message(STATUS "Sanitize tree: test debian_packages_fresh_root not added (a test of the Release packages)")
+  elseif(BTFCUT_DEBOOTSTRAP AND uid STREQUAL "0")
     add_test(NAME debian_packages_fresh_root
       COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/test-packages.sh ${CMAKE_BINARY_DIR}/test-packages)
     set_tests_properties(debian_packages_fresh_root PROPERTIES TIMEOUT 1500 FIXTURES_REQUIRED btfcut_debs

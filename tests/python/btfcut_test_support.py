@@ -16,6 +16,14 @@ BIN_DIR = os.environ["BTFCUT_BIN_DIR"]
 DATA_DIR = os.environ["BTFCUT_DATA_DIR"]
 
 
+def run_tool(args, **kwargs):
+    """subprocess.run of one of our executables. Without LD_PRELOAD: in a Sanitize tree the
+    interpreter preloads the shared sanitizer runtime for our library (tests/python/CMakeLists.txt),
+    and our executables carry the runtime statically; both in one process refuse to start."""
+    env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+    return subprocess.run(args, env=env, **kwargs)
+
+
 def temp_dir(name):
     base = os.environ.get("BTFCUT_TEMP_DIR", tempfile.gettempdir())
     os.makedirs(base, exist_ok=True)
@@ -24,7 +32,7 @@ def temp_dir(name):
 
 def reference_info(path):
     """(metadata dict, None) or (None, (status, message)) from the C++ API's Material::Load."""
-    r = subprocess.run([REFERENCE, path, "--info"], capture_output=True, text=True)
+    r = run_tool([REFERENCE, path, "--info"], capture_output=True, text=True)
     if r.returncode == 0:
         return json.loads(r.stdout), None
     status, message = r.stdout.split("\n", 1)
@@ -36,7 +44,7 @@ def reference_evaluate(path, interpolation, backend, records, workdir):
     queries = os.path.join(workdir, "queries.f32")
     out = os.path.join(workdir, "out.f32")
     np.ascontiguousarray(records, dtype=np.float32).tofile(queries)
-    subprocess.run([REFERENCE, path, interpolation, backend, queries, out], check=True)
+    run_tool([REFERENCE, path, interpolation, backend, queries, out], check=True)
     return np.fromfile(out, dtype=np.float32)
 
 

@@ -10,7 +10,6 @@ Previewer in double), which moves texel edges by a few pixels."""
 import json
 import math
 import os
-import subprocess
 import unittest
 
 import drjit as dr
@@ -56,7 +55,7 @@ def previewer_image(workdir, interpolation, light_deg):
     config = os.path.join(workdir, "previewer.xml")
     with open(config, "w") as f:
         f.write(scene)
-    subprocess.run([os.path.join(support.BIN_DIR, "previewer"), config, "--quiet"], check=True)
+    support.run_tool([os.path.join(support.BIN_DIR, "previewer"), config, "--quiet"], check=True)
     return os.path.join(workdir, "previewer.exr")
 
 
@@ -84,7 +83,7 @@ def mitsuba_scene(interpolation, light_deg):
 def mssim(workdir, reference, test):
     report = os.path.join(workdir, "quality.json")
     config = os.path.join(support.DATA_DIR, "configs", "previewer_quality.xml")
-    subprocess.run([os.path.join(support.BIN_DIR, "previewer"), config, reference, test,
+    support.run_tool([os.path.join(support.BIN_DIR, "previewer"), config, reference, test,
                     os.path.join(workdir, "difference.png"), "--report", report, "--quiet"], check=True)
     with open(report) as f:
         return json.load(f)

@@ -16,11 +16,17 @@ target_include_directories(test_evaluator PRIVATE ${CMAKE_SOURCE_DIR}/tests/core
                                                   ${CMAKE_SOURCE_DIR}/components/Evaluator/src)
 
 # find_package(btfcut) from outside: install the evaluator component into the build tree, then
-# configure, build and run examples/ against that prefix.
+# configure, build and run examples/ against that prefix. In a Sanitize tree the outside project is
+# compiled and linked with the same compiler and sanitizers (a sanitized library needs their runtime).
+set(example_sanitize_flags)
+if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
+  set(example_sanitize_flags "-DSANITIZE_FLAGS=${CMAKE_CXX_FLAGS_SANITIZE}" -DCXX=${CMAKE_CXX_COMPILER}
+                             -DCC=${CMAKE_C_COMPILER})
+endif()
 add_test(NAME evaluator_example_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
           -DGENERATOR=${CMAKE_GENERATOR} -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/ldr_hfm10.codeBTF
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/example_build.cmake)
+          ${example_sanitize_flags} -P ${CMAKE_CURRENT_SOURCE_DIR}/example_build.cmake)
 set_tests_properties(evaluator_example_find_package PROPERTIES TIMEOUT 300)
 
 # The shared library holds the decoder alone (issue 16.1): symbols, exports and embedded kernels.

@@ -19,8 +19,22 @@ run(${CMAKE_COMMAND} --install ${BUILD_DIR} --component evaluator_dev --prefix $
 if(EXISTS ${prefix}/include/btfcut/code_btf.h OR EXISTS ${prefix}/lib/libbtfcut_compressor.a OR EXISTS ${prefix}/bin)
   message(FATAL_ERROR "the install contains more than the Evaluator")
 endif()
+# SANITIZE_FLAGS (a Sanitize tree): the outside project uses the same compiler and sanitizers; its
+# programs carry none of our sanitizer hooks, so leak checking (PoCL's and LLVM's caches) is off there.
+set(sanitize)
+if(SANITIZE_FLAGS)
+  set(sanitize -DCMAKE_C_COMPILER=${CC} -DCMAKE_CXX_COMPILER=${CXX} "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}"
+               "-DCMAKE_CXX_FLAGS=${SANITIZE_FLAGS}")
+  if(CXX MATCHES "clang")
+    # The C example too needs UBSan's C++ part (vptr checks in our library), which clang links
+    # into C++ programs only, and the libstdc++ that part is written against.
+    list(APPEND sanitize "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize-link-c++-runtime -lstdc++")
+  endif()
+  set(ENV{ASAN_OPTIONS} "detect_leaks=0:use_sigaltstack=0")
+  set(ENV{UBSAN_OPTIONS} "halt_on_error=1:print_stacktrace=1")
+endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples -B ${exampleBuild} -G ${GENERATOR}
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release ${sanitize})
 run(${CMAKE_COMMAND} --build ${exampleBuild})
 run(${exampleBuild}/shade_plane ${GOLDEN})
 run(${exampleBuild}/shade_plane_c ${GOLDEN})
