@@ -72,18 +72,20 @@ inline format::OnionBtfHeader WriteOnionBtf(const std::string& path, int width, 
   return header;
 }
 
-// A compressor config whose pipeline never matches (threshold 1 everywhere, exact 16-bit floats
-// are not even needed: the Compressor reports RMSE 0), so the codeBTF holds the onionBTF itself.
+// A compressor config whose pipeline never matches (no node searches: search="none"; the
+// Compressor reports RMSE 0), so the codeBTF holds the onionBTF itself. Not threshold="1" with a
+// search: that compares every block with every entry before saving it (2.3 G comparisons for the
+// 8 x 8 default material, 36 s in Release and 150 s under ASan, against 2.4 and 17 s).
 inline void WriteLosslessConfig(const std::string& path) {
   std::ofstream(path) << R"(<BTFCut version="1.0"><Compressor>
   <OnionBTF><Source>BTFCUT_ARG1</Source></OnionBTF>
   <Compute backend="cpu"/>
   <Pipeline root="P4">
     <CompareUnit id="ssim" type="SSIM" k1="0.01" k2="0.03" range="1"/>
-    <Node id="P4" type="FindOrSplit" compare="ssim" child="P3" threshold="1"/>
-    <Node id="P3" type="FindOrSplit" compare="ssim" child="P2" threshold="1"/>
-    <Node id="P2" type="FindOrSplit" compare="ssim" child="P1" threshold="1"/>
-    <Node id="P1" type="FindOrSave" compare="ssim" threshold="1"/>
+    <Node id="P4" type="FindOrSplit" compare="ssim" search="none" child="P3" threshold="1"/>
+    <Node id="P3" type="FindOrSplit" compare="ssim" search="none" child="P2" threshold="1"/>
+    <Node id="P2" type="FindOrSplit" compare="ssim" search="none" child="P1" threshold="1"/>
+    <Node id="P1" type="FindOrSave" compare="ssim" search="none" threshold="1"/>
   </Pipeline>
   <Stages><Stage name="all" texels="rest" order="sequential"/></Stages>
   <CodeBTF><Target>BTFCUT_ARG2</Target><Options optimizeCodebooks="false" floatBits="16"/></CodeBTF>
