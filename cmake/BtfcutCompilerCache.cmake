@@ -10,5 +10,13 @@ if(BTFCUT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
     set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
     set(CMAKE_CXX_COMPILER_LAUNCHER ${launcher})
     message(STATUS "btfcut: compiling through ${BTFCUT_CCACHE_PROGRAM}")
+    # With debug info (-g: the Sanitize and fuzzing trees) ccache also hashes the build folder,
+    # which CCACHE_BASEDIR does not cover, so a second checkout's tree missed every object (a CI
+    # clone rebuilt its Sanitize tree for 17 minutes with a full cache). Mapping the source tree
+    # in the debug info makes ccache hash the mapped folder instead; reports then name sources
+    # relative to the checkout (./library/...). Not in Release or a developer's Debug tree.
+    if(CMAKE_BUILD_TYPE STREQUAL "Sanitize" OR BTFCUT_FUZZING)
+      add_compile_options(-fdebug-prefix-map=${CMAKE_SOURCE_DIR}=.)
+    endif()
   endif()
 endif()
