@@ -7,7 +7,14 @@ set(CMAKE_SHARED_LINKER_FLAGS_SANITIZE "-fsanitize=address,undefined" CACHE STRI
 
 if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
   # The runtimes' defaults (options, leak suppressions) as hooks in every executable.
+  # The options, once: compiled into the hooks, and set in the environment of the processes that
+  # are not ours (Python, the outside-project example; with leak checking off there). Why each:
+  # cmake/sanitize/sanitizer_defaults.cpp.
+  set(BTFCUT_ASAN_OPTIONS "use_sigaltstack=0")
+  set(BTFCUT_UBSAN_OPTIONS "halt_on_error=1:print_stacktrace=1")
   add_library(btfcut_sanitizer_defaults OBJECT ${CMAKE_CURRENT_LIST_DIR}/sanitize/sanitizer_defaults.cpp)
+  target_compile_definitions(btfcut_sanitizer_defaults PRIVATE BTFCUT_ASAN_OPTIONS="${BTFCUT_ASAN_OPTIONS}"
+                                                               BTFCUT_UBSAN_OPTIONS="${BTFCUT_UBSAN_OPTIONS}")
 
   # The shared runtime a process that is not ours (Python, for the package and the Mitsuba plugin)
   # must preload to load our sanitized shared library: clang links its runtime statically into

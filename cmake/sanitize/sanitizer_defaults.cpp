@@ -1,7 +1,8 @@
 // Linked into every executable of a Sanitize tree (cmake/BtfcutSanitize.cmake). The sanitizer
 // runtimes call these hooks for their defaults before they read ASAN_OPTIONS, UBSAN_OPTIONS and
 // LSAN_OPTIONS, so a test, a tool that a script test starts and a developer's own run of a tool all
-// behave the same without an environment to set (docs/reliability.md, "CI").
+// behave the same without an environment to set (docs/reliability.md, "CI"). The option strings
+// (BTFCUT_ASAN_OPTIONS, BTFCUT_UBSAN_OPTIONS) are defined once in cmake/BtfcutSanitize.cmake.
 extern "C" {
 
 // use_sigaltstack=0: LLVM, in PoCL's kernel compiler, replaces a thread's alternate signal stack by
@@ -10,11 +11,11 @@ extern "C" {
 // (ConcurrentLoad.EveryThreadGetsTheOpenCLDeviceAndTheSameValues builds programs on six threads:
 // it fails with ASAN_OPTIONS=use_sigaltstack=1). The cost: a stack overflow crashes without
 // ASan's report (still a failing test).
-const char* __asan_default_options() { return "use_sigaltstack=0"; }
+const char* __asan_default_options() { return BTFCUT_ASAN_OPTIONS; }
 
 // halt_on_error=1: a Sanitize build compiles with -fsanitize=undefined, which by default reports
 // undefined behaviour and carries on; a report must fail the test that caused it.
-const char* __ubsan_default_options() { return "halt_on_error=1:print_stacktrace=1"; }
+const char* __ubsan_default_options() { return BTFCUT_UBSAN_OPTIONS; }
 
 // What PoCL and the LLVM it compiles kernels with keep until exit (their caches, pass registries,
 // the kernel compiler's module pools) is reported as leaked by every program that builds an OpenCL

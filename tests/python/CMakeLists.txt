@@ -28,8 +28,8 @@ set(python_test_env
 # leak checking is off (the interpreter's own allocations at exit; our code's leaks are the C++
 # tests' to find), undefined behaviour still stops the process.
 if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
-  list(APPEND python_test_env "LD_PRELOAD=${BTFCUT_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0:use_sigaltstack=0"
-       "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+  list(APPEND python_test_env "LD_PRELOAD=${BTFCUT_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0:${BTFCUT_ASAN_OPTIONS}"
+       "UBSAN_OPTIONS=${BTFCUT_UBSAN_OPTIONS}")
 endif()
 foreach(name python_material mitsuba_plane mitsuba_chi2 mitsuba_render_example)
   add_test(NAME ${name} COMMAND ${mitsuba_venv}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)

@@ -21,7 +21,8 @@ target_include_directories(test_evaluator PRIVATE ${CMAKE_SOURCE_DIR}/tests/core
 set(example_sanitize_flags)
 if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
   set(example_sanitize_flags "-DSANITIZE_FLAGS=${CMAKE_CXX_FLAGS_SANITIZE}" -DCXX=${CMAKE_CXX_COMPILER}
-                             -DCC=${CMAKE_C_COMPILER})
+                             -DCC=${CMAKE_C_COMPILER} "-DASAN_OPTIONS=detect_leaks=0:${BTFCUT_ASAN_OPTIONS}"
+                             "-DUBSAN_OPTIONS=${BTFCUT_UBSAN_OPTIONS}")
 endif()
 add_test(NAME evaluator_example_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}

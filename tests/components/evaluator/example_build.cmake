@@ -20,7 +20,8 @@ if(EXISTS ${prefix}/include/btfcut/code_btf.h OR EXISTS ${prefix}/lib/libbtfcut_
   message(FATAL_ERROR "the install contains more than the Evaluator")
 endif()
 # SANITIZE_FLAGS (a Sanitize tree): the outside project uses the same compiler and sanitizers; its
-# programs carry none of our sanitizer hooks, so leak checking (PoCL's and LLVM's caches) is off there.
+# programs carry none of our sanitizer hooks, so they run with the tree's ASAN_OPTIONS and
+# UBSAN_OPTIONS, leak checking (PoCL's and LLVM's caches) off.
 set(sanitize)
 if(SANITIZE_FLAGS)
   set(sanitize -DCMAKE_C_COMPILER=${CC} -DCMAKE_CXX_COMPILER=${CXX} "-DCMAKE_C_FLAGS=${SANITIZE_FLAGS}"
@@ -30,8 +31,8 @@ if(SANITIZE_FLAGS)
     # into C++ programs only, and the libstdc++ that part is written against.
     list(APPEND sanitize "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize-link-c++-runtime -lstdc++")
   endif()
-  set(ENV{ASAN_OPTIONS} "detect_leaks=0:use_sigaltstack=0")
-  set(ENV{UBSAN_OPTIONS} "halt_on_error=1:print_stacktrace=1")
+  set(ENV{ASAN_OPTIONS} "${ASAN_OPTIONS}")
+  set(ENV{UBSAN_OPTIONS} "${UBSAN_OPTIONS}")
 endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples -B ${exampleBuild} -G ${GENERATOR}
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release ${sanitize})
