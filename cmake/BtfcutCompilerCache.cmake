@@ -14,7 +14,7 @@ if(BTFCUT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
     # which CCACHE_BASEDIR does not cover, so a second checkout's tree missed every object (a CI
     # clone rebuilt its Sanitize tree for 17 minutes with a full cache). Mapping the source tree
     # in the debug info makes ccache hash the mapped folder instead; reports then name sources
-    # relative to the checkout (./library/...). Not in Release or a developer's Debug tree.
+    # relative to the build folder (../library/...). Not in Release or a developer's Debug tree.
     if(CMAKE_BUILD_TYPE STREQUAL "Sanitize" OR BTFCUT_FUZZING)
       add_compile_options(-fdebug-prefix-map=${CMAKE_SOURCE_DIR}=.)
     endif()
