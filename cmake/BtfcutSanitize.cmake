@@ -10,7 +10,7 @@ if(CMAKE_BUILD_TYPE STREQUAL "Sanitize")
   # The options, once: compiled into the hooks, and set in the environment of the processes that
   # are not ours (Python, the outside-project example; with leak checking off there). Why each:
   # cmake/sanitize/sanitizer_defaults.cpp.
-  set(BTFCUT_ASAN_OPTIONS "use_sigaltstack=0")
+  set(BTFCUT_ASAN_OPTIONS "use_sigaltstack=0:intercept_tls_get_addr=0")
   set(BTFCUT_UBSAN_OPTIONS "halt_on_error=1:print_stacktrace=1")
   add_library(btfcut_sanitizer_defaults OBJECT ${CMAKE_CURRENT_LIST_DIR}/sanitize/sanitizer_defaults.cpp)
   target_compile_definitions(btfcut_sanitizer_defaults PRIVATE BTFCUT_ASAN_OPTIONS="${BTFCUT_ASAN_OPTIONS}"

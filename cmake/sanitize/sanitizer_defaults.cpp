@@ -11,6 +11,16 @@ extern "C" {
 // (ConcurrentLoad.EveryThreadGetsTheOpenCLDeviceAndTheSameValues builds programs on six threads:
 // it fails with ASAN_OPTIONS=use_sigaltstack=1). The cost: a stack overflow crashes without
 // ASan's report (still a failing test).
+//
+// intercept_tls_get_addr=0: clang 14's runtime (and every one before LLVM 17's fix b1bd52cd,
+// google/sanitizers#1409) takes a dynamic TLS block whose start lies 16 bytes past a page boundary
+// for a pre-2.25 glibc block with a header, and reads the two words before it as that block's
+// address and size. Since glibc 2.25 there is no header; a malloc'd block sits there by chance, and
+// LeakSanitizer's tracer then scans a made-up range at exit and dies ("Tracer caught signal 11",
+// "LeakSanitizer has encountered a fatal error") after the program did its work: CI's study_quick
+// failed so in bench_evaluator, which passed 12 reruns here. The cost: dynamic TLS blocks (those
+// of dlopen'ed libraries: PoCL, LLVM) are not scanned as roots, so what only they point to could
+// read as leaked; the leak suppressions below already cover what those libraries allocate.
 const char* __asan_default_options() { return BTFCUT_ASAN_OPTIONS; }
 
 // halt_on_error=1: a Sanitize build compiles with -fsanitize=undefined, which by default reports
