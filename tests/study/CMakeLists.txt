@@ -23,4 +23,16 @@ if(NOT "Synthesizer" IN_LIST BTFCUT_SKIP_COMPONENTS)
     ENVIRONMENT "BTFCUT_STUDY_VENV=${study_venv};POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache"
     PASS_REGULAR_EXPRESSION "study check: passed"
     FAIL_REGULAR_EXPRESSION "study check: FAILED")
+
+  # The transform-coding prototype (scripts/study/transform_coding.py) on an 8 x 8 material: its
+  # emulated PCA against the real pca_baseline, a saved onionBTF through the C++ reader, the step as
+  # a rate knob. A few seconds.
+  add_test(NAME study_transform_coding
+           COMMAND ${study_venv}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/transform_coding_check.py ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/test-tmp/study-transform-coding)
+  set_tests_properties(study_transform_coding PROPERTIES
+    FIXTURES_REQUIRED study_venv TIMEOUT 300
+    ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;BTFCUT_DATA_DIR=${CMAKE_SOURCE_DIR}/data"
+    PASS_REGULAR_EXPRESSION "transform coding check: passed"
+    FAIL_REGULAR_EXPRESSION "transform coding check: FAILED")
 endif()
