@@ -42,7 +42,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)  # CRC-32 (library/btfcut/io/checksum.cpp)
 find_package(Threads REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # header-only; the PCA baseline's SVD (utils/PcaBaseline)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # header-only; the SVD of the PCA baseline and of library/btfcut/factor
 
 # Where the tools find data/ (configs, OpenCL sources) when run from the build tree.
 set(BTFCUT_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)

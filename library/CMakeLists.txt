@@ -3,7 +3,7 @@
 #   btfcut::decode  - what a decoder needs: the codeBTF reader, codebook layout and unpacking,
 #                     Huffman decoding, the pipeline layout, the texel decode reference
 #   btfcut::encode  - what only the encoder needs: the codeBTF writer, codebook packing, Huffman
-#                     code lengths, header writers
+#                     code lengths, header writers, the factorization (factor/, Eigen)
 #   btfcut::formats - the tools' other files: tempBTF, onionBTF, stateBTF, pcaBTF, the texel container
 #   btfcut::imageio - reading and writing images through OpenImageIO
 #   btfcut::kernels - every OpenCL source of data/OpenCL, embedded (the tools)
@@ -25,11 +25,13 @@ set(encode_sources
   mlvq/codebook_packing.cpp mlvq/huffman_lengths.cpp)
 list(TRANSFORM decode_sources PREPEND ${src}/)
 list(TRANSFORM encode_sources PREPEND ${src}/)
+file(GLOB factor_encode_sources CONFIGURE_DEPENDS ${src}/factor/*.cpp)
+list(APPEND encode_sources ${factor_encode_sources})
 # Every other file of formats/ belongs to the tools' formats target (new readers land there).
 file(GLOB formats_sources CONFIGURE_DEPENDS ${src}/formats/*.cpp)
 list(REMOVE_ITEM formats_sources ${decode_sources} ${encode_sources})
 file(GLOB_RECURSE common_sources CONFIGURE_DEPENDS ${src}/*.cpp)
-list(FILTER common_sources EXCLUDE REGEX "/btfcut/(image|formats|mlvq)/")
+list(FILTER common_sources EXCLUDE REGEX "/btfcut/(image|formats|mlvq|factor)/")
 
 add_library(btfcut_common STATIC ${common_sources})
 add_library(btfcut::common ALIAS btfcut_common)
@@ -58,7 +60,7 @@ target_link_libraries(btfcut_decode PUBLIC btfcut_common PRIVATE btfcut_warnings
 
 add_library(btfcut_encode STATIC ${encode_sources})
 add_library(btfcut::encode ALIAS btfcut_encode)
-target_link_libraries(btfcut_encode PUBLIC btfcut_decode PRIVATE btfcut_warnings)
+target_link_libraries(btfcut_encode PUBLIC btfcut_decode Eigen3::Eigen PRIVATE btfcut_warnings)
 
 add_library(btfcut_formats STATIC ${formats_sources})
 add_library(btfcut::formats ALIAS btfcut_formats)

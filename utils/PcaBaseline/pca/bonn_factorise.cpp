@@ -16,10 +16,10 @@ std::uint32_t ComponentsWithin(std::uint32_t requested, std::size_t rows, std::s
   return components;
 }
 
-format::bonn::DfmfChannel FactoriseBtfMatrix(const RowMatrix& x, const BonnFactorOptions& options) {
+format::bonn::DfmfChannel FactoriseBtfMatrix(const factor::RowMatrix& x, const BonnFactorOptions& options) {
   const auto rows = static_cast<std::size_t>(x.rows()), cols = static_cast<std::size_t>(x.cols());
   const std::uint32_t components = ComponentsWithin(options.components, rows, cols);
-  const SvdResult svd = TruncatedSvd(x, components, SvdMethod::kAuto);
+  const factor::SvdResult svd = factor::TruncatedSvd(x, components, factor::SvdMethod::kAuto);
   const Eigen::MatrixXf texelFactors = x * svd.basis;  // U S
   format::bonn::DfmfChannel channel;
   channel.scalarBytes = options.scalarBytes;
@@ -46,7 +46,7 @@ format::bonn::DfmfFile FactoriseDfmf(const format::bonn::CommonHeader& header, s
   format::bonn::DfmfFile file;
   file.header = header;
   file.window = {0, 0, header.width, header.height};
-  RowMatrix x(static_cast<Eigen::Index>(texels), static_cast<Eigen::Index>(directions));
+  factor::RowMatrix x(static_cast<Eigen::Index>(texels), static_cast<Eigen::Index>(directions));
   for (std::size_t c = 0; c < channels; ++c) {
     for (std::size_t t = 0; t < texels; ++t)
       for (std::size_t d = 0; d < directions; ++d)

@@ -3,7 +3,7 @@
 // Synthesizer's Bonn writer and btfexport, so both write the factors the same way.
 #pragma once
 
-#include "pca/truncated_svd.h"
+#include "btfcut/factor/truncated_svd.h"
 
 #include "btfcut/formats/bonn_dfmf.h"
 
@@ -26,7 +26,7 @@ std::uint32_t ComponentsWithin(std::uint32_t requested, std::size_t rows, std::s
 // `x` (rows: texels, or (texel, channel) pairs) ~ (x V) V^T, V = the right singular vectors over
 // the columns (directions, or (direction, channel) pairs): the direction factor is V, the texel
 // factor x V (= U S).
-format::bonn::DfmfChannel FactoriseBtfMatrix(const RowMatrix& x, const BonnFactorOptions& options);
+format::bonn::DfmfChannel FactoriseBtfMatrix(const factor::RowMatrix& x, const BonnFactorOptions& options);
 
 // A DFMF file of `header` (colour model RGB; the caller may set another with its mean and matrix)
 // from `tensor`, texel-major (y * width + x), then direction (view * lights + light), channel:

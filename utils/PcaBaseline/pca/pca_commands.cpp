@@ -107,11 +107,11 @@ int Main(int argc, char** argv) {
     cli::Report& report = ctx.GetReport();
     if (compressCommand->parsed()) {
       if (svd == "auto") {
-        compress.svd = SvdMethod::kAuto;
+        compress.svd = factor::SvdMethod::kAuto;
       } else if (svd == "gram") {
-        compress.svd = SvdMethod::kGram;
+        compress.svd = factor::SvdMethod::kGram;
       } else if (svd == "randomized") {
-        compress.svd = SvdMethod::kRandomized;
+        compress.svd = factor::SvdMethod::kRandomized;
       } else {
         throw UsageError(fmt::format("--svd {}: expected auto, gram or randomized", svd));
       }

@@ -29,12 +29,12 @@ const char* TransformName(std::uint32_t transform) {
 }
 
 // One channel (after the forward colour transform) as a texels x samples matrix.
-RowMatrix LoadChannel(format::OnionBtfReader& reader, const std::string& path, std::uint32_t channel,
-                      std::uint32_t transform) {
+factor::RowMatrix LoadChannel(format::OnionBtfReader& reader, const std::string& path, std::uint32_t channel,
+                              std::uint32_t transform) {
   const format::OnionBtfHeader& h = reader.Header();
   const std::uint64_t texels = h.material.TexelCount(), samples = h.discretization.ValuesPerChannel();
   const std::uint32_t channels = h.material.Channels();
-  RowMatrix x(static_cast<Eigen::Index>(texels), static_cast<Eigen::Index>(samples));
+  factor::RowMatrix x(static_cast<Eigen::Index>(texels), static_cast<Eigen::Index>(samples));
   const std::uint64_t chunk = std::max<std::uint64_t>(1, kChunkBytes / (sizeof(float) * h.ValuesPerTexel()));
   std::vector<float> buffer(std::min(chunk, texels) * h.ValuesPerTexel());
   for (std::uint64_t first = 0; first < texels; first += chunk) {
@@ -75,7 +75,7 @@ Eigen::VectorXf QuantizeVector(const Eigen::VectorXf& values, unsigned bits, for
 struct ChannelFactors {
   format::QuantizedRange values;  // of the (transformed) input
   Eigen::RowVectorXf mean;
-  SvdResult svd;
+  factor::SvdResult svd;
   double energy = 0;  // squared Frobenius norm of the centred matrix
 };
 
@@ -183,12 +183,12 @@ CompressResult Compress(const CompressOptions& options) {
   std::vector<ChannelFactors> factors(channels);
   std::vector<Eigen::VectorXd> singularValues(channels);
   for (std::uint32_t c = 0; c < channels; ++c) {
-    RowMatrix x = LoadChannel(reader, options.input, c, result.transform);
+    factor::RowMatrix x = LoadChannel(reader, options.input, c, result.transform);
     factors[c].values = {x.minCoeff(), x.maxCoeff()};
     factors[c].mean = x.colwise().mean();
     x.rowwise() -= factors[c].mean;
     factors[c].energy = x.cast<double>().squaredNorm();
-    factors[c].svd = TruncatedSvd(x, target[c], options.svd, options.seed + c);
+    factors[c].svd = factor::TruncatedSvd(x, target[c], options.svd, options.seed + c);
     singularValues[c] = factors[c].svd.singularValues;
     log::Debug("channel {}: {} SVD, {} components, largest singular value {:.6g}", c, ToString(factors[c].svd.method),
                target[c], singularValues[c].size() ? singularValues[c][0] : 0.0);
@@ -224,7 +224,7 @@ CompressResult Compress(const CompressOptions& options) {
       basis.col(j) = QuantizeVector(factors[c].svd.basis.col(j), options.bits, channel, 1 + j, samples * (1 + j));
     }
     if (k > 0) {
-      RowMatrix x = LoadChannel(reader, options.input, c, result.transform);
+      factor::RowMatrix x = LoadChannel(reader, options.input, c, result.transform);
       x.rowwise() -= mean.transpose();
       // The pseudo-inverse covers zero columns (rank below K): their coefficients become 0.
       const Eigen::MatrixXd gram = (basis.transpose() * basis).cast<double>();

@@ -3,7 +3,7 @@
 // to the quantized mean and basis. Rank per channel fixed, or chosen to fit a byte budget.
 #pragma once
 
-#include "pca/truncated_svd.h"
+#include "btfcut/factor/truncated_svd.h"
 
 #include "btfcut/formats/pca_btf.h"
 
@@ -21,7 +21,7 @@ struct CompressOptions {
   std::uint64_t targetBytes = 0;   // with components empty: the largest file <= this many bytes
   unsigned bits = 8;               // 8 or 16 bits per code
   std::string transform = "auto";  // auto (YCbCr for LDR RGB, LogLuv for HDR RGB, else none), none, ycbcr, logluv
-  SvdMethod svd = SvdMethod::kAuto;
+  factor::SvdMethod svd = factor::SvdMethod::kAuto;
   std::uint64_t seed = 1;  // randomized SVD
 };
 

@@ -48,12 +48,12 @@ pca::BonnFactorOptions FactorOptionsOf(const BonnOptions& options) {
 
 // A PCA of one view's matrix `x` (rows: the observations, texels or lights): mean over the rows,
 // truncated SVD of the centred rows, weights = the centred rows' projections onto the basis.
-bonn::PvfView PrincipalComponents(pca::RowMatrix x, const BonnOptions& options) {
+bonn::PvfView PrincipalComponents(factor::RowMatrix x, const BonnOptions& options) {
   const std::uint32_t components =
       pca::ComponentsWithin(options.components, static_cast<std::size_t>(x.rows()), static_cast<std::size_t>(x.cols()));
   const Eigen::RowVectorXf mean = x.colwise().mean();
   x.rowwise() -= mean;
-  const pca::SvdResult svd = pca::TruncatedSvd(x, components, pca::SvdMethod::kAuto);
+  const factor::SvdResult svd = factor::TruncatedSvd(x, components, factor::SvdMethod::kAuto);
   const Eigen::MatrixXf weights = x * svd.basis;
   bonn::PvfView view;
   view.scalarBytes = options.scalarBytes;
@@ -87,8 +87,8 @@ void WritePvfFile(const std::vector<float>& tensor, const bonn::CommonHeader& he
   for (std::size_t v = 0; v < views; ++v) {
     // Rows texels, columns (light, channel); or rows lights, columns (texel, channel).
     const bool texelRows = options.directionsInU;
-    pca::RowMatrix x(static_cast<Eigen::Index>(texelRows ? texels : lights),
-                     static_cast<Eigen::Index>(texelRows ? lights * channels : texels * channels));
+    factor::RowMatrix x(static_cast<Eigen::Index>(texelRows ? texels : lights),
+                        static_cast<Eigen::Index>(texelRows ? lights * channels : texels * channels));
     for (std::size_t t = 0; t < texels; ++t)
       for (std::size_t l = 0; l < lights; ++l)
         for (std::size_t c = 0; c < channels; ++c) {
@@ -172,7 +172,7 @@ void WriteBonnFile(const Material& m, const BonnOptions& options, const std::str
     // columns directions.
     const std::size_t rows = options.directionsInU ? texels : texels * channels;
     const std::size_t cols = options.directionsInU ? directions * channels : directions;
-    pca::RowMatrix x(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+    factor::RowMatrix x(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
     for (std::size_t t = 0; t < texels; ++t)
       for (std::size_t d = 0; d < directions; ++d)
         for (std::size_t c = 0; c < channels; ++c) {

@@ -7,14 +7,14 @@
 // finder needs only O(T D (K + p)) per pass in float, a few passes, and a (K + p)-sized eigen-
 // problem: ~1 s per channel at 4096 x 13552 with K = 30, and the error of its leading components
 // is near the optimum after 3 power iterations for the fast-decaying BTF spectra.
-#include "pca/truncated_svd.h"
+#include "btfcut/factor/truncated_svd.h"
 
 #include "btfcut/errors.h"
 
 #include <algorithm>
 #include <random>
 
-namespace btf::pca {
+namespace btf::factor {
 namespace {
 
 // A singular value below this fraction of the largest has no reliable direction: its basis
@@ -125,4 +125,4 @@ SvdResult TruncatedSvd(const RowMatrix& x, std::uint32_t components, SvdMethod m
   return method == SvdMethod::kGram ? Gram(x, components) : Randomized(x, components, seed);
 }
 
-}  // namespace btf::pca
+}  // namespace btf::factor

@@ -1,5 +1,6 @@
 // Truncated SVD of one channel's centred texel x sample matrix (Eigen): the leading right singular
 // vectors (the angular basis) and the singular values, by the Gram matrix or a randomized method.
+// Shared by the PCA baseline (utils/PcaBaseline) and the factor stage's encoder (factor/).
 #pragma once
 
 #include <Eigen/Dense>
@@ -7,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-namespace btf::pca {
+namespace btf::factor {
 
 using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
@@ -32,4 +33,4 @@ inline constexpr std::uint64_t kMaxAutoGramSide = 512;
 // `x`: texels x samples, already centred. components <= min(rows, columns). Deterministic (seed).
 SvdResult TruncatedSvd(const RowMatrix& x, std::uint32_t components, SvdMethod method, std::uint64_t seed = 1);
 
-}  // namespace btf::pca
+}  // namespace btf::factor

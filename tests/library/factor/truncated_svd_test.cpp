@@ -1,12 +1,12 @@
 // The truncated SVD on matrices of known rank: both methods reconstruct them within float
 // tolerance, agree on the singular values, and stay finite for ranks below K and zero matrices.
-#include "pca/truncated_svd.h"
+#include "btfcut/factor/truncated_svd.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-namespace btf::pca {
+namespace btf::factor {
 namespace {
 
 // rows x cols of rank `rank`: a product of Gaussian factors, fixed seed.
@@ -30,7 +30,7 @@ double ProjectionError(const RowMatrix& x, const Eigen::MatrixXf& basis) {
 // truncation error (a missing component of these matrices costs > 10 %).
 constexpr double kTolerance = 1e-4;
 
-TEST(PcaTruncatedSvd, ExactRankIsReconstructedByBothMethodsAndBothOrientations) {
+TEST(TruncatedSvd, ExactRankIsReconstructedByBothMethodsAndBothOrientations) {
   for (auto [rows, cols] : {std::pair<Eigen::Index, Eigen::Index>{40, 90}, {90, 40}}) {
     const RowMatrix x = LowRank(rows, cols, 5);
     for (SvdMethod method : {SvdMethod::kGram, SvdMethod::kRandomized}) {
@@ -45,7 +45,7 @@ TEST(PcaTruncatedSvd, ExactRankIsReconstructedByBothMethodsAndBothOrientations) 
   }
 }
 
-TEST(PcaTruncatedSvd, MethodsAgreeOnSingularValuesAndTheTruncationIsOptimal) {
+TEST(TruncatedSvd, MethodsAgreeOnSingularValuesAndTheTruncationIsOptimal) {
   // Full rank 30 with decaying scales: truncating to K keeps the K largest directions.
   RowMatrix x = LowRank(60, 80, 30, 9);
   Eigen::JacobiSVD<Eigen::MatrixXd> reference(x.cast<double>(), Eigen::ComputeThinV);
@@ -66,7 +66,7 @@ TEST(PcaTruncatedSvd, MethodsAgreeOnSingularValuesAndTheTruncationIsOptimal) {
   EXPECT_LT(ProjectionError(x, randomized.basis), optimal * 1.05);
 }
 
-TEST(PcaTruncatedSvd, KAboveTheRankGivesZeroColumnsAndStaysFinite) {
+TEST(TruncatedSvd, KAboveTheRankGivesZeroColumnsAndStaysFinite) {
   const RowMatrix x = LowRank(30, 50, 3);
   for (SvdMethod method : {SvdMethod::kGram, SvdMethod::kRandomized}) {
     const SvdResult r = TruncatedSvd(x, 10, method);
@@ -77,7 +77,7 @@ TEST(PcaTruncatedSvd, KAboveTheRankGivesZeroColumnsAndStaysFinite) {
   }
 }
 
-TEST(PcaTruncatedSvd, ZeroMatrixAndSingleRowAreFinite) {
+TEST(TruncatedSvd, ZeroMatrixAndSingleRowAreFinite) {
   const RowMatrix zero = RowMatrix::Zero(8, 20);
   const SvdResult z = TruncatedSvd(zero, 4, SvdMethod::kAuto);
   EXPECT_TRUE(z.basis.allFinite());
@@ -88,4 +88,4 @@ TEST(PcaTruncatedSvd, ZeroMatrixAndSingleRowAreFinite) {
 }
 
 }  // namespace
-}  // namespace btf::pca
+}  // namespace btf::factor
