@@ -1,7 +1,7 @@
 # library/: btfcut's shared code, in targets that follow what links them (issue 16):
 #   btfcut::common  - errors, logging, version, config, CLI, io, geometry, OpenCL host code, utils
 #   btfcut::decode  - what a decoder needs: the codeBTF reader, codebook layout and unpacking,
-#                     Huffman decoding, the pipeline layout, the texel decode reference
+#                     Huffman decoding, the pipeline layout, the texel decode reference, the factor decoder
 #   btfcut::encode  - what only the encoder needs: the codeBTF writer, codebook packing, Huffman
 #                     code lengths, header writers, the factorization (factor/, Eigen)
 #   btfcut::formats - the tools' other files: tempBTF, onionBTF, stateBTF, pcaBTF, the texel container
@@ -18,14 +18,17 @@ set(src ${CMAKE_CURRENT_SOURCE_DIR}/btfcut)
 
 set(decode_sources
   formats/code_btf.cpp formats/checked_header.cpp formats/material_codec.cpp formats/file_kind.cpp
-  formats/onion_btf_header.cpp
-  mlvq/codebook.cpp mlvq/decoded_bounds.cpp mlvq/huffman.cpp mlvq/pipeline_layout.cpp mlvq/symmetry.cpp mlvq/reference_decoder.cpp)
+  formats/onion_btf_header.cpp formats/factor_section.cpp
+  mlvq/codebook.cpp mlvq/decoded_bounds.cpp mlvq/huffman.cpp mlvq/pipeline_layout.cpp mlvq/symmetry.cpp mlvq/reference_decoder.cpp
+  factor/factor_decoder.cpp)
 set(encode_sources
   formats/code_btf_writer.cpp formats/checked_header_writer.cpp formats/material_codec_writer.cpp
+  formats/factor_section_writer.cpp
   mlvq/codebook_packing.cpp mlvq/huffman_lengths.cpp)
 list(TRANSFORM decode_sources PREPEND ${src}/)
 list(TRANSFORM encode_sources PREPEND ${src}/)
 file(GLOB factor_encode_sources CONFIGURE_DEPENDS ${src}/factor/*.cpp)
+list(REMOVE_ITEM factor_encode_sources ${decode_sources})  # the factor decoder is a decoder's
 list(APPEND encode_sources ${factor_encode_sources})
 # Every other file of formats/ belongs to the tools' formats target (new readers land there).
 file(GLOB formats_sources CONFIGURE_DEPENDS ${src}/formats/*.cpp)

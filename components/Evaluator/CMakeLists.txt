@@ -36,6 +36,9 @@ install(TARGETS btfcut_evaluator EXPORT btfcutTargets
 if(BTFCUT_BUILD_BENCHMARKS)
   add_executable(bench_evaluator bench/bench_evaluator.cpp)
   target_link_libraries(bench_evaluator PRIVATE btfcut::Evaluator btfcut::tools btfcut_warnings)
+  # The factor stage's decoder against this library's C++ path on the same material (issue 11).
+  add_executable(bench_factor_decode bench/bench_factor_decode.cpp)
+  target_link_libraries(bench_factor_decode PRIVATE btfcut::Evaluator btfcut::tools btfcut_warnings)
   # The machine's memory latency, parallelism and bandwidth: the limit the decode rates are read
   # against (docs/evaluator.md, "The limit").
   find_package(benchmark REQUIRED)  # libbenchmark-dev

@@ -176,6 +176,11 @@ int main(int argc, char** argv) {
       fs::copy_file(source / "tests/components/evaluator/golden" / golden, corpus / "code_btf" / golden,
                     fs::copy_options::overwrite_existing);
     }
+    // codeBTF version 4: the codec byte of an MLVQ file, and a factor-coded file (codec 1).
+    for (const char* golden : {"ldr_hfm10_v4.codeBTF", "small_factor_v4.codeBTF"}) {
+      fs::copy_file(source / "tests/library/formats/golden" / golden, corpus / "code_btf" / golden,
+                    fs::copy_options::overwrite_existing);
+    }
   } catch (const std::exception& e) {
     std::cerr << "fuzz_make_seeds: " << e.what() << "\n";
     return 1;

@@ -146,6 +146,17 @@ nlohmann::json Summarize(const std::string& path, bool verify) {
           {"counts", {d.viewAzimuths.size(), d.viewElevations.size(), d.alphas.size(), d.betas.size()}}};
       summary["compressor"] = code.compressor;
       summary["source_samples_per_texel"] = code.sourceSamplesPerTexel;
+      summary["codec"] = code.factor ? "factor" : "mlvq";
+      if (code.factor) {  // no pipeline: the factor code's channels (docs/formats.md, "Factor-coded codeBTF")
+        static const char* const kDomains[] = {"identity", "ycbcr", "sqrt-ycbcr"};
+        nlohmann::json channels = nlohmann::json::array();
+        for (const factor::CodedChannel& ch : code.factor->channels) {
+          channels.push_back(
+              {{"components", ch.Components()}, {"step", ch.step}, {"mean_range", {ch.meanMinimum, ch.meanMaximum}}});
+        }
+        summary["factor"] = {{"domain", kDomains[static_cast<int>(code.factor->domain)]}, {"channels", channels}};
+        break;  // ReadCodeBtf checked and inflated every stream: --verify adds nothing
+      }
       nlohmann::json nodes = nlohmann::json::array();
       for (const auto& n : code.pipeline.nodes) {
         nlohmann::json children = nlohmann::json::array();
@@ -247,6 +258,17 @@ std::string SummaryText(const nlohmann::json& summary) {
   const auto line = [&](const std::string& key, const std::string& value) {
     text += fmt::format("{:<22} {}\n", key + ":", value);
   };
+  if (summary["format"] == "codeBTF" && summary["codec"] == "factor") {
+    CompressedOpening(summary, line);
+    line("codec", fmt::format("factor ({} domain)", summary["factor"]["domain"].get<std::string>()));
+    std::size_t c = 0;
+    for (const auto& ch : summary["factor"]["channels"]) {
+      line(fmt::format("channel {}", c++),
+           fmt::format("{} components, step {}", ch["components"].get<std::uint32_t>(), ch["step"].get<double>()));
+    }
+    if (summary.contains("verified")) line("checks", "every stream inflated, every decoded value bounded");
+    return text;
+  }
   if (summary["format"] == "codeBTF") {
     CompressedOpening(summary, line);
     if (summary["materials"].size() > 1) {

@@ -93,11 +93,27 @@ struct Material::Impl {
   std::vector<float> luminance;
   double loadSeconds = 0;
 
+  // One query's value from its taps (the light tabulation's path).
+  void EvaluateCoords(const Coords& c, int mode, float* out, std::vector<float>& scratch) const {
+    if (model.factor) return model.factor->EvaluateTaps(std::span(&c, 1), mode, std::span(out, model.channels));
+    scratch.resize(cpu->ScratchSize());
+    cpu->Evaluate(c, mode, out, scratch.data());
+  }
+
   // records: 6 (spherical) or 8 (Cartesian) floats per query.
   void RunCpu(const float* records, std::size_t count, bool cartesian, int mode, int wrap, float* out) const {
     const std::uint32_t channels = model.channels;
     const std::size_t stride = RecordFloats(cartesian);
     const auto work = [&](std::size_t begin, std::size_t end) {
+      if (model.factor) {  // the reference path too: the factor decoder is its own reference
+        std::vector<Coords> coords(kQueryBatch);
+        for (std::size_t i = begin; i < end; i += kQueryBatch) {
+          const std::size_t n = std::min(kQueryBatch, end - i);
+          QueryCoordsBatch(model, records + i * stride, n, cartesian, mode, wrap, coords.data());
+          model.factor->EvaluateTaps(std::span(coords.data(), n), mode, std::span(out + i * channels, n * channels));
+        }
+        return;
+      }
       if (options.cpuReferencePath) {
         std::vector<float> scratch(cpu->ScratchSize());
         for (std::size_t i = begin; i < end; ++i) {
@@ -149,10 +165,17 @@ Material Material::Load(const std::string& path, const Options& options) {
     impl->options = options;
     const auto start = std::chrono::steady_clock::now();
     impl->model = LoadModel(path, options.materialName, options.materialIndex);
-    impl->cpu = std::make_unique<mlvq::PointDecoder>(impl->model.code.pipeline, impl->model.books, impl->model.counts,
-                                                     impl->model.width);
-    for (int mode : {BTF_INTERP_NEAREST, BTF_INTERP_ANGULAR, BTF_INTERP_FULL}) {
-      impl->batches[mode] = std::make_unique<BatchDecoder>(impl->model, mode);
+    const bool factorCoded = impl->model.factor != nullptr;
+    if (factorCoded && options.backend == Backend::kOpenCL) {
+      throw eval::Error(ErrorCode::kOpenCL,
+                        fmt::format("{}: factor-coded codeBTFs have no OpenCL path yet (use the C++ backend)", path));
+    }
+    if (!factorCoded) {
+      impl->cpu = std::make_unique<mlvq::PointDecoder>(impl->model.code.pipeline, impl->model.books, impl->model.counts,
+                                                       impl->model.width);
+      for (int mode : {BTF_INTERP_NEAREST, BTF_INTERP_ANGULAR, BTF_INTERP_FULL}) {
+        impl->batches[mode] = std::make_unique<BatchDecoder>(impl->model, mode);
+      }
     }
     impl->loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Model& m = impl->model;
@@ -168,7 +191,10 @@ Material Material::Load(const std::string& path, const Options& options) {
     info.materials = m.materials;
     info.materialIndex = m.materialIndex;
     impl->luminance = LuminanceWeights(m.code);
-    if (options.backend != Backend::kCpu) {
+    if (factorCoded && options.backend == Backend::kAuto && log::FirstTime("evaluator-factor-cpu")) {
+      log::Info("evaluator: {} is factor-coded; it decodes on the C++ path (no OpenCL kernel yet)", path);
+    }
+    if (options.backend != Backend::kCpu && !factorCoded) {
       try {
         impl->cl = std::make_unique<OpenClPath>(impl->model, options);
       } catch (const btf::Error& e) {
@@ -253,7 +279,12 @@ void Material::EvaluateImage(std::uint32_t width, std::uint32_t height, std::spa
 }
 
 std::string Material::GeneratedSource(Interpolation interpolation) const {
-  return Translate([&] { return GenerateProgram(impl_->model, Mode(interpolation)).source; });
+  return Translate([&] {
+    if (impl_->model.factor) {
+      throw eval::Error(ErrorCode::kInvalidArgument, "a factor-coded material has no generated OpenCL program yet");
+    }
+    return GenerateProgram(impl_->model, Mode(interpolation)).source;
+  });
 }
 
 // Importance sampling of the light: the table of the nearest-neighbour BTF's luminance over the
@@ -277,14 +308,14 @@ LightDistribution Material::LightDistributionAt(float x, float y, float viewAzim
     for (float b : d.betaEdges_) d.sinBetaEdges_.push_back(std::sin(b));
     const std::uint32_t na = m.counts[2], nb = m.counts[3];
     Coords c = MakeCoords(m, x, y, viewAzimuth, viewElevation, 0, 0, BTF_INTERP_NEAREST, WrapMode(wrap));
-    std::vector<float> scratch(impl_->cpu->ScratchSize()), value(m.channels);
+    std::vector<float> scratch, value(m.channels);
     std::vector<double> weight(std::size_t{na} * nb), luminance(weight.size());
     double total = 0;
     for (std::uint32_t i = 0; i < na; ++i) {
       for (std::uint32_t j = 0; j < nb; ++j) {
         c.d[2] = shared::BtfMakeTaps(i, i, 0.0f);
         c.d[3] = shared::BtfMakeTaps(j, j, 0.0f);
-        impl_->cpu->Evaluate(c, BTF_INTERP_NEAREST, value.data(), scratch.data());
+        impl_->EvaluateCoords(c, BTF_INTERP_NEAREST, value.data(), scratch);
         double l = 0;
         for (std::uint32_t k = 0; k < m.channels; ++k) l += double(impl_->luminance[k]) * value[k];
         if (!(l > 0) || !std::isfinite(l)) l = 0;

@@ -62,7 +62,7 @@ Model LoadModel(const std::string& path, const std::string& materialName, std::u
     m.materialIndex = materialIndex;
     m.code = format::SelectMaterial(file, materialIndex);
   }
-  m.books = format::UnpackCodebooks(path, m.code);
+  if (!m.code.factor) m.books = format::UnpackCodebooks(path, m.code);
   const auto& d = m.code.discretization;
   m.axes[0] = FloatAxis(path, "viewAzimuths", d.viewAzimuths);
   m.axes[1] = FloatAxis(path, "viewElevations", d.viewElevations);
@@ -85,6 +85,20 @@ Model LoadModel(const std::string& path, const std::string& materialName, std::u
   m.channels = m.code.material.Channels();
   if (m.width == 0 || m.height == 0 || m.channels == 0) {
     throw DataError(path, "material", "no texels or no channels");
+  }
+  if (m.code.factor) {
+    factor::FactorAxes axes;
+    axes.width = m.width;
+    axes.height = m.height;
+    for (int k = 0; k < 4; ++k) axes.axes[k] = m.axes[k];
+    try {
+      m.factor = std::make_shared<const factor::FactorDecoder>(m.code.factor->channels, m.code.factor->domain,
+                                                               std::move(axes));
+    } catch (const UsageError& e) {  // the reader has checked every size: a file the decoder refuses is bad data
+      throw DataError(path, "factor code", e.what());
+    }
+    m.codebookBytes = m.factor->Bytes();
+    return m;
   }
   if (m.books.size() != m.code.pipeline.nodes.size()) {
     throw DataError(path, "codebooks", "not one codebook slot per node");

@@ -1,7 +1,9 @@
 // A codeBTF made ready for evaluation: the file read and validated (format::ReadCodeBtf), the
-// codebooks unpacked (format::UnpackCodebooks), plus the checks the Evaluator's own paths rely on.
+// codebooks unpacked (format::UnpackCodebooks) or, for a factor-coded file, its decoder built
+// (factor::FactorDecoder), plus the checks the Evaluator's own paths rely on.
 #pragma once
 
+#include "btfcut/factor/factor_decoder.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/mlvq/codebook.h"
 #include "btfcut/mlvq/reference_decoder.h"
@@ -9,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,6 +30,8 @@ struct Model {
   std::uint32_t width = 0, height = 0, channels = 0;
   std::uint64_t codebookBytes = 0;
   std::vector<mlvq::NodeSteps> steps;  // by node (mlvq::ComputeNodeSteps)
+  // A factor-coded file's decoder (code.factor set; books, steps and the pipeline then empty).
+  std::shared_ptr<const factor::FactorDecoder> factor;
 };
 
 // Throws DataError/IoError (btf::) for anything a decoder cannot trust, UsageError for a material

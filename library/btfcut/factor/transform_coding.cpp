@@ -19,8 +19,8 @@ constexpr double kLargestCode = 1 << 30;
 std::int32_t Code(double value, double step) {
   const double code = std::nearbyint(value / step);
   if (!(std::abs(code) <= kLargestCode)) {
-    throw Error(fmt::format("factor: step {:g} is too small for a value of {:g} (its code would not fit 31 bits)",
-                            step, value));
+    throw Error(fmt::format("factor: step {:g} is too small for a value of {:g} (its code would not fit 31 bits)", step,
+                            value));
   }
   return static_cast<std::int32_t>(code);
 }
@@ -48,7 +48,8 @@ Eigen::VectorXd DecodedMean(const CodedChannel& coded) {
 void CheckFinite(const RowMatrix& x) {
   for (Eigen::Index t = 0; t < x.rows(); ++t) {
     for (Eigen::Index s = 0; s < x.cols(); ++s) {
-      if (!std::isfinite(x(t, s))) throw Error(fmt::format("factor: texel {} sample {} is not finite ({})", t, s, x(t, s)));
+      if (!std::isfinite(x(t, s)))
+        throw Error(fmt::format("factor: texel {} sample {} is not finite ({})", t, s, x(t, s)));
     }
   }
 }
@@ -73,10 +74,6 @@ std::uint64_t DeflatedSize(const std::int32_t* codes, std::size_t count) {
 
 }  // namespace
 
-float CodedChannel::Mean(std::uint32_t sample) const {
-  return static_cast<float>(double{meanMinimum} + meanCodes[sample] * ((double{meanMaximum} - double{meanMinimum}) / 255.0));
-}
-
 CodedChannel EncodeChannel(const RowMatrix& x, const TransformCodingOptions& options) {
   if (!(std::isfinite(options.step) && options.step > 0)) {
     throw Error(fmt::format("factor: step {} must be finite and positive", options.step));
@@ -94,8 +91,8 @@ CodedChannel EncodeChannel(const RowMatrix& x, const TransformCodingOptions& opt
   // matrix less the 8-bit mean the decoder will add, so they absorb the mean's rounding too.
   const RowMatrix centred = (x.cast<double>().rowwise() - mean.transpose()).cast<float>();
   const std::uint64_t side = std::min<std::uint64_t>(coded.texels, coded.samples);
-  const auto wanted = static_cast<std::uint32_t>(
-      options.maxComponents ? std::min<std::uint64_t>(options.maxComponents, side) : side);
+  const auto wanted =
+      static_cast<std::uint32_t>(options.maxComponents ? std::min<std::uint64_t>(options.maxComponents, side) : side);
   const SvdResult svd = TruncatedSvd(centred, wanted, options.svd, options.seed);
 
   // Basis codes of sigma v, in descending sigma; the first component that rounds to zero
@@ -153,7 +150,8 @@ RowMatrix DecodeChannel(const CodedChannel& coded) {
   RowMatrix values = DecodedMean(coded).transpose().cast<float>().replicate(coded.texels, 1);
   for (std::uint32_t k = 0; k < coded.Components(); ++k) {
     const Eigen::Map<const Eigen::VectorXi> b(coded.basisCodes.data() + std::size_t{k} * coded.samples, coded.samples);
-    const Eigen::Map<const Eigen::VectorXi> c(coded.coefficientCodes.data() + std::size_t{k} * coded.texels, coded.texels);
+    const Eigen::Map<const Eigen::VectorXi> c(coded.coefficientCodes.data() + std::size_t{k} * coded.texels,
+                                              coded.texels);
     values.noalias() += (coded.scales[k] * c.cast<float>()) * b.cast<float>().transpose();
   }
   return values;

@@ -15,6 +15,7 @@
 // with scale_k = step^2 / sigma_k.
 #pragma once
 
+#include "btfcut/factor/coded_channel.h"
 #include "btfcut/factor/truncated_svd.h"
 
 #include <cstdint>
@@ -29,24 +30,6 @@ struct TransformCodingOptions {
   std::uint32_t maxComponents = 64;
   SvdMethod svd = SvdMethod::kAuto;
   std::uint64_t seed = 1;
-};
-
-struct CodedChannel {
-  std::uint32_t texels = 0;
-  std::uint32_t samples = 0;
-  double step = 0;
-  // The 8-bit mean: value = meanMinimum + code * (meanMaximum - meanMinimum) / 255.
-  float meanMinimum = 0;
-  float meanMaximum = 0;
-  std::vector<std::uint8_t> meanCodes;  // samples
-  std::vector<float> scales;            // per component: step^2 / sigma_k
-  std::vector<float> singularValues;    // per component, as factored (what the scale came from)
-  // Component-major: basisCodes[k * samples + s], coefficientCodes[k * texels + t].
-  std::vector<std::int32_t> basisCodes;
-  std::vector<std::int32_t> coefficientCodes;
-
-  std::uint32_t Components() const { return static_cast<std::uint32_t>(scales.size()); }
-  float Mean(std::uint32_t sample) const;
 };
 
 // Codes `x` (texels x samples, the channel's values; not centred). Throws btf::Error for a step

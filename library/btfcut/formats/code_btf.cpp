@@ -4,6 +4,7 @@
 
 #include "btfcut/errors.h"
 #include "btfcut/formats/checked_header.h"
+#include "btfcut/formats/factor_section.h"
 #include "btfcut/formats/material_codec.h"
 #include "btfcut/io/byte_codec.h"
 #include "btfcut/io/checksum.h"
@@ -163,6 +164,7 @@ CodeBtf SelectMaterial(const CodeBtf& code, std::size_t index) {
   one.sourceSamplesPerTexel = code.sourceSamplesPerTexel;
   one.pipeline = code.pipeline;
   one.codebooks = code.codebooks;
+  one.factor = code.factor;
   if (index > 0) {
     for (auto& s : one.codebooks) {
       if (s.node == 0) s.codebook = code.moreMaterials[index - 1].root;
@@ -188,6 +190,29 @@ CodeBtf ReadCodeBtf(const std::string& path) {
   GetMaterialAndDiscretization(in, path, code.material, code.discretization);
   code.compressor = in.GetString("compressor");
   code.sourceSamplesPerTexel = in.Get<std::uint64_t>("source samples per texel");
+  const std::uint8_t codec = version >= 4 ? in.Get<std::uint8_t>("codec") : 0;
+  if (codec > static_cast<std::uint8_t>(CodeBtfCodec::kFactor)) {
+    throw DataError(path, "codec", fmt::format("{}: expected 0 (MLVQ pipeline) or 1 (factor)", codec));
+  }
+  if (codec == static_cast<std::uint8_t>(CodeBtfCodec::kFactor)) {
+    std::uint32_t counts[mlvq::kDimensions];
+    code.Counts(counts);
+    const std::uint64_t samples = std::uint64_t{counts[0]} * counts[1] * counts[2] * counts[3];
+    std::uint64_t available = fileSize - kPreambleBytes - payload.size();
+    code.factor.emplace();
+    const std::vector<FactorStreamEntry> entries =
+        GetFactorHeader(in, path, code.material, samples, available, *code.factor);
+    in.ExpectEnd();
+    std::uint64_t expected = kPreambleBytes + payload.size();
+    for (const FactorStreamEntry& e : entries) expected += e.bytes;
+    if (expected != fileSize) {
+      throw DataError(path, "file size",
+                      fmt::format("file is {} bytes, its header implies {}{}", fileSize, expected,
+                                  fileSize < expected ? ": truncated" : ": trailing bytes"));
+    }
+    ReadFactorStreams(file, path, entries, *code.factor);
+    return code;
+  }
 
   auto& p = code.pipeline;
   const std::uint32_t nodeCount = in.GetU32InRange("node count", 1, kMaxNodes);
@@ -305,6 +330,7 @@ CodeBtf ReadCodeBtf(const std::string& path) {
 }
 
 std::vector<mlvq::Codebook> UnpackCodebooks(const std::string& path, const CodeBtf& code) {
+  if (code.factor) throw DataError(path, "codec", "factor-coded: it has no codebooks (decode it with the Evaluator)");
   const auto& nodes = code.pipeline.nodes;
   std::vector<mlvq::Codebook> books(nodes.size());
   for (const auto& s : code.codebooks) {

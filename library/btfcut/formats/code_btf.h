@@ -3,6 +3,7 @@
 #pragma once
 
 #include "btfcut/btf/material_info.h"
+#include "btfcut/factor/coded_channel.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/mlvq/codebook.h"
 #include "btfcut/mlvq/pipeline_layout.h"
@@ -14,9 +15,10 @@
 
 namespace btf::format {
 
-// 3: a table of further materials sharing the codebooks (thesis 3.6). 2: column groups carry a
-// Huffman table (empty for fixed-width groups). 1 and 2 still read.
-inline constexpr std::uint32_t kCodeBtfVersion = 3;
+// 4: a codec byte; codec 1 holds a factor code (factor_section.h) instead of a pipeline. 3: a table
+// of further materials sharing the codebooks (thesis 3.6). 2: column groups carry a Huffman table
+// (empty for fixed-width groups). 1 to 3 still read.
+inline constexpr std::uint32_t kCodeBtfVersion = 4;
 inline constexpr std::uint32_t kMaxCodeBtfMaterials = 4096;
 
 struct CodeBtfSection {
@@ -40,9 +42,12 @@ struct CodeBtf {
   OnionDiscretization discretization;
   std::string compressor;                   // provenance: tool version and configuration name
   std::uint64_t sourceSamplesPerTexel = 0;  // views x lights of the measured data; 0 = unknown
+  // An MLVQ file holds a pipeline and its codebooks (and maybe further materials); a factor-coded
+  // one (version 4, codec 1) holds `factor` instead, with `pipeline` and the lists empty.
   mlvq::PipelineLayout pipeline;
   std::vector<CodeBtfSection> codebooks;       // one per node with a codebook, in node order
   std::vector<CodeBtfMaterial> moreMaterials;  // materials 1.. of a set (version 3), same discretization
+  std::optional<factor::FactorCode> factor;
   bool operator==(const CodeBtf&) const = default;
 
   void Counts(std::uint32_t (&counts)[mlvq::kDimensions]) const;
@@ -63,7 +68,8 @@ std::optional<std::size_t> FindMaterial(const CodeBtf& code, const std::string& 
 CodeBtf ReadCodeBtf(const std::string& path);
 
 // Unpacks every codebook (indexed by node; nodes without a codebook get an empty one) and checks
-// what a decoder relies on: indices inside their target codebooks, floats finite. DataError.
+// what a decoder relies on: indices inside their target codebooks, floats finite. DataError, also
+// for a factor-coded file (it has no codebooks: the Evaluator decodes it).
 // Material 0's root only: SelectMaterial first for another (btfinfo --verify checks each).
 std::vector<mlvq::Codebook> UnpackCodebooks(const std::string& path, const CodeBtf& code);
 

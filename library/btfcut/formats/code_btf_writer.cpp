@@ -4,10 +4,13 @@
 
 #include "btfcut/errors.h"
 #include "btfcut/formats/checked_header.h"
+#include "btfcut/formats/factor_section_writer.h"
 #include "btfcut/formats/material_codec.h"
 #include "btfcut/io/atomic_file.h"
 #include "btfcut/io/byte_codec.h"
 #include "btfcut/io/checksum.h"
+
+#include <optional>
 
 namespace btf::format {
 namespace {
@@ -47,11 +50,22 @@ void PutPacked(io::ByteWriter& out, const mlvq::PackedCodebook& cb, std::uint32_
   out.Put<std::uint32_t>(io::Crc32(cb.bits));
 }
 
-std::vector<std::byte> EncodeHeader(const CodeBtf& code, std::uint32_t version) {
+// `streams`: the factor code's, deflated (factor-coded files only).
+std::vector<std::byte> EncodeHeader(const CodeBtf& code, std::uint32_t version, const FactorStreams* streams) {
   io::ByteWriter out;
   PutMaterialAndDiscretization(out, code.material, code.discretization);
   out.PutString(code.compressor);
   out.Put<std::uint64_t>(code.sourceSamplesPerTexel);
+  if (code.factor) {
+    if (version < 4) throw InternalError("codeBTF versions before 4 cannot hold a factor code");
+    if (!code.pipeline.nodes.empty() || !code.codebooks.empty() || !code.moreMaterials.empty()) {
+      throw InternalError("a factor-coded codeBTF holds no pipeline, codebooks or further materials");
+    }
+    out.Put<std::uint8_t>(static_cast<std::uint8_t>(CodeBtfCodec::kFactor));
+    PutFactorHeader(out, *code.factor, *streams);
+    return out.Bytes();
+  }
+  if (version >= 4) out.Put<std::uint8_t>(static_cast<std::uint8_t>(CodeBtfCodec::kMlvq));
   const auto& p = code.pipeline;
   out.Put<std::uint32_t>(static_cast<std::uint32_t>(p.nodes.size()));
   out.Put<std::uint32_t>(p.planes);
@@ -90,7 +104,12 @@ std::vector<std::byte> EncodeHeader(const CodeBtf& code, std::uint32_t version) 
 }  // namespace
 
 std::uint64_t CodeBtfFileBytes(const CodeBtf& code) {
-  std::uint64_t bytes = kPreambleBytes + EncodeHeader(code, kCodeBtfVersion).size();
+  const std::optional<FactorStreams> streams =
+      code.factor ? std::optional(DeflateFactorStreams(*code.factor)) : std::nullopt;
+  std::uint64_t bytes = kPreambleBytes + EncodeHeader(code, kCodeBtfVersion, streams ? &*streams : nullptr).size();
+  if (streams) {
+    for (const auto& d : streams->data) bytes += d.size();
+  }
   for (const auto& s : code.codebooks) bytes += s.codebook.bits.size();
   for (const auto& m : code.moreMaterials) bytes += m.root.bits.size();
   return bytes;
@@ -98,10 +117,15 @@ std::uint64_t CodeBtfFileBytes(const CodeBtf& code) {
 
 void WriteCodeBtf(const std::string& path, const CodeBtf& code, std::uint32_t version) {
   if (version < 1 || version > kCodeBtfVersion) throw InternalError(fmt::format("no codeBTF version {}", version));
-  const std::vector<std::byte> header = EncodeHeader(code, version);
+  const std::optional<FactorStreams> streams =
+      code.factor ? std::optional(DeflateFactorStreams(*code.factor)) : std::nullopt;
+  const std::vector<std::byte> header = EncodeHeader(code, version, streams ? &*streams : nullptr);
   if (header.size() > kMaxHeaderBytes) throw InternalError("codeBTF header exceeds 64 MiB");
   io::AtomicFile file(path);
   WriteCheckedHeader(file, Magic(Kind::kCodeBtf), version, header);
+  if (streams) {
+    for (const auto& d : streams->data) file.Write(d);
+  }
   for (const auto& s : code.codebooks) file.Write(s.codebook.bits);
   for (const auto& m : code.moreMaterials) file.Write(m.root.bits);
   file.Commit();

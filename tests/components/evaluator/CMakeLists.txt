@@ -7,6 +7,7 @@ btfcut_add_gtest(test_evaluator
           ${CMAKE_SOURCE_DIR}/tests/core/compressor/test_data.cpp ${CMAKE_SOURCE_DIR}/tests/core/compressor/rotated_onion.cpp
           modifiers_test.cpp evaluator_test.cpp
           golden_test.cpp sampling_test.cpp fast_math_test.cpp batch_decoder_test.cpp reference_decoder_test.cpp materials_test.cpp concurrent_load_test.cpp
+          factor_material_test.cpp
   LIBS btfcut::Evaluator btfcut::compressor
   # Golden.Regenerate rewrites golden/ and is run by hand only (see golden_test.cpp)
   FILTER "-Golden.Regenerate")

@@ -59,8 +59,8 @@ TEST(TransformCoding, KeepsTheSignalsComponentsAndMeetsTheRoundingBound) {
     // dropped refit fails the monotony and HDR tests below).
     const double quantum = (double{coded.meanMaximum} - double{coded.meanMinimum}) / 255.0;
     const double bound =
-        1.5 * std::sqrt(std::pow(TruncationRmse(x, 4), 2) + step * step / 12.0 * 4.0 * (1.0 / kSamples + 1.0 / kTexels) +
-                        quantum * quantum / 12.0);
+        1.5 * std::sqrt(std::pow(TruncationRmse(x, 4), 2) +
+                        step * step / 12.0 * 4.0 * (1.0 / kSamples + 1.0 / kTexels) + quantum * quantum / 12.0);
     EXPECT_LE(Rmse(DecodeChannel(coded), x), bound) << "step " << step;
   }
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "btfcut/errors.h"
+#include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/pca_btf.h"
 #include "btfcut/formats/temp_btf.h"
@@ -71,6 +72,38 @@ inline format::PcaBtf SmallPcaBtf(std::uint8_t bits) {
     pca.channels.push_back(channel);
   }
   return pca;
+}
+
+// A factor-coded codeBTF (version 4, codec 1) of SmallOnionHeader's material and discretization:
+// channel c has c components whose codes need 1, 2 and 4 bytes (c = 1, 2, 3), fixed-seed codes.
+inline format::CodeBtf SmallFactorCodeBtf() {
+  const format::OnionBtfHeader h = SmallOnionHeader(SampleType::kF32);
+  format::CodeBtf code;
+  code.material = h.material;
+  code.discretization = h.discretization;
+  code.compressor = "fixture";
+  code.sourceSamplesPerTexel = 81 * 80;
+  code.factor.emplace();
+  std::mt19937 rng(17);
+  const std::int32_t spans[4] = {1, 100, 30000, 100000};  // codes in [-span, span]
+  for (std::uint32_t c = 0; c < h.material.Channels(); ++c) {
+    factor::CodedChannel ch;
+    ch.texels = static_cast<std::uint32_t>(h.material.TexelCount());
+    ch.samples = 2 * 3 * 3 * 2;
+    ch.step = 0.01 * (c + 1);
+    ch.meanMinimum = -0.25f * static_cast<float>(c);
+    ch.meanMaximum = 1.0f + static_cast<float>(c);
+    for (std::uint32_t s = 0; s < ch.samples; ++s) ch.meanCodes.push_back(static_cast<std::uint8_t>(rng() % 256));
+    const auto draw = [&] { return static_cast<std::int32_t>(rng() % (2u * spans[c] + 1)) - spans[c]; };
+    for (std::uint32_t k = 0; k < c; ++k) {
+      ch.scales.push_back(1e-9f * static_cast<float>(k + 1));
+      ch.singularValues.push_back(3.0f / static_cast<float>(k + 1));
+    }
+    for (std::uint32_t i = 0; i < c * ch.samples; ++i) ch.basisCodes.push_back(draw());
+    for (std::uint32_t i = 0; i < c * ch.texels; ++i) ch.coefficientCodes.push_back(draw());
+    code.factor->channels.push_back(std::move(ch));
+  }
+  return code;
 }
 
 inline std::vector<float> RandomValues(std::size_t count, float lo, float hi, unsigned seed = 7) {

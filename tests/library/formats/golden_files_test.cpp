@@ -1,7 +1,7 @@
-// Frozen tempBTF, onionBTF, pcaBTF and codeBTF v1/v3 files (golden/, and the Evaluator's codeBTF v2
-// files): each must keep reading as the values it was written from, today's writers must give the
-// same bytes, and every truncated or corrupted copy must fail cleanly. Regenerate rewrites the
-// files of the current versions (run by hand only, after a deliberate format change).
+// Frozen tempBTF, onionBTF, pcaBTF and codeBTF v1/v3/v4 (MLVQ and factor-coded) files (golden/, and the Evaluator's
+// codeBTF v2 files): each must keep reading as the values it was written from, today's writers must give the same
+// bytes, and every truncated or corrupted copy must fail cleanly. Regenerate rewrites the files of the current versions
+// (run by hand only, after a deliberate format change).
 #include "format_fixtures.h"
 
 #include "btfcut/formats/code_btf.h"
@@ -27,7 +27,9 @@ const std::string kOnionGolden = kGoldenDir + "/small_v1.onionBTF";
 const std::string kPcaGolden = kGoldenDir + "/small_v1.pcaBTF";
 const std::string kCodeV2Golden = std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF";
 const std::string kCodeV3Golden = kGoldenDir + "/ldr_hfm10_v3.codeBTF";
-const std::string kCodeV1Golden = kGoldenDir + "/ldr_hfm10_v1.codeBTF";  // no Huffman tables yet
+const std::string kCodeV1Golden = kGoldenDir + "/ldr_hfm10_v1.codeBTF";     // no Huffman tables yet
+const std::string kCodeV4Golden = kGoldenDir + "/ldr_hfm10_v4.codeBTF";     // the codec byte (0: MLVQ)
+const std::string kFactorGolden = kGoldenDir + "/small_factor_v4.codeBTF";  // codec 1
 const std::string kCodeExpected = kGoldenDir + "/ldr_hfm10.expected";
 
 // Values exact in f32: sample i of the file is i / 8.
@@ -97,17 +99,24 @@ TEST(GoldenFiles, OnionBtfReadsAsWritten) {
 
 TEST(GoldenFiles, PcaBtfReadsAsWritten) { EXPECT_EQ(format::ReadPcaBtf(kPcaGolden), test::SmallPcaBtf(8)); }
 
-TEST(GoldenFiles, CodeBtfVersions1To3DecodeToTheFrozenValues) {
+TEST(GoldenFiles, CodeBtfVersions1To4DecodeToTheFrozenValues) {
   const std::vector<float> expected = ReadExpected(kCodeExpected);
   ASSERT_FALSE(expected.empty());
   EXPECT_EQ(DecodeCorners(kCodeV1Golden), expected);
   EXPECT_EQ(DecodeCorners(kCodeV2Golden), expected);
   EXPECT_EQ(DecodeCorners(kCodeV3Golden), expected);
+  EXPECT_EQ(DecodeCorners(kCodeV4Golden), expected);
   EXPECT_EQ(format::ReadCodeBtf(kCodeV3Golden), format::ReadCodeBtf(kCodeV2Golden));
+  EXPECT_EQ(format::ReadCodeBtf(kCodeV4Golden), format::ReadCodeBtf(kCodeV2Golden));
   EXPECT_EQ(format::ReadCodeBtf(kCodeV1Golden), format::ReadCodeBtf(kCodeV2Golden));
   // Not the same file read three times: each version's layout differs.
   EXPECT_NE(test::Slurp(kCodeV1Golden).size(), test::Slurp(kCodeV2Golden).size());
   EXPECT_NE(test::Slurp(kCodeV2Golden).size(), test::Slurp(kCodeV3Golden).size());
+  EXPECT_EQ(test::Slurp(kCodeV3Golden).size() + 1, test::Slurp(kCodeV4Golden).size());  // the codec byte
+}
+
+TEST(GoldenFiles, FactorCodeBtfReadsAsWritten) {
+  EXPECT_EQ(format::ReadCodeBtf(kFactorGolden), test::SmallFactorCodeBtf());
 }
 
 // The golden files of the current versions, written by today's writers into `dir`.
@@ -120,7 +129,10 @@ void WriteCurrentVersions(const std::string& dir) {
   onion.AppendLinear(Ramp(OnionHeader().ValuesPerTexel() * OnionHeader().material.TexelCount()));
   onion.Commit();
   format::WritePcaBtf(dir + "/small_v1.pcaBTF", test::SmallPcaBtf(8));
-  format::WriteCodeBtf(dir + "/ldr_hfm10_v3.codeBTF", format::ReadCodeBtf(kCodeV2Golden));
+  format::WriteCodeBtf(dir + "/ldr_hfm10_v4.codeBTF", format::ReadCodeBtf(kCodeV2Golden));
+  format::WriteCodeBtf(dir + "/ldr_hfm10_v3.codeBTF", format::ReadCodeBtf(kCodeV2Golden), 3);
+  // zlib 1.2.13 (Debian 12) at level 9: another zlib may deflate to other (equally valid) bytes.
+  format::WriteCodeBtf(dir + "/small_factor_v4.codeBTF", test::SmallFactorCodeBtf());
   // Version 1 (the layout before Huffman coding) from the same content: the writer keeps that layout
   // for this file only, so that the reader's version-1 path stays tested.
   format::WriteCodeBtf(dir + "/ldr_hfm10_v1.codeBTF", format::ReadCodeBtf(kCodeV2Golden), 1);
@@ -130,7 +142,8 @@ void WriteCurrentVersions(const std::string& dir) {
 TEST(GoldenFiles, TodaysWritersGiveTheFrozenBytes) {
   test::TempDir dir;
   WriteCurrentVersions(dir.Path().string());
-  for (const std::string& golden : {kTempGolden, kOnionGolden, kPcaGolden, kCodeV3Golden, kCodeV1Golden}) {
+  for (const std::string& golden :
+       {kTempGolden, kOnionGolden, kPcaGolden, kCodeV4Golden, kCodeV3Golden, kCodeV1Golden, kFactorGolden}) {
     const std::string name = std::filesystem::path(golden).filename().string();
     EXPECT_EQ(test::Slurp(dir.File(name)), test::Slurp(golden)) << name;
   }
@@ -143,9 +156,11 @@ TEST(GoldenFiles, EveryDamagedCopyFails) {
   test::ExpectEveryTruncationAndFlipFails(test::Slurp(kOnionGolden), bad, [](const std::string& p) { ReadOnion(p); });
   test::ExpectEveryTruncationAndFlipFails(test::Slurp(kPcaGolden), bad,
                                           [](const std::string& p) { format::ReadPcaBtf(p); });
-  for (const std::string& code : {kCodeV1Golden, kCodeV2Golden, kCodeV3Golden}) {
+  for (const std::string& code : {kCodeV1Golden, kCodeV2Golden, kCodeV3Golden, kCodeV4Golden}) {
     test::ExpectEveryTruncationAndFlipFails(test::Slurp(code), bad, [](const std::string& p) { DecodeCorners(p); });
   }
+  test::ExpectEveryTruncationAndFlipFails(test::Slurp(kFactorGolden), bad,
+                                          [](const std::string& p) { format::ReadCodeBtf(p); });
 }
 
 TEST(GoldenFiles, Regenerate) {

@@ -180,6 +180,7 @@ TEST_F(BtfinfoTest, PrintsEachFilesOwnVersion) {
       {golden + "/small_v1.tempBTF", 1},     {golden + "/small_v1.onionBTF", 1},
       {golden + "/small_v1.pcaBTF", 1},      {golden + "/ldr_hfm10_v1.codeBTF", 1},
       {golden + "/ldr_hfm10_v3.codeBTF", 3}, {std::string(BTFCUT_EVALUATOR_GOLDEN_DIR) + "/ldr_hfm10.codeBTF", 2},
+      {golden + "/ldr_hfm10_v4.codeBTF", 4}, {golden + "/small_factor_v4.codeBTF", 4},
       {golden + "/state_v2.stateBTF", 2},    {golden + "/state_v3.stateBTF", 3},
       {golden + "/state_v4.stateBTF", 4}};
   for (const auto& [path, version] : files) {
@@ -195,6 +196,13 @@ TEST_F(BtfinfoTest, PrintsEachFilesOwnVersion) {
     const test::ToolResult text = test::RunTool("btfinfo", path, dir_.Path().string());
     EXPECT_NE(text.out.find(fmt::format("version:               {}\n", version)), std::string::npos) << text.out;
   }
+  // A factor-coded file shows its codec and channels, not a pipeline.
+  const test::ToolResult factorText =
+      test::RunTool("btfinfo", golden + "/small_factor_v4.codeBTF --verify", dir_.Path().string());
+  ASSERT_EQ(factorText.exitCode, 0) << factorText.err;
+  EXPECT_NE(factorText.out.find("codec:                 factor (identity domain)"), std::string::npos)
+      << factorText.out;
+  EXPECT_NE(factorText.out.find("channel 3:             3 components"), std::string::npos) << factorText.out;
   // The codeBTF's modifiers (here scaling only; rotation and mirror: tests/core/compressor/modifiers_test.cpp).
   const test::ToolResult code = test::RunTool("btfinfo", golden + "/ldr_hfm10_v3.codeBTF", dir_.Path().string());
   EXPECT_NE(code.out.find("modifiers:             scaling on "), std::string::npos) << code.out;
