@@ -24,6 +24,9 @@ constexpr std::uint64_t kDeflateSlack = 64;
 // No decoded value may exceed this in magnitude: 16 corners blended and the signed square of the
 // square-root domain (1e36) stay well inside float's 3.4e38, so no query ever yields Inf or NaN.
 constexpr double kMaxDecodedMagnitude = 1e18;
+// A code without any component has no stream over the texels to bound their count (the decoder
+// still keeps a row of weights per texel): at most a 1024 x 1024 texture's worth then.
+constexpr std::uint64_t kMaxTexelsWithoutComponents = 1u << 20;
 
 std::string StreamName(std::size_t channel, std::size_t index, std::uint32_t components) {
   if (index == 0) return fmt::format("channel {} mean", channel);
@@ -92,7 +95,7 @@ std::vector<std::int32_t> ToCodes(std::span<const std::byte> raw, std::uint8_t w
 
 double MaxMagnitude(std::span<const std::int32_t> codes) {
   double m = 0;
-  for (std::int32_t c : codes) m = std::max(m, std::abs(double{c}));
+  for (std::int32_t c : codes) m = std::max(m, std::abs(static_cast<double>(c)));
   return m;
 }
 
@@ -132,8 +135,8 @@ std::vector<FactorStreamEntry> GetFactorHeader(io::ByteReader& in, const std::st
     if (!(ch.step > 0)) throw DataError(path, field + " step", "must be positive");
     ch.meanMinimum = in.Get<float>("factor mean minimum");
     ch.meanMaximum = in.Get<float>("factor mean maximum");
-    if (!(ch.meanMinimum <= ch.meanMaximum) || std::abs(ch.meanMinimum) > kMaxDecodedMagnitude ||
-        std::abs(ch.meanMaximum) > kMaxDecodedMagnitude) {
+    if (!(ch.meanMinimum <= ch.meanMaximum) || std::abs(double{ch.meanMinimum}) > kMaxDecodedMagnitude ||
+        std::abs(double{ch.meanMaximum}) > kMaxDecodedMagnitude) {
       throw DataError(path, field + " mean range", "must be ordered and within +-1e18");
     }
     const std::uint32_t k = in.Get<std::uint32_t>("factor components");
@@ -151,6 +154,13 @@ std::vector<FactorStreamEntry> GetFactorHeader(io::ByteReader& in, const std::st
     for (std::uint32_t j = 0; j < 2 * k; ++j) {
       entries.push_back(GetStream(in, path, StreamName(c, 1 + j, k), j < k ? samples : texels, false, available));
     }
+  }
+  const bool anyComponent = std::any_of(code.channels.begin(), code.channels.end(),
+                                        [](const factor::CodedChannel& ch) { return ch.Components() > 0; });
+  if (!anyComponent && texels > kMaxTexelsWithoutComponents) {
+    throw DataError(
+        path, "factor channel count",
+        fmt::format("{} texels and no component in any channel: at most {} then", texels, kMaxTexelsWithoutComponents));
   }
   return entries;
 }

@@ -99,6 +99,21 @@ TEST(FactorCodeBtf, HeaderFieldsOutsideTheirRulesNameTheField) {
   code.pipeline.planes = 1;
   code.pipeline.nodes.resize(1);  // a factor file holds no pipeline
   EXPECT_THROW(Written(dir, code), InternalError);
+  // Without any component nothing bounds the texels (the decoder keeps a row per texel): 2^20 at most.
+  code = test::SmallFactorCodeBtf();
+  code.material.width = 1025;
+  code.material.height = 1024;
+  for (auto& ch : code.factor->channels) {
+    ch.texels = 1025 * 1024;
+    ch.scales.clear();
+    ch.singularValues.clear();
+    ch.basisCodes.clear();
+    ch.coefficientCodes.clear();
+  }
+  EXPECT_NE(ErrorOf(Written(dir, code)).find("no component in any channel"), std::string::npos);
+  code.material.width = 1024;  // 2^20 texels: allowed
+  for (auto& ch : code.factor->channels) ch.texels = 1024 * 1024;
+  EXPECT_EQ(ErrorOf(Written(dir, code)), "");
   // Version 3 cannot hold a factor code.
   EXPECT_THROW(format::WriteCodeBtf((dir.Path() / "v3.codeBTF").string(), test::SmallFactorCodeBtf(), 3),
                InternalError);
