@@ -10,6 +10,7 @@
 // The factor code is written as a codeBTF (version 4, codec 1) and both sides are decoded by the
 // Evaluator's public API (Material::EvaluateCpu): the rate a renderer linking it would see.
 #include "btfcut/evaluator.h"
+#include "btfcut/formats/factor_section.h"
 
 #include "btfcut/factor/factor_decoder.h"
 #include "btfcut/factor/material_coding.h"
@@ -127,12 +128,7 @@ int main(int argc, char** argv) {
     const std::uint64_t samples = coded.file.discretization.ValuesPerChannel();
     double error = 0, energy = 0;
     {
-      factor::FactorAxes axes;
-      axes.width = coded.file.material.width;
-      axes.height = coded.file.material.height;
-      const auto& d = coded.file.discretization;
-      const std::vector<double>* lists[4] = {&d.viewAzimuths, &d.viewElevations, &d.alphas, &d.betas};
-      for (int j = 0; j < 4; ++j) axes.axes[j].assign(lists[j]->begin(), lists[j]->end());
+      factor::FactorAxes axes = format::FactorAxesOf(coded.file.material, coded.file.discretization);
       const factor::FactorDecoder decoder(coded.file.factor->channels, coded.file.factor->domain, axes);
       std::vector<float> value(channels);
       for (std::uint32_t t = 0; t < coded.file.material.TexelCount(); ++t) {

@@ -6,6 +6,7 @@
 
 #include "btfcut/cli/progress.h"
 #include "btfcut/errors.h"
+#include "btfcut/factor/material_coding.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/code_btf_writer.h"
 #include "btfcut/formats/onion_btf.h"
@@ -15,6 +16,7 @@
 #include "btfcut/util/memory.h"
 #include "compress/cells.h"
 #include "compress/comparison_images.h"
+#include "compress/decoded_texels.h"
 #include "compress/leaf_refinement.h"
 #include "compress/material_set.h"
 #include "compress/memory_budget.h"
@@ -37,7 +39,7 @@ namespace btf::compress {
 
 namespace {
 
-// Sums over one material's texels, the written file decoded (mlvq::TexelDecoder) against the input.
+// Sums over one material's texels, the written file decoded (DecodedTexels) against the input.
 struct QualitySums {
   double error = 0, energy = 0, ssim = 0;  // squared errors, squared inputs, SSIM per texel and channel
   double values = 0, ssimTerms = 0;
@@ -77,13 +79,13 @@ QualitySums MeasureQuality(const format::CodeBtf& code, const std::string& codeP
   const double c1 = (0.01 * peak) * (0.01 * peak), c2 = (0.03 * peak) * (0.03 * peak);
   std::vector<QualitySums> groups(kTexelGroups);
   ForTexelGroups([&](std::size_t firstGroup, std::size_t lastGroup) {
-    mlvq::TexelDecoder decoder(code, codePath);
+    const DecodedTexels decoder(code, codePath);
     std::vector<float> decoded(perTexel);
     for (std::size_t g = firstGroup; g < lastGroup; ++g) {
       QualitySums& q = groups[g];
       reader.Visit(TexelGroup(texels, g), [&](std::uint64_t t, std::span<const float> input) {
-        decoder.DecodeTexel(static_cast<std::uint32_t>(t % header.material.width),
-                            static_cast<std::uint32_t>(t / header.material.width), decoded);
+        decoder.Decode(static_cast<std::uint32_t>(t % header.material.width),
+                       static_cast<std::uint32_t>(t / header.material.width), decoded);
         for (std::uint32_t c = 0; c < channels; ++c) {
           double mx = 0, my = 0;
           for (std::uint64_t s = 0; s < samples; ++s) {
@@ -223,6 +225,20 @@ void HoldInputs(const CompressorConfig& config, std::vector<MaterialInput>& inpu
 
 // From the compressed codebooks to the written codeBTF (a whole run, or merged shards): the
 // refinement, postprocessing, the file, its decoded quality and the report.
+// The written file's figures in the report (both codecs).
+void ReportOutput(cli::Report& report, const CompressorConfig& config, const CompressionResult& result) {
+  report.Set("output.file", config.output);
+  report.Set("output.bytes", result.codeBtfBytes);
+  report.Set("raw.bytes", result.rawBytes);
+  report.Set("raw.basis", result.rawBasis);
+  report.Set("compression_ratio", result.ratio);
+  if (config.measureQuality) {
+    report.Set("quality.mean_ssim", result.meanSsim);
+    report.Set("quality.rmse", result.rmse);
+    report.Set("quality.relative_rmse", result.relativeRmse);
+  }
+}
+
 void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vector<MaterialInput>& inputs,
             const Backend& backend, cli::Report* report, CompressionResult& result) {
   const format::OnionBtfHeader& header = inputs[0].Header();
@@ -296,16 +312,7 @@ void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vecto
   if (report) {
     report->AddPhaseSeconds("postprocess and write", postSeconds);
     report->Set("codebooks", SizesJson(result.codebooks));
-    report->Set("output.file", config.output);
-    report->Set("output.bytes", result.codeBtfBytes);
-    report->Set("raw.bytes", result.rawBytes);
-    report->Set("raw.basis", result.rawBasis);
-    report->Set("compression_ratio", result.ratio);
-    if (config.measureQuality) {
-      report->Set("quality.mean_ssim", result.meanSsim);
-      report->Set("quality.rmse", result.rmse);
-      report->Set("quality.relative_rmse", result.relativeRmse);
-    }
+    ReportOutput(*report, config, result);
     nlohmann::json materials = nlohmann::json::array();
     for (const auto& r : result.materials) {
       nlohmann::json entry = {{"name", r.name}, {"raw_bytes", r.rawBytes}};
@@ -318,11 +325,102 @@ void Finish(const CompressorConfig& config, const Pipeline& pipeline, std::vecto
   }
 }
 
+// <Factor>: the whole material factor-coded in one pass (factor/material_coding.h), no stages,
+// codebooks or snapshots. Deterministic (the randomized SVD is seeded), so a resumed or repeated
+// run writes the same bytes.
+CompressionResult CompressFactor(const CompressorConfig& config, std::vector<MaterialInput>& inputs,
+                                 cli::Report* report) {
+  const FactorConfig& f = *config.factor;
+  if (config.shard.mode != ShardConfig::Mode::kWhole) {
+    throw UsageError("--seed-only and --shard split the stages of a <Pipeline>; <Factor> codes the material at once");
+  }
+  if (!config.state.resume.empty()) {
+    log::Info("<Factor> keeps no snapshots: --resume codes the material again (the same bytes)");
+  }
+  MaterialInput& in = inputs[0];
+  const format::OnionBtfHeader& header = in.Header();
+  const std::uint64_t texels = header.material.TexelCount(), perTexel = header.ValuesPerTexel();
+  const std::uint32_t channels = header.material.Channels();
+  // The input as floats and the factorization's copy of it (one matrix per channel, the same size).
+  const std::uint64_t bytes = 2 * texels * perTexel * sizeof(float);
+  const std::uint64_t budget = config.memoryBudget.value_or(DefaultMemoryBudget());
+  if (bytes > budget) {
+    throw UsageError(
+        fmt::format("<Factor> holds the input twice in memory, {} bytes, over the memory budget of {} "
+                    "(<Memory budget=\"...\"/> or --memory-budget)",
+                    bytes, budget));
+  }
+  const factor::ColourDomain domain = [&] {
+    try {
+      return factor::ParseColourDomain(f.domain, header.material);
+    } catch (const UsageError& e) {
+      f.where.Fail(e.what());
+    }
+  }();
+  CompressionResult result;
+  const RawSize raw = RawSizeOf(config, header);
+  result.rawBytes = raw.bytes;
+  result.rawBasis = raw.basis;
+  log::Info("factor-coding {} ({} x {} texels, {} channels, {} samples) at step {} (at most {} components a channel)",
+            in.name, header.material.width, header.material.height, channels, perTexel / channels, f.step,
+            f.maxComponents);
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<float> values(texels * perTexel);
+  in.reader->ReadLinear(0, texels, values);
+  factor::TransformCodingOptions options;
+  options.step = f.step;
+  options.maxComponents = f.maxComponents;
+  format::CodeBtf code;
+  code.material = MaterialInfos(inputs)[0];
+  code.discretization = header.discretization;
+  code.compressor = "btfcut compressor " BTFCUT_VERSION " (factor)";
+  code.sourceSamplesPerTexel = raw.sourceSamples;
+  code.factor = factor::EncodeMaterial(values, static_cast<std::uint32_t>(texels),
+                                       static_cast<std::uint32_t>(perTexel / channels), channels, domain, options);
+  values = {};
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::vector<std::uint32_t> components;
+  for (const factor::CodedChannel& ch : code.factor->channels) components.push_back(ch.Components());
+  result.codeBtfBytes = format::CodeBtfFileBytes(code);
+  result.ratio = static_cast<double>(result.rawBytes) / static_cast<double>(result.codeBtfBytes);
+  log::Info(
+      "factor code in {:.2f} s: components {} per channel; codeBTF of {} bytes; raw size {} bytes; "
+      "compression ratio 1:{:.1f}",
+      seconds, fmt::join(components, "/"), result.codeBtfBytes, result.rawBytes, result.ratio);
+  log::Info("raw size basis: {}", result.rawBasis);
+  result.materials.push_back({in.name, raw.bytes});
+  if (config.measureQuality) {
+    const QualitySums q = MeasureQuality(code, config.output, *in.reader, nullptr);
+    q.Into(result.rmse, result.relativeRmse, result.meanSsim);
+    MaterialResult& r = result.materials[0];
+    r.rmse = result.rmse, r.relativeRmse = result.relativeRmse, r.meanSsim = result.meanSsim;
+    log::Info("reconstruction quality (decoded codeBTF vs input): mean SSIM {:.5f}, RMSE {:.6g}, relative RMSE {:.5f}",
+              result.meanSsim, result.rmse, result.relativeRmse);
+  }
+  format::WriteCodeBtf(config.output, code);
+  log::Info("wrote {} ({} bytes)", config.output, result.codeBtfBytes);
+  if (report) {
+    report->AddPhaseSeconds("factor coding", seconds);
+    report->Set("codec", "factor");
+    report->Set("factor", {{"step", f.step}, {"max_components", f.maxComponents}, {"components", components}});
+    ReportOutput(*report, config, result);
+  }
+  return result;
+}
+
 }  // namespace
 
 void CheckConfig(const CompressorConfig& config) {
   const std::vector<MaterialInput> inputs = OpenMaterials(config);
   CheckAgainstInputs(config, inputs);
+  if (config.factor) {
+    try {
+      factor::ParseColourDomain(config.factor->domain, inputs[0].Header().material);
+    } catch (const UsageError& e) {
+      config.factor->where.Fail(e.what());
+    }
+    return;
+  }
   CpuBackend cpu;
   Pipeline pipeline(config.pipeline, inputs[0].Header(), cpu);
   for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);
@@ -332,6 +430,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
                            const std::function<void(Pipeline&, std::uint64_t)>& afterTexel) {
   std::vector<MaterialInput> inputs = OpenMaterials(config);  // a set that does not fit fails here
   CheckAgainstInputs(config, inputs);
+  if (config.factor) return CompressFactor(config, inputs, report);
   const format::OnionBtfHeader& header = inputs[0].Header();
   Pipeline pipeline(config.pipeline, header, backend);
   for (const StageConfig& stage : config.stages) pipeline.ApplyStage(stage);  // config errors first
@@ -545,6 +644,7 @@ CompressionResult Compress(const CompressorConfig& config, Backend& backend, cli
 
 CompressionResult Merge(const CompressorConfig& config, const std::vector<std::string>& shardPaths, bool deduplicate,
                         Backend& backend, cli::Report* report) {
+  if (config.factor) throw UsageError("compressor merge joins the shards of a <Pipeline> run; <Factor> has none");
   std::vector<MaterialInput> inputs = OpenMaterials(config);
   if (inputs.size() > 1)
     throw UsageError("compressor merge joins the shards of one material, not of a <Materials> set");

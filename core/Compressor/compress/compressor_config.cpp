@@ -257,8 +257,26 @@ CompressorConfig ReadCompressorConfig(const config::Node& element, const std::ve
     c.compute.useOpenCL = compute.GetEnum<bool>("backend", {{"opencl", true}, {"cpu", false}}, true);
     c.compute.minWork = compute.Get<std::uint64_t>("minWork", c.compute.minWork);
   }
-  c.pipeline = ReadPipelineConfig(element.RequiredChild("Pipeline"));
-  c.stages = ReadStagesConfig(element.RequiredChild("Stages"));
+  if (const config::Node f = element.Child("Factor")) {
+    if (element.Child("Pipeline") || element.Child("Stages")) {
+      f.Fail("<Factor> codes the material without a <Pipeline> or <Stages>: give one or the other");
+    }
+    if (c.batch) f.Fail("<Factor> codes one material; a <Materials> set shares the codebooks of a <Pipeline>");
+    FactorConfig factor;
+    factor.where = f;
+    factor.step = f.GetInRange<double>("step", 1e-6, 1e6, factor.step);
+    factor.maxComponents = f.GetInRange<std::uint32_t>("maxComponents", 1, 4096, factor.maxComponents);
+    factor.domain = f.Get<std::string>("domain", factor.domain);
+    if (factor.domain != "auto" && factor.domain != "identity" && factor.domain != "ycbcr" &&
+        factor.domain != "sqrt-ycbcr") {
+      f.Fail(fmt::format("attribute 'domain' of <Factor>: '{}', expected auto, identity, ycbcr or sqrt-ycbcr",
+                         factor.domain));
+    }
+    c.factor = factor;
+  } else {
+    c.pipeline = ReadPipelineConfig(element.RequiredChild("Pipeline"));
+    c.stages = ReadStagesConfig(element.RequiredChild("Stages"));
+  }
   if (const config::Node memory = element.Child("Memory")) {
     if (memory.Has("budget"))
       c.memoryBudget = memory.GetInRange<config::ByteSize>("budget", {0}, {1ull << 50}, {0}).bytes;

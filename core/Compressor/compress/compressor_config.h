@@ -172,6 +172,15 @@ struct ShardConfig {
   std::string seed;  // kShard: the --seed-only stateBTF; empty: the seed stages run here first
 };
 
+// <Factor> (issue 11; docs/compressor.md, "The factor codec"): the material coded as a
+// transform-coded factorization (factor/material_coding.h) instead of a pipeline of codebooks.
+struct FactorConfig {
+  config::Node where;
+  double step = 0.1;                 // of both factors, in the first coded channel's units
+  std::uint32_t maxComponents = 64;  // per channel
+  std::string domain = "auto";       // auto, identity, ycbcr, sqrt-ycbcr (factor::ParseColourDomain)
+};
+
 struct CompressorConfig {
   config::Node where;  // <Compressor>: the resume fingerprint is derived from it (run_fingerprint.h)
   std::string input;   // onionBTF (of materials[0])
@@ -184,6 +193,7 @@ struct CompressorConfig {
   ComputeConfig compute;
   PipelineConfig pipeline;
   std::vector<StageConfig> stages;
+  std::optional<FactorConfig> factor;  // set: <Factor> instead of <Pipeline> and <Stages>
   WindowConfig window;
   OutputConfig codeBtf;
   StateConfig state;

@@ -138,11 +138,27 @@ void FactorDecoder::DecodeSample(std::uint32_t texel, std::uint32_t sample, std:
                                  sample, texels_, samples_, channels_));
   }
   std::vector<float> row(columns_);
+  SampleRow(sample, row.data());
+  DecodeTexel(row.data(), texel, out.data());
+}
+
+void FactorDecoder::DecodeTexelSamples(std::uint32_t texel, std::span<float> out) const {
+  if (texel >= texels_ || out.size() != std::size_t{samples_} * channels_) {
+    throw UsageError(fmt::format("factor decoder: texel {} outside {}, or out not {} x {} floats", texel, texels_,
+                                 samples_, channels_));
+  }
+  std::vector<float> row(columns_);
+  for (std::uint32_t s = 0; s < samples_; ++s) {
+    SampleRow(s, row.data());
+    DecodeTexel(row.data(), texel, out.data() + std::size_t{s} * channels_);
+  }
+}
+
+void FactorDecoder::SampleRow(std::uint32_t sample, float* row) const {
   for (std::uint32_t k = 0; k < columns_; ++k) {
     row[k] = IntegerBasis() ? static_cast<float>(basis16_[std::size_t{sample} * columns_ + k])
                             : basisFloat_[std::size_t{sample} * columns_ + k];
   }
-  DecodeTexel(row.data(), texel, out.data());
 }
 
 mlvq::QueryTaps FactorDecoder::MakeTaps(const float* q, int interpolation, int wrap) const {

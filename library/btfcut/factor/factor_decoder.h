@@ -50,6 +50,8 @@ class FactorDecoder {
 
   // The material's value (every channel) at texel t and angular sample s, in [thetaV][phiV][alpha][beta] order.
   void DecodeSample(std::uint32_t texel, std::uint32_t sample, std::span<float> out) const;
+  // Every sample of texel t, in the same order (out: samples x Channels(), the onionBTF's layout).
+  void DecodeTexelSamples(std::uint32_t texel, std::span<float> out) const;
   // queries: kQueryFloats each (the Evaluator's Query); interpolation BTF_INTERP_*, wrap BTF_WRAP_*;
   // out: queries x Channels(). `threads` > 1 splits the queries.
   void Evaluate(std::span<const float> queries, int interpolation, int wrap, std::span<float> out,
@@ -67,6 +69,7 @@ class FactorDecoder {
   mlvq::QueryTaps MakeTaps(const float* query, int interpolation, int wrap) const;
   void MakeCorners(const mlvq::QueryTaps& taps, int interpolation, Corners& corners) const;
   void DecodeTexel(const float* blend, std::uint32_t texel, float* out) const;
+  void SampleRow(std::uint32_t sample, float* row) const;  // one basis row as floats
 
   ColourDomain domain_;
   FactorAxes axes_;

@@ -165,6 +165,15 @@ std::vector<FactorStreamEntry> GetFactorHeader(io::ByteReader& in, const std::st
   return entries;
 }
 
+factor::FactorAxes FactorAxesOf(const MaterialInfo& material, const OnionDiscretization& d) {
+  factor::FactorAxes axes;
+  axes.width = material.width;
+  axes.height = material.height;
+  const std::vector<double>* lists[4] = {&d.viewAzimuths, &d.viewElevations, &d.alphas, &d.betas};
+  for (int j = 0; j < 4; ++j) axes.axes[j].assign(lists[j]->begin(), lists[j]->end());
+  return axes;
+}
+
 void ReadFactorStreams(CheckedFile& file, const std::string& path, const std::vector<FactorStreamEntry>& entries,
                        factor::FactorCode& code) {
   std::size_t next = 0;

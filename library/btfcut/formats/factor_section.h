@@ -7,7 +7,9 @@
 
 #include "btfcut/btf/material_info.h"
 #include "btfcut/factor/coded_channel.h"
+#include "btfcut/factor/factor_decoder.h"
 #include "btfcut/formats/checked_header.h"
+#include "btfcut/formats/onion_btf.h"
 #include "btfcut/io/byte_codec.h"
 
 #include <cstdint>
@@ -43,5 +45,8 @@ std::vector<FactorStreamEntry> GetFactorHeader(io::ByteReader& in, const std::st
 // codes, and checks that no decoded value can leave the float range (so no decode gives NaN).
 void ReadFactorStreams(CheckedFile& file, const std::string& path, const std::vector<FactorStreamEntry>& entries,
                        factor::FactorCode& code);
+
+// The decoder's grid of a material: its texels and the discretization's four axes (as floats).
+factor::FactorAxes FactorAxesOf(const MaterialInfo& material, const OnionDiscretization& discretization);
 
 }  // namespace btf::format

@@ -5,6 +5,7 @@
 #include "btfcut/factor/factor_decoder.h"
 #include "btfcut/factor/material_coding.h"
 #include "btfcut/formats/code_btf_writer.h"
+#include "btfcut/formats/factor_section.h"
 #include "fixtures.h"
 #include "support/temp_dir.h"
 
@@ -46,12 +47,7 @@ const FactorFile& MakeFactorFile(bool hdr) {
 }
 
 factor::FactorDecoder DecoderOf(const format::CodeBtf& code) {
-  factor::FactorAxes axes;
-  axes.width = code.material.width;
-  axes.height = code.material.height;
-  const auto& d = code.discretization;
-  const std::vector<double>* lists[4] = {&d.viewAzimuths, &d.viewElevations, &d.alphas, &d.betas};
-  for (int j = 0; j < 4; ++j) axes.axes[j].assign(lists[j]->begin(), lists[j]->end());
+  factor::FactorAxes axes = format::FactorAxesOf(code.material, code.discretization);
   return factor::FactorDecoder(code.factor->channels, code.factor->domain, axes);
 }
 

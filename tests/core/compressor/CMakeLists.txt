@@ -6,7 +6,7 @@ btfcut_add_gtest(test_compressor
           pipeline_test.cpp executable_test.cpp state_test.cpp cache_test.cpp split_layouts_test.cpp quality_test.cpp
           default_quality_test.cpp pruning_test.cpp candidate_index_test.cpp rotated_onion.cpp modifiers_test.cpp material_set_test.cpp comparison_images_test.cpp
           resume_fingerprint_test.cpp leaf_refinement_test.cpp non_periodic_quality_test.cpp faults_test.cpp
-          shards_test.cpp threads_and_memory_test.cpp
+          shards_test.cpp threads_and_memory_test.cpp factor_mode_test.cpp
   LIBS btfcut::compressor btfcut::imageio)  # imageio: the tests read the comparison images back
 # Several tests run the executable (faults, memory budget, executable tests): build it with them.
 add_dependencies(test_compressor compressor)
