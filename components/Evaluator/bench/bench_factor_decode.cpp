@@ -113,11 +113,19 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 26));
   app.add_option("--repeats", repeats, "timed runs per case and path (alternating)")->check(CLI::Range(1u, 1000u));
   app.add_option("--threads", threads, "threads of both paths")->check(CLI::Range(1u, 256u));
+  bool reuse = false;
+  app.add_flag("--reuse", reuse, "time the factor codeBTF --out names as it is (no coding, no error figure)");
   CLI11_PARSE(app, argc, argv);
   try {
-    std::cerr << fmt::format("factor-coding {} at step {} ...\n", onion, step);
-    const Coded coded = Encode(onion, domainName, step, cap);
-    format::WriteCodeBtf(factorPath, coded.file);
+    Coded coded;
+    if (reuse) {
+      coded.file = format::ReadCodeBtf(factorPath);
+      if (!coded.file.factor) throw std::runtime_error(factorPath + " is not factor-coded");
+    } else {
+      std::cerr << fmt::format("factor-coding {} at step {} ...\n", onion, step);
+      coded = Encode(onion, domainName, step, cap);
+      format::WriteCodeBtf(factorPath, coded.file);
+    }
     eval::Options options;
     options.backend = eval::Backend::kCpu;
     options.cpuThreads = threads;
@@ -127,7 +135,7 @@ int main(int argc, char** argv) {
     const std::uint32_t channels = factorMaterial.Channels();
     const std::uint64_t samples = coded.file.discretization.ValuesPerChannel();
     double error = 0, energy = 0;
-    {
+    if (!reuse) {
       factor::FactorAxes axes = format::FactorAxesOf(coded.file.material, coded.file.discretization);
       const factor::FactorDecoder decoder(coded.file.factor->channels, coded.file.factor->domain, axes);
       std::vector<float> value(channels);
@@ -148,7 +156,7 @@ int main(int argc, char** argv) {
     report["factor"] = {{"step", step},
                         {"components", components},
                         {"file_bytes", std::filesystem::file_size(factorPath)},
-                        {"relative_rmse", std::sqrt(error / std::max(energy, 1e-300))},
+                        {"relative_rmse", reuse ? -1.0 : std::sqrt(error / std::max(energy, 1e-300))},
                         {"encode_wall_seconds", coded.encodeWallSeconds},
                         {"encode_cpu_seconds", coded.encodeCpuSeconds},
                         {"decoder_bytes", factorMaterial.Info().codebookBytes}};

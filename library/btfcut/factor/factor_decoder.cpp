@@ -24,6 +24,22 @@ float SignedSquare(float v) { return v * std::abs(v); }
 
 bool IsYCbCr(ColourDomain d) { return d == ColourDomain::kYCbCr || d == ColourDomain::kSquareRootYCbCr; }
 
+// blend[b, b + kWidth) = the corners' rows weighed and summed, corners in order (the same bits for
+// any block width). The block's sums stay in registers across the corners: with the corners outer
+// and the columns inner GCC jammed two corners into a scalar loop that stored and reloaded every
+// sum (measured: the decode's hot spot).
+template <std::uint32_t kWidth, typename Code>
+inline void BlendBlock(const Code* const* rows, const float* weights, std::uint32_t corners, std::uint32_t b,
+                       float* blend) {
+  float acc[kWidth] = {};
+  for (std::uint32_t k = 0; k < corners; ++k) {
+    const Code* row = rows[k] + b;
+    const float w = weights[k];
+    for (std::uint32_t j = 0; j < kWidth; ++j) acc[j] += w * static_cast<float>(row[j]);
+  }
+  for (std::uint32_t j = 0; j < kWidth; ++j) blend[b + j] = acc[j];
+}
+
 }  // namespace
 
 void ToColourDomain(ColourDomain domain, std::span<float> v) {
@@ -223,13 +239,14 @@ void FactorDecoder::EvaluateRange(const Code* basis, const mlvq::QueryTaps* taps
     }
     for (std::size_t i = 0; i < n; ++i) {
       const Corners& c = batch[i];
-      // The corners' rows blended column by column: kLanes-wide independent sums.
-      std::fill(blend.begin(), blend.end(), 0.0f);
-      for (std::uint32_t k = 0; k < c.corners; ++k) {
-        const Code* row = basis + std::size_t{c.samples[k]} * columns_;
-        const float w = c.weights[k];
-        for (std::uint32_t j = 0; j < columns_; ++j) blend[j] += w * static_cast<float>(row[j]);
+      // The corners' rows blended: 16 columns at a time, then 8 (columns are a multiple of kLanes).
+      const Code* rows[kCorners];
+      for (std::uint32_t k = 0; k < c.corners; ++k) rows[k] = basis + std::size_t{c.samples[k]} * columns_;
+      std::uint32_t column = 0;
+      for (; column + 2 * kLanes <= columns_; column += 2 * kLanes) {
+        BlendBlock<2 * kLanes>(rows, c.weights, c.corners, column, blend.data());
       }
+      for (; column < columns_; column += kLanes) BlendBlock<kLanes>(rows, c.weights, c.corners, column, blend.data());
       float* o = out + (begin + i) * channels_;
       if (!c.spatial) {
         DecodeTexel(blend.data(), c.texels[0], o);

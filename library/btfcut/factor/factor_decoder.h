@@ -8,8 +8,9 @@
 //     16 corners read 16 short rows (3 cache lines at 88 columns) instead of one per channel;
 //   - one row per texel holds the matching weights (scale_k * coefficient code, and the mean's
 //     quantum), so a channel's value is offset + sum_j weight_j * (sum_corners w * row_j);
-//   - every channel's columns are padded to a multiple of kLanes, so the blend over corners and
-//     the weighing run as kLanes independent sums the compiler vectorises without fast-math;
+//   - every channel's columns are padded to a multiple of kLanes, so the blend over corners (16
+//     columns at a time, the corners inner: the sums stay in registers) and the weighing run as
+//     independent sums the compiler vectorises without fast-math;
 //   - queries go in batches: a batch's rows are prefetched before any of them is decoded, so the
 //     misses of kBatch queries are in flight together instead of one query's at a time.
 #pragma once
