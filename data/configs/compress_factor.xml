@@ -4,8 +4,8 @@
      The material as a transform-coded factorization instead of MLVQ codebooks: per channel of YCbCr
      (LDR) or of YCbCr of square roots (HDR) the mean and the leading components, both factors on one
      quantization step, deflated. `step` is the only rate knob (smaller: larger file, lower error; on
-     the 64 x 64 stone 1.6 gives 39 KB, 0.4 94 KB, 0.1 220 KB). Decodes on the Evaluator's C++ path
-     only for now, and its 4D queries are slower than MLVQ's (docs/accuracy-vs-time.md). -->
+     the 64 x 64 stone 1.6 gives 39 KB, 0.4 94 KB, 0.1 220 KB). The Evaluator decodes it in C++ and on
+     OpenCL; its 4D queries are slower than MLVQ's (docs/accuracy-vs-time.md). -->
 <BTFCut version="1.0">
   <Compressor>
     <OnionBTF><Source>BTFCUT_ARG1</Source></OnionBTF>

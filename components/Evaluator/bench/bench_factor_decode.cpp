@@ -8,7 +8,8 @@
 //                       [--domain auto|identity|ycbcr|sqrt-ycbcr] [--queries N] [--repeats R] [--threads T]
 //
 // The factor code is written as a codeBTF (version 4, codec 1) and both sides are decoded by the
-// Evaluator's public API (Material::EvaluateCpu): the rate a renderer linking it would see.
+// Evaluator's public API (Material::EvaluateCpu, or Material::Evaluate on OpenCL with --opencl):
+// the rate a renderer linking it would see.
 #include "btfcut/evaluator.h"
 #include "btfcut/formats/factor_section.h"
 
@@ -113,7 +114,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 26));
   app.add_option("--repeats", repeats, "timed runs per case and path (alternating)")->check(CLI::Range(1u, 1000u));
   app.add_option("--threads", threads, "threads of both paths")->check(CLI::Range(1u, 256u));
-  bool reuse = false;
+  bool reuse = false, opencl = false;
+  app.add_flag("--opencl", opencl, "time both on the OpenCL backend (Material::Evaluate) instead of the C++ path");
   app.add_flag("--reuse", reuse, "time the factor codeBTF --out names as it is (no coding, no error figure)");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -127,7 +129,7 @@ int main(int argc, char** argv) {
       format::WriteCodeBtf(factorPath, coded.file);
     }
     eval::Options options;
-    options.backend = eval::Backend::kCpu;
+    options.backend = opencl ? eval::Backend::kOpenCL : eval::Backend::kCpu;
     options.cpuThreads = threads;
     eval::Material factorMaterial = eval::Material::Load(factorPath, options);
 
@@ -192,8 +194,13 @@ int main(int argc, char** argv) {
         auto& fcpu = r ? fc : dc;
         auto& mwall = r ? mw : dw;
         auto& mcpu = r ? mc : dc;
-        time([&] { factorMaterial.EvaluateCpu(mq, out, settings); }, fwall, fcpu);
-        time([&] { mlvq.EvaluateCpu(mq, outMlvq, settings); }, mwall, mcpu);
+        if (opencl) {
+          time([&] { factorMaterial.Evaluate(mq, out, settings); }, fwall, fcpu);
+          time([&] { mlvq.Evaluate(mq, outMlvq, settings); }, mwall, mcpu);
+        } else {
+          time([&] { factorMaterial.EvaluateCpu(mq, out, settings); }, fwall, fcpu);
+          time([&] { mlvq.EvaluateCpu(mq, outMlvq, settings); }, mwall, mcpu);
+        }
       }
       double diff = 0, ref = 0;
       for (std::size_t i = 0; i < out.size(); ++i) {
@@ -216,6 +223,7 @@ int main(int argc, char** argv) {
     report["queries"] = queries;
     report["repeats"] = repeats;
     report["threads"] = threads;
+    report["backend"] = opencl ? "opencl" : "cpp";
     std::cout << report.dump(2) << "\n";
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -3,6 +3,7 @@
 #include "btfcut/evaluator.h"
 
 #include "batch_decoder.h"
+#include "factor_opencl_path.h"
 #include "model.h"
 #include "opencl_path.h"
 #include "query_coords.h"
@@ -89,6 +90,7 @@ struct Material::Impl {
   std::unique_ptr<mlvq::PointDecoder> cpu;   // the decode reference (Options::cpuReferencePath)
   std::unique_ptr<BatchDecoder> batches[3];  // by BTF_INTERP_* mode
   std::unique_ptr<OpenClPath> cl;
+  std::unique_ptr<FactorOpenClPath> factorCl;  // a factor-coded material's OpenCL path
   MaterialInfo info;
   std::vector<float> luminance;
   double loadSeconds = 0;
@@ -166,10 +168,6 @@ Material Material::Load(const std::string& path, const Options& options) {
     const auto start = std::chrono::steady_clock::now();
     impl->model = LoadModel(path, options.materialName, options.materialIndex);
     const bool factorCoded = impl->model.factor != nullptr;
-    if (factorCoded && options.backend == Backend::kOpenCL) {
-      throw eval::Error(ErrorCode::kOpenCL,
-                        fmt::format("{}: factor-coded codeBTFs have no OpenCL path yet (use the C++ backend)", path));
-    }
     if (!factorCoded) {
       impl->cpu = std::make_unique<mlvq::PointDecoder>(impl->model.code.pipeline, impl->model.books, impl->model.counts,
                                                        impl->model.width);
@@ -191,12 +189,13 @@ Material Material::Load(const std::string& path, const Options& options) {
     info.materials = m.materials;
     info.materialIndex = m.materialIndex;
     impl->luminance = LuminanceWeights(m.code);
-    if (factorCoded && options.backend == Backend::kAuto && log::FirstTime("evaluator-factor-cpu")) {
-      log::Info("evaluator: {} is factor-coded; it decodes on the C++ path (no OpenCL kernel yet)", path);
-    }
-    if (options.backend != Backend::kCpu && !factorCoded) {
+    if (options.backend != Backend::kCpu) {
       try {
-        impl->cl = std::make_unique<OpenClPath>(impl->model, options);
+        if (factorCoded) {
+          impl->factorCl = std::make_unique<FactorOpenClPath>(impl->model, options);
+        } else {
+          impl->cl = std::make_unique<OpenClPath>(impl->model, options);
+        }
       } catch (const btf::Error& e) {
         if (options.backend == Backend::kOpenCL) throw;
         if (log::FirstTime("evaluator-no-opencl")) {
@@ -219,12 +218,20 @@ std::vector<std::string> Material::ListMaterials(const std::string& path) {
 
 const MaterialInfo& Material::Info() const { return impl_->info; }
 std::uint32_t Material::Channels() const { return impl_->model.channels; }
-bool Material::UsesOpenCL() const { return impl_->cl != nullptr; }
-std::string Material::DeviceName() const { return impl_->cl ? impl_->cl->DeviceName() : ""; }
-unsigned Material::OpenClQueriesPerWorkItem() const { return impl_->cl ? impl_->cl->QueriesPerItem() : 0; }
+bool Material::UsesOpenCL() const { return impl_->cl != nullptr || impl_->factorCl != nullptr; }
+std::string Material::DeviceName() const {
+  return impl_->cl ? impl_->cl->DeviceName() : impl_->factorCl ? impl_->factorCl->DeviceName() : "";
+}
+unsigned Material::OpenClQueriesPerWorkItem() const {
+  return impl_->cl ? impl_->cl->QueriesPerItem() : impl_->factorCl ? 1u : 0u;
+}
 double Material::LoadSeconds() const { return impl_->loadSeconds; }
-double Material::BuildSeconds() const { return impl_->cl ? impl_->cl->BuildSeconds() : 0.0; }
-double Material::LastKernelSeconds() const { return impl_->cl ? impl_->cl->LastKernelSeconds() : 0.0; }
+double Material::BuildSeconds() const {
+  return impl_->cl ? impl_->cl->BuildSeconds() : impl_->factorCl ? impl_->factorCl->BuildSeconds() : 0.0;
+}
+double Material::LastKernelSeconds() const {
+  return impl_->cl ? impl_->cl->LastKernelSeconds() : impl_->factorCl ? impl_->factorCl->LastKernelSeconds() : 0.0;
+}
 
 void Material::Evaluate(std::span<const Query> queries, std::span<float> out, const EvalSettings& s) {
   Translate([&] {
@@ -233,6 +240,7 @@ void Material::Evaluate(std::span<const Query> queries, std::span<float> out, co
     static_assert(sizeof(Query) == RecordFloats(false) * sizeof(float));
     const float* records = reinterpret_cast<const float*>(queries.data());
     if (impl_->cl) return impl_->cl->Evaluate(records, queries.size(), false, mode, wrap, out.data());
+    if (impl_->factorCl) return impl_->factorCl->Evaluate(records, queries.size(), false, mode, wrap, out.data());
     impl_->RunCpu(records, queries.size(), false, mode, wrap, out.data());
   });
 }
@@ -244,6 +252,7 @@ void Material::Evaluate(std::span<const CartesianQuery> queries, std::span<float
     static_assert(sizeof(CartesianQuery) == RecordFloats(true) * sizeof(float));
     const float* records = reinterpret_cast<const float*>(queries.data());
     if (impl_->cl) return impl_->cl->Evaluate(records, queries.size(), true, mode, wrap, out.data());
+    if (impl_->factorCl) return impl_->factorCl->Evaluate(records, queries.size(), true, mode, wrap, out.data());
     impl_->RunCpu(records, queries.size(), true, mode, wrap, out.data());
   });
 }
@@ -271,6 +280,9 @@ void Material::EvaluateImage(std::uint32_t width, std::uint32_t height, std::spa
     if (coordsA.size() != n || coordsB.size() != n || out.size() != n) {
       throw eval::Error(ErrorCode::kInvalidArgument, "EvaluateImage: every image needs width x height x 4 floats");
     }
+    if (impl_->model.factor) {
+      throw eval::Error(ErrorCode::kInvalidArgument, "EvaluateImage: a factor-coded material has no image kernel yet");
+    }
     if (!impl_->cl) throw eval::Error(ErrorCode::kOpenCL, "EvaluateImage needs the OpenCL path");
     if (Channels() > 4) throw eval::Error(ErrorCode::kInvalidArgument, "EvaluateImage: more than 4 channels");
     impl_->cl->EvaluateImage(width, height, coordsA.data(), coordsB.data(), Mode(s.interpolation), WrapMode(s.wrap),
@@ -280,9 +292,8 @@ void Material::EvaluateImage(std::uint32_t width, std::uint32_t height, std::spa
 
 std::string Material::GeneratedSource(Interpolation interpolation) const {
   return Translate([&] {
-    if (impl_->model.factor) {
-      throw eval::Error(ErrorCode::kInvalidArgument, "a factor-coded material has no generated OpenCL program yet");
-    }
+    Mode(interpolation);                                                // validates it
+    if (impl_->model.factor) return FactorProgramSource(impl_->model);  // one program for every mode
     return GenerateProgram(impl_->model, Mode(interpolation)).source;
   });
 }

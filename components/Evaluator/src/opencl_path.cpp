@@ -128,29 +128,23 @@ void OpenClPath::Evaluate(const float* records, std::size_t count, bool cartesia
   const std::size_t inBytes = count * stride * sizeof(float);
   const std::size_t outBytes = count * model_.channels * sizeof(float);
   try {
-    if (inBytes > queryBytes_) {
-      queries_ = cl::Buffer(context_.ClContext(), CL_MEM_READ_ONLY, inBytes);
-      queryBytes_ = inBytes;
-    }
-    if (outBytes > resultBytes_) {
-      results_ = cl::Buffer(context_.ClContext(), CL_MEM_WRITE_ONLY, outBytes);
-      resultBytes_ = outBytes;
-    }
+    const cl::Buffer& queries = queries_.AtLeast(context_.ClContext(), inBytes);
+    const cl::Buffer& results = results_.AtLeast(context_.ClContext(), outBytes);
     const auto& queue = context_.Queue();
-    queue.enqueueWriteBuffer(queries_, CL_FALSE, 0, inBytes, records);
+    queue.enqueueWriteBuffer(queries, CL_FALSE, 0, inBytes, records);
     cl::Kernel& kernel = cartesian ? v.cartesian : v.buffer;
     SetCodebookArgs(v, kernel);
     cl_uint arg = static_cast<cl_uint>(v.generated.bufferNodes.size());
-    kernel.setArg(arg++, queries_);
+    kernel.setArg(arg++, queries);
     kernel.setArg(arg++, static_cast<cl_uint>(count));
     kernel.setArg(arg++, static_cast<cl_int>(wrap));
-    kernel.setArg(arg++, results_);
+    kernel.setArg(arg++, results);
     const std::size_t perItem = v.generated.queriesPerItem;
     cl::Event done = opencl::Launch1D(queue, kernel, (count + perItem - 1) / perItem);
     // The kernels write channel-major (see evaluate_btf.cl): interleave on the host, a few
     // percent of the kernel time, against a kernel that vectorises only with that layout.
     planar_.resize(count * model_.channels);
-    queue.enqueueReadBuffer(results_, CL_TRUE, 0, outBytes, planar_.data());
+    queue.enqueueReadBuffer(results, CL_TRUE, 0, outBytes, planar_.data());
     const std::size_t channels = model_.channels;
     for (std::size_t k = 0; k < channels; ++k) {
       const float* from = planar_.data() + k * count;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "code_generator.h"
+#include "growing_buffer.h"
 #include "model.h"
 
 #include "btfcut/evaluator.h"
@@ -45,8 +46,7 @@ class OpenClPath {
   opencl::Context context_;
   std::vector<cl::Buffer> books_;  // by node (empty handle for nodes without a codebook)
   std::map<int, Variant> variants_;
-  cl::Buffer queries_, results_;
-  std::size_t queryBytes_ = 0, resultBytes_ = 0;
+  GrowingBuffer queries_{CL_MEM_READ_ONLY}, results_{CL_MEM_WRITE_ONLY};
   std::vector<float> planar_;  // the buffer kernels' channel-major results, before interleaving
   double buildSeconds_ = 0;
   double lastKernelSeconds_ = 0;

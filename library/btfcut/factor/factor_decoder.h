@@ -48,6 +48,15 @@ class FactorDecoder {
   std::uint32_t Columns() const { return columns_; }  // per row, padding included
   bool IntegerBasis() const { return !basis16_.empty(); }
   std::uint64_t Bytes() const;  // the decode layout in memory
+  // The layout itself, for a device copy (the Evaluator's OpenCL path): the basis (samples x
+  // Columns(), int16 when IntegerBasis() else float; the other is empty), the weights (texels x
+  // Columns()), each channel's offset and first column (Channels() + 1 entries, the last = Columns()).
+  std::span<const std::int16_t> Basis16() const { return basis16_; }
+  std::span<const float> BasisFloat() const { return basisFloat_; }
+  std::span<const float> Weights() const { return weights_; }
+  std::span<const float> Offsets() const { return offsets_; }
+  std::span<const std::uint32_t> FirstColumns() const { return first_; }
+  ColourDomain Domain() const { return domain_; }
 
   // The material's value (every channel) at texel t and angular sample s, in [thetaV][phiV][alpha][beta] order.
   void DecodeSample(std::uint32_t texel, std::uint32_t sample, std::span<float> out) const;

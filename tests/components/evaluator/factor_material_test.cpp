@@ -1,6 +1,6 @@
 // The Evaluator on a factor-coded codeBTF (version 4, codec 1; issue 11): the public API answers
-// with what the factor decoder decodes, in every mode and input form; light sampling works; the
-// OpenCL backend, which has no factor kernel yet, is refused by name and auto falls back.
+// with what the factor decoder decodes, in every mode and input form, on the C++ path and (within
+// float rounding) on the OpenCL path; light sampling works.
 #include "btfcut/evaluator.h"
 #include "btfcut/factor/factor_decoder.h"
 #include "btfcut/factor/material_coding.h"
@@ -151,25 +151,29 @@ TEST(FactorMaterial, CartesianQueriesAgreeWithSpherical) {
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-5 + 1e-4 * double{std::abs(a[i])}) << i;
 }
 
-TEST(FactorMaterial, OpenClIsRefusedByNameAndAutoFallsBackToCpp) {
-  const FactorFile& f = MakeFactorFile(false);
-  eval::Options cl;
-  cl.backend = eval::Backend::kOpenCL;
-  try {
-    eval::Material::Load(f.path, cl);
-    FAIL() << "loaded on OpenCL";
-  } catch (const eval::Error& e) {
-    EXPECT_EQ(e.Code(), eval::ErrorCode::kOpenCL);
-    EXPECT_NE(std::string(e.what()).find("factor-coded"), std::string::npos) << e.what();
+// The OpenCL path (PoCL here) against the C++ path, every mode, wrap and input form, LDR and HDR:
+// test::ExpectPathsAgree's tolerance (1e-5 + 1e-4 relative: the kernel weighs each channel's
+// columns in one sum where the C++ path uses 8, and OpenCL C may contract to fused multiply-adds).
+TEST(FactorMaterial, OpenClPathAgreesWithTheCppPath) {
+  for (bool hdr : {false, true}) {
+    const FactorFile& f = MakeFactorFile(hdr);
+    eval::Options cl;
+    cl.backend = eval::Backend::kOpenCL;
+    eval::Material m = eval::Material::Load(f.path, cl);
+    ASSERT_TRUE(m.UsesOpenCL());
+    EXPECT_EQ(m.OpenClQueriesPerWorkItem(), 1u);
+    const std::vector<eval::Query> q = RandomQueries(3001, 11);
+    for (auto mode : {eval::Interpolation::kNearest, eval::Interpolation::kAngular4D, eval::Interpolation::kFull6D}) {
+      for (auto wrap : {eval::Wrap::kTile, eval::Wrap::kClamp}) {
+        for (bool cartesian : {false, true}) test::ExpectPathsAgree(m, q, mode, wrap, cartesian);
+      }
+    }
+    const std::string source = m.GeneratedSource(eval::Interpolation::kAngular4D);
+    EXPECT_NE(source.find("#define BTF_FACTOR_COLUMNS"), std::string::npos);
+    EXPECT_NE(source.find("FactorEvaluateCartesian"), std::string::npos);
+    std::vector<float> image(16, 0.0f), result(16);
+    EXPECT_THROW(m.EvaluateImage(2, 2, image, image, result), eval::Error);  // no image kernel yet
   }
-  eval::Material automatic = eval::Material::Load(f.path, eval::Options{});
-  EXPECT_FALSE(automatic.UsesOpenCL());
-  const std::vector<eval::Query> q = RandomQueries(100, 9);
-  std::vector<float> a(300), b(300);
-  automatic.Evaluate(q, a);
-  automatic.EvaluateCpu(q, b);
-  EXPECT_EQ(a, b);
-  EXPECT_THROW(automatic.GeneratedSource(eval::Interpolation::kAngular4D), eval::Error);
 }
 
 TEST(FactorMaterial, LightSamplingFollowsTheDecodedLuminance) {
