@@ -18,7 +18,7 @@ set(src ${CMAKE_CURRENT_SOURCE_DIR}/btfcut)
 
 set(decode_sources
   formats/code_btf.cpp formats/checked_header.cpp formats/material_codec.cpp formats/file_kind.cpp
-  formats/onion_btf_header.cpp formats/factor_section.cpp
+  formats/onion_btf_header.cpp formats/factor_section.cpp formats/decoded_texels.cpp
   mlvq/codebook.cpp mlvq/decoded_bounds.cpp mlvq/huffman.cpp mlvq/pipeline_layout.cpp mlvq/symmetry.cpp mlvq/reference_decoder.cpp
   factor/factor_decoder.cpp)
 set(encode_sources

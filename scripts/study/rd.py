@@ -1,8 +1,9 @@
 # The rate-distortion mode of the study (docs/accuracy-vs-time.md, "Rate-distortion: MLVQ against
-# PCA"): per material, MLVQ at several thresholds and the PCA baseline at exactly the bytes of each
-# MLVQ file, every file scored against the *uncompressed onionBTF* (so resampling error is not
-# counted twice): rendered PSNR and MSSIM on compare.xml's scene, RMSE against the onionBTF and
-# against the analytic ground truth, compression CPU seconds and 4D decode rate. Run by run-rd.sh.
+# PCA"): per material, MLVQ at several thresholds, the factor codec (compress_factor.xml) at several
+# steps, and the PCA baseline at exactly the bytes of each of those files, every file scored against
+# the *uncompressed onionBTF* (so resampling error is not counted twice): rendered PSNR and MSSIM on
+# compare.xml's scene, RMSE against the onionBTF and against the analytic ground truth, compression
+# CPU seconds and 4D decode rate. Run by run-rd.sh.
 import argparse
 import csv
 import json
@@ -22,6 +23,7 @@ MATERIALS = {
     "slate_hdr": ("slate_hdr.xml", "preprocess_atrium_hdr.xml", False),
 }
 THRESHOLDS = [0.9, 0.94, 0.97, 0.98, 0.99]
+FACTOR_STEPS = [1.6, 0.8, 0.4, 0.2, 0.1]
 
 COLUMNS = ["material", "periodic", "side", "codec", "setting", "bytes", "ratio", "psnr", "mssim", "onion_rmse",
            "onion_rel_rmse", "truth_rmse", "compress_s", "compress_cpu_s", "decode_4d_evals_per_s",
@@ -35,6 +37,7 @@ class RateDistortion:
         self.out = os.path.abspath(args.out)
         self.side = args.side
         self.thresholds = args.thresholds
+        self.steps = args.factor_steps
         self.edits = dict(kv.split("=", 1) for kv in args.edit or [])
         self.workers = args.workers
         self.materials = args.materials
@@ -85,8 +88,19 @@ class RateDistortion:
                 "onion_rel_rmse": r["quality"]["relative_rmse"], "compress_s": r["wall_seconds"],
                 "compress_cpu_s": self.tools.cpu_seconds[f"compress-{point}"], "point": point}
 
+    def factor(self, name, step):
+        point = f"{name}-factor-{step}"
+        config = variants.factor_config(self.configs, self.p("configs", point), step)
+        code = self.p("code", point + ".codeBTF")
+        _, r = self.tools.run_report(f"compress-{point}", "compressor", [config, self.onion(name), code],
+                                     self.report(f"compress-{point}"))
+        return {"material": name, "codec": "factor", "setting": f"step {step}", "file": code,
+                "bytes": r["output"]["bytes"], "ratio": r["compression_ratio"], "onion_rmse": r["quality"]["rmse"],
+                "onion_rel_rmse": r["quality"]["relative_rmse"], "compress_s": r["wall_seconds"],
+                "compress_cpu_s": self.tools.cpu_seconds[f"compress-{point}"], "point": point}
+
     def pca(self, m):
-        point = m["point"].replace("-mlvq-", "-pca-")
+        point = m["point"].replace(f"-{m['codec']}-", "-pca-")
         pca = self.p("code", point + ".pcaBTF")
         row = {"material": m["material"], "codec": "pca", "setting": f"= {m['setting']}", "point": point}
         try:
@@ -103,7 +117,8 @@ class RateDistortion:
         decoded = self.p("data", point + "-decoded.onionBTF")
         self.tools.run_report(f"pca-decode-{point}", "pca_baseline", ["decode", pca, decoded],
                               self.report(f"pca-decode-{point}"), options_first=True)
-        return {**row, "file": pca, "decoded": decoded, "match": m["file"], "bytes": r["output"]["bytes"], "ratio": r["compression_ratio"],
+        return {**row, "file": pca, "decoded": decoded, "match": m["file"], "match_point": m["point"],
+                "bytes": r["output"]["bytes"], "ratio": r["compression_ratio"],
                 "onion_rmse": r["quality"]["rmse"], "onion_rel_rmse": r["quality"]["relative_rmse"],
                 "compress_s": r["wall_seconds"], "compress_cpu_s": self.tools.cpu_seconds[f"pca-{point}"], "point": point}
 
@@ -111,7 +126,7 @@ class RateDistortion:
         """Rendered quality against the onionBTF's own rendering of compare.xml's scene."""
         config = os.path.join(self.configs, "compare.xml")
         onion = self.onion(row["material"])
-        if row["codec"] == "mlvq":
+        if row["codec"] != "pca":
             _, r = self.tools.run_report(f"compare-{row['point']}", "previewer",
                                          [config, onion, row["file"], self.p("compare", row["point"])],
                                          self.report(f"compare-{row['point']}"))
@@ -121,7 +136,7 @@ class RateDistortion:
             render = self.p("compare", row["point"] + "-render")
             self.tools.run_report(f"render-{row['point']}", "previewer", [config, row["decoded"], row["match"], render],
                                   self.report(f"render-{row['point']}"))
-            reference = os.path.join(self.p("compare", row["point"].replace("-pca-", "-mlvq-")), "original.png")
+            reference = os.path.join(self.p("compare", row["match_point"]), "original.png")
             _, r = self.tools.run_report(f"quality-{row['point']}", "previewer",
                                          [os.path.join(self.configs, "previewer_quality.xml"), reference,
                                           os.path.join(render, "original.png"),
@@ -162,6 +177,7 @@ class RateDistortion:
             t0 = time.monotonic()
             self.prepare(name)
             mlvq = parallel([lambda t=t: self.mlvq(name, t) for t in self.thresholds], self.workers)
+            mlvq += parallel([lambda s=s: self.factor(name, s) for s in self.steps], self.workers)  # coded files
             pca = parallel([lambda m=m: self.pca(m) for m in mlvq], self.workers)
             reached = [r for r in pca if "unreachable" not in r]
             parallel([lambda r=r: self.render(r) for r in mlvq], self.workers)
@@ -190,12 +206,14 @@ class RateDistortion:
 
 
 def main():
-    ap = argparse.ArgumentParser(description="MLVQ against the PCA baseline at equal bytes")
+    ap = argparse.ArgumentParser(description="MLVQ and the factor codec against the PCA baseline at equal bytes")
     ap.add_argument("--build", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--side", type=int, default=64)
     ap.add_argument("--materials", nargs="*", choices=sorted(MATERIALS), default=sorted(MATERIALS))
     ap.add_argument("--thresholds", nargs="*", type=float, default=THRESHOLDS)
+    ap.add_argument("--factor-steps", nargs="*", type=float, default=FACTOR_STEPS,
+                    help="steps of the factor codec (compress_factor.xml); none: MLVQ and PCA only")
     ap.add_argument("--edit", nargs="*", help="extra compressor edits KNOB=VALUE (scripts/study/variants.py)")
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--timeout", type=int, default=7200)

@@ -1,5 +1,5 @@
 # Plots and the summary table of the rate-distortion mode (rd.py): per material, rendered PSNR
-# against bytes for both codecs, and a table pairing each MLVQ file with the PCA of its size.
+# against bytes for every codec, and a table pairing each MLVQ and factor file with the PCA of its size.
 import os
 
 import matplotlib
@@ -14,11 +14,12 @@ def write_all(rows, out_dir):
     for material in sorted({r["material"] for r in rows}):
         mine = [r for r in rows if r["material"] == material]
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-        for codec, style in (("mlvq", "o-"), ("pca", "s--")):
+        for codec, style in (("mlvq", "o-"), ("factor", "^-"), ("pca", "s--")):
             sel = sorted((r for r in mine if r["codec"] == codec and "unreachable" not in r), key=lambda r: r["bytes"])
             for ax, col, label in ((axes[0], "psnr", "rendered PSNR [dB]"), (axes[1], "onion_rel_rmse",
                                                                                "relative RMSE vs onionBTF")):
-                ax.plot([r["bytes"] for r in sel], [r[col] for r in sel], style, label=codec.upper())
+                if sel:
+                    ax.plot([r["bytes"] for r in sel], [r[col] for r in sel], style, label=codec.upper())
                 ax.set_xscale("log")
                 ax.set_xlabel("file bytes")
                 ax.set_ylabel(label)
@@ -35,23 +36,24 @@ def write_all(rows, out_dir):
 
 
 def write_summary(rows, path, seconds):
-    lines = ["# Rate-distortion: MLVQ against PCA at equal bytes", "",
+    lines = ["# Rate-distortion: MLVQ and the factor codec against PCA at equal bytes", "",
              f"{len(rows)} files, {seconds:.0f} s. Quality against the uncompressed onionBTF.", "",
-             "| material | MLVQ setting | bytes | ratio | PSNR MLVQ / PCA [dB] | ΔPSNR | MSSIM MLVQ / PCA | "
-             "rel. RMSE MLVQ / PCA | truth RMSE MLVQ / PCA | compress CPU s MLVQ / PCA | 4D evals/s MLVQ / PCA |",
+             "| material | codec and setting | bytes | ratio | PSNR codec / PCA [dB] | ΔPSNR | MSSIM codec / PCA | "
+             "rel. RMSE codec / PCA | truth RMSE codec / PCA | compress CPU s codec / PCA | 4D evals/s codec / PCA |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     by_point = {r["point"]: r for r in rows}
-    for m in sorted((r for r in rows if r["codec"] == "mlvq"), key=lambda r: (r["material"], r["bytes"])):
-        p = by_point.get(m["point"].replace("-mlvq-", "-pca-"))
+    coded = sorted((r for r in rows if r["codec"] != "pca"), key=lambda r: (r["material"], r["codec"], r["bytes"]))
+    for m in coded:
+        p = by_point.get(m["point"].replace(f"-{m['codec']}-", "-pca-"))
         if not p:
             continue
         if "unreachable" in p:
-            lines.append(f"| {m['material']} | {m['setting']} | {m['bytes']:,} | 1:{m['ratio']:.1f} | "
+            lines.append(f"| {m['material']} | {m['codec']} {m['setting']} | {m['bytes']:,} | 1:{m['ratio']:.1f} | "
                          f"{m['psnr']:.2f} / — | PCA cannot be this small | {m['mssim']:.4f} / — | "
                          f"{m['onion_rel_rmse']:.4f} / — | {m['truth_rmse']:.4g} / — | {m['compress_cpu_s']:.1f} / — | "
                          f"{m['decode_4d_evals_per_s']:.3g} / — |")
             continue
-        lines.append(f"| {m['material']} | {m['setting']} | {m['bytes']:,} | 1:{m['ratio']:.1f} | "
+        lines.append(f"| {m['material']} | {m['codec']} {m['setting']} | {m['bytes']:,} | 1:{m['ratio']:.1f} | "
                      f"{m['psnr']:.2f} / {p['psnr']:.2f} | {m['psnr'] - p['psnr']:+.2f} | "
                      f"{m['mssim']:.4f} / {p['mssim']:.4f} | {m['onion_rel_rmse']:.4f} / {p['onion_rel_rmse']:.4f} | "
                      f"{m['truth_rmse']:.4g} / {p['truth_rmse']:.4g} | {m['compress_cpu_s']:.1f} / {p['compress_cpu_s']:.1f} | "

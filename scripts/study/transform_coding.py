@@ -235,7 +235,8 @@ def measure(a):
 
 def prepare(a):
     import rd
-    study = rd.RateDistortion(argparse.Namespace(build=a.build, out=a.work, side=a.side, thresholds=[], edit=None,
+    study = rd.RateDistortion(argparse.Namespace(build=a.build, out=a.work, side=a.side, thresholds=[], factor_steps=[],
+                                                 edit=None,
                                                  workers=1, materials=[a.material], reuse=None, timeout=7200))
     if not os.path.exists(study.onion(a.material)):
         study.prepare(a.material)

@@ -171,6 +171,16 @@ def compressor_config(configs_dir, base, out_dir, edits):
     return path
 
 
+def factor_config(configs_dir, out_dir, step):
+    """Writes out_dir/compress.xml: compress_factor.xml with <Factor step> set (the factor codec's
+    one rate knob)."""
+    tree = _parse(os.path.join(configs_dir, "compress_factor.xml"))
+    tree.getroot().find("Compressor").find("Factor").set("step", str(step))
+    path = os.path.join(out_dir, "compress.xml")
+    _write(tree, path)
+    return path
+
+
 def resampler_config(configs_dir, base, path, interpolator, k, grid):
     """A Resampler config from configs_dir/base with the interpolator type, k and (optionally) the
     discretization (viewAzimuths, viewElevations, alphas, betas) replaced."""

@@ -29,7 +29,8 @@ def check(ok, what):
 
 def main():
     build, work = (os.path.abspath(p) for p in sys.argv[1:3])
-    study = rd.RateDistortion(argparse.Namespace(build=build, out=work, side=8, thresholds=[], edit=None, workers=1,
+    study = rd.RateDistortion(argparse.Namespace(build=build, out=work, side=8, thresholds=[], factor_steps=[],
+                                                 edit=None, workers=1,
                                                  materials=["stone_rough"], reuse=None, timeout=600))
     onion = study.onion("stone_rough")
     if not os.path.exists(onion):

@@ -4,6 +4,7 @@
 #include "btfcut/config/config.h"
 #include "btfcut/errors.h"
 #include "btfcut/formats/code_btf.h"
+#include "btfcut/formats/decoded_texels.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/geometry/onion_slices.h"
 #include "btfcut/io/atomic_file.h"
@@ -38,7 +39,7 @@ Decoded ReadAny(const std::string& path) {
   Decoded d;
   if (EndsWith(path, ".codeBTF")) {
     const format::CodeBtf code = format::ReadCodeBtf(path);
-    mlvq::TexelDecoder decoder(code, path);
+    const format::DecodedTexels decoder(code, path);  // either codec
     d.grid = code.discretization;
     d.width = code.material.width;
     d.height = code.material.height;
@@ -47,7 +48,7 @@ Decoded ReadAny(const std::string& path) {
     d.values.resize(per * d.width * d.height);
     for (std::uint32_t y = 0; y < d.height; ++y)
       for (std::uint32_t x = 0; x < d.width; ++x)
-        decoder.DecodeTexel(x, y, std::span<float>(d.values).subspan((std::uint64_t{y} * d.width + x) * per, per));
+        decoder.Decode(x, y, std::span<float>(d.values).subspan((std::uint64_t{y} * d.width + x) * per, per));
   } else if (EndsWith(path, ".onionBTF")) {
     format::OnionBtfReader reader(path);
     const format::OnionBtfHeader& h = reader.Header();

@@ -5,6 +5,7 @@
 
 #include "btfcut/errors.h"
 #include "btfcut/formats/code_btf.h"
+#include "btfcut/formats/decoded_texels.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/temp_btf.h"
 #include "btfcut/geometry/onion_slices.h"
@@ -84,7 +85,8 @@ std::string OnionCsv(const std::string& path, std::uint32_t x, std::uint32_t y) 
   return GridCsv(h.material, h.discretization, values);
 }
 
-// A codeBTF's texel as the decode reference gives it (mlvq::TexelDecoder), on the onionBTF's grid.
+// A codeBTF's texel as the decode reference gives it (format::DecodedTexels: mlvq::TexelDecoder or
+// the factor decoder), on the onionBTF's grid.
 std::string CodeCsv(const std::string& path, std::uint32_t x, std::uint32_t y, std::uint32_t material) {
   const format::CodeBtf file = format::ReadCodeBtf(path);
   if (material >= file.MaterialCount()) {
@@ -93,9 +95,9 @@ std::string CodeCsv(const std::string& path, std::uint32_t x, std::uint32_t y, s
   }
   const format::CodeBtf code = format::SelectMaterial(file, material);
   CheckTexel(path, code.material, x, y);
-  mlvq::TexelDecoder decoder(code, path);
+  const format::DecodedTexels decoder(code, path);
   std::vector<float> values(decoder.ValuesPerTexel());
-  decoder.DecodeTexel(x, y, values);
+  decoder.Decode(x, y, values);
   return GridCsv(code.material, code.discretization, values);
 }
 

@@ -9,6 +9,7 @@
 #include "btfcut/factor/material_coding.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/code_btf_writer.h"
+#include "btfcut/formats/decoded_texels.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/log.h"
@@ -16,7 +17,6 @@
 #include "btfcut/util/memory.h"
 #include "compress/cells.h"
 #include "compress/comparison_images.h"
-#include "compress/decoded_texels.h"
 #include "compress/leaf_refinement.h"
 #include "compress/material_set.h"
 #include "compress/memory_budget.h"
@@ -79,7 +79,7 @@ QualitySums MeasureQuality(const format::CodeBtf& code, const std::string& codeP
   const double c1 = (0.01 * peak) * (0.01 * peak), c2 = (0.03 * peak) * (0.03 * peak);
   std::vector<QualitySums> groups(kTexelGroups);
   ForTexelGroups([&](std::size_t firstGroup, std::size_t lastGroup) {
-    const DecodedTexels decoder(code, codePath);
+    const format::DecodedTexels decoder(code, codePath);
     std::vector<float> decoded(perTexel);
     for (std::size_t g = firstGroup; g < lastGroup; ++g) {
       QualitySums& q = groups[g];

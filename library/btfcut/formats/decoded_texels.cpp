@@ -1,15 +1,17 @@
 // Decoding a written codeBTF's texels by its codec (decoded_texels.h).
-#include "compress/decoded_texels.h"
+#include "btfcut/formats/decoded_texels.h"
+
 #include "btfcut/formats/factor_section.h"
 
-namespace btf::compress {
+namespace btf::format {
 
-DecodedTexels::DecodedTexels(const format::CodeBtf& code, const std::string& path) : width_(code.material.width) {
+DecodedTexels::DecodedTexels(const CodeBtf& code, const std::string& path)
+    : width_(code.material.width), valuesPerTexel_(code.discretization.ValuesPerChannel() * code.material.Channels()) {
   if (!code.factor) {
     mlvq_ = std::make_unique<mlvq::TexelDecoder>(code, path);
     return;
   }
-  factor::FactorAxes axes = format::FactorAxesOf(code.material, code.discretization);
+  factor::FactorAxes axes = FactorAxesOf(code.material, code.discretization);
   factor_ = std::make_unique<factor::FactorDecoder>(code.factor->channels, code.factor->domain, std::move(axes));
 }
 
@@ -18,4 +20,4 @@ void DecodedTexels::Decode(std::uint32_t x, std::uint32_t y, std::span<float> ou
   factor_->DecodeTexelSamples(y * width_ + x, out);
 }
 
-}  // namespace btf::compress
+}  // namespace btf::format
