@@ -35,4 +35,15 @@ if(NOT "Synthesizer" IN_LIST BTFCUT_SKIP_COMPONENTS)
     ENVIRONMENT "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;BTFCUT_DATA_DIR=${CMAKE_SOURCE_DIR}/data"
     PASS_REGULAR_EXPRESSION "transform coding check: passed"
     FAIL_REGULAR_EXPRESSION "transform coding check: FAILED")
+
+  # The rate-distortion mode (scripts/study/run-rd.sh) on an 8 x 8 stone with MLVQ, the factor codec
+  # and the PCA: every row complete and finite, plots and summary written. About a minute.
+  add_test(NAME study_rd
+           COMMAND ${study_venv}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/rd_check.py ${CMAKE_BINARY_DIR}
+                   ${CMAKE_BINARY_DIR}/test-tmp/study-rd)
+  set_tests_properties(study_rd PROPERTIES
+    FIXTURES_REQUIRED study_venv TIMEOUT 600
+    ENVIRONMENT "BTFCUT_STUDY_VENV=${study_venv};POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;BTFCUT_DATA_DIR=${CMAKE_SOURCE_DIR}/data"
+    PASS_REGULAR_EXPRESSION "rd check: passed"
+    FAIL_REGULAR_EXPRESSION "rd check: FAILED")
 endif()
