@@ -24,9 +24,13 @@ constexpr std::uint64_t kDeflateSlack = 64;
 // No decoded value may exceed this in magnitude: 16 corners blended and the signed square of the
 // square-root domain (1e36) stay well inside float's 3.4e38, so no query ever yields Inf or NaN.
 constexpr double kMaxDecodedMagnitude = 1e18;
-// A code without any component has no stream over the texels to bound their count (the decoder
-// still keeps a row of weights per texel): at most a 1024 x 1024 texture's worth then.
-constexpr std::uint64_t kMaxTexelsWithoutComponents = 1u << 20;
+// The decoder's layout (a float or int16 row per sample and a float row per texel, each channel's
+// columns padded to 8) may exceed the file by far (zero codes deflate 1000:1), but not without a
+// bound: at most 256 times the streams' bytes plus 64 MiB. Real files stay near 20x (the 64 x 64
+// stone at step 0.1: 3.8 MB for 220 KB); a crafted header could otherwise ask for gigabytes (a code
+// without components has no stream over the texels at all, only its row of weights per texel).
+constexpr std::uint64_t kMaxLayoutPerStreamByte = 256;
+constexpr std::uint64_t kLayoutSlack = 64ull << 20;
 
 std::string StreamName(std::size_t channel, std::size_t index, std::uint32_t components) {
   if (index == 0) return fmt::format("channel {} mean", channel);
@@ -155,12 +159,15 @@ std::vector<FactorStreamEntry> GetFactorHeader(io::ByteReader& in, const std::st
       entries.push_back(GetStream(in, path, StreamName(c, 1 + j, k), j < k ? samples : texels, false, available));
     }
   }
-  const bool anyComponent = std::any_of(code.channels.begin(), code.channels.end(),
-                                        [](const factor::CodedChannel& ch) { return ch.Components() > 0; });
-  if (!anyComponent && texels > kMaxTexelsWithoutComponents) {
-    throw DataError(
-        path, "factor channel count",
-        fmt::format("{} texels and no component in any channel: at most {} then", texels, kMaxTexelsWithoutComponents));
+  std::uint64_t columns = 0, streamBytes = 0;
+  for (const factor::CodedChannel& ch : code.channels) columns += (std::uint64_t{ch.Components()} + 1 + 7) / 8 * 8;
+  for (const FactorStreamEntry& e : entries) streamBytes += e.bytes;
+  const std::uint64_t layout = (samples + texels) * columns * sizeof(float);
+  if (layout > kMaxLayoutPerStreamByte * streamBytes + kLayoutSlack) {
+    throw DataError(path, "factor components",
+                    fmt::format("the decoder's layout would take {} bytes for {} bytes of codes: at most {} times "
+                                "those plus 64 MiB",
+                                layout, streamBytes, kMaxLayoutPerStreamByte));
   }
   return entries;
 }

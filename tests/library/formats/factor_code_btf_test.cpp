@@ -99,21 +99,37 @@ TEST(FactorCodeBtf, HeaderFieldsOutsideTheirRulesNameTheField) {
   code.pipeline.planes = 1;
   code.pipeline.nodes.resize(1);  // a factor file holds no pipeline
   EXPECT_THROW(Written(dir, code), InternalError);
-  // Without any component nothing bounds the texels (the decoder keeps a row per texel): 2^20 at most.
+  // Without any component no stream bounds the texels: the layout bound does (1025 x 1024 texels,
+  // 4 channels of 8 columns: 134 MB of rows for a few KB of means), and 512 x 512 (34 MB) passes.
   code = test::SmallFactorCodeBtf();
-  code.material.width = 1025;
-  code.material.height = 1024;
   for (auto& ch : code.factor->channels) {
-    ch.texels = 1025 * 1024;
     ch.scales.clear();
     ch.singularValues.clear();
     ch.basisCodes.clear();
     ch.coefficientCodes.clear();
   }
-  EXPECT_NE(ErrorOf(Written(dir, code)).find("no component in any channel"), std::string::npos);
-  code.material.width = 1024;  // 2^20 texels: allowed
-  for (auto& ch : code.factor->channels) ch.texels = 1024 * 1024;
-  EXPECT_EQ(ErrorOf(Written(dir, code)), "");
+  for (std::uint32_t side : {1025u, 512u}) {
+    code.material.width = side;
+    code.material.height = side == 1025 ? 1024 : side;
+    for (auto& ch : code.factor->channels) ch.texels = static_cast<std::uint32_t>(code.material.TexelCount());
+    const std::string message = ErrorOf(Written(dir, code));
+    if (side == 1025) {
+      EXPECT_NE(message.find("the decoder's layout would take"), std::string::npos) << message;
+    } else {
+      EXPECT_EQ(message, "");
+    }
+  }
+  // Zero codes deflate 1000:1: a small file may not ask for a decoder layout beyond 256 x its codes
+  // + 64 MiB (here one component over 2048 x 2048 texels: 134 MB of layout for a few KB).
+  code = test::SmallFactorCodeBtf();
+  code.material.width = code.material.height = 2048;
+  code.material.channelNames = {"Y"};
+  code.factor->channels.resize(2);
+  code.factor->channels.erase(code.factor->channels.begin());  // channel 1: one component
+  code.factor->channels[0].texels = 2048 * 2048;
+  code.factor->channels[0].coefficientCodes.assign(2048 * 2048, 0);
+  const std::string layout = ErrorOf(Written(dir, code));
+  EXPECT_NE(layout.find("the decoder's layout would take"), std::string::npos) << layout;
   // Version 3 cannot hold a factor code.
   EXPECT_THROW(format::WriteCodeBtf((dir.Path() / "v3.codeBTF").string(), test::SmallFactorCodeBtf(), 3),
                InternalError);
