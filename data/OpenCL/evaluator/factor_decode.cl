@@ -6,7 +6,8 @@
      BTF_FACTOR_FIRST      the channels' first columns and the end, comma-separated
      BTF_FACTOR_DOMAIN     0 identity, 1 YCbCr, 2 YCbCr of signed square roots
      BTF_FACTOR_CODE       the basis codes' type: char, short or float
-   The corners are blended in the same order as the C++ path; the weighing sums each channel's
+   The corners are blended in the same order as the C++ path (as values in the square-root domain,
+   which is not linear; as basis rows otherwise); the weighing sums each channel's
    columns in column order (the C++ path in 8 lanes), so the two agree to float rounding, not bit
    for bit (tests/components/evaluator/factor_material_test.cpp states the tolerance). */
 #include "../common/color_transforms.h"
@@ -37,6 +38,23 @@ static inline __attribute__((always_inline)) void FactorTexel(const float* blend
 #endif
 }
 
+/* One texel's value blended over the corners as values (the square-root domain, which is not linear:
+   each corner decoded to the material's channels first, as factor::FactorDecoder does). */
+static inline __attribute__((always_inline)) void FactorTexelOfCorners(__global const BTF_FACTOR_CODE* basis,
+                                                                       const uint* samples, const float* w,
+                                                                       uint corners, __global const float* weights,
+                                                                       __constant float* offsets, float* out) {
+  float row[BTF_FACTOR_COLUMNS];
+  float value[BTF_FACTOR_CHANNELS];
+  for (uint c = 0u; c < BTF_FACTOR_CHANNELS; ++c) out[c] = 0.0f;
+  for (uint corner = 0u; corner < corners; ++corner) {
+    __global const BTF_FACTOR_CODE* codes = basis + (ulong)samples[corner] * BTF_FACTOR_COLUMNS;
+    for (uint k = 0u; k < BTF_FACTOR_COLUMNS; ++k) row[k] = (float)codes[k];
+    FactorTexel(row, weights, offsets, value);
+    for (uint c = 0u; c < BTF_FACTOR_CHANNELS; ++c) out[c] = out[c] + w[corner] * value[c];
+  }
+}
+
 /* The query at texture coordinates (x, y), view (azimuth, elevation) and the light's slices. */
 static inline __attribute__((always_inline)) void FactorQuery(
     __global const BTF_FACTOR_CODE* basis, __global const float* weights, __constant float* offsets,
@@ -55,26 +73,47 @@ static inline __attribute__((always_inline)) void FactorQuery(
     d[j] = BtfAxisTapsFlat(axes + offset, n[j], coordinates[j], j == 0u, nearest, inverse[j]);
     offset += n[j];
   }
-  float blend[BTF_FACTOR_COLUMNS];
-  for (uint k = 0u; k < BTF_FACTOR_COLUMNS; ++k) blend[k] = 0.0f;
   const uint corners = nearest ? 1u : 16u;
+  uint samples[16];
+  float w[16];
   for (uint corner = 0u; corner < corners; ++corner) {
-    float w = 1.0f;
+    float weight = 1.0f;
     uint s = 0u;
     for (uint j = 0u; j < 4u; ++j) {
       const uint upper = (corner >> j) & 1u;
       s = s * n[j] + (upper ? d[j].i1 : d[j].i0);
-      if (!nearest) w = w * (upper ? d[j].w : 1.0f - d[j].w);
+      if (!nearest) weight = weight * (upper ? d[j].w : 1.0f - d[j].w);
     }
-    __global const BTF_FACTOR_CODE* row = basis + (ulong)s * BTF_FACTOR_COLUMNS;
-    for (uint k = 0u; k < BTF_FACTOR_COLUMNS; ++k) blend[k] = blend[k] + w * (float)row[k];
+    samples[corner] = s;
+    w[corner] = weight;
   }
-  FactorTexel(blend, weights + (ulong)(ty.i0 * width + tx.i0) * BTF_FACTOR_COLUMNS, offsets, out);
-  if (!full) return;
+  __global const float* w00 = weights + (ulong)(ty.i0 * width + tx.i0) * BTF_FACTOR_COLUMNS;
+  __global const float* w01 = weights + (ulong)(ty.i0 * width + tx.i1) * BTF_FACTOR_COLUMNS;
+  __global const float* w10 = weights + (ulong)(ty.i1 * width + tx.i0) * BTF_FACTOR_COLUMNS;
+  __global const float* w11 = weights + (ulong)(ty.i1 * width + tx.i1) * BTF_FACTOR_COLUMNS;
   float b[BTF_FACTOR_CHANNELS], e[BTF_FACTOR_CHANNELS], f[BTF_FACTOR_CHANNELS];
-  FactorTexel(blend, weights + (ulong)(ty.i0 * width + tx.i1) * BTF_FACTOR_COLUMNS, offsets, b);
-  FactorTexel(blend, weights + (ulong)(ty.i1 * width + tx.i0) * BTF_FACTOR_COLUMNS, offsets, e);
-  FactorTexel(blend, weights + (ulong)(ty.i1 * width + tx.i1) * BTF_FACTOR_COLUMNS, offsets, f);
+#if BTF_FACTOR_DOMAIN == 2
+  if (!nearest) {
+    FactorTexelOfCorners(basis, samples, w, corners, w00, offsets, out);
+    if (!full) return;
+    FactorTexelOfCorners(basis, samples, w, corners, w01, offsets, b);
+    FactorTexelOfCorners(basis, samples, w, corners, w10, offsets, e);
+    FactorTexelOfCorners(basis, samples, w, corners, w11, offsets, f);
+  } else
+#endif
+  {
+    float blend[BTF_FACTOR_COLUMNS];
+    for (uint k = 0u; k < BTF_FACTOR_COLUMNS; ++k) blend[k] = 0.0f;
+    for (uint corner = 0u; corner < corners; ++corner) {
+      __global const BTF_FACTOR_CODE* row = basis + (ulong)samples[corner] * BTF_FACTOR_COLUMNS;
+      for (uint k = 0u; k < BTF_FACTOR_COLUMNS; ++k) blend[k] = blend[k] + w[corner] * (float)row[k];
+    }
+    FactorTexel(blend, w00, offsets, out);
+    if (!full) return;
+    FactorTexel(blend, w01, offsets, b);
+    FactorTexel(blend, w10, offsets, e);
+    FactorTexel(blend, w11, offsets, f);
+  }
   for (uint c = 0u; c < BTF_FACTOR_CHANNELS; ++c) {
     const float top = out[c] + tx.w * (b[c] - out[c]);
     const float bottom = e[c] + tx.w * (f[c] - e[c]);

@@ -222,6 +222,11 @@ void FactorDecoder::EvaluateRange(const Code* basis, const mlvq::QueryTaps* taps
   Corners batch[kBatch];
   std::vector<float> blend(columns_);
   std::vector<float> texel(4 * std::size_t{channels_});
+  std::vector<float> corner(channels_);
+  // Square roots are not linear: their corners are blended as values, each corner decoded to the
+  // material's channels first (as the onionBTF's own sampler blends), at 16 weighings a texel.
+  // The other domains are linear, so blending the basis rows once serves every texel.
+  const bool blendValues = domain_ == ColourDomain::kSquareRootYCbCr && interpolation != BTF_INTERP_NEAREST;
   for (std::size_t begin = 0; begin < count; begin += kBatch) {
     const std::size_t n = std::min(kBatch, count - begin);
     // Every row of the batch requested before any is read: their misses overlap.
@@ -242,25 +247,42 @@ void FactorDecoder::EvaluateRange(const Code* basis, const mlvq::QueryTaps* taps
       // The corners' rows blended: 16 columns at a time, then 8 (columns are a multiple of kLanes).
       const Code* rows[kCorners];
       for (std::uint32_t k = 0; k < c.corners; ++k) rows[k] = basis + std::size_t{c.samples[k]} * columns_;
+      float* o = out + (begin + i) * channels_;
+      if (blendValues) {
+        for (std::uint32_t t = 0; t < (c.spatial ? 4u : 1u); ++t) {
+          float* value = c.spatial ? texel.data() + t * channels_ : o;
+          std::fill(value, value + channels_, 0.0f);
+          for (std::uint32_t k = 0; k < c.corners; ++k) {
+            for (std::uint32_t j = 0; j < columns_; ++j) blend[j] = static_cast<float>(rows[k][j]);
+            DecodeTexel(blend.data(), c.texels[t], corner.data());
+            for (std::uint32_t ch = 0; ch < channels_; ++ch) value[ch] += c.weights[k] * corner[ch];
+          }
+        }
+        if (c.spatial) Lerp(texel.data(), c.texelWeights, o);
+        continue;
+      }
       std::uint32_t column = 0;
       for (; column + 2 * kLanes <= columns_; column += 2 * kLanes) {
         BlendBlock<2 * kLanes>(rows, c.weights, c.corners, column, blend.data());
       }
       for (; column < columns_; column += kLanes) BlendBlock<kLanes>(rows, c.weights, c.corners, column, blend.data());
-      float* o = out + (begin + i) * channels_;
       if (!c.spatial) {
         DecodeTexel(blend.data(), c.texels[0], o);
         continue;
       }
       // 6D: the four texels in the material's channels, then the Evaluator's bilinear lerp.
       for (std::uint32_t t = 0; t < 4; ++t) DecodeTexel(blend.data(), c.texels[t], texel.data() + t * channels_);
-      for (std::uint32_t ch = 0; ch < channels_; ++ch) {
-        float a = texel[ch], b = texel[channels_ + ch], e = texel[2 * channels_ + ch], f = texel[3 * channels_ + ch];
-        a = a + c.texelWeights[0] * (b - a);
-        e = e + c.texelWeights[0] * (f - e);
-        o[ch] = a + c.texelWeights[1] * (e - a);
-      }
+      Lerp(texel.data(), c.texelWeights, o);
     }
+  }
+}
+
+void FactorDecoder::Lerp(const float* texels, const float* weights, float* out) const {
+  for (std::uint32_t ch = 0; ch < channels_; ++ch) {
+    float a = texels[ch], b = texels[channels_ + ch], e = texels[2 * channels_ + ch], f = texels[3 * channels_ + ch];
+    a = a + weights[0] * (b - a);
+    e = e + weights[0] * (f - e);
+    out[ch] = a + weights[1] * (e - a);
   }
 }
 

@@ -11,6 +11,8 @@
 //   - every channel's columns are padded to a multiple of kLanes, so the blend over corners (16
 //     columns at a time, the corners inner: the sums stay in registers) and the weighing run as
 //     independent sums the compiler vectorises without fast-math;
+//   - the square-root domain is not linear: there the 16 corners are decoded and blended as values
+//     (16 weighings a texel), as the onionBTF's sampler blends them;
 //   - queries go in batches: a batch's rows are prefetched before any of them is decoded, so the
 //     misses of kBatch queries are in flight together instead of one query's at a time.
 #pragma once
@@ -80,6 +82,8 @@ class FactorDecoder {
   void MakeCorners(const mlvq::QueryTaps& taps, int interpolation, Corners& corners) const;
   void DecodeTexel(const float* blend, std::uint32_t texel, float* out) const;
   void SampleRow(std::uint32_t sample, float* row) const;  // one basis row as floats
+  // The Evaluator's bilinear lerp of four texels' values (x first, then y) into out.
+  void Lerp(const float* texels, const float* weights, float* out) const;
 
   ColourDomain domain_;
   FactorAxes axes_;

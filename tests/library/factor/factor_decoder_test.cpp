@@ -107,9 +107,11 @@ Taps MakeTaps(const FactorAxes& a, const float* q, int interpolation) {
   return t;
 }
 
-// Sum over the 16 corners of w * the texel's coded-domain value, then to the material's channels.
+// Sum over the 16 corners of w * the texel's value in the material's channels (the onionBTF
+// sampler's blend; for the linear domains the same as blending the coded values).
 std::vector<float> AngularSum(const Reference& r, std::uint32_t texel, const Taps& t) {
   std::vector<double> sum(r.channels.size(), 0.0);
+  std::vector<float> value(r.channels.size());
   for (std::uint32_t corner = 0; corner < 16; ++corner) {
     double w = 1;
     std::uint32_t s = 0;
@@ -118,11 +120,11 @@ std::vector<float> AngularSum(const Reference& r, std::uint32_t texel, const Tap
       s = s * kCounts[j] + (upper ? t.d[j].i1 : t.d[j].i0);
       w *= upper ? double{t.d[j].w} : 1.0 - double{t.d[j].w};
     }
-    for (std::size_t c = 0; c < sum.size(); ++c) sum[c] += w * double{r.channels[c](texel, s)};
+    for (std::size_t c = 0; c < sum.size(); ++c) value[c] = r.channels[c](texel, s);
+    FromColourDomain(r.domain, value);
+    for (std::size_t c = 0; c < sum.size(); ++c) sum[c] += w * double{value[c]};
   }
-  std::vector<float> v(sum.begin(), sum.end());
-  FromColourDomain(r.domain, v);
-  return v;
+  return std::vector<float>(sum.begin(), sum.end());
 }
 
 // Tolerance: the decoder sums in float in another order than DecodeChannel (mean and components
