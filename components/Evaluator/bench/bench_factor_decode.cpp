@@ -140,15 +140,14 @@ int main(int argc, char** argv) {
     if (!reuse) {
       factor::FactorAxes axes = format::FactorAxesOf(coded.file.material, coded.file.discretization);
       const factor::FactorDecoder decoder(coded.file.factor->channels, coded.file.factor->domain, axes);
-      std::vector<float> value(channels);
+      std::vector<float> value(samples * channels);
       for (std::uint32_t t = 0; t < coded.file.material.TexelCount(); ++t) {
-        for (std::uint32_t s = 0; s < samples; ++s) {
-          decoder.DecodeSample(t, s, value);
-          for (std::uint32_t c = 0; c < channels; ++c) {
-            const double o = coded.original[(std::uint64_t{t} * samples + s) * channels + c];
-            error += (double{value[c]} - o) * (double{value[c]} - o);
-            energy += o * o;
-          }
+        decoder.DecodeTexelSamples(t, value);
+        const float* original = coded.original.data() + std::uint64_t{t} * samples * channels;
+        for (std::size_t i = 0; i < value.size(); ++i) {
+          const double d = double{value[i]} - double{original[i]};
+          error += d * d;
+          energy += double{original[i]} * double{original[i]};
         }
       }
     }

@@ -9,7 +9,6 @@
 #include "btfcut/factor/material_coding.h"
 #include "btfcut/formats/code_btf.h"
 #include "btfcut/formats/code_btf_writer.h"
-#include "btfcut/formats/decoded_texels.h"
 #include "btfcut/formats/onion_btf.h"
 #include "btfcut/formats/state_btf.h"
 #include "btfcut/log.h"
@@ -22,6 +21,8 @@
 #include "compress/memory_budget.h"
 #include "compress/modifier_use.h"
 #include "compress/pipeline.h"
+#include "compress/quality_pass.h"
+#include "compress/raw_size.h"
 #include "compress/run_fingerprint.h"
 #include "compress/shards.h"
 #include "compress/texel_groups.h"
@@ -38,85 +39,6 @@
 namespace btf::compress {
 
 namespace {
-
-// Sums over one material's texels, the written file decoded (DecodedTexels) against the input.
-struct QualitySums {
-  double error = 0, energy = 0, ssim = 0;  // squared errors, squared inputs, SSIM per texel and channel
-  double values = 0, ssimTerms = 0;
-  void Add(const QualitySums& o) {
-    error += o.error, energy += o.energy, ssim += o.ssim, values += o.values, ssimTerms += o.ssimTerms;
-  }
-  void Into(double& rmse, double& relativeRmse, double& meanSsim) const {
-    rmse = values > 0 ? std::sqrt(error / values) : 0.0;
-    relativeRmse = energy > 0 ? std::sqrt(error / energy) : 0.0;
-    meanSsim = ssimTerms > 0 ? ssim / ssimTerms : 0.0;
-  }
-};
-
-// `code` is the material's view (format::SelectMaterial) of the file at `codePath`. The texels in
-// kTexelGroups groups on the process's threads, the groups' sums added in order.
-QualitySums MeasureQuality(const format::CodeBtf& code, const std::string& codePath, format::OnionBtfReader& onion,
-                           HeldTexels* held) {
-  SharedTexelReader reader(onion, held);
-  const auto& header = reader.Header();
-  const std::uint64_t perTexel = header.ValuesPerTexel();
-  const std::uint32_t channels = header.material.Channels();
-  const std::uint64_t samples = perTexel / channels;
-  const std::uint64_t texels = header.material.TexelCount();
-  // L of the SSIM constants: the input's largest value (1 for LDR data in 0..1).
-  std::vector<double> peaks(kTexelGroups, 0.0);
-  ForTexelGroups([&](std::size_t firstGroup, std::size_t lastGroup) {
-    for (std::size_t g = firstGroup; g < lastGroup; ++g) {
-      reader.Visit(TexelGroup(texels, g), [&](std::uint64_t, std::span<const float> input) {
-        for (float v : input) peaks[g] = std::max(peaks[g], static_cast<double>(v));
-      });
-    }
-  });
-  double peak = *std::max_element(peaks.begin(), peaks.end());
-  // An all-black input has no scale of its own; constants of 0 would make every SSIM 0 / 0 (NaN in
-  // the report). The nominal LDR range keeps a black reconstruction at SSIM 1.
-  if (!(peak > 0)) peak = 1;
-  const double c1 = (0.01 * peak) * (0.01 * peak), c2 = (0.03 * peak) * (0.03 * peak);
-  std::vector<QualitySums> groups(kTexelGroups);
-  ForTexelGroups([&](std::size_t firstGroup, std::size_t lastGroup) {
-    const format::DecodedTexels decoder(code, codePath);
-    std::vector<float> decoded(perTexel);
-    for (std::size_t g = firstGroup; g < lastGroup; ++g) {
-      QualitySums& q = groups[g];
-      reader.Visit(TexelGroup(texels, g), [&](std::uint64_t t, std::span<const float> input) {
-        decoder.Decode(static_cast<std::uint32_t>(t % header.material.width),
-                       static_cast<std::uint32_t>(t / header.material.width), decoded);
-        for (std::uint32_t c = 0; c < channels; ++c) {
-          double mx = 0, my = 0;
-          for (std::uint64_t s = 0; s < samples; ++s) {
-            mx += input[s * channels + c];
-            my += decoded[s * channels + c];
-          }
-          mx /= static_cast<double>(samples);
-          my /= static_cast<double>(samples);
-          double vx = 0, vy = 0, cxy = 0;
-          for (std::uint64_t s = 0; s < samples; ++s) {
-            const double x = input[s * channels + c], y = decoded[s * channels + c];
-            vx += (x - mx) * (x - mx);
-            vy += (y - my) * (y - my);
-            cxy += (x - mx) * (y - my);
-            q.error += (x - y) * (x - y);
-            q.energy += x * x;
-          }
-          vx /= static_cast<double>(samples);
-          vy /= static_cast<double>(samples);
-          cxy /= static_cast<double>(samples);
-          q.ssim += ((2 * mx * my + c1) * (2 * cxy + c2)) / ((mx * mx + my * my + c1) * (vx + vy + c2));
-        }
-      });
-    }
-  });
-  QualitySums q;
-  for (const QualitySums& g : groups) q.Add(g);
-  q.values = static_cast<double>(perTexel) * static_cast<double>(header.material.TexelCount());
-  q.ssimTerms = static_cast<double>(channels) * static_cast<double>(header.material.TexelCount());
-  return q;
-}
 
 // The refinement over every material of the set (their roots, the shared codebooks).
 RefinementResult Refine(const Pipeline& pipeline, std::vector<MaterialInput>& inputs, RefineMode mode) {
@@ -138,35 +60,6 @@ RefinementResult Refine(const Pipeline& pipeline, std::vector<MaterialInput>& in
         step.refined, step.unused,
         step.objectiveBefore > 0 ? fmt::format(" (weighted squared error before {:.6g})", step.objectiveBefore) : "");
   }
-  return r;
-}
-
-// Raw size convention: views x lights x width x height x channels x (1 byte LDR, 2 bytes HDR).
-struct RawSize {
-  std::uint64_t bytes = 0;
-  std::uint64_t sourceSamples = 0;  // views x lights recorded in the codeBTF (0 = unknown)
-  std::string basis;
-};
-
-RawSize RawSizeOf(const CompressorConfig& config, const format::OnionBtfHeader& header) {
-  RawSize r;
-  std::uint64_t samplesPerTexel = 0;
-  if (config.sourceViews && config.sourceLights) {
-    samplesPerTexel = r.sourceSamples = config.sourceViews * config.sourceLights;
-    r.basis = fmt::format("views x lights = {} x {} from <RawSize>", config.sourceViews, config.sourceLights);
-  } else if (header.sourceViews && header.sourceLights) {
-    samplesPerTexel = r.sourceSamples = std::uint64_t{header.sourceViews} * header.sourceLights;
-    r.basis = fmt::format("views x lights = {} x {} measured (from the onionBTF header)", header.sourceViews,
-                          header.sourceLights);
-  } else {
-    samplesPerTexel = header.discretization.ValuesPerChannel();
-    r.basis = fmt::format(
-        "the onionBTF does not record its source's views x lights: the onion discretization's {} samples per texel "
-        "stand in for them (set <RawSize views=\"..\" lights=\"..\"/> for the thesis' convention)",
-        samplesPerTexel);
-  }
-  const bool hdr = header.material.dynamicRange == DynamicRange::kHdr;
-  r.bytes = samplesPerTexel * header.material.TexelCount() * header.material.Channels() * (hdr ? 2 : 1);
   return r;
 }
 
