@@ -31,11 +31,20 @@ ColourDomain ParseColourDomain(const std::string& name, const MaterialInfo& mate
 
 std::vector<double> StepScales(ColourDomain domain, std::uint32_t channels) {
   if (domain == ColourDomain::kIdentity) return std::vector<double>(channels, 1.0);
-  // Column norms of the inverse matrix, squared (common/color_transforms.h's BtfYCbCrToRgb).
-  const double y = 3 * 1.164382627 * 1.164382627;
-  const double cb = 0.000006686 * 0.000006686 + 0.391761293 * 0.391761293 + 2.017234950 * 2.017234950;
-  const double cr = 1.596025944 * 1.596025944 + 0.812970299 * 0.812970299 + 0.000001823 * 0.000001823;
-  return {1.0, std::sqrt(y / cb), std::sqrt(y / cr)};
+  // The inverse matrix's columns from BtfYCbCrToRgb itself (affine: the image of a unit step from
+  // the origin of YCbCr, less the origin's image), so the steps follow common/color_transforms.h.
+  const float origin[3] = {16.0f / 255.0f, 128.0f / 255.0f, 128.0f / 255.0f};
+  const shared::BtfColor3 base = shared::BtfYCbCrToRgb(shared::BtfMakeColor3(origin[0], origin[1], origin[2]));
+  double squared[3];
+  for (int j = 0; j < 3; ++j) {
+    float v[3] = {origin[0], origin[1], origin[2]};
+    v[j] += 1.0f;
+    const shared::BtfColor3 c = shared::BtfYCbCrToRgb(shared::BtfMakeColor3(v[0], v[1], v[2]));
+    const double d[3] = {double{c.c0} - double{base.c0}, double{c.c1} - double{base.c1},
+                         double{c.c2} - double{base.c2}};
+    squared[j] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  }
+  return {1.0, std::sqrt(squared[0] / squared[1]), std::sqrt(squared[0] / squared[2])};
 }
 
 FactorCode EncodeMaterial(std::span<const float> values, std::uint32_t texels, std::uint32_t samples,

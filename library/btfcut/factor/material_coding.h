@@ -20,7 +20,7 @@ ColourDomain DefaultColourDomain(const MaterialInfo& material);
 ColourDomain ParseColourDomain(const std::string& name, const MaterialInfo& material);
 
 // Each coded channel's step relative to the first's: 1 for identity; for YCbCr the ratio of Y's
-// to each channel's column norm of the inverse matrix (BtfYCbCrToRgb), so that one unit of step
+// to each channel's column norm of the inverse matrix (derived from BtfYCbCrToRgb), so that one unit of step
 // costs the same squared RGB error in every channel (the prototype's step_scale).
 std::vector<double> StepScales(ColourDomain domain, std::uint32_t channels);
 
